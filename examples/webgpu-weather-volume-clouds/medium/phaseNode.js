@@ -1,0 +1,15 @@
+// TSL phase functions (sr⁻¹), mirroring medium/phase.js. See that file for conventions.
+import { Fn, float } from 'three/tsl';
+
+const INV_4PI = 1 / (4 * Math.PI);
+
+/** Henyey–Greenstein phase p(cosθ; g) as a TSL node. */
+export const phaseHGNode = /*@__PURE__*/ Fn(([cosTheta, g]) => {
+  const g2 = g.mul(g);
+  const denom = float(1).add(g2).sub(g.mul(cosTheta).mul(2));
+  return float(INV_4PI).mul(float(1).sub(g2)).div(denom.mul(denom.sqrt()));
+});
+
+/** Two-lobe HG mix w1·HG(g1) + w2·HG(g2) (HG alone is w1 = 1, w2 = 0). */
+export const phaseDualLobeNode = /*@__PURE__*/ Fn(([cosTheta, g1, g2, w1, w2]) =>
+  w1.mul(phaseHGNode(cosTheta, g1)).add(w2.mul(phaseHGNode(cosTheta, g2))));

@@ -1,0 +1,221 @@
+import { describe, it, expect } from 'vitest';
+import fc from 'fast-check';
+import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config.js';
+
+const PARAMS = { seed: 20261213, numRuns: 2000 };
+// fast-check prints the seed and a shrunk counterexample on failure; long timeouts for slow CI.
+
+// ---------------------------------------------------------------------------
+// generator of VALID configs
+
+const num = (min, max) => fc.double({ min, max, noNaN: true, noDefaultInfinity: true });
+
+/** A vector with at least one component of magnitude >= 1 (never zero-length). */
+const nonZeroVec = (range) =>
+  fc
+    .tuple(num(-range, range), num(-range, range), num(-range, range), fc.integer({ min: 0, max: 2 }), num(1, range), fc.boolean())
+    .map(([x, y, z, axis, mag, neg]) => {
+      const v = [x, y, z];
+      v[axis] = neg ? -mag : mag;
+      return v;
+    });
+
+const nonNegRgb = fc.oneof(num(0, 10), fc.tuple(num(0, 10), num(0, 10), num(0, 10)));
+
+function cross(a, b) {
+  return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+}
+function unit(v) {
+  const l = Math.hypot(...v);
+  return v.map((x) => x / l);
+}
+
+const cameraArb = fc
+  .record({
+    position: fc.tuple(num(-1e5, 1e5), num(-1e5, 1e5), num(-1e5, 1e5)),
+    offset: nonZeroVec(1e4),
+    up: nonZeroVec(10),
+    fov: fc.oneof(fc.record({ fovXDeg: num(0.01, 179.9) }), fc.record({ fovYDeg: num(0.01, 179.9) })),
+    width: fc.integer({ min: 1, max: 4096 }),
+    height: fc.integer({ min: 1, max: 4096 }),
+    near: num(1e-3, 10),
+    farScale: num(1.001, 1e6),
+    omitUp: fc.boolean(),
+  })
+  .map(({ position, offset, up, fov, width, height, near, farScale, omitUp }) => {
+    const target = position.map((p, i) => p + offset[i]);
+    const view = unit(target.map((t, i) => t - position[i]));
+    let u = omitUp ? [0, 0, 1] : up;
+    if (Math.hypot(...cross(unit(u), view)) < 1e-3) {
+      // replace a (nearly) parallel up with one perpendicular to the view direction
+      const axis = Math.abs(view[0]) < 0.5 ? [1, 0, 0] : [0, 1, 0];
+      u = cross(view, axis);
+      omitUp = false;
+    }
+    const cam = { position, target, ...(omitUp ? {} : { up: u }), ...fov, width, height, near, far: near * farScale };
+    return cam;
+  });
+
+const boundsArb = fc
+  .tuple(fc.tuple(num(-1e4, 1e4), num(-1e4, 1e4), num(0, 1e4)), fc.tuple(num(1e-3, 1e4), num(1e-3, 1e4), num(1e-3, 1e4)))
+  .map(([min, ext]) => ({ boundsMin: min, boundsMax: min.map((m, i) => m + ext[i]) }));
+
+const densityArb = fc.oneof(
+  fc
+    .tuple(boundsArb, fc.option(num(0, 100), { nil: undefined }))
+    .map(([b, value]) => ({ kind: 'box', ...(value === undefined ? {} : { value }), ...b })),
+  fc
+    .tuple(boundsArb, fc.tuple(fc.integer({ min: 1, max: 1024 }), fc.integer({ min: 1, max: 1024 }), fc.integer({ min: 1, max: 1024 })), fc.stringMatching(/^[a-z0-9_./-]{1,20}$/))
+    .map(([b, dims, file]) => ({ kind: 'grid', file, dims, ...b })),
+);
+
+const phaseArb = fc.oneof(
+  num(-0.999, 0.999).map((g) => ({ kind: 'hg', g })),
+  fc.constant({ kind: 'isotropic' }),
+  fc.tuple(num(0.001, 0.999), num(-0.999, -0.001), num(0, 1)).map(([g1, g2, w1]) => ({ kind: 'dualLobe', g1, g2, w1, w2: 1 - w1 })),
+);
+
+const validConfigArb = fc.record(
+  {
+    camera: cameraArb,
+    sun: fc.record({ directionToSun: nonZeroVec(100), irradiance: nonNegRgb }),
+    medium: fc.record(
+      {
+        density: densityArb,
+        // channel 0 of betaS is strictly positive, so the medium is never a vacuum
+        betaS: fc.oneof(num(1e-6, 1), fc.tuple(num(1e-6, 1), num(0, 1), num(0, 1))),
+        betaA: nonNegRgb,
+        phase: phaseArb,
+      },
+      { requiredKeys: ['density', 'betaS', 'betaA'] },
+    ),
+    quality: fc.constant('reference'),
+    march: fc.record(
+      { primarySteps: fc.integer({ min: 1, max: 4096 }), lightSteps: fc.integer({ min: 1, max: 1024 }), subpixel: fc.integer({ min: 4, max: 16 }) },
+      { requiredKeys: [] },
+    ),
+    output: fc.record({ toneMapping: fc.constantFrom('agx', 'aces', 'neutral', 'none'), exposure: num(1e-3, 100) }, { requiredKeys: [] }),
+    background: nonNegRgb,
+  },
+  { requiredKeys: ['camera', 'sun', 'medium'] },
+);
+
+// ---------------------------------------------------------------------------
+// helpers
+
+/** All paths (as key/index arrays) in a JSON-like value, including inner nodes. */
+function allPaths(value, prefix = []) {
+  const out = [];
+  if (value !== null && typeof value === 'object') {
+    const keys = Array.isArray(value) ? value.map((_, i) => i) : Object.keys(value);
+    for (const k of keys) {
+      const p = [...prefix, k];
+      out.push(p);
+      out.push(...allPaths(value[k], p));
+    }
+  }
+  return out;
+}
+
+function pathString(p) {
+  return p.reduce((s, k) => (typeof k === 'number' ? `${s}[${k}]` : s ? `${s}.${k}` : k), '');
+}
+
+function setPath(obj, p, v) {
+  const clone = structuredClone(obj);
+  let o = clone;
+  for (const k of p.slice(0, -1)) o = o[k];
+  o[p[p.length - 1]] = v;
+  return clone;
+}
+
+function getPath(obj, p) {
+  return p.reduce((o, k) => o[k], obj);
+}
+
+function expectWellFormed(r) {
+  expect(typeof r.ok).toBe('boolean');
+  expect(Array.isArray(r.errors)).toBe(true);
+  expect(Array.isArray(r.warnings)).toBe(true);
+  expect(r.ok).toBe(r.errors.length === 0);
+  if (!r.ok) expect(r.normalized).toBeNull();
+  for (const e of [...r.errors, ...r.warnings]) {
+    expect(typeof e.path).toBe('string');
+    expect(typeof e.code).toBe('string');
+    expect(e.code).toMatch(/^[a-z]+(-[a-z0-9]+)*$/);
+    expect(typeof e.message).toBe('string');
+    expect(e.message.startsWith(e.path)).toBe(true);
+    expect(e.message.length).toBeGreaterThan(e.path.length + 2);
+  }
+  expect(r.errors.some((e) => e.code === 'internal')).toBe(false);
+}
+
+const junkArb = fc.oneof(
+  fc.constantFrom(NaN, -1, 'str', '', null, [1, 2], [1, 2, 3, 4], [], 0, 1e309, -1e309, -0, true, {}, undefined, 1e308, -1e308, 5e-324, 0.5, 4097, 2 ** 53),
+  fc.anything(),
+);
+
+// ---------------------------------------------------------------------------
+
+describe('validateCloudConfig properties (seed 20261213)', () => {
+  it('never throws on arbitrary input', () => {
+    fc.assert(
+      fc.property(fc.anything({ withNullPrototype: true, withBoxedValues: true, withSparseArray: true, withBigInt: true, withDate: true, withTypedArray: true }), (v) => {
+        expectWellFormed(validateCloudConfig(v));
+        expectWellFormed(validateCloudConfig({ camera: v, sun: v, medium: { density: v, betaS: v, betaA: v, phase: v }, march: v, output: v, quality: v, background: v }));
+      }),
+      PARAMS,
+    );
+  }, 60_000);
+
+  it('never throws on valid configs with one field replaced by junk', () => {
+    fc.assert(
+      fc.property(validConfigArb, fc.nat(), junkArb, (cfg, pick, junk) => {
+        const paths = allPaths(cfg);
+        const p = paths[pick % paths.length];
+        const mutated = setPath(cfg, p, junk);
+        expectWellFormed(validateCloudConfig(mutated));
+        expectWellFormed(validateCloudConfig(mutated, { baseDir: '/tmp/x' }));
+      }),
+      PARAMS,
+    );
+  }, 60_000);
+
+  it('generated valid configs pass and normalize idempotently, warning-free', () => {
+    fc.assert(
+      fc.property(validConfigArb, (cfg) => {
+        const r1 = validateCloudConfig(cfg);
+        expect(r1.errors).toEqual([]);
+        expect(r1.ok).toBe(true);
+        expect(r1.warnings).toEqual([]);
+        const n = r1.normalized;
+        expect(Object.keys(n)).toEqual(['camera', 'sun', 'medium', 'quality', 'march', 'output', 'background']);
+        expect(Math.abs(Math.hypot(...n.camera.up) - 1)).toBeLessThan(1e-12);
+        expect(Math.abs(Math.hypot(...n.sun.directionToSun) - 1)).toBeLessThan(1e-12);
+        const ratio = Math.tan((n.camera.fovYDeg * Math.PI) / 360) / Math.tan((n.camera.fovXDeg * Math.PI) / 360);
+        expect(Math.abs(ratio / (n.camera.height / n.camera.width) - 1)).toBeLessThan(1e-8);
+        const r2 = validateCloudConfig(n);
+        expect(r2.errors).toEqual([]);
+        expect(r2.warnings).toEqual([]);
+        expect(r2.normalized).toStrictEqual(n);
+        expect(validateCloudConfig(r2.normalized).normalized).toStrictEqual(n);
+      }),
+      PARAMS,
+    );
+  }, 60_000);
+
+  it('NaN in any numeric field fails at exactly that path', () => {
+    fc.assert(
+      fc.property(validConfigArb, fc.nat(), (cfg, pick) => {
+        const numeric = allPaths(cfg).filter((p) => typeof getPath(cfg, p) === 'number');
+        const p = numeric[pick % numeric.length];
+        const r = validateCloudConfig(setPath(cfg, p, NaN));
+        expect(r.ok).toBe(false);
+        expect(r.normalized).toBeNull();
+        const path = pathString(p);
+        expect(r.errors.map((e) => e.path)).toContain(path);
+      }),
+      PARAMS,
+    );
+  }, 60_000);
+});

@@ -1,0 +1,116 @@
+// Evidence bundles (schema v2): what was rendered, on what, and what each number is.
+// Number classes (SKILL.md): Derived — follows from formats/sizes; Gated — compared with a limit;
+// Measured — read from a run on named hardware; Authored — chosen by a person.
+import { createHash } from 'node:crypto';
+import { readFileSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import Ajv from 'ajv/dist/2020.js';
+import { canonicalJSON } from '../examples/webgpu-weather-volume-clouds/config.js';
+import { stats } from './metrics.js';
+import { REPO_ROOT } from './harness.js';
+
+const SCHEMA = JSON.parse(readFileSync(new URL('./bundle.schema.json', import.meta.url), 'utf8'));
+const validateSchema = new Ajv({ allErrors: true, strict: false }).compile(SCHEMA);
+
+export const sha256 = (bytes) => createHash('sha256').update(bytes).digest('hex');
+
+/** sha256 of the normalized config's canonical JSON, with the grid file path replaced by its content hash. */
+export function configSha256(normalized, gridBytes = null) {
+  const c = structuredClone(normalized);
+  if (c.medium.density.kind === 'grid') c.medium.density.file = gridBytes ? 'sha256:' + sha256(gridBytes) : c.medium.density.file;
+  return sha256(canonicalJSON(c));
+}
+
+export function gitInfo() {
+  try {
+    const commit = execFileSync('git', ['rev-parse', 'HEAD'], { cwd: REPO_ROOT, stdio: ['ignore', 'pipe', 'ignore'] }).toString().trim();
+    const dirty = execFileSync('git', ['status', '--porcelain'], { cwd: REPO_ROOT, stdio: ['ignore', 'pipe', 'ignore'] }).toString().trim() !== '';
+    return { commit, dirty };
+  } catch { return { commit: 'unknown', dirty: true }; }
+}
+
+const PKG = JSON.parse(readFileSync(new URL('../package.json', import.meta.url), 'utf8'));
+
+const BYTES_PER_TEXEL = { rgba16float: 8, r32float: 4, rgba32float: 16, rgba8unorm: 4 };
+
+/** A readback target's entry: format, size, content hash and value statistics. */
+export function targetEntry(name, format, width, height, values) {
+  const s = stats(values);
+  return { name, format, width, height, sha256: sha256(new Uint8Array(values.buffer, values.byteOffset, values.byteLength)), ...s };
+}
+
+/**
+ * Derived bytes for the lesson-01 route: allocations, and bytes written per march dispatch.
+ * Reads of the density volume go through the texture cache and are reported as fetch counts, not bytes.
+ */
+export function derivedBytes(config) {
+  const { width: w, height: h } = config.camera, px = w * h;
+  const bytes = {
+    cloudRadianceTarget: px * BYTES_PER_TEXEL.rgba16float, cloudCounterTarget: px * BYTES_PER_TEXEL.r32float,
+    hostColorTarget: px * BYTES_PER_TEXEL.rgba16float, hostDepthTarget: px * 4,
+    marchWrittenPerDispatch: px * (BYTES_PER_TEXEL.rgba16float + BYTES_PER_TEXEL.r32float),
+    marchDepthReadPerDispatch: px * 4,
+  };
+  if (config.medium.density.kind === 'grid') bytes.densityVolume = config.medium.density.dims.reduce((a, b) => a * b, 1) * BYTES_PER_TEXEL.r32float;
+  return bytes;
+}
+
+export const DEFAULT_NUMBER_CLASSES = {
+  schemaVersion: 'Authored', viewport: 'Authored', route: 'Authored', 'targets[*].width': 'Derived', 'targets[*].height': 'Derived',
+  'targets[*]': 'Measured', 'gates[*].value': 'Gated', 'gates[*].threshold': 'Authored', timings: 'Measured',
+  'timings.samples': 'Authored', counters: 'Measured', derived: 'Derived',
+};
+
+/** Assemble a bundle. `render` is the harness result; `gates` are gate records. */
+export function makeBundle({ fixtureId, config, gridBytes = null, adapter, render, gates = [], timings = null }) {
+  const { commit, dirty } = gitInfo();
+  const { width, height } = config.camera;
+  const counters = render.counters;
+  let fetchSum = 0; for (const v of counters) fetchSum += v;
+  const bundle = {
+    schemaVersion: 2,
+    package: { name: PKG.name, version: PKG.version, commit, dirty },
+    three: { revision: adapter.revision },
+    adapter: { vendor: adapter.vendor, architecture: adapter.architecture, device: adapter.device, description: adapter.description, features: adapter.features },
+    viewport: { width, height },
+    fixture: { id: fixtureId, configSha256: configSha256(config, gridBytes) },
+    route: { tier: config.quality, kernel: 'BeerLambertMarchNode', primarySteps: config.march.primarySteps,
+      lightSteps: config.march.lightSteps, subpixel: config.march.subpixel, resolutionScale: 1 },
+    targets: [
+      targetEntry('cloudRadiance', 'rgba16float', width, height, render.radiance),
+      targetEntry('cloudCounters', 'r32float', width, height, render.counters),
+      targetEntry('composite', 'rgba32float', width, height, render.preview),
+    ],
+    gates,
+    counters: { densityFetchesPerPixel: fetchSum / counters.length },
+    derived: { bytes: derivedBytes(config) },
+    numberClasses: DEFAULT_NUMBER_CLASSES,
+  };
+  if (timings) bundle.timings = timings;
+  return bundle;
+}
+
+function classFor(path, classes) {
+  // Longest matching pattern wins; "a[*]" matches "a[3]" and everything below it.
+  let best = null, bestLen = -1;
+  for (const [pattern, cls] of Object.entries(classes)) {
+    const re = new RegExp('^' + pattern.replace(/[.[\]]/g, (c) => '\\' + c).replace(/\\\[\*\\\]/g, '\\[\\d+\\]') + '(\\.|\\[|$)');
+    if (re.test(path) && pattern.length > bestLen) { best = cls; bestLen = pattern.length; }
+  }
+  return best;
+}
+
+/** Schema check plus: every numeric leaf has a class; gate pass flags are consistent with nothing else claimed. */
+export function validateBundle(bundle) {
+  const errors = [];
+  if (!validateSchema(bundle)) for (const e of validateSchema.errors) errors.push(`${e.instancePath || '/'}: ${e.message}`);
+  const walk = (v, path) => {
+    if (typeof v === 'number') {
+      if (!Number.isFinite(v)) errors.push(`${path}: number is not finite`);
+      if (!classFor(path, bundle.numberClasses || {})) errors.push(`${path}: number has no class (Derived/Gated/Measured/Authored)`);
+    } else if (Array.isArray(v)) v.forEach((x, i) => walk(x, `${path}[${i}]`));
+    else if (v && typeof v === 'object') for (const [k, x] of Object.entries(v)) if (path !== '' || k !== 'numberClasses') walk(x, path ? `${path}.${k}` : k);
+  };
+  walk(bundle, '');
+  return { ok: errors.length === 0, errors };
+}

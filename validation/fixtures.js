@@ -1,0 +1,46 @@
+// Loading shipped render-CLI configs: validate, resolve the grid file, read it.
+import { readFileSync } from 'node:fs';
+import { dirname, resolve, basename } from 'node:path';
+import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config.js';
+import { REPO_ROOT } from './harness.js';
+
+export class ConfigError extends Error {
+  constructor(errors) { super(errors.map((e) => e.message).join('\n')); this.errors = errors; }
+}
+
+/**
+ * @param {string} file path of a render-CLI config (relative to the repo root or absolute)
+ * @returns {{ id: string, config: object, grid: Float32Array|null, gridBytes: Uint8Array|null, warnings: object[] }}
+ */
+export function loadConfigFile(file) {
+  const path = resolve(REPO_ROOT, file);
+  let raw;
+  try { raw = JSON.parse(readFileSync(path, 'utf8')); } catch (e) {
+    throw new ConfigError([{ path: '(file)', code: 'unreadable', message: `(file): cannot read ${file} as JSON: ${e.message}` }]);
+  }
+  return loadConfigObject(raw, dirname(path), basename(path).replace(/\.json$/, ''));
+}
+
+export function loadConfigObject(raw, baseDir, id) {
+  const r = validateCloudConfig(raw, { baseDir });
+  if (!r.ok) throw new ConfigError(r.errors);
+  const config = r.normalized;
+  let grid = null, gridBytes = null;
+  if (config.medium.density.kind === 'grid') {
+    const { file, dims } = config.medium.density;
+    try { gridBytes = new Uint8Array(readFileSync(file)); } catch {
+      throw new ConfigError([{ path: 'medium.density.file', code: 'missing-file', message: `medium.density.file: cannot read ${file}` }]);
+    }
+    const expected = 4 * dims[0] * dims[1] * dims[2];
+    if (gridBytes.byteLength !== expected) {
+      throw new ConfigError([{ path: 'medium.density.file', code: 'bad-size',
+        message: `medium.density.file: ${file} has ${gridBytes.byteLength} bytes; dims ${dims.join('×')} of float32 need ${expected}` }]);
+    }
+    grid = new Float32Array(gridBytes.slice().buffer);
+    for (let i = 0; i < grid.length; i++) if (!Number.isFinite(grid[i]) || grid[i] < 0) {
+      throw new ConfigError([{ path: 'medium.density.file', code: 'bad-value',
+        message: `medium.density.file: value ${grid[i]} at index ${i} is not a finite non-negative density` }]);
+    }
+  }
+  return { id, config, grid, gridBytes, warnings: r.warnings };
+}

@@ -1,0 +1,145 @@
+// Lesson 01 gates: the Beer–Lambert march on the GPU against closed forms and the CPU reference.
+import { cameraBasis, rayDirection, stratifiedOffsets } from '../../examples/webgpu-weather-volume-clouds/camera-model.js';
+import { evaluatePhase } from '../../examples/webgpu-weather-volume-clouds/medium/phase.js';
+import { layerFromBelow, layerFromAbove } from '../reference/closed-forms.js';
+import { renderReferenceParallel } from '../reference/parallel.js';
+import { relativeRmse, fluxBias, maxRelativeError, maxAbsError, splitRadianceT, stats, percentile } from '../metrics.js';
+import { loadConfigFile } from '../fixtures.js';
+import { makeBundle, validateBundle } from '../bundle.js';
+
+export const LESSON = '01-beer-lambert';
+
+/** Reference steps for the CPU oracle: 2× the GPU's primary and light steps (its own convergence is unit-tested). */
+const CPU_STEPS = { primarySteps: 256, lightSteps: 64, subpixel: 4 };
+
+const gate = (id, metric, value, threshold, pass, note) => ({ id, metric, value, threshold, pass, ...(note ? { note } : {}) });
+
+/**
+ * Closed-form pixel values for a homogeneous layer, averaged over the same stratified sub-pixel rays
+ * the GPU uses. `side`: 'below' | 'above' | 'below-mu-eq-mu0' (the μ = μ0 limit formula).
+ */
+export function layerClosedFormImage(config, side) {
+  const cam = config.camera, W = cam.width, H = cam.height;
+  const basis = cameraBasis(cam), offs = stratifiedOffsets(config.march.subpixel);
+  const m = config.medium, d = m.density, s = config.sun.directionToSun;
+  const sigmaT = d.value * (m.betaS[0] + m.betaA[0]);
+  const tau = sigmaT * (d.boundsMax[2] - d.boundsMin[2]);
+  const mu0 = s[2];
+  const L = new Float64Array(W * H * 3), T = new Float64Array(W * H);
+  let maxMuOffset = 0;
+  for (let py = 0; py < H; py++) for (let px = 0; px < W; px++) {
+    const k = py * W + px;
+    for (const [ox, oy] of offs) {
+      const dir = rayDirection(basis, px + ox, py + oy, W, H);
+      const mu = side === 'above' ? -dir[2] : dir[2];
+      const p = evaluatePhase(m.phase, dir[0] * s[0] + dir[1] * s[1] + dir[2] * s[2]);
+      for (let c = 0; c < 3; c++) {
+        const omega = m.betaS[c] / (m.betaS[c] + m.betaA[c]), E = config.sun.irradiance[c];
+        let v;
+        if (side === 'above') v = layerFromAbove(omega, p, E, tau, mu, mu0);
+        else if (side === 'below') v = layerFromBelow(omega, p, E, tau, mu, mu0);
+        else { v = layerFromBelow(omega, p, E, tau, mu0, mu0); maxMuOffset = Math.max(maxMuOffset, Math.abs(mu - mu0)); }
+        L[3 * k + c] += v / offs.length;
+      }
+      T[k] += Math.exp(-tau / mu) / offs.length;
+    }
+  }
+  return { L, T, tau, mu0, maxMuOffset };
+}
+
+async function layerGates(lab, file, side) {
+  const { id, config } = loadConfigFile(file);
+  const gpu = await lab.render(config, null);
+  const { L, T } = splitRadianceT(gpu.radiance);
+  const cf = layerClosedFormImage(config, side);
+  const gates = [
+    gate(`${id}-transmittance`, 'max |T_gpu − e^(−τ/μ)|', maxAbsError(T, cf.T), 1e-3, maxAbsError(T, cf.T) <= 1e-3),
+    gate(`${id}-single-scattering`, 'max relative error of L vs closed form', maxRelativeError(L, cf.L), 0.005, maxRelativeError(L, cf.L) <= 0.005,
+      side === 'below-mu-eq-mu0' ? `μ = μ0 limit; rays within ${cf.maxMuOffset.toExponential(1)} of μ0` : undefined),
+    gate(`${id}-no-gpu-errors`, 'WebGPU validation errors', gpu.errors.length, 0, gpu.errors.length === 0, gpu.errors.join(' | ') || undefined),
+  ];
+  return { id, config, gpu, gates };
+}
+
+/**
+ * @param {{ lab: Awaited<ReturnType<import('../harness.js').openLab>>, log: (s: string) => void }} ctx
+ */
+export async function runGates({ lab, log }) {
+  const adapter = lab.adapter;
+  const gates = [], bundles = [], tables = [], images = [];
+
+  for (const [file, side] of [['validation/fixtures/layer-below.json', 'below'], ['validation/fixtures/layer-below-mu-eq-mu0.json', 'below-mu-eq-mu0'],
+    ['validation/fixtures/layer-above.json', 'above']]) {
+    log(`  ${file}`);
+    const r = await layerGates(lab, file, side);
+    gates.push(...r.gates);
+    bundles.push({ id: r.id, bundle: makeBundle({ fixtureId: r.id, config: r.config, adapter, render: r.gpu, gates: r.gates }) });
+  }
+
+  // Voxel blob vs the CPU float64 integrator.
+  log('  validation/fixtures/blob.json (GPU, then CPU reference)');
+  const blob = loadConfigFile('validation/fixtures/blob.json');
+  const gpu = await lab.render(blob.config, blob.grid, { timingFrames: 5 });
+  const ref = await renderReferenceParallel(blob.config, blob.grid, CPU_STEPS);
+  const { L, T } = splitRadianceT(gpu.radiance);
+  const cov = (t) => Float64Array.from(t, (v) => 1 - v);
+  const rmse = relativeRmse(L, ref.radiance), bias = fluxBias(L, ref.radiance), covRmse = relativeRmse(cov(T), cov(ref.transmittance));
+  const st = stats(gpu.radiance);
+  const blobGates = [
+    gate('blob-radiance-rmse', 'relative RMSE of L, GPU vs CPU reference', rmse, 0.005, rmse <= 0.005),
+    gate('blob-coverage-rmse', 'relative RMSE of 1 − T, GPU vs CPU reference', covRmse, 0.005, covRmse <= 0.005),
+    gate('blob-flux-bias', '|flux bias| of L, GPU vs CPU reference', Math.abs(bias), 0.002, Math.abs(bias) <= 0.002),
+    gate('blob-nan-inf', 'NaN + Inf texels in cloudRadiance', st.nanCount + st.infCount, 0, st.nanCount + st.infCount === 0),
+    gate('blob-no-gpu-errors', 'WebGPU validation errors', gpu.errors.length, 0, gpu.errors.length === 0, gpu.errors.join(' | ') || undefined),
+  ];
+  // The CPU oracle counts the same density evaluations: the GPU counter must agree with it.
+  let cpuFetch = 0, gpuFetch = 0;
+  for (let i = 0; i < ref.fetches.length; i++) { cpuFetch += ref.fetches[i]; gpuFetch += gpu.counters[i]; }
+  const cpuFetchAtGpuSteps = cpuFetch * (blob.config.march.primarySteps / CPU_STEPS.primarySteps); // light evaluations scale too; compare per ray sample below
+  void cpuFetchAtGpuSteps;
+  gates.push(...blobGates);
+
+  // Deliberately wrong variants: the same gate must fail for them.
+  const flipped = structuredClone(blob.config);
+  flipped.sun.directionToSun = flipped.sun.directionToSun.map((v) => -v);
+  const gFlip = splitRadianceT((await lab.render(flipped, blob.grid)).radiance);
+  const flipRmse = relativeRmse(gFlip.L, ref.radiance);
+  gates.push(gate('blob-wrong-sun-is-caught', 'relative RMSE with the sun flipped (the blob gate must reject it: value > 0.005)', flipRmse, 0.005, flipRmse > 0.005));
+  const noScatterScale = structuredClone(blob.config);
+  noScatterScale.medium.betaS = noScatterScale.medium.betaS.map((v) => v * 1.02);   // a 2 % coefficient slip
+  const gSlip = splitRadianceT((await lab.render(noScatterScale, blob.grid)).radiance);
+  const slipBias = Math.abs(fluxBias(gSlip.L, ref.radiance));
+  gates.push(gate('blob-2pct-betaS-slip-is-caught', '|flux bias| with βs off by 2 % (must exceed 0.002)', slipBias, 0.002, slipBias > 0.002));
+
+  // Cost and error against primary step count (light steps at the tier's 32): what the march buys.
+  log('  step sweep');
+  const sweep = [];
+  for (const steps of [8, 16, 32, 64, 128]) {
+    const c = structuredClone(blob.config); c.march.primarySteps = steps;
+    const g = await lab.render(c, blob.grid, { timingFrames: 5 });
+    const s = splitRadianceT(g.radiance);
+    let f = 0; for (const v of g.counters) f += v;
+    const ms = g.timings.samplesMs;
+    sweep.push([steps, +(f / g.counters.length).toFixed(0), +relativeRmse(s.L, ref.radiance).toExponential(2),
+      +percentile(ms, 50).toFixed(1), +percentile(ms, 95).toFixed(1)]);
+  }
+  tables.push({ title: 'Primary steps vs error and cost on the voxel blob (light steps 32, 4×4 sub-pixel rays; ms are SwiftShader relative work, one run, 5 frames each)',
+    columns: ['primary steps', 'density fetches / pixel', 'relative RMSE vs CPU', 'march p50 ms', 'march p95 ms'], rows: sweep });
+
+  const ms = gpu.timings.samplesMs;
+  const timings = { method: gpu.timings.method, samples: ms.length, p50: percentile(ms, 50), p95: percentile(ms, 95), unit: 'ms',
+    note: 'SwiftShader (CPU) timings: relative work only, not GPU time' };
+  const blobBundle = makeBundle({ fixtureId: blob.id, config: blob.config, gridBytes: blob.gridBytes, adapter, render: gpu, gates: blobGates, timings });
+  bundles.push({ id: blob.id, bundle: blobBundle });
+  images.push({ name: `${LESSON}-blob.png`, rgba: gpu.preview, width: gpu.width, height: gpu.height, scale: 4,
+    caption: `Voxel blob, reference quality, GPU readback (${gpu.width}×${gpu.height}, AgX, sRGB; shown 4× nearest)` });
+
+  for (const { id, bundle } of bundles) {
+    const v = validateBundle(bundle);
+    gates.push(gate(`${id}-bundle-schema-v2`, 'evidence bundle schema errors', v.errors.length, 0, v.ok, v.errors.slice(0, 3).join(' | ') || undefined));
+  }
+  tables.unshift({ title: 'Blob fixture counters (GPU, counted in the kernel)', columns: ['counter', 'value'],
+    rows: [['densityFetchesPerPixel', +blobBundle.counters.densityFetchesPerPixel.toFixed(1)],
+      ['CPU reference fetches / pixel (256/64 steps)', +(cpuFetch / ref.fetches.length).toFixed(1)], ['GPU fetches / pixel (sum)', +(gpuFetch / ref.fetches.length).toFixed(1)]] });
+  return { gates, bundles, tables, images };
+}

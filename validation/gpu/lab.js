@@ -1,0 +1,68 @@
+// The browser side of the harness: one renderer, reused across fixtures. Each call renders a
+// normalized config through the library's CloudFrame and returns readbacks as base64 floats.
+import { Scene, Color, LinearSRGBColorSpace, RenderTarget, FloatType, REVISION } from 'three/webgpu';
+import { createCloudRenderer } from '../../examples/webgpu-weather-volume-clouds/capability.js';
+import { CloudFrame } from '../../examples/webgpu-weather-volume-clouds/frame.js';
+import { readTexture, scopedErrors, gpuDone, toBase64, fromBase64 } from './readback.js';
+
+const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
+
+export function createLab() {
+  let renderer = null;
+  const uncaptured = [];
+  async function init() {
+    if (renderer) return;
+    renderer = await createCloudRenderer({ trackTimestamp: true });
+    renderer.onError = (info) => uncaptured.push(`${info.type}: ${info.message}`.slice(0, 400));
+    renderer.backend.device.addEventListener?.('uncapturederror', (e) => uncaptured.push('uncaptured: ' + e.error.message));
+    renderer.setPixelRatio(1);
+  }
+  return {
+    async adapter() {
+      await init();
+      const info = renderer.backend.adapter?.info ?? {};
+      return { vendor: info.vendor ?? '', architecture: info.architecture ?? '', device: info.device ?? '',
+        description: info.description ?? '', features: [...renderer.backend.device.features].sort(), revision: REVISION };
+    },
+    /**
+     * @param {object} config normalized config
+     * @param {string|null} gridB64 base64 little-endian float32 grid
+     * @param {{ timingFrames?: number }} opts
+     */
+    async render(config, gridB64, opts = {}) {
+      await init();
+      uncaptured.length = 0;
+      const { width, height } = config.camera;
+      renderer.setSize(width, height, false);
+      const scene = new Scene();
+      const [r, g, b] = config.background;
+      scene.background = new Color().setRGB(r, g, b, LinearSRGBColorSpace);
+      const densityData = gridB64 ? new Float32Array(fromBase64(gridB64).buffer) : null;
+      const frame = new CloudFrame(renderer, config, { scene, densityData });
+      const outTarget = new RenderTarget(width, height, { type: FloatType, depthBuffer: false });
+      const result = { width, height };
+      const { errors } = await scopedErrors(renderer, async () => {
+        await nextFrame();
+        frame.render(outTarget);
+        await gpuDone(renderer);
+        const rad = await readTexture(renderer, frame.march.radianceTarget, width, height);
+        const cnt = await readTexture(renderer, frame.march.counterTarget, width, height);
+        const pre = await readTexture(renderer, outTarget.texture, width, height);
+        result.radiance = toBase64(rad); result.counters = toBase64(cnt); result.preview = toBase64(pre);
+        result.dispatches = frame.march.dispatches;
+        // Timings: GPU timestamps of the march dispatch alone, repeated frames (relative work on SwiftShader).
+        const n = opts.timingFrames ?? 0, samples = [];
+        for (let k = 0; k < n; k++) {
+          await nextFrame();
+          renderer.compute(frame.march.marchKernel);
+          await gpuDone(renderer);
+          samples.push(await renderer.resolveTimestampsAsync('compute'));
+        }
+        if (n) result.timings = { method: 'webgpu timestamp-query (compute pass, march kernel only)', samplesMs: samples };
+      });
+      result.errors = [...errors, ...uncaptured];
+      frame.dispose(); outTarget.dispose();
+      return result;
+    },
+  };
+}

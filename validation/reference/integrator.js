@@ -1,0 +1,149 @@
+// CPU float64 reference integrator: the oracle for the GPU gates.
+// Same optical model and conventions as the GPU kernel (camera model, voxel-centre trilinear
+// sampling clamped over the outer half voxel, medium only inside the bounds, collimated sun of
+// irradiance E, single scattering), but in float64, with its own (finer) step counts and
+// stratified sub-pixel rays so it converges to the pixel-area average.
+// Browser-safe: no Node imports, so the live lesson examples can run it on tiny images.
+import { cameraBasis, rayDirection, stratifiedOffsets } from '../../examples/webgpu-weather-volume-clouds/camera-model.js';
+import { evaluatePhase } from '../../examples/webgpu-weather-volume-clouds/medium/phase.js';
+
+/**
+ * Slab intersection of a ray with an axis-aligned box.
+ * @returns {[number, number]} [tEnter, tExit]; empty when tExit <= tEnter.
+ */
+export function rayBox(o, d, bmin, bmax) {
+  let t0 = -Infinity, t1 = Infinity;
+  for (let k = 0; k < 3; k++) {
+    if (d[k] === 0) {
+      if (o[k] < bmin[k] || o[k] > bmax[k]) return [Infinity, -Infinity];
+      continue;
+    }
+    const a = (bmin[k] - o[k]) / d[k], b = (bmax[k] - o[k]) / d[k];
+    t0 = Math.max(t0, Math.min(a, b));
+    t1 = Math.min(t1, Math.max(a, b));
+  }
+  return [t0, t1];
+}
+
+/**
+ * Dimensionless density ρ(x) for a normalized medium.density.
+ * grid: samples at voxel centres boundsMin + (i + 0.5)/n · size, x fastest; trilinear; clamped to the
+ * edge value over the outer half voxel (what a GPU linear sampler with clamp-to-edge does).
+ * @param {object} density normalized medium.density
+ * @param {Float32Array|null} data grid values (kind 'grid')
+ * @returns {(p: number[]) => number}
+ */
+export function densitySampler(density, data) {
+  if (density.kind === 'box') return () => density.value;
+  const [nx, ny, nz] = density.dims;
+  const bmin = density.boundsMin, bmax = density.boundsMax;
+  const sx = nx / (bmax[0] - bmin[0]), sy = ny / (bmax[1] - bmin[1]), sz = nz / (bmax[2] - bmin[2]);
+  const clamp = (v, hi) => (v < 0 ? 0 : v > hi ? hi : v);
+  return (p) => {
+    const ux = clamp((p[0] - bmin[0]) * sx - 0.5, nx - 1);
+    const uy = clamp((p[1] - bmin[1]) * sy - 0.5, ny - 1);
+    const uz = clamp((p[2] - bmin[2]) * sz - 0.5, nz - 1);
+    const x0 = Math.floor(ux), y0 = Math.floor(uy), z0 = Math.floor(uz);
+    const x1 = Math.min(x0 + 1, nx - 1), y1 = Math.min(y0 + 1, ny - 1), z1 = Math.min(z0 + 1, nz - 1);
+    const fx = ux - x0, fy = uy - y0, fz = uz - z0;
+    const at = (x, y, z) => data[x + nx * (y + ny * z)];
+    const c00 = at(x0, y0, z0) * (1 - fx) + at(x1, y0, z0) * fx;
+    const c10 = at(x0, y1, z0) * (1 - fx) + at(x1, y1, z0) * fx;
+    const c01 = at(x0, y0, z1) * (1 - fx) + at(x1, y0, z1) * fx;
+    const c11 = at(x0, y1, z1) * (1 - fx) + at(x1, y1, z1) * fx;
+    return (c00 * (1 - fy) + c10 * fy) * (1 - fz) + (c01 * (1 - fy) + c11 * fy) * fz;
+  };
+}
+
+/** (1 − e^{−x})/x without cancellation for small x (the σt → 0 limit of the energy-conserving step). */
+export function oneMinusExpOverX(x) {
+  return x < 1e-4 ? 1 - x / 2 + (x * x) / 6 : -Math.expm1(-x) / x;
+}
+
+/**
+ * Radiance and transmittance along one ray, single scattering, collimated sun.
+ * Primary march: N equal steps over [tEnter, tExit] ∩ [tNear, tFar]; midpoint density and sun
+ * transmittance; energy-conserving update L += T·j·(1 − e^{−σtΔs})/σt, T *= e^{−σtΔs}.
+ * Sun transmittance: M equal midpoint steps from the sample to where the sun ray leaves the bounds.
+ */
+export function integrateRay(model, o, d, tMin, tMax) {
+  const { bmin, bmax, rho, betaS, betaT, sunDir, E, phase, primarySteps: N, lightSteps: M } = model;
+  let [t0, t1] = rayBox(o, d, bmin, bmax);
+  t0 = Math.max(t0, tMin); t1 = Math.min(t1, tMax);
+  const L = [0, 0, 0];
+  let T = 1, fetches = 0;
+  if (!(t1 > t0)) return { L, T, fetches };
+  const ds = (t1 - t0) / N;
+  const cosTheta = d[0] * sunDir[0] + d[1] * sunDir[1] + d[2] * sunDir[2];
+  const p = evaluatePhase(phase, cosTheta);
+  const x = [0, 0, 0], y = [0, 0, 0];
+  for (let i = 0; i < N; i++) {
+    const t = t0 + (i + 0.5) * ds;
+    x[0] = o[0] + d[0] * t; x[1] = o[1] + d[1] * t; x[2] = o[2] + d[2] * t;
+    const r = rho(x); fetches++;
+    if (r <= 0) continue;
+    const [, tl] = rayBox(x, sunDir, bmin, bmax);
+    const dl = Math.max(tl, 0) / M;
+    let tauSun = 0;
+    for (let j = 0; j < M; j++) {
+      const s = (j + 0.5) * dl;
+      y[0] = x[0] + sunDir[0] * s; y[1] = x[1] + sunDir[1] * s; y[2] = x[2] + sunDir[2] * s;
+      tauSun += rho(y) * dl; fetches++;
+    }
+    const Tsun = Math.exp(-betaT * tauSun);
+    const sigmaT = r * betaT;
+    const w = T * ds * oneMinusExpOverX(sigmaT * ds);
+    for (let c = 0; c < 3; c++) L[c] += w * r * betaS[c] * p * E[c] * Tsun;
+    T *= Math.exp(-sigmaT * ds);
+  }
+  return { L, T, fetches };
+}
+
+/** Scalar extinction coefficient at ρ = 1; the kernel requires grey extinction (validated). */
+export const greyExtinction = (medium) => medium.betaS[0] + medium.betaA[0];
+
+/**
+ * Build the per-render constants from a normalized config.
+ * @param {object} config normalized config (see config.js)
+ * @param {Float32Array|null} data density grid values
+ * @param {{primarySteps:number, lightSteps:number}} steps
+ */
+export function opticalModel(config, data, steps) {
+  const m = config.medium;
+  return {
+    bmin: m.density.boundsMin, bmax: m.density.boundsMax, rho: densitySampler(m.density, data),
+    betaS: m.betaS, betaT: greyExtinction(m), sunDir: config.sun.directionToSun, E: config.sun.irradiance,
+    phase: m.phase, primarySteps: steps.primarySteps, lightSteps: steps.lightSteps,
+  };
+}
+
+/**
+ * Render rows [rowStart, rowEnd) of the image. Each pixel averages subpixel² stratified rays.
+ * @returns {{ width, height, rowStart, rowEnd, radiance: Float64Array, transmittance: Float64Array, fetches: Float64Array }}
+ *   radiance is rgb per pixel, row-major from the top-left, only the requested rows.
+ */
+export function renderReference(config, data, opts) {
+  const { primarySteps, lightSteps, subpixel } = opts;
+  const cam = config.camera;
+  const W = cam.width, H = cam.height;
+  const rowStart = opts.rowStart ?? 0, rowEnd = opts.rowEnd ?? H;
+  const basis = cameraBasis(cam);
+  const model = opticalModel(config, data, { primarySteps, lightSteps });
+  const offsets = stratifiedOffsets(subpixel);
+  const n = (rowEnd - rowStart) * W;
+  const radiance = new Float64Array(n * 3), transmittance = new Float64Array(n), fetches = new Float64Array(n);
+  for (let py = rowStart; py < rowEnd; py++) for (let px = 0; px < W; px++) {
+    const k = (py - rowStart) * W + px;
+    let T = 0, F = 0; const L = [0, 0, 0];
+    for (const [ox, oy] of offsets) {
+      const d = rayDirection(basis, px + ox, py + oy, W, H);
+      const cosF = d[0] * basis.forward[0] + d[1] * basis.forward[1] + d[2] * basis.forward[2];
+      const r = integrateRay(model, basis.origin, d, cam.near / cosF, cam.far / cosF);
+      L[0] += r.L[0]; L[1] += r.L[1]; L[2] += r.L[2]; T += r.T; F += r.fetches;
+    }
+    const inv = 1 / offsets.length;
+    radiance[3 * k] = L[0] * inv; radiance[3 * k + 1] = L[1] * inv; radiance[3 * k + 2] = L[2] * inv;
+    transmittance[k] = T * inv; fetches[k] = F;
+  }
+  return { width: W, height: H, rowStart, rowEnd, radiance, transmittance, fetches };
+}

@@ -1,0 +1,73 @@
+// `npm run test:gates`: one Chromium, reused across every gate; writes the evidence the site shows.
+// Closing line "N passed, M failed"; exit 1 on any failure or when Chromium is missing.
+import { mkdirSync, writeFileSync, existsSync } from 'node:fs';
+import { join } from 'node:path';
+import { openLab, launchChromium, findChromium, ChromiumMissingError, REPO_ROOT } from './harness.js';
+import { writePng } from './png.js';
+import * as lesson01 from './gates/lesson-01.js';
+
+const LESSONS = [lesson01];
+const EVIDENCE = join(REPO_ROOT, 'validation', 'evidence');
+const log = (s) => console.log(s);
+
+async function main() {
+  try { findChromium(); } catch (e) {
+    if (e instanceof ChromiumMissingError) { console.error(e.message); return 1; }
+    throw e;
+  }
+  const only = process.argv.slice(2);
+  const t0 = Date.now();
+  const browser = await launchChromium();
+  let passed = 0, failed = 0;
+  try {
+    const lab = await openLab({ browser });
+    log(`adapter: ${lab.adapter.vendor} ${lab.adapter.architecture} (${lab.adapter.description}), three r${lab.adapter.revision}`);
+    mkdirSync(join(EVIDENCE, 'bundles'), { recursive: true });
+    for (const lesson of LESSONS) {
+      if (only.length && !only.includes(lesson.LESSON)) continue;
+      log(`lesson ${lesson.LESSON}`);
+      const t = Date.now();
+      const { gates, bundles, tables, images } = await lesson.runGates({ lab, log });
+      for (const g of gates) {
+        const v = Number.isInteger(g.value) ? g.value : g.value.toExponential(3);
+        log(`  ${g.pass ? 'PASS' : 'FAIL'}  ${g.id}  ${g.metric} = ${v} (threshold ${g.threshold})${g.note ? '  — ' + g.note : ''}`);
+        if (g.pass) passed++; else failed++;
+      }
+      for (const { id, bundle } of bundles) writeFileSync(join(EVIDENCE, 'bundles', `${id}.json`), JSON.stringify(bundle, null, 1) + '\n');
+      for (const im of images) writePng(join(EVIDENCE, im.name), im.rgba, im.width, im.height, im.scale);
+      const evidence = { lesson: lesson.LESSON, generatedAt: new Date().toISOString(), command: 'npm run test:gates',
+        adapter: { vendor: lab.adapter.vendor, architecture: lab.adapter.architecture, description: lab.adapter.description, revision: lab.adapter.revision },
+        durationS: +((Date.now() - t) / 1000).toFixed(1), gates, tables,
+        images: images.map((im) => ({ file: im.name, caption: im.caption })), bundles: bundles.map((b) => `bundles/${b.id}.json`) };
+      writeFileSync(join(EVIDENCE, `${lesson.LESSON}.json`), JSON.stringify(evidence, null, 1) + '\n');
+    }
+    await lab.close();
+
+    // The docs site, built from the evidence just written, opened page by page in the same browser.
+    if (!only.length && existsSync(join(REPO_ROOT, 'site', 'build.js'))) {
+      log('site');
+      const { buildSite } = await import('../site/build.js');
+      const { checkSite } = await import('./site-check.js');
+      const { startStaticServer } = await import('./harness.js');
+      const outDir = join(REPO_ROOT, 'site', 'dist');
+      const { pages } = await buildSite({ root: REPO_ROOT, outDir });
+      const srv = await startStaticServer(outDir);
+      const res = await checkSite({ browser, baseUrl: srv.baseUrl, pages, timeoutMs: 120000 });
+      await srv.close();
+      for (const p of res.pages) {
+        const detail = [p.consoleErrors?.length ? `console errors: ${p.consoleErrors.join(' | ')}` : '',
+          p.example ? `example gates ${p.example.gates?.filter((g) => g.pass).length}/${p.example.gates?.length}${p.example.error ? ' error: ' + p.example.error : ''}` : '',
+          p.mathCount ? `math ${p.mathCount}` : ''].filter(Boolean).join('; ');
+        log(`  ${p.ok ? 'PASS' : 'FAIL'}  site ${p.path}${detail ? '  — ' + detail : ''}`);
+        if (p.ok) passed++; else failed++;
+      }
+    }
+  } finally {
+    await browser.close();
+  }
+  log(`gates finished in ${((Date.now() - t0) / 1000).toFixed(0)} s`);
+  log(`${passed} passed, ${failed} failed`);
+  return failed ? 1 : 0;
+}
+
+main().then((code) => process.exit(code), (e) => { console.error(e && e.stack || e); console.log('0 passed, 1 failed'); process.exit(1); });
