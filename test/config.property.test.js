@@ -79,16 +79,16 @@ const validConfigArb = fc.record(
   {
     camera: cameraArb,
     sun: fc.record({ directionToSun: nonZeroVec(100), irradiance: nonNegRgb }),
-    medium: fc.record(
-      {
-        density: densityArb,
-        // channel 0 of betaS is strictly positive, so the medium is never a vacuum
-        betaS: fc.oneof(num(1e-6, 1), fc.tuple(num(1e-6, 1), num(0, 1), num(0, 1))),
-        betaA: nonNegRgb,
-        phase: phaseArb,
-      },
-      { requiredKeys: ['density', 'betaS', 'betaA'] },
-    ),
+    // Grey extinction βt > 0 (never a vacuum) split per channel by an albedo ω ∈ [0, 1].
+    medium: fc
+      .record(
+        { density: densityArb, betaT: num(1e-6, 1), albedo: fc.tuple(num(0, 1), num(0, 1), num(0, 1)), phase: phaseArb },
+        { requiredKeys: ['density', 'betaT', 'albedo'] },
+      )
+      .map(({ betaT, albedo, ...rest }) => {
+        const betaS = albedo.map((w) => w * betaT);
+        return { ...rest, betaS, betaA: betaS.map((s) => betaT - s) };
+      }),
     quality: fc.constant('reference'),
     march: fc.record(
       { primarySteps: fc.integer({ min: 1, max: 4096 }), lightSteps: fc.integer({ min: 1, max: 1024 }), subpixel: fc.integer({ min: 4, max: 16 }) },

@@ -15,7 +15,7 @@ function baseline() {
     medium: {
       density: { kind: 'box', value: 1, boundsMin: [-500, -500, 500], boundsMax: [500, 500, 1500] },
       betaS: 0.005,
-      betaA: [0, 0, 0.001],
+      betaA: 0.001,
       phase: { kind: 'hg', g: 0.8 },
     },
   };
@@ -47,7 +47,7 @@ describe('validateCloudConfig: baseline', () => {
     expect(n.sun.directionToSun[2]).toBeCloseTo(0.8, 15);
     expect(n.sun.irradiance).toEqual([3, 3, 3]);
     expect(n.medium.betaS).toEqual([0.005, 0.005, 0.005]);
-    expect(n.medium.betaA).toEqual([0, 0, 0.001]);
+    expect(n.medium.betaA).toEqual([0.001, 0.001, 0.001]);
     expect(n.medium.phase).toEqual({ kind: 'hg', g: 0.8 });
     expect(n.quality).toBe('reference');
     expect(n.march).toEqual({ primarySteps: 128, lightSteps: 32, subpixel: 4 });
@@ -140,6 +140,7 @@ describe('validateCloudConfig: bad inputs give exact path + code', () => {
   /** @type {[string, (c: any) => void, string, string][]} */
   const cases = [
     ['NaN betaS', (c) => (c.medium.betaS = NaN), 'medium.betaS', 'not-finite'],
+    ['chromatic extinction', (c) => (c.medium.betaA = [0, 0, 0.001]), 'medium.betaA', 'chromatic-extinction'],
     ['NaN betaS channel', (c) => (c.medium.betaS = [0.1, NaN, 0.1]), 'medium.betaS[1]', 'not-finite'],
     ['negative betaA', (c) => (c.medium.betaA = [0, -0.001, 0]), 'medium.betaA[1]', 'negative'],
     ['negative betaA scalar', (c) => (c.medium.betaA = -1), 'medium.betaA', 'negative'],

@@ -633,6 +633,15 @@ function checkMedium(c, med, options) {
   const density = checkDensity(c, get(med, 'density'), options);
   const betaS = rgbNonNegative(c, get(med, 'betaS'), join(P, 'betaS'));
   const betaA = rgbNonNegative(c, get(med, 'betaA'), join(P, 'betaA'));
+  // The kernels carry one transmittance per ray (the target's alpha), so extinction must be grey;
+  // colour lives in the scattering albedo (chromatic betaS with betaA compensating).
+  if (betaS && betaA) {
+    const t = betaS.map((v, i) => v + betaA[i]);
+    if (Math.abs(t[1] - t[0]) > 1e-9 * Math.max(t[0], 1e-30) || Math.abs(t[2] - t[0]) > 1e-9 * Math.max(t[0], 1e-30)) {
+      c.error(join(P, 'betaA'), 'chromatic-extinction',
+        `betaS + betaA must be equal in r, g and b (grey extinction), got [${t.join(', ')}]; put colour in betaS and balance it with betaA`);
+    }
+  }
   if (betaS && betaA && betaS.every((v, i) => v + betaA[i] === 0)) {
     c.warn(P, 'vacuum', 'betaS + betaA is zero in every channel: the medium is a vacuum and renders nothing');
   }

@@ -21,13 +21,13 @@ export const OWNERSHIP = Object.freeze(
     {
       resource: 'toneMapping',
       owner: 'RenderPipeline.renderOutput',
-      module: 'three/webgpu',
+      module: 'frame.js',
       note: 'Tone mapping happens exactly once, in RenderPipeline.renderOutput(); cloud nodes output linear scene-referred radiance.',
     },
     {
       resource: 'outputColorTransform',
       owner: 'RenderPipeline.renderOutput',
-      module: 'three/webgpu',
+      module: 'frame.js',
       note: 'pipeline.outputColorTransform = false because renderOutput() is called explicitly; otherwise the sRGB transform would be applied twice.',
     },
     {
@@ -57,7 +57,7 @@ export const OWNERSHIP = Object.freeze(
     {
       resource: 'sceneDepth',
       owner: 'CloudFrame.hostTarget',
-      module: 'CloudFrame.js',
+      module: 'frame.js',
       note: 'Opaque scene depth comes from the host render target owned by CloudFrame; the march only reads it.',
     },
   ].map((d) => Object.freeze(d)),
