@@ -1,7 +1,5 @@
 // Lesson 01 gates: the Beer–Lambert march on the GPU against closed forms and the CPU reference.
-import { cameraBasis, rayDirection, stratifiedOffsets } from '../../examples/webgpu-weather-volume-clouds/camera-model.js';
-import { evaluatePhase } from '../../examples/webgpu-weather-volume-clouds/medium/phase.js';
-import { layerFromBelow, layerFromAbove } from '../reference/closed-forms.js';
+import { layerClosedFormImage } from '../reference/closed-forms.js';
 import { renderReferenceParallel } from '../reference/parallel.js';
 import { relativeRmse, fluxBias, maxRelativeError, maxAbsError, splitRadianceT, stats, percentile } from '../metrics.js';
 import { loadConfigFile } from '../fixtures.js';
@@ -13,39 +11,6 @@ export const LESSON = '01-beer-lambert';
 const CPU_STEPS = { primarySteps: 256, lightSteps: 64, subpixel: 4 };
 
 const gate = (id, metric, value, threshold, pass, note) => ({ id, metric, value, threshold, pass, ...(note ? { note } : {}) });
-
-/**
- * Closed-form pixel values for a homogeneous layer, averaged over the same stratified sub-pixel rays
- * the GPU uses. `side`: 'below' | 'above' | 'below-mu-eq-mu0' (the μ = μ0 limit formula).
- */
-export function layerClosedFormImage(config, side) {
-  const cam = config.camera, W = cam.width, H = cam.height;
-  const basis = cameraBasis(cam), offs = stratifiedOffsets(config.march.subpixel);
-  const m = config.medium, d = m.density, s = config.sun.directionToSun;
-  const sigmaT = d.value * (m.betaS[0] + m.betaA[0]);
-  const tau = sigmaT * (d.boundsMax[2] - d.boundsMin[2]);
-  const mu0 = s[2];
-  const L = new Float64Array(W * H * 3), T = new Float64Array(W * H);
-  let maxMuOffset = 0;
-  for (let py = 0; py < H; py++) for (let px = 0; px < W; px++) {
-    const k = py * W + px;
-    for (const [ox, oy] of offs) {
-      const dir = rayDirection(basis, px + ox, py + oy, W, H);
-      const mu = side === 'above' ? -dir[2] : dir[2];
-      const p = evaluatePhase(m.phase, dir[0] * s[0] + dir[1] * s[1] + dir[2] * s[2]);
-      for (let c = 0; c < 3; c++) {
-        const omega = m.betaS[c] / (m.betaS[c] + m.betaA[c]), E = config.sun.irradiance[c];
-        let v;
-        if (side === 'above') v = layerFromAbove(omega, p, E, tau, mu, mu0);
-        else if (side === 'below') v = layerFromBelow(omega, p, E, tau, mu, mu0);
-        else { v = layerFromBelow(omega, p, E, tau, mu0, mu0); maxMuOffset = Math.max(maxMuOffset, Math.abs(mu - mu0)); }
-        L[3 * k + c] += v / offs.length;
-      }
-      T[k] += Math.exp(-tau / mu) / offs.length;
-    }
-  }
-  return { L, T, tau, mu0, maxMuOffset };
-}
 
 async function layerGates(lab, file, side) {
   const { id, config } = loadConfigFile(file);

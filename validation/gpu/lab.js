@@ -3,7 +3,7 @@
 import { Scene, Color, LinearSRGBColorSpace, RenderTarget, FloatType, REVISION } from 'three/webgpu';
 import { createCloudRenderer } from '../../examples/webgpu-weather-volume-clouds/capability.js';
 import { CloudFrame } from '../../examples/webgpu-weather-volume-clouds/frame.js';
-import { readTexture, scopedErrors, gpuDone, toBase64, fromBase64 } from './readback.js';
+import { readTexture, scopedErrors, gpuDone, toBase64, fromBase64 } from '../../examples/webgpu-weather-volume-clouds/readback.js';
 
 const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
 

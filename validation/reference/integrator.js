@@ -119,6 +119,8 @@ export function opticalModel(config, data, steps) {
 
 /**
  * Render rows [rowStart, rowEnd) of the image. Each pixel averages subpixel² stratified rays.
+ * opts.opaqueViewDepth(px, py), optional: view-space depth (m, along the camera forward axis) of the
+ * opaque scene at the pixel centre, or Infinity; rays stop there.
  * @returns {{ width, height, rowStart, rowEnd, radiance: Float64Array, transmittance: Float64Array, fetches: Float64Array }}
  *   radiance is rgb per pixel, row-major from the top-left, only the requested rows.
  */
@@ -135,10 +137,12 @@ export function renderReference(config, data, opts) {
   for (let py = rowStart; py < rowEnd; py++) for (let px = 0; px < W; px++) {
     const k = (py - rowStart) * W + px;
     let T = 0, F = 0; const L = [0, 0, 0];
+    // Opaque host depth is one view depth per pixel (as a depth buffer stores it), shared by its sub-pixel rays.
+    const depth = opts.opaqueViewDepth ? opts.opaqueViewDepth(px, py) : Infinity;
     for (const [ox, oy] of offsets) {
       const d = rayDirection(basis, px + ox, py + oy, W, H);
       const cosF = d[0] * basis.forward[0] + d[1] * basis.forward[1] + d[2] * basis.forward[2];
-      const r = integrateRay(model, basis.origin, d, cam.near / cosF, cam.far / cosF);
+      const r = integrateRay(model, basis.origin, d, cam.near / cosF, Math.min(cam.far, depth) / cosF);
       L[0] += r.L[0]; L[1] += r.L[1]; L[2] += r.L[2]; T += r.T; F += r.fetches;
     }
     const inv = 1 / offsets.length;
