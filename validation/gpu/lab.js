@@ -20,7 +20,7 @@ export function createLab() {
   return {
     async adapter() {
       await init();
-      const info = renderer.backend.adapter?.info ?? {};
+      const info = renderer.backend.device.adapterInfo ?? renderer.backend.adapter?.info ?? {};
       return { vendor: info.vendor ?? '', architecture: info.architecture ?? '', device: info.device ?? '',
         description: info.description ?? '', features: [...renderer.backend.device.features].sort(), revision: REVISION };
     },
