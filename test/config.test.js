@@ -21,6 +21,22 @@ function baseline() {
   };
 }
 
+/** Normalized march of the reference preset (every field is always present). */
+const REFERENCE_MARCH = {
+  primarySteps: 128,
+  lightSteps: 32,
+  subpixel: 4,
+  offset: 'fixed',
+  frameIndex: 0,
+  adaptive: false,
+  maxStepStretch: 4,
+  emptyDensity: 1e-3,
+  earlyExit: false,
+  radianceBudget: 1e-4,
+  emptySpaceSkipping: 'altitudeIntervals',
+  maxLightDistance: 20000,
+};
+
 /** @param {any} r @param {string} path @param {string} code */
 function expectError(r, path, code) {
   expect(r.ok).toBe(false);
@@ -37,7 +53,7 @@ describe('validateCloudConfig: baseline', () => {
     expect(r.warnings).toEqual([]);
     expect(r.ok).toBe(true);
     const n = r.normalized;
-    expect(Object.keys(n)).toEqual(['camera', 'sun', 'medium', 'quality', 'march', 'output', 'background']);
+    expect(Object.keys(n)).toEqual(['camera', 'sun', 'medium', 'lighting', 'quality', 'march', 'output', 'background']);
     expect(n.camera.up).toEqual([0, 0, 1]);
     expect(n.camera.fovXDeg).toBe(40);
     const expectedY = (2 * Math.atan(Math.tan((20 * Math.PI) / 180) * 0.5) * 180) / Math.PI;
@@ -50,7 +66,11 @@ describe('validateCloudConfig: baseline', () => {
     expect(n.medium.betaA).toEqual([0.001, 0.001, 0.001]);
     expect(n.medium.phase).toEqual({ kind: 'hg', g: 0.8 });
     expect(n.quality).toBe('reference');
-    expect(n.march).toEqual({ primarySteps: 128, lightSteps: 32, subpixel: 4 });
+    expect(n.march).toEqual(REFERENCE_MARCH);
+    expect(n.lighting).toEqual({
+      multipleScattering: { enabled: false, octaves: 3, a: 0.5, b: 0.6, c: 0.5 },
+      powder: { enabled: false, strength: 1 },
+    });
     expect(n.output).toEqual({ toneMapping: 'agx', exposure: 1 });
     expect(n.background).toEqual([0, 0, 0]);
   });
@@ -100,7 +120,7 @@ describe('validateCloudConfig: baseline', () => {
     c.output = { toneMapping: 'none' };
     c.background = 0.5;
     const n = validateCloudConfig(c).normalized;
-    expect(n.march).toEqual({ primarySteps: 256, lightSteps: 32, subpixel: 4 });
+    expect(n.march).toEqual({ ...REFERENCE_MARCH, primarySteps: 256 });
     expect(n.output).toEqual({ toneMapping: 'none', exposure: 1 });
     expect(n.background).toEqual([0.5, 0.5, 0.5]);
   });
@@ -112,12 +132,31 @@ describe('validateCloudConfig: baseline', () => {
   });
 
   it('exports presets and defaults', () => {
+    const { frameIndex, ...presetMarch } = REFERENCE_MARCH;
+    expect(frameIndex).toBe(0);
     expect(QUALITY_PRESETS.reference).toEqual({
-      primarySteps: 128,
-      lightSteps: 32,
-      subpixel: 4,
+      ...presetMarch,
       approximations: { multipleScattering: false, powder: false, ambient: false },
     });
+    expect(QUALITY_PRESETS.high).toEqual({
+      ...QUALITY_PRESETS.reference,
+      subpixel: 1,
+      primarySteps: 96,
+      lightSteps: 6,
+      offset: 'blueNoise',
+      adaptive: true,
+      earlyExit: true,
+    });
+    expect(QUALITY_PRESETS.default).toEqual({
+      ...QUALITY_PRESETS.reference,
+      subpixel: 1,
+      primarySteps: 64,
+      lightSteps: 4,
+      offset: 'blueNoise',
+      adaptive: true,
+      earlyExit: true,
+    });
+    expect(Object.isFrozen(QUALITY_PRESETS.high)).toBe(true);
     expect(CLOUD_CONFIG_DEFAULTS.quality).toBe('reference');
     expect(Object.isFrozen(QUALITY_PRESETS.reference)).toBe(true);
   });

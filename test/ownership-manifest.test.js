@@ -19,8 +19,8 @@ describe('ownership', () => {
     expect(byRes.toneMapping.owner).toBe('RenderPipeline.renderOutput');
     expect(byRes.outputColorTransform.owner).toBe('RenderPipeline.renderOutput');
     expect(byRes.outputColorTransform.note).toMatch(/outputColorTransform\s*=\s*false/);
-    expect(byRes.cloudRadianceTarget).toMatchObject({ owner: 'BeerLambertMarchNode', module: 'march/BeerLambertMarchNode.js' });
-    expect(byRes.cloudCounterTarget.owner).toBe('BeerLambertMarchNode');
+    expect(byRes.cloudRadianceTarget).toMatchObject({ owner: 'CloudMarchNode', module: 'march/CloudMarchNode.js' });
+    expect(byRes.cloudCounterTarget.owner).toBe('CloudMarchNode');
     expect(byRes.history.owner).toBe('unallocated');
     expect(byRes.shadowProduct.owner).toBe('unallocated');
     expect(byRes.sceneDepth.owner).toBe('CloudFrame.hostTarget');

@@ -2,7 +2,7 @@
 // so it must itself be right): transmittance, constant-sun segments, the σt → 0 limit, and a
 // homogeneous layer seen from below (μ ≠ μ0 and μ = μ0) and from above.
 import { describe, it, expect } from 'vitest';
-import { integrateRay, renderReference, rayBox, densitySampler } from '../validation/reference/integrator.js';
+import { integrateRay, renderReference, rayBox, densitySampler, opticalModel } from '../validation/reference/integrator.js';
 import { segmentTransmittance, constantSunSegment, layerFromBelow, layerFromAbove } from '../validation/reference/closed-forms.js';
 import { phaseHG } from '../examples/webgpu-weather-volume-clouds/medium/phase.js';
 import { makeBlob } from '../validation/fixtures/make-blob.js';
@@ -12,8 +12,10 @@ const unit = (v) => { const l = Math.hypot(...v); return v.map((x) => x / l); };
 const rel = (a, b) => Math.abs(a - b) / Math.abs(b);
 
 function boxModel({ bmin, bmax, betaS, betaA, sun, E = [3, 3, 3], g = 0, N = 64, M = 4 }) {
-  return { bmin, bmax, rho: densitySampler({ kind: 'box', value: 1 }), betaS: [betaS, betaS, betaS], betaT: betaS + betaA,
-    sunDir: unit(sun), E, phase: { kind: 'hg', g }, primarySteps: N, lightSteps: M };
+  const config = { sun: { directionToSun: unit(sun), irradiance: E },
+    medium: { density: { kind: 'box', value: 1, boundsMin: bmin, boundsMax: bmax }, betaS: [betaS, betaS, betaS],
+      betaA: [betaA, betaA, betaA], phase: { kind: 'hg', g } } };
+  return opticalModel(config, null, { primarySteps: N, lightSteps: M });
 }
 
 describe('reference integrator: closed forms', () => {

@@ -74,7 +74,7 @@ export function makeBundle({ fixtureId, config, gridBytes = null, adapter, rende
     adapter: { vendor: adapter.vendor, architecture: adapter.architecture, device: adapter.device, description: adapter.description, features: adapter.features },
     viewport: { width, height },
     fixture: { id: fixtureId, configSha256: configSha256(config, gridBytes) },
-    route: { tier: config.quality, kernel: 'BeerLambertMarchNode', primarySteps: config.march.primarySteps,
+    route: { tier: config.quality, kernel: 'CloudMarchNode', primarySteps: config.march.primarySteps,
       lightSteps: config.march.lightSteps, subpixel: config.march.subpixel, resolutionScale: 1 },
     targets: [
       targetEntry('cloudRadiance', 'rgba16float', width, height, render.radiance),

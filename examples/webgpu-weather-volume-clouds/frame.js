@@ -1,13 +1,30 @@
 // One frame of the cloud system, explicit about order and ownership:
 //   1. host scene → hostTarget (linear HalfFloat colour + float32 depth)      owner: CloudFrame
-//   2. BeerLambertMarchNode.updateBefore → compute march → cloudRadiance       owner: the march node
+//   2. CloudMarchNode.updateBefore → compute march → cloudRadiance            owner: the march node
 //   3. RenderPipeline: scene·T + L → renderOutput() (tone map + sRGB, once)   owner: the pipeline
 import {
   RenderTarget, DepthTexture, HalfFloatType, FloatType, RenderPipeline, PerspectiveCamera, Vector3,
   NearestFilter, AgXToneMapping, ACESFilmicToneMapping, NeutralToneMapping, NoToneMapping, SRGBColorSpace,
 } from 'three/webgpu';
 import { texture, screenUV, renderOutput } from 'three/tsl';
-import { BeerLambertMarchNode, createDensityTexture } from './march/BeerLambertMarchNode.js';
+import { CloudMarchNode, createDensityTexture, createWeatherMapTexture, createBlueNoiseTexture } from './march/CloudMarchNode.js';
+import { NoiseVolumeCache } from './noise/noiseVolumes.js';
+import { voidAndCluster, BLUE_NOISE_RECIPE } from './noise/blueNoise.js';
+
+/** One noise cache per renderer: volumes are regenerated only when their recipe changes. */
+const noiseCaches = new WeakMap();
+export function noiseCacheFor(renderer) {
+  let c = noiseCaches.get(renderer);
+  if (!c) { c = new NoiseVolumeCache(); noiseCaches.set(renderer, c); }
+  return c;
+}
+
+let blueNoiseValues = null;
+/** The project's blue-noise tile (void-and-cluster, BLUE_NOISE_RECIPE), generated once per page. */
+export function blueNoiseTile() {
+  blueNoiseValues ??= voidAndCluster(BLUE_NOISE_RECIPE.size, { seed: BLUE_NOISE_RECIPE.seed, sigma: BLUE_NOISE_RECIPE.sigma });
+  return { values: blueNoiseValues, size: BLUE_NOISE_RECIPE.size };
+}
 import { compositeCloudOverScene } from './composite/cloudComposite.js';
 
 export const TONE_MAPPINGS = { agx: AgXToneMapping, aces: ACESFilmicToneMapping, neutral: NeutralToneMapping, none: NoToneMapping };
@@ -28,17 +45,30 @@ export class CloudFrame {
    * @param {object} config normalized config
    * @param {{ scene: import('three/webgpu').Scene, densityData?: Float32Array }} options
    */
-  constructor(renderer, config, { scene, densityData = null }) {
+  constructor(renderer, config, { scene, densityData = null, weatherMapData = null }) {
     const { width, height } = config.camera;
     this.renderer = renderer; this.config = config; this.scene = scene;
     this.camera = createConfigCamera(config.camera);
     this.hostTarget = new RenderTarget(width, height, { type: HalfFloatType, depthBuffer: true });
     this.hostTarget.texture.minFilter = this.hostTarget.texture.magFilter = NearestFilter;
     this.hostTarget.depthTexture = new DepthTexture(width, height, FloatType);   // depth32float
-    const kind = config.medium.density.kind;
-    this.densityTexture = kind === 'grid' ? createDensityTexture(densityData, config.medium.density.dims) : null;
-    this.march = new BeerLambertMarchNode({ width, height, densityKind: kind, densityTexture: this.densityTexture,
-      sceneDepth: this.hostTarget.depthTexture }).setConfig(config);
+    const dens = config.medium.density;
+    /** Textures this frame created (and disposes); noise volumes belong to the per-renderer cache. */
+    this.ownedTextures = [];
+    const textures = {};
+    if (dens.kind === 'grid') this.ownedTextures.push(textures.density = createDensityTexture(densityData, dens.dims));
+    if (dens.kind === 'weather') {
+      this.ownedTextures.push(textures.weatherMap = createWeatherMapTexture(weatherMapData, dens.weatherMap.size));
+      const cache = noiseCacheFor(renderer);
+      textures.shape = cache.get(renderer, { kind: 'shape', ...dens.noise.shape }).texture;
+      textures.detail = cache.get(renderer, { kind: 'detail', ...dens.noise.detail }).texture;
+    }
+    if (config.march.offset === 'blueNoise') {
+      const bn = blueNoiseTile();
+      this.ownedTextures.push(textures.blueNoise = createBlueNoiseTexture(bn.values, bn.size));
+    }
+    this.textures = textures;
+    this.march = new CloudMarchNode({ config, textures, sceneDepth: this.hostTarget.depthTexture });
     this.pipeline = new RenderPipeline(renderer);
     this.pipeline.outputColorTransform = false;          // renderOutput() below is the single output transform
     const composite = compositeCloudOverScene(texture(this.hostTarget.texture, screenUV), this.march);
@@ -57,6 +87,6 @@ export class CloudFrame {
   }
 
   dispose() {
-    this.hostTarget.dispose(); this.march.dispose(); this.densityTexture?.dispose(); this.pipeline.dispose();
+    this.hostTarget.dispose(); this.march.dispose(); for (const t of this.ownedTextures) t.dispose(); this.pipeline.dispose();
   }
 }

@@ -32,14 +32,14 @@ export const OWNERSHIP = Object.freeze(
     },
     {
       resource: 'cloudRadianceTarget',
-      owner: 'BeerLambertMarchNode',
-      module: 'march/BeerLambertMarchNode.js',
+      owner: 'CloudMarchNode',
+      module: 'march/CloudMarchNode.js',
       note: 'Linear in-scattered radiance (rgb) and transmittance (a) written by the primary march.',
     },
     {
       resource: 'cloudCounterTarget',
-      owner: 'BeerLambertMarchNode',
-      module: 'march/BeerLambertMarchNode.js',
+      owner: 'CloudMarchNode',
+      module: 'march/CloudMarchNode.js',
       note: 'Per-pixel step/sample counters written by the primary march for cost readback.',
     },
     {

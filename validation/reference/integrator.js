@@ -6,6 +6,8 @@
 // Browser-safe: no Node imports, so the live lesson examples can run it on tiny images.
 import { cameraBasis, rayDirection, stratifiedOffsets } from '../../examples/webgpu-weather-volume-clouds/camera-model.js';
 import { evaluatePhase } from '../../examples/webgpu-weather-volume-clouds/medium/phase.js';
+import { weatherDensitySampler } from './weather.js';
+import { shellSegments, sunExitDistance, stepCounts } from './intervals.js';
 
 /**
  * Slab intersection of a ray with an axis-aligned box.
@@ -62,40 +64,48 @@ export function oneMinusExpOverX(x) {
 
 /**
  * Radiance and transmittance along one ray, single scattering, collimated sun.
- * Primary march: N equal steps over [tEnter, tExit] ∩ [tNear, tFar]; midpoint density and sun
- * transmittance; energy-conserving update L += T·j·(1 − e^{−σtΔs})/σt, T *= e^{−σtΔs}.
- * Sun transmittance: M equal midpoint steps from the sample to where the sun ray leaves the bounds.
+ * Primary march: the ray's segments (bounds or shell bands ∩ [tMin, tMax]) share a budget of N
+ * steps (Δ = Σℓ/N, n_i = max(1, ⌈ℓ_i/Δ⌉)); samples at fraction ξ of each step (½ = midpoint);
+ * energy-conserving update L += T·j·(1 − e^{−σtΔs})/σt, T *= e^{−σtΔs}.
+ * Sun transmittance: M equal midpoint steps from the sample to where the sun ray leaves the medium
+ * (zero when the planet blocks it).
+ * @param {number} [xi] first-sample offset in [0, 1) (default ½)
  */
-export function integrateRay(model, o, d, tMin, tMax) {
-  const { bmin, bmax, rho, betaS, betaT, sunDir, E, phase, primarySteps: N, lightSteps: M } = model;
-  let [t0, t1] = rayBox(o, d, bmin, bmax);
-  t0 = Math.max(t0, tMin); t1 = Math.min(t1, tMax);
+export function integrateRay(model, o, d, tMin, tMax, xi = 0.5) {
+  const { rho, betaS, betaT, sunDir, E, phase, primarySteps: N, lightSteps: M } = model;
+  const segments = model.segments(o, d, tMin, tMax);
   const L = [0, 0, 0];
   let T = 1, fetches = 0;
-  if (!(t1 > t0)) return { L, T, fetches };
-  const ds = (t1 - t0) / N;
+  if (!segments.length) return { L, T, fetches };
+  const counts = stepCounts(segments, N);
   const cosTheta = d[0] * sunDir[0] + d[1] * sunDir[1] + d[2] * sunDir[2];
   const p = evaluatePhase(phase, cosTheta);
   const x = [0, 0, 0], y = [0, 0, 0];
-  for (let i = 0; i < N; i++) {
-    const t = t0 + (i + 0.5) * ds;
-    x[0] = o[0] + d[0] * t; x[1] = o[1] + d[1] * t; x[2] = o[2] + d[2] * t;
-    const r = rho(x); fetches++;
-    if (r <= 0) continue;
-    const [, tl] = rayBox(x, sunDir, bmin, bmax);
-    const dl = Math.max(tl, 0) / M;
-    let tauSun = 0;
-    for (let j = 0; j < M; j++) {
-      const s = (j + 0.5) * dl;
-      y[0] = x[0] + sunDir[0] * s; y[1] = x[1] + sunDir[1] * s; y[2] = x[2] + sunDir[2] * s;
-      tauSun += rho(y) * dl; fetches++;
+  segments.forEach(([t0, t1], k) => {
+    const n = counts[k], ds = (t1 - t0) / n;
+    for (let i = 0; i < n; i++) {
+      const t = t0 + (i + xi) * ds;
+      x[0] = o[0] + d[0] * t; x[1] = o[1] + d[1] * t; x[2] = o[2] + d[2] * t;
+      const r = rho(x); fetches++;
+      if (r <= 0) continue;
+      const tl = model.sunExit(x);
+      let Tsun = 0;
+      if (tl >= 0) {
+        const dl = tl / M;
+        let tauSun = 0;
+        for (let j = 0; j < M; j++) {
+          const s = (j + 0.5) * dl;
+          y[0] = x[0] + sunDir[0] * s; y[1] = x[1] + sunDir[1] * s; y[2] = x[2] + sunDir[2] * s;
+          tauSun += rho(y) * dl; fetches++;
+        }
+        Tsun = Math.exp(-betaT * tauSun);
+      }
+      const sigmaT = r * betaT;
+      const w = T * ds * oneMinusExpOverX(sigmaT * ds);
+      for (let c = 0; c < 3; c++) L[c] += w * r * betaS[c] * p * E[c] * Tsun;
+      T *= Math.exp(-sigmaT * ds);
     }
-    const Tsun = Math.exp(-betaT * tauSun);
-    const sigmaT = r * betaT;
-    const w = T * ds * oneMinusExpOverX(sigmaT * ds);
-    for (let c = 0; c < 3; c++) L[c] += w * r * betaS[c] * p * E[c] * Tsun;
-    T *= Math.exp(-sigmaT * ds);
-  }
+  });
   return { L, T, fetches };
 }
 
@@ -105,22 +115,34 @@ export const greyExtinction = (medium) => medium.betaS[0] + medium.betaA[0];
 /**
  * Build the per-render constants from a normalized config.
  * @param {object} config normalized config (see config.js)
- * @param {Float32Array|null} data density grid values
+ * @param {Float32Array|{weatherMap: Float32Array, shape: Float32Array, detail: Float32Array}|null} data
+ *   grid values, or the weather map and noise volumes read back from the GPU
  * @param {{primarySteps:number, lightSteps:number}} steps
  */
 export function opticalModel(config, data, steps) {
-  const m = config.medium;
-  return {
-    bmin: m.density.boundsMin, bmax: m.density.boundsMax, rho: densitySampler(m.density, data),
-    betaS: m.betaS, betaT: greyExtinction(m), sunDir: config.sun.directionToSun, E: config.sun.irradiance,
-    phase: m.phase, primarySteps: steps.primarySteps, lightSteps: steps.lightSteps,
-  };
+  const m = config.medium, dens = m.density, sunDir = config.sun.directionToSun;
+  const base = { betaS: m.betaS, betaT: greyExtinction(m), sunDir, E: config.sun.irradiance, phase: m.phase,
+    primarySteps: steps.primarySteps, lightSteps: steps.lightSteps };
+  if (dens.kind === 'weather') {
+    const cap = config.march.maxLightDistance;
+    return { ...base, rho: weatherDensitySampler(dens, data),
+      segments: (o, d, a, b) => shellSegments(dens.shell, dens.bands, o, d, a, b),
+      sunExit: (x) => sunExitDistance(dens.shell, dens.bands, x, sunDir, cap) };
+  }
+  const bmin = dens.boundsMin, bmax = dens.boundsMax;
+  return { ...base, rho: densitySampler(dens, data),
+    segments: (o, d, a, b) => {
+      const [t0, t1] = rayBox(o, d, bmin, bmax), s = Math.max(t0, a), e = Math.min(t1, b);
+      return e > s ? [[s, e]] : [];
+    },
+    sunExit: (x) => Math.max(rayBox(x, sunDir, bmin, bmax)[1], 0) };
 }
 
 /**
  * Render rows [rowStart, rowEnd) of the image. Each pixel averages subpixel² stratified rays.
  * opts.opaqueViewDepth(px, py), optional: view-space depth (m, along the camera forward axis) of the
  * opaque scene at the pixel centre, or Infinity; rays stop there.
+ * opts.offset(px, py), optional: first-sample offset ξ ∈ [0, 1) of the pixel (default ½, midpoints).
  * @returns {{ width, height, rowStart, rowEnd, radiance: Float64Array, transmittance: Float64Array, fetches: Float64Array }}
  *   radiance is rgb per pixel, row-major from the top-left, only the requested rows.
  */
@@ -142,7 +164,7 @@ export function renderReference(config, data, opts) {
     for (const [ox, oy] of offsets) {
       const d = rayDirection(basis, px + ox, py + oy, W, H);
       const cosF = d[0] * basis.forward[0] + d[1] * basis.forward[1] + d[2] * basis.forward[2];
-      const r = integrateRay(model, basis.origin, d, cam.near / cosF, Math.min(cam.far, depth) / cosF);
+      const r = integrateRay(model, basis.origin, d, cam.near / cosF, Math.min(cam.far, depth) / cosF, opts.offset ? opts.offset(px, py) : 0.5);
       L[0] += r.L[0]; L[1] += r.L[1]; L[2] += r.L[2]; T += r.T; F += r.fetches;
     }
     const inv = 1 / offsets.length;

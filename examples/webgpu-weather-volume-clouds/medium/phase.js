@@ -30,6 +30,13 @@ export function phaseLobes(phase) {
 
 /** p(cosθ) for a normalized phase config. */
 export function evaluatePhase(phase, cosTheta) {
+  if (phase.kind === 'cornetteShanks') return phaseCornetteShanks(cosTheta, phase.g);
   const l = phaseLobes(phase);
   return phaseDualLobe(cosTheta, l.g1, l.g2, l.w1, l.w2);
+}
+
+/** Cornette–Shanks (1992): p(μ) = 3(1 − g²)(1 + μ²) / (8π (2 + g²)(1 + g² − 2gμ)^{3/2}). */
+export function phaseCornetteShanks(cosTheta, g) {
+  const denom = 1 + g * g - 2 * g * cosTheta;
+  return (3 * (1 - g * g) * (1 + cosTheta * cosTheta)) / (8 * Math.PI * (2 + g * g) * denom * Math.sqrt(denom));
 }

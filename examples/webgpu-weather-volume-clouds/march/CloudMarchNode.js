@@ -1,0 +1,298 @@
+// The cloud march: a TSL compute kernel that marches every pixel's ray through its segments —
+// medium bounds or the shell's occupied altitude bands — clipped to [near plane, opaque scene depth,
+// far plane], and writes linear HDR radiance and transmittance into an explicitly formatted
+// rgba16float StorageTexture, plus a per-pixel count of density-field evaluations (r32float), a
+// hardware-independent cost measure.
+//
+// Lesson 01 — integration (energy-conserving, exact for σt and source constant over a step):
+//   L += T · (j/σt) · (1 − e^{−σt Δs})     (→ j Δs as σt → 0),      T *= e^{−σt Δs}
+// with σs = ρ βs, σt = ρ (βs + βa) in m⁻¹, j = σs p(cosθ) E T_sun for a collimated sun of
+// irradiance E (W m⁻² normal to the beam), T_sun marched toward the sun to where it leaves the medium.
+// Lesson 03 — weather density and shell segments (medium/weatherDensityNode.js, march/intervals.js).
+// Lesson 04 — blue-noise first-sample offset, adaptive step growth through empty space, and early exit
+// on a bounded remaining contribution (see march options below).
+// Reference quality: single scattering, fixed steps, no approximations.
+import {
+  TempNode, NodeUpdateType, StorageTexture, Data3DTexture, DataTexture, Vector3, RedFormat, RGBAFormat, FloatType,
+  HalfFloatType, LinearFilter, NearestFilter, ClampToEdgeWrapping, RepeatWrapping,
+} from 'three/webgpu';
+import {
+  Fn, uniform, instanceIndex, textureStore, texture3D, textureLoad, texture, screenUV, vec3, vec4, float, int,
+  uvec2, ivec2, Loop, If, Return, Break, exp, max, min, normalize, dot, select, fract, ceil,
+} from 'three/tsl';
+import { cameraBasis } from '../camera-model.js';
+import { phaseLobes } from '../medium/phase.js';
+import { phaseDualLobeNode, phaseCornetteShanksNode } from '../medium/phaseNode.js';
+import { weatherDensityNode, weatherDensityUpperBound } from '../medium/weatherDensityNode.js';
+import { primarySegments, sunExitNode } from './intervals.js';
+
+const GOLDEN = 0.6180339887498949;
+
+/**
+ * Density volume as a GPU texture: r32float, linear filter (needs 'float32-filterable'),
+ * clamp-to-edge (= edge value over the outer half voxel), no mipmaps.
+ * @param {Float32Array} data x fastest, then y, then z
+ * @param {[number, number, number]} dims
+ */
+export function createDensityTexture(data, dims) {
+  const tex = new Data3DTexture(data, dims[0], dims[1], dims[2]);
+  Object.assign(tex, { format: RedFormat, type: FloatType, minFilter: LinearFilter, magFilter: LinearFilter,
+    wrapS: ClampToEdgeWrapping, wrapT: ClampToEdgeWrapping, wrapR: ClampToEdgeWrapping, generateMipmaps: false, unpackAlignment: 1 });
+  tex.needsUpdate = true;
+  return tex;
+}
+
+/** Weather map as a GPU texture: rgba32float, one layer per channel, linear, repeat (the map tiles), no mips. */
+export function createWeatherMapTexture(data, size) {
+  const tex = new DataTexture(data, size[0], size[1], RGBAFormat, FloatType);
+  Object.assign(tex, { minFilter: LinearFilter, magFilter: LinearFilter, wrapS: RepeatWrapping, wrapT: RepeatWrapping,
+    generateMipmaps: false, flipY: false, name: 'weatherMap' });
+  tex.needsUpdate = true;
+  return tex;
+}
+
+/** Blue-noise ranks (size², values in (0,1)) as an r32float texture read with textureLoad (no filtering). */
+export function createBlueNoiseTexture(values, size) {
+  const tex = new DataTexture(values, size, size, RedFormat, FloatType);
+  Object.assign(tex, { minFilter: NearestFilter, magFilter: NearestFilter, wrapS: RepeatWrapping, wrapT: RepeatWrapping,
+    generateMipmaps: false, flipY: false, name: 'blueNoise' });
+  tex.needsUpdate = true;
+  return tex;
+}
+
+/** (1 − e^{−x})/x, by series below 1e-3 where float32 1 − e^{−x} loses its digits. */
+const oneMinusExpOverX = (x) =>
+  select(x.lessThan(1e-3), float(1).sub(x.mul(0.5)).add(x.mul(x).div(6)), float(1).sub(exp(x.negate())).div(x));
+
+/** Octaves of the multiple-scattering approximation (Wrenninge 2013): [extinction, scattering, phase g] scales. */
+function scatteringOctaves(lighting) {
+  const ms = lighting?.multipleScattering;
+  if (!ms?.enabled) return [[1, 1, 1]];
+  return Array.from({ length: ms.octaves }, (_, i) => [ms.a ** i, ms.b ** i, ms.c ** i]);
+}
+
+export class CloudMarchNode extends TempNode {
+  static get type() { return 'CloudMarchNode'; }
+
+  /**
+   * @param {object} options
+   * @param {object} options.config normalized config (config.js); its structure (density kind, layers,
+   *   shell, march switches, lighting) is compiled into the kernel, its numbers go into uniforms
+   * @param {{ density?, weatherMap?, shape?, detail?, blueNoise? }} [options.textures] GPU textures the density needs
+   * @param {import('three/webgpu').DepthTexture} [options.sceneDepth] opaque host depth (WebGPU 0..1), same size
+   */
+  constructor({ config, textures = {}, sceneDepth = null }) {
+    super('vec4');
+    this.updateBeforeType = NodeUpdateType.FRAME;
+    const { width, height } = config.camera;
+    this.width = width; this.height = height; this.config = config;
+    this.textures = textures; this.sceneDepth = sceneDepth;
+
+    /** rgb = linear radiance (W m⁻² sr⁻¹ for E in W m⁻²), a = transmittance. */
+    this.radianceTarget = new StorageTexture(width, height);
+    Object.assign(this.radianceTarget, { format: RGBAFormat, type: HalfFloatType, minFilter: NearestFilter,
+      magFilter: NearestFilter, generateMipmaps: false, mipmapsAutoUpdate: false, name: 'cloudRadiance' });
+    /** r = density-field evaluations for this pixel (all sub-pixel rays, light steps included). */
+    this.counterTarget = new StorageTexture(width, height);
+    Object.assign(this.counterTarget, { format: RedFormat, type: FloatType, minFilter: NearestFilter,
+      magFilter: NearestFilter, generateMipmaps: false, mipmapsAutoUpdate: false, name: 'cloudCounters' });
+
+    this.uniforms = {
+      origin: uniform(new Vector3()), forward: uniform(new Vector3()), right: uniform(new Vector3()), up: uniform(new Vector3()),
+      tanHalfX: uniform(1), tanHalfY: uniform(1), near: uniform(0.1), far: uniform(1e6), boxValue: uniform(1),
+      directionToSun: uniform(new Vector3(0, 0, 1)), irradiance: uniform(new Vector3(1, 1, 1)),
+      betaS: uniform(new Vector3()), betaT: uniform(0),
+      g1: uniform(0), g2: uniform(0), w1: uniform(1), w2: uniform(0),
+      primarySteps: uniform(128, 'int'), lightSteps: uniform(32, 'int'), subpixel: uniform(4, 'int'),
+      frameIndex: uniform(0), time: uniform(0), radianceBudget: uniform(1e-4), emptyDensity: uniform(1e-3), maxStepStretch: uniform(4),
+    };
+    this.setConfig(config);
+    this.marchKernel = this._buildKernel();
+    this.dispatches = 0;
+  }
+
+  /** Copy a normalized config's numbers into the uniforms (its structure is fixed at construction). */
+  setConfig(config) {
+    const u = this.uniforms, cam = config.camera, m = config.medium, march = config.march;
+    const b = cameraBasis(cam);
+    u.origin.value.fromArray(b.origin); u.forward.value.fromArray(b.forward);
+    u.right.value.fromArray(b.right); u.up.value.fromArray(b.up);
+    u.tanHalfX.value = b.tanHalfX; u.tanHalfY.value = b.tanHalfY;
+    u.near.value = cam.near; u.far.value = cam.far;
+    u.boxValue.value = m.density.kind === 'box' ? m.density.value : 0;
+    u.directionToSun.value.fromArray(config.sun.directionToSun); u.irradiance.value.fromArray(config.sun.irradiance);
+    u.betaS.value.fromArray(m.betaS); u.betaT.value = m.betaS[0] + m.betaA[0];
+    if (m.phase.kind !== 'cornetteShanks') {
+      const lobes = phaseLobes(m.phase);
+      u.g1.value = lobes.g1; u.g2.value = lobes.g2; u.w1.value = lobes.w1; u.w2.value = lobes.w2;
+    } else { u.g1.value = m.phase.g; }
+    u.primarySteps.value = march.primarySteps; u.lightSteps.value = march.lightSteps; u.subpixel.value = march.subpixel;
+    u.frameIndex.value = march.frameIndex ?? 0;
+    u.time.value = m.density.kind === 'weather' ? m.density.time : 0;
+    u.radianceBudget.value = march.radianceBudget ?? 1e-4;
+    u.emptyDensity.value = march.emptyDensity ?? 1e-3;
+    u.maxStepStretch.value = march.maxStepStretch ?? 4;
+    return this;
+  }
+
+  _densityFn() {
+    const dens = this.config.medium.density, u = this.uniforms;
+    if (dens.kind === 'grid') {
+      const bmin = vec3(...dens.boundsMin), size = vec3(...dens.boundsMax.map((v, i) => v - dens.boundsMin[i]));
+      return (p) => texture3D(this.textures.density, p.sub(bmin).div(size)).level(0).r;
+    }
+    if (dens.kind === 'box') return () => u.boxValue;
+    return weatherDensityNode(dens, this.textures, u).sample;
+  }
+
+  _buildKernel() {
+    const W = this.width, H = this.height, u = this.uniforms, config = this.config;
+    const dens = config.medium.density, march = config.march;
+    const density = this._densityFn();
+    const sceneDepth = this.sceneDepth;
+    const adaptive = !!march.adaptive, earlyExit = !!march.earlyExit;
+    const blueNoise = march.offset === 'blueNoise' ? this.textures.blueNoise : null;
+    const octaves = scatteringOctaves(config.lighting);
+    const powder = config.lighting?.powder?.enabled ? Math.min(1, config.lighting.powder.strength) : 0;
+    const cornette = config.medium.phase.kind === 'cornetteShanks';
+    const rhoMax = dens.kind === 'weather' ? weatherDensityUpperBound(dens) : dens.kind === 'box' ? dens.value : 1;
+    const maxBetaS = Math.max(...config.medium.betaS), maxE = Math.max(...config.sun.irradiance);
+    const lightCap = march.maxLightDistance ?? 20000;
+
+    return Fn(() => {
+      // The dispatch is rounded up to whole workgroups; surplus invocations must not store.
+      If(instanceIndex.greaterThanEqual(W * H), () => { Return(); });
+      const x = instanceIndex.mod(W), y = instanceIndex.div(W);
+      // Opaque host depth → view depth (metres); depth 1 means nothing was drawn.
+      let viewDepth = u.far;
+      if (sceneDepth) {
+        const d = textureLoad(sceneDepth, ivec2(int(x), int(y))).x;
+        const z = u.near.mul(u.far).div(u.far.sub(d.mul(u.far.sub(u.near))));   // −viewZ for WebGPU [0,1] depth
+        viewDepth = select(d.greaterThanEqual(1), u.far, min(z, u.far));
+      }
+      // First-sample offset ξ: ½ (midpoints), or per-pixel blue noise advanced by the golden ratio per frame.
+      const xi = blueNoise
+        ? fract(textureLoad(blueNoise, ivec2(int(x.mod(blueNoise.image.width)), int(y.mod(blueNoise.image.height)))).r.add(u.frameIndex.mul(GOLDEN))).toVar()
+        : float(0.5);
+      const L = vec3(0).toVar(), Tsum = float(0).toVar(), fetches = float(0).toVar();
+      const n = u.subpixel, nf = float(n);
+      Loop({ start: int(0), end: n.mul(n), type: 'int' }, ({ i: k }) => {
+        const sx = float(k.mod(n)).add(0.5).div(nf), sy = float(k.div(n)).add(0.5).div(nf);
+        const ndcX = float(x).add(sx).mul(2 / W).sub(1), ndcY = float(1).sub(float(y).add(sy).mul(2 / H));
+        const dir = normalize(u.forward.add(u.right.mul(ndcX.mul(u.tanHalfX))).add(u.up.mul(ndcY.mul(u.tanHalfY)))).toVar();
+        const cosF = dot(dir, u.forward);
+        const segments = primarySegments(dens, u.origin, dir, u.near.div(cosF), viewDepth.div(cosF))
+          .map((s) => ({ t0: s.t0.toVar(), t1: s.t1.toVar() }));
+        const lens = segments.map((s) => max(s.t1.sub(s.t0), 0).toVar());
+        const total = lens.reduce((a, b) => a.add(b), float(0)).toVar();
+        const T = float(1).toVar();
+        If(total.greaterThan(0), () => {
+          const delta = total.div(float(u.primarySteps));
+          const cosTheta = dot(dir, u.directionToSun);
+          // Per-octave phase values (one octave = plain single scattering).
+          const phases = octaves.map(([, , c]) => (cornette
+            ? phaseCornetteShanksNode(cosTheta, u.g1.mul(c))
+            : phaseDualLobeNode(cosTheta, u.g1.mul(c), u.g2.mul(c), u.w1, u.w2)).toVar());
+          // Largest source per unit extinction on this ray: bounds what the rest of the ray can add.
+          const sourceBound = phases.reduce((acc, ph, i) => acc.add(ph.mul(octaves[i][1])), float(0)).mul(maxBetaS * maxE).div(u.betaT);
+          const done = float(0).toVar();
+          const remaining = float(0).toVar();     // march length left after the current segment
+
+          const step = (pos, h) => {
+            const rho = float(density(pos)).toVar();
+            fetches.addAssign(1);
+            If(rho.greaterThan(0), () => {
+              const exitSun = sunExitNode(dens, pos, u.directionToSun, lightCap);
+              const tauSun = float(0).toVar();
+              If(exitSun.greaterThan(0), () => {
+                const dl = exitSun.div(float(u.lightSteps));
+                Loop({ start: int(0), end: u.lightSteps, type: 'int' }, ({ i: j }) => {
+                  tauSun.addAssign(float(density(pos.add(u.directionToSun.mul(float(j).add(0.5).mul(dl)))))); 
+                });
+                tauSun.mulAssign(dl.mul(u.betaT));
+                fetches.addAssign(float(u.lightSteps));
+              });
+              const blocked = exitSun.lessThan(0);
+              let source = float(0);
+              octaves.forEach(([a, b], i) => { source = source.add(phases[i].mul(b).mul(exp(tauSun.mul(-a)))); });
+              if (powder) source = source.mul(float(1).sub(exp(tauSun.mul(-2))).mul(powder).add(1 - powder));
+              source = select(blocked, float(0), source);
+              const sigmaT = rho.mul(u.betaT);
+              const weight = T.mul(h).mul(oneMinusExpOverX(sigmaT.mul(h)));   // T (1 − e^{−σt h})/σt
+              L.addAssign(u.betaS.mul(u.irradiance).mul(rho.mul(source).mul(weight)));
+              T.mulAssign(exp(sigmaT.mul(h).negate()));
+            });
+            return rho;
+          };
+          // Early exit: the rest of the ray can add at most T·(1 − e^{−βt ρmax ℓrest})·sourceBound radiance
+          // and remove at most T·(1 − e^{−βt ρmax ℓrest}) transmittance; stop when both are within budget.
+          const exitCheck = (lRest) => {
+            if (!earlyExit) return;
+            const bT = T.mul(float(1).sub(exp(u.betaT.mul(rhoMax).mul(lRest).negate())));
+            const lum = L.x.add(L.y).add(L.z).div(3);
+            If(bT.lessThanEqual(u.radianceBudget).and(bT.mul(sourceBound).lessThanEqual(u.radianceBudget.mul(lum))), () => { done.assign(1); });
+          };
+
+          segments.forEach((s, idx) => {
+            remaining.assign(lens.slice(idx + 1).reduce((a, b) => a.add(b), float(0)));
+            If(lens[idx].greaterThan(0).and(done.equal(0)), () => {
+              const count = max(ceil(lens[idx].div(delta).sub(1e-6)), 1);
+              const h0 = lens[idx].div(count).toVar();
+              if (!adaptive) {
+                Loop({ start: int(0), end: int(count), type: 'int' }, ({ i }) => {
+                  const t = s.t0.add(float(i).add(xi).mul(h0));
+                  step(u.origin.add(dir.mul(t)), h0);
+                  exitCheck(s.t1.sub(s.t0.add(float(i).add(1).mul(h0))).add(remaining));
+                  If(done.equal(1), () => { Break(); });
+                });
+              } else {
+                // Steps double (to ≤ maxStepStretch·h0) after samples with ρ ≤ emptyDensity; a stretched
+                // step that lands on ρ > emptyDensity is thrown away and retaken at h0.
+                const t = s.t0.toVar(), stretch = float(1).toVar();
+                Loop({ start: int(0), end: int(count).mul(2).add(2), type: 'int' }, () => {
+                  If(t.greaterThanEqual(s.t1.sub(h0.mul(1e-3))), () => { Break(); });
+                  const h = min(h0.mul(stretch), s.t1.sub(t)).toVar();
+                  const pos = u.origin.add(dir.mul(t.add(xi.mul(h))));
+                  const rhoProbe = float(density(pos)).toVar();
+                  If(stretch.greaterThan(1).and(rhoProbe.greaterThan(u.emptyDensity)), () => {
+                    fetches.addAssign(1);
+                    stretch.assign(1);
+                  }).Else(() => {
+                    step(pos, h);
+                    t.addAssign(h);
+                    stretch.assign(select(rhoProbe.lessThanEqual(u.emptyDensity), min(stretch.mul(2), u.maxStepStretch), float(1)));
+                    exitCheck(s.t1.sub(t).add(remaining));
+                    If(done.equal(1), () => { Break(); });
+                  });
+                });
+              }
+            });
+          });
+        });
+        Tsum.addAssign(T);
+      });
+      const inv = float(1).div(float(n.mul(n)));
+      const coord = uvec2(x, y);
+      textureStore(this.radianceTarget, coord, vec4(L.mul(inv), Tsum.mul(inv))).toWriteOnly();
+      textureStore(this.counterTarget, coord, vec4(fetches, 0, 0, 1)).toWriteOnly();
+    })().compute(W * H, [64]);
+  }
+
+  updateBefore({ renderer }) {
+    renderer.compute(this.marchKernel);
+    this.dispatches++;
+  }
+
+  /** The composited lookup: premultiplied cloud radiance and transmittance at this screen position. */
+  setup() {
+    return texture(this.radianceTarget, screenUV);
+  }
+
+  dispose() {
+    this.radianceTarget.dispose(); this.counterTarget.dispose();
+    super.dispose();
+  }
+}
+
+/** Factory in the style of three's display nodes. */
+export const cloudMarch = (options) => new CloudMarchNode(options);
