@@ -10,7 +10,8 @@ export class ConfigError extends Error {
 
 /**
  * @param {string} file path of a render-CLI config (relative to the repo root or absolute)
- * @returns {{ id: string, config: object, grid: Float32Array|null, gridBytes: Uint8Array|null, warnings: object[] }}
+ * @returns {{ id: string, config: object, grid: Float32Array|null, gridBytes: Uint8Array|null, weatherMap: Float32Array|null, warnings: object[] }}
+ *   gridBytes holds the bytes of whichever data file the config names (grid or weather map), for hashing
  */
 export function loadConfigFile(file) {
   const path = resolve(REPO_ROOT, file);
@@ -42,5 +43,24 @@ export function loadConfigObject(raw, baseDir, id) {
         message: `medium.density.file: value ${grid[i]} at index ${i} is not a finite non-negative density` }]);
     }
   }
-  return { id, config, grid, gridBytes, warnings: r.warnings };
+  let weatherMap = null;
+  if (config.medium.density.kind === 'weather') {
+    const { file, size } = config.medium.density.weatherMap;
+    let bytes;
+    try { bytes = new Uint8Array(readFileSync(file)); } catch {
+      throw new ConfigError([{ path: 'medium.density.weatherMap.file', code: 'missing-file', message: `medium.density.weatherMap.file: cannot read ${file}` }]);
+    }
+    const expected = 16 * size[0] * size[1];
+    if (bytes.byteLength !== expected) {
+      throw new ConfigError([{ path: 'medium.density.weatherMap.file', code: 'bad-size',
+        message: `medium.density.weatherMap.file: ${file} has ${bytes.byteLength} bytes; an rgba32float map of ${size.join('×')} needs ${expected}` }]);
+    }
+    weatherMap = new Float32Array(bytes.slice().buffer);
+    for (let i = 0; i < weatherMap.length; i++) if (!(weatherMap[i] >= 0 && weatherMap[i] <= 1)) {
+      throw new ConfigError([{ path: 'medium.density.weatherMap.file', code: 'bad-value',
+        message: `medium.density.weatherMap.file: value ${weatherMap[i]} at texel ${i >> 2} channel ${'rgba'[i & 3]} is not a coverage in [0, 1]` }]);
+    }
+    gridBytes = bytes;
+  }
+  return { id, config, grid, gridBytes, weatherMap, warnings: r.warnings };
 }

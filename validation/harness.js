@@ -72,8 +72,10 @@ export async function openLab({ browser = null } = {}) {
     const b64 = grid ? Buffer.from(grid.buffer, grid.byteOffset, grid.byteLength).toString('base64') : null;
     consoleErrors.length = 0;
     const r = await page.evaluate(([c, g, o]) => window.cloudLab.render(c, g, o), [config, b64, opts]);
+    if (!r.radiance) throw new Error(`GPU render failed: ${[...r.errors, ...consoleErrors].join(' | ') || 'no readback'}`);
     const f32 = (s) => { const b = Buffer.from(s, 'base64'); return new Float32Array(b.buffer, b.byteOffset, b.byteLength / 4); };
     return { ...r, radiance: f32(r.radiance), counters: f32(r.counters), preview: f32(r.preview),
+      shape: r.shape ? f32(r.shape) : null, detail: r.detail ? f32(r.detail) : null, frames: r.frames ? r.frames.map(f32) : null,
       errors: [...r.errors, ...consoleErrors.filter((e) => !/GPUAdapter|powerPreference/.test(e))] };
   }
   return {

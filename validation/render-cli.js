@@ -44,7 +44,8 @@ export async function main(argv) {
   const { openLab } = await import('./harness.js');
   const lab = await openLab();
   try {
-    const { config, grid, gridBytes } = fixture;
+    const { config, gridBytes } = fixture;
+    const grid = fixture.grid ?? fixture.weatherMap;
     const t0 = Date.now();
     const r = await lab.render(config, grid, { timingFrames: args.timingFrames });
     if (r.errors.length) { console.error('render: WebGPU errors:\n  ' + r.errors.join('\n  ')); return 1; }

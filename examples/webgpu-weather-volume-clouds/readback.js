@@ -12,11 +12,12 @@ export function halfToFloat(h) {
 export const gpuDone = (renderer) => renderer.backend.device.queue.onSubmittedWorkDone();
 
 /**
+ * @param {number} [z] slice of a 3D texture
  * @returns {Promise<Float32Array>} w·h·channels values, row 0 = top row of the texture.
  */
-export async function readTexture(renderer, tex, w, h) {
+export async function readTexture(renderer, tex, w, h, z = 0) {
   await gpuDone(renderer);
-  const raw = await renderer.readRenderTargetPixelsAsync({ textures: [tex] }, 0, 0, w, h, 0, 0);
+  const raw = await renderer.readRenderTargetPixelsAsync({ textures: [tex] }, 0, 0, w, h, 0, z);
   const ch = tex.format === RedFormat ? 1 : tex.format === RGFormat ? 2 : 4;
   const rowElems = (Math.ceil((w * ch * raw.BYTES_PER_ELEMENT) / 256) * 256) / raw.BYTES_PER_ELEMENT;
   const out = new Float32Array(w * h * ch);
@@ -49,5 +50,12 @@ export function toBase64(typed) {
 export function fromBase64(b64) {
   const s = atob(b64), out = new Uint8Array(s.length);
   for (let i = 0; i < s.length; i++) out[i] = s.charCodeAt(i);
+  return out;
+}
+
+/** Read a whole n×n×n single-channel 3D texture, slice by slice (x fastest, then y, then z). */
+export async function readVolume(renderer, tex, n) {
+  const out = new Float32Array(n * n * n);
+  for (let z = 0; z < n; z++) out.set(await readTexture(renderer, tex, n, n, z), z * n * n);
   return out;
 }

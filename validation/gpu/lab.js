@@ -2,8 +2,8 @@
 // normalized config through the library's CloudFrame and returns readbacks as base64 floats.
 import { Scene, Color, LinearSRGBColorSpace, RenderTarget, FloatType, REVISION } from 'three/webgpu';
 import { createCloudRenderer } from '../../examples/webgpu-weather-volume-clouds/capability.js';
-import { CloudFrame } from '../../examples/webgpu-weather-volume-clouds/frame.js';
-import { readTexture, scopedErrors, gpuDone, toBase64, fromBase64 } from '../../examples/webgpu-weather-volume-clouds/readback.js';
+import { CloudFrame, noiseCacheFor } from '../../examples/webgpu-weather-volume-clouds/frame.js';
+import { readTexture, readVolume, scopedErrors, gpuDone, toBase64, fromBase64 } from '../../examples/webgpu-weather-volume-clouds/readback.js';
 
 const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
 
@@ -26,8 +26,9 @@ export function createLab() {
     },
     /**
      * @param {object} config normalized config
-     * @param {string|null} gridB64 base64 little-endian float32 grid
-     * @param {{ timingFrames?: number }} opts
+     * @param {string|null} gridB64 base64 little-endian float32 grid, or rgba32float weather map (kind 'weather')
+     * @param {{ timingFrames?: number, readNoise?: boolean, frames?: number[] }} opts
+     *   frames: render these frame indices (blue-noise offset) and return each radiance readback
      */
     async render(config, gridB64, opts = {}) {
       await init();
@@ -37,8 +38,10 @@ export function createLab() {
       const scene = new Scene();
       const [r, g, b] = config.background;
       scene.background = new Color().setRGB(r, g, b, LinearSRGBColorSpace);
-      const densityData = gridB64 ? new Float32Array(fromBase64(gridB64).buffer) : null;
-      const frame = new CloudFrame(renderer, config, { scene, densityData });
+      const data = gridB64 ? new Float32Array(fromBase64(gridB64).buffer) : null;
+      const weather = config.medium.density.kind === 'weather';
+      const generationsBefore = noiseCacheFor(renderer).generations;
+      const frame = new CloudFrame(renderer, config, { scene, densityData: weather ? null : data, weatherMapData: weather ? data : null });
       const outTarget = new RenderTarget(width, height, { type: FloatType, depthBuffer: false });
       const result = { width, height };
       const { errors } = await scopedErrors(renderer, async () => {
@@ -50,6 +53,21 @@ export function createLab() {
         const pre = await readTexture(renderer, outTarget.texture, width, height);
         result.radiance = toBase64(rad); result.counters = toBase64(cnt); result.preview = toBase64(pre);
         result.dispatches = frame.march.dispatches;
+        result.noiseGenerations = noiseCacheFor(renderer).generations - generationsBefore;
+        if (weather && opts.readNoise) {
+          const { shape, detail } = config.medium.density.noise;
+          result.shape = toBase64(await readVolume(renderer, frame.textures.shape, shape.size));
+          result.detail = toBase64(await readVolume(renderer, frame.textures.detail, detail.size));
+        }
+        if (opts.frames) {
+          result.frames = [];
+          for (const f of opts.frames) {
+            frame.march.uniforms.frameIndex.value = f;
+            await nextFrame();
+            renderer.compute(frame.march.marchKernel);
+            result.frames.push(toBase64(await readTexture(renderer, frame.march.radianceTarget, width, height)));
+          }
+        }
         // Timings: GPU timestamps of the march dispatch alone, repeated frames (relative work on SwiftShader).
         const n = opts.timingFrames ?? 0, samples = [];
         for (let k = 0; k < n; k++) {
