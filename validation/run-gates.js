@@ -5,8 +5,10 @@ import { join } from 'node:path';
 import { openLab, launchChromium, findChromium, ChromiumMissingError, REPO_ROOT } from './harness.js';
 import { writePng } from './png.js';
 import * as lesson01 from './gates/lesson-01.js';
+import * as lesson02 from './gates/lesson-02.js';
+import * as lesson03 from './gates/lesson-03.js';
 
-const LESSONS = [lesson01];
+const LESSONS = [lesson01, lesson02, lesson03];
 const EVIDENCE = join(REPO_ROOT, 'validation', 'evidence');
 const log = (s) => console.log(s);
 
@@ -27,13 +29,14 @@ async function main() {
       if (only.length && !only.includes(lesson.LESSON)) continue;
       log(`lesson ${lesson.LESSON}`);
       const t = Date.now();
-      const { gates, bundles, tables, images } = await lesson.runGates({ lab, log });
+      const { gates, bundles = [], tables = [], images = [], extraFiles = [] } = await lesson.runGates({ lab, log });
       for (const g of gates) {
         const v = Number.isInteger(g.value) ? g.value : g.value.toExponential(3);
         log(`  ${g.pass ? 'PASS' : 'FAIL'}  ${g.id}  ${g.metric} = ${v} (threshold ${g.threshold})${g.note ? '  — ' + g.note : ''}`);
         if (g.pass) passed++; else failed++;
       }
       for (const { id, bundle } of bundles) writeFileSync(join(EVIDENCE, 'bundles', `${id}.json`), JSON.stringify(bundle, null, 1) + '\n');
+      for (const f of extraFiles) writeFileSync(join(EVIDENCE, f.name), JSON.stringify(f.json, null, 1) + '\n');
       for (const im of images) writePng(join(EVIDENCE, im.name), im.rgba, im.width, im.height, im.scale);
       const evidence = { lesson: lesson.LESSON, generatedAt: new Date().toISOString(), command: 'npm run test:gates',
         adapter: { vendor: lab.adapter.vendor, architecture: lab.adapter.architecture, description: lab.adapter.description, revision: lab.adapter.revision },

@@ -8,6 +8,7 @@ import { cameraBasis, rayDirection, stratifiedOffsets } from '../../examples/web
 import { evaluatePhase } from '../../examples/webgpu-weather-volume-clouds/medium/phase.js';
 import { weatherDensitySampler } from './weather.js';
 import { shellSegments, sunExitDistance, stepCounts } from './intervals.js';
+import { marchedBands, scatteringOctaves, powderWeight } from '../../examples/webgpu-weather-volume-clouds/medium/shell.js';
 
 /**
  * Slab intersection of a ray with an axis-aligned box.
@@ -79,7 +80,10 @@ export function integrateRay(model, o, d, tMin, tMax, xi = 0.5) {
   if (!segments.length) return { L, T, fetches };
   const counts = stepCounts(segments, N);
   const cosTheta = d[0] * sunDir[0] + d[1] * sunDir[1] + d[2] * sunDir[2];
-  const p = evaluatePhase(phase, cosTheta);
+  // Octave i (multiple-scattering approximation; one octave = single scattering): scattering ×b^i,
+  // sun optical depth ×a^i, phase g ×c^i. Powder: source ×= mix(1, 1 − e^{−2τ☉}, weight).
+  const octaves = model.octaves ?? [[1, 1, 1]], powder = model.powder ?? 0;
+  const ph = octaves.map(([, , c]) => evaluatePhase(scalePhase(phase, c), cosTheta));
   const x = [0, 0, 0], y = [0, 0, 0];
   segments.forEach(([t0, t1], k) => {
     const n = counts[k], ds = (t1 - t0) / n;
@@ -89,24 +93,35 @@ export function integrateRay(model, o, d, tMin, tMax, xi = 0.5) {
       const r = rho(x); fetches++;
       if (r <= 0) continue;
       const tl = model.sunExit(x);
-      let Tsun = 0;
+      let source = 0;
       if (tl >= 0) {
-        const dl = tl / M;
         let tauSun = 0;
-        for (let j = 0; j < M; j++) {
-          const s = (j + 0.5) * dl;
-          y[0] = x[0] + sunDir[0] * s; y[1] = x[1] + sunDir[1] * s; y[2] = x[2] + sunDir[2] * s;
-          tauSun += rho(y) * dl; fetches++;
+        if (tl > 0) {
+          const dl = tl / M;
+          for (let j = 0; j < M; j++) {
+            const s = (j + 0.5) * dl;
+            y[0] = x[0] + sunDir[0] * s; y[1] = x[1] + sunDir[1] * s; y[2] = x[2] + sunDir[2] * s;
+            tauSun += rho(y) * dl; fetches++;
+          }
+          tauSun *= betaT;
         }
-        Tsun = Math.exp(-betaT * tauSun);
+        for (let o = 0; o < octaves.length; o++) source += ph[o] * octaves[o][1] * Math.exp(-octaves[o][0] * tauSun);
+        if (powder) source *= 1 - powder + powder * -Math.expm1(-2 * tauSun);
       }
       const sigmaT = r * betaT;
       const w = T * ds * oneMinusExpOverX(sigmaT * ds);
-      for (let c = 0; c < 3; c++) L[c] += w * r * betaS[c] * p * E[c] * Tsun;
+      for (let c = 0; c < 3; c++) L[c] += w * r * betaS[c] * E[c] * source;
       T *= Math.exp(-sigmaT * ds);
     }
   });
   return { L, T, fetches };
+}
+
+/** The phase config with its asymmetry scaled by c (octave i of the multiple-scattering approximation). */
+function scalePhase(phase, c) {
+  if (c === 1) return phase;
+  if (phase.kind === 'dualLobe') return { ...phase, g1: phase.g1 * c, g2: phase.g2 * c };
+  return { ...phase, g: phase.g * c };
 }
 
 /** Scalar extinction coefficient at ρ = 1; the kernel requires grey extinction (validated). */
@@ -122,12 +137,13 @@ export const greyExtinction = (medium) => medium.betaS[0] + medium.betaA[0];
 export function opticalModel(config, data, steps) {
   const m = config.medium, dens = m.density, sunDir = config.sun.directionToSun;
   const base = { betaS: m.betaS, betaT: greyExtinction(m), sunDir, E: config.sun.irradiance, phase: m.phase,
-    primarySteps: steps.primarySteps, lightSteps: steps.lightSteps };
+    primarySteps: steps.primarySteps, lightSteps: steps.lightSteps,
+    octaves: scatteringOctaves(config.lighting), powder: powderWeight(config.lighting) };
   if (dens.kind === 'weather') {
-    const cap = config.march.maxLightDistance;
+    const cap = config.march?.maxLightDistance ?? 20000, bands = marchedBands(dens, config.march ?? {});
     return { ...base, rho: weatherDensitySampler(dens, data),
-      segments: (o, d, a, b) => shellSegments(dens.shell, dens.bands, o, d, a, b),
-      sunExit: (x) => sunExitDistance(dens.shell, dens.bands, x, sunDir, cap) };
+      segments: (o, d, a, b) => shellSegments(dens.shell, bands, o, d, a, b),
+      sunExit: (x) => sunExitDistance(dens.shell, bands, x, sunDir, cap) };
   }
   const bmin = dens.boundsMin, bmax = dens.boundsMax;
   return { ...base, rho: densitySampler(dens, data),

@@ -23,7 +23,8 @@ import {
 import { cameraBasis } from '../camera-model.js';
 import { phaseLobes } from '../medium/phase.js';
 import { phaseDualLobeNode, phaseCornetteShanksNode } from '../medium/phaseNode.js';
-import { weatherDensityNode, weatherDensityUpperBound } from '../medium/weatherDensityNode.js';
+import { weatherDensityNode } from '../medium/weatherDensityNode.js';
+import { weatherDensityUpperBound, scatteringOctaves, powderWeight, marchedBands } from '../medium/shell.js';
 import { primarySegments, sunExitNode } from './intervals.js';
 
 const GOLDEN = 0.6180339887498949;
@@ -63,13 +64,6 @@ export function createBlueNoiseTexture(values, size) {
 /** (1 − e^{−x})/x, by series below 1e-3 where float32 1 − e^{−x} loses its digits. */
 const oneMinusExpOverX = (x) =>
   select(x.lessThan(1e-3), float(1).sub(x.mul(0.5)).add(x.mul(x).div(6)), float(1).sub(exp(x.negate())).div(x));
-
-/** Octaves of the multiple-scattering approximation (Wrenninge 2013): [extinction, scattering, phase g] scales. */
-function scatteringOctaves(lighting) {
-  const ms = lighting?.multipleScattering;
-  if (!ms?.enabled) return [[1, 1, 1]];
-  return Array.from({ length: ms.octaves }, (_, i) => [ms.a ** i, ms.b ** i, ms.c ** i]);
-}
 
 export class CloudMarchNode extends TempNode {
   static get type() { return 'CloudMarchNode'; }
@@ -147,13 +141,16 @@ export class CloudMarchNode extends TempNode {
 
   _buildKernel() {
     const W = this.width, H = this.height, u = this.uniforms, config = this.config;
-    const dens = config.medium.density, march = config.march;
+    const march = config.march;
+    // The kernel marches the bands the skipping policy allows (all merged bands, or one spanning band).
+    const dens = config.medium.density.kind === 'weather'
+      ? { ...config.medium.density, bands: marchedBands(config.medium.density, march) } : config.medium.density;
     const density = this._densityFn();
     const sceneDepth = this.sceneDepth;
     const adaptive = !!march.adaptive, earlyExit = !!march.earlyExit;
     const blueNoise = march.offset === 'blueNoise' ? this.textures.blueNoise : null;
     const octaves = scatteringOctaves(config.lighting);
-    const powder = config.lighting?.powder?.enabled ? Math.min(1, config.lighting.powder.strength) : 0;
+    const powder = powderWeight(config.lighting);
     const cornette = config.medium.phase.kind === 'cornetteShanks';
     const rhoMax = dens.kind === 'weather' ? weatherDensityUpperBound(dens) : dens.kind === 'box' ? dens.value : 1;
     const maxBetaS = Math.max(...config.medium.betaS), maxE = Math.max(...config.sun.irradiance);

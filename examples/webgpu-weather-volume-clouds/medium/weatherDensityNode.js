@@ -12,8 +12,6 @@ import { float, vec2, vec3, texture, texture3D, smoothstep, saturate, mix, max, 
 /** Names of the two horizontal axes and the up axis for a slab shell. */
 export const axesFor = (shell) => (shell.kind === 'slab' && shell.up === 'y' ? { up: 'y', h: ['x', 'z'] } : { up: 'z', h: ['x', 'y'] });
 
-/** Largest density any layer can reach (ignores shape and erosion, which only lower it). */
-export const weatherDensityUpperBound = (density) => Math.max(...density.layers.map((l) => l.densityScale * (1 + l.precipitation)));
 
 /**
  * @param {object} density normalized weather density (config.medium.density)
