@@ -31,7 +31,7 @@ export function gitInfo() {
 
 const PKG = JSON.parse(readFileSync(new URL('../package.json', import.meta.url), 'utf8'));
 
-const BYTES_PER_TEXEL = { rgba16float: 8, r32float: 4, rgba32float: 16, rgba8unorm: 4 };
+const BYTES_PER_TEXEL = { rgba16float: 8, r32float: 4, rg32float: 8, rgba32float: 16, rgba8unorm: 4 };
 
 /** A readback target's entry: format, size, content hash and value statistics. */
 export function targetEntry(name, format, width, height, values) {
@@ -46,9 +46,9 @@ export function targetEntry(name, format, width, height, values) {
 export function derivedBytes(config) {
   const { width: w, height: h } = config.camera, px = w * h;
   const bytes = {
-    cloudRadianceTarget: px * BYTES_PER_TEXEL.rgba16float, cloudCounterTarget: px * BYTES_PER_TEXEL.r32float,
+    cloudRadianceTarget: px * BYTES_PER_TEXEL.rgba16float, cloudCounterTarget: px * BYTES_PER_TEXEL.rg32float,
     hostColorTarget: px * BYTES_PER_TEXEL.rgba16float, hostDepthTarget: px * 4,
-    marchWrittenPerDispatch: px * (BYTES_PER_TEXEL.rgba16float + BYTES_PER_TEXEL.r32float),
+    marchWrittenPerDispatch: px * (BYTES_PER_TEXEL.rgba16float + BYTES_PER_TEXEL.rg32float),
     marchDepthReadPerDispatch: px * 4,
   };
   if (config.medium.density.kind === 'grid') bytes.densityVolume = config.medium.density.dims.reduce((a, b) => a * b, 1) * BYTES_PER_TEXEL.r32float;
@@ -78,11 +78,12 @@ export function makeBundle({ fixtureId, config, gridBytes = null, adapter, rende
       lightSteps: config.march.lightSteps, subpixel: config.march.subpixel, resolutionScale: 1 },
     targets: [
       targetEntry('cloudRadiance', 'rgba16float', width, height, render.radiance),
-      targetEntry('cloudCounters', 'r32float', width, height, render.counters),
+      targetEntry('cloudCounters.r (density fetches)', 'rg32float', width, height, render.counters),
       targetEntry('composite', 'rgba32float', width, height, render.preview),
     ],
     gates,
-    counters: { densityFetchesPerPixel: fetchSum / counters.length },
+    counters: { densityFetchesPerPixel: fetchSum / counters.length,
+      ...(render.probes ? { occupancyProbesPerPixel: render.probes.reduce((a, b) => a + b, 0) / render.probes.length } : {}) },
     derived: { bytes: derivedBytes(config) },
     numberClasses: DEFAULT_NUMBER_CLASSES,
   };

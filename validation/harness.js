@@ -74,12 +74,19 @@ export async function openLab({ browser = null } = {}) {
     const r = await page.evaluate(([c, g, o]) => window.cloudLab.render(c, g, o), [config, b64, opts]);
     if (!r.radiance) throw new Error(`GPU render failed: ${[...r.errors, ...consoleErrors].join(' | ') || 'no readback'}`);
     const f32 = (s) => { const b = Buffer.from(s, 'base64'); return new Float32Array(b.buffer, b.byteOffset, b.byteLength / 4); };
-    return { ...r, radiance: f32(r.radiance), counters: f32(r.counters), preview: f32(r.preview),
+    return { ...r, radiance: f32(r.radiance), counters: f32(r.counters), probes: f32(r.probes), preview: f32(r.preview),
       shape: r.shape ? f32(r.shape) : null, detail: r.detail ? f32(r.detail) : null, frames: r.frames ? r.frames.map(f32) : null,
       errors: [...r.errors, ...consoleErrors.filter((e) => !/GPUAdapter|powerPreference/.test(e))] };
   }
+  /** Paired GPU timestamps of several configs' march kernels, dispatched round-robin. */
+  async function timePaired(configs, grid = null, frames = 7) {
+    const b64 = grid ? Buffer.from(grid.buffer, grid.byteOffset, grid.byteLength).toString('base64') : null;
+    const r = await page.evaluate(([c, g, f]) => window.cloudLab.timePaired(c, g, f), [configs, b64, frames]);
+    if (r.errors.length) throw new Error('GPU timing failed: ' + r.errors.join(' | '));
+    return r.samplesMs;
+  }
   return {
-    browser, serverInfo, page, adapter, render,
+    browser, serverInfo, page, adapter, render, timePaired,
     async close() { await page.close(); await serverInfo.close(); if (ownBrowser) await browser.close(); },
   };
 }

@@ -7,8 +7,9 @@ import { writePng } from './png.js';
 import * as lesson01 from './gates/lesson-01.js';
 import * as lesson02 from './gates/lesson-02.js';
 import * as lesson03 from './gates/lesson-03.js';
+import * as lesson04 from './gates/lesson-04.js';
 
-const LESSONS = [lesson01, lesson02, lesson03];
+const LESSONS = [lesson01, lesson02, lesson03, lesson04];
 const EVIDENCE = join(REPO_ROOT, 'validation', 'evidence');
 const log = (s) => console.log(s);
 
@@ -37,7 +38,7 @@ async function main() {
       }
       for (const { id, bundle } of bundles) writeFileSync(join(EVIDENCE, 'bundles', `${id}.json`), JSON.stringify(bundle, null, 1) + '\n');
       for (const f of extraFiles) writeFileSync(join(EVIDENCE, f.name), JSON.stringify(f.json, null, 1) + '\n');
-      for (const im of images) writePng(join(EVIDENCE, im.name), im.rgba, im.width, im.height, im.scale);
+      for (const im of images) if (!im.existing) writePng(join(EVIDENCE, im.name), im.rgba, im.width, im.height, im.scale);
       const evidence = { lesson: lesson.LESSON, generatedAt: new Date().toISOString(), command: 'npm run test:gates',
         adapter: { vendor: lab.adapter.vendor, architecture: lab.adapter.architecture, description: lab.adapter.description, revision: lab.adapter.revision },
         durationS: +((Date.now() - t) / 1000).toFixed(1), gates, tables,

@@ -76,11 +76,18 @@ export class CloudFrame {
     renderer.toneMappingExposure = config.output.exposure;
   }
 
+  /** Step 1 alone: the host scene into hostTarget (colour + depth the march reads). */
+  renderHost() {
+    const r = this.renderer, previous = r.getRenderTarget();
+    r.setRenderTarget(this.hostTarget);
+    r.render(this.scene, this.camera);
+    r.setRenderTarget(previous);
+  }
+
   /** Render the host scene, march the clouds and composite into `target` (null = canvas). */
   render(target = null) {
     const r = this.renderer;
-    r.setRenderTarget(this.hostTarget);
-    r.render(this.scene, this.camera);
+    this.renderHost();
     r.setRenderTarget(target);
     this.pipeline.render();
     r.setRenderTarget(null);

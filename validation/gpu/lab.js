@@ -25,6 +25,33 @@ export function createLab() {
         description: info.description ?? '', features: [...renderer.backend.device.features].sort(), revision: REVISION };
     },
     /**
+     * Paired timings: build every config's frame, then dispatch their march kernels round-robin,
+     * `frames` rounds, reading the GPU timestamp of each dispatch (so drift hits all variants alike).
+     * @returns {Promise<{ samplesMs: number[][], errors: string[] }>}
+     */
+    async timePaired(configs, gridB64, frames = 7) {
+      await init();
+      uncaptured.length = 0;
+      const data = gridB64 ? new Float32Array(fromBase64(gridB64).buffer) : null;
+      const samplesMs = configs.map(() => []);
+      const { errors } = await scopedErrors(renderer, async () => {
+        const built = configs.map((config) => {
+          const weather = config.medium.density.kind === 'weather';
+          renderer.setSize(config.camera.width, config.camera.height, false);
+          return new CloudFrame(renderer, config, { scene: new Scene(), densityData: weather ? null : data, weatherMapData: weather ? data : null });
+        });
+        for (const f of built) { await nextFrame(); f.renderHost(); renderer.compute(f.march.marchKernel); await gpuDone(renderer); }   // warm-up: compile, host depth
+        for (let k = 0; k < frames; k++) for (let i = 0; i < built.length; i++) {
+          await nextFrame();
+          renderer.compute(built[i].march.marchKernel);
+          await gpuDone(renderer);
+          samplesMs[i].push(await renderer.resolveTimestampsAsync('compute'));
+        }
+        for (const f of built) f.dispose();
+      });
+      return { samplesMs, errors: [...errors, ...uncaptured] };
+    },
+    /**
      * @param {object} config normalized config
      * @param {string|null} gridB64 base64 little-endian float32 grid, or rgba32float weather map (kind 'weather')
      * @param {{ timingFrames?: number, readNoise?: boolean, frames?: number[] }} opts
@@ -51,7 +78,9 @@ export function createLab() {
         const rad = await readTexture(renderer, frame.march.radianceTarget, width, height);
         const cnt = await readTexture(renderer, frame.march.counterTarget, width, height);
         const pre = await readTexture(renderer, outTarget.texture, width, height);
-        result.radiance = toBase64(rad); result.counters = toBase64(cnt); result.preview = toBase64(pre);
+        const fetchesPx = new Float32Array(width * height), probesPx = new Float32Array(width * height);
+        for (let i = 0; i < width * height; i++) { fetchesPx[i] = cnt[2 * i]; probesPx[i] = cnt[2 * i + 1]; }
+        result.radiance = toBase64(rad); result.counters = toBase64(fetchesPx); result.probes = toBase64(probesPx); result.preview = toBase64(pre);
         result.dispatches = frame.march.dispatches;
         result.noiseGenerations = noiseCacheFor(renderer).generations - generationsBefore;
         if (weather && opts.readNoise) {

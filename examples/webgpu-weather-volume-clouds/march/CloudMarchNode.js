@@ -14,7 +14,7 @@
 // Reference quality: single scattering, fixed steps, no approximations.
 import {
   TempNode, NodeUpdateType, StorageTexture, Data3DTexture, DataTexture, Vector3, RedFormat, RGBAFormat, FloatType,
-  HalfFloatType, LinearFilter, NearestFilter, ClampToEdgeWrapping, RepeatWrapping,
+  HalfFloatType, RGFormat, LinearFilter, NearestFilter, ClampToEdgeWrapping, RepeatWrapping,
 } from 'three/webgpu';
 import {
   Fn, uniform, instanceIndex, textureStore, texture3D, textureLoad, texture, screenUV, vec3, vec4, float, int,
@@ -86,9 +86,10 @@ export class CloudMarchNode extends TempNode {
     this.radianceTarget = new StorageTexture(width, height);
     Object.assign(this.radianceTarget, { format: RGBAFormat, type: HalfFloatType, minFilter: NearestFilter,
       magFilter: NearestFilter, generateMipmaps: false, mipmapsAutoUpdate: false, name: 'cloudRadiance' });
-    /** r = density-field evaluations for this pixel (all sub-pixel rays, light steps included). */
+    /** r = density-field evaluations for this pixel (all sub-pixel rays, light steps included);
+     *  g = occupancy-bound probes of the adaptive march (weather-map lookups, counted apart). */
     this.counterTarget = new StorageTexture(width, height);
-    Object.assign(this.counterTarget, { format: RedFormat, type: FloatType, minFilter: NearestFilter,
+    Object.assign(this.counterTarget, { format: RGFormat, type: FloatType, minFilter: NearestFilter,
       magFilter: NearestFilter, generateMipmaps: false, mipmapsAutoUpdate: false, name: 'cloudCounters' });
 
     this.uniforms = {
@@ -129,14 +130,17 @@ export class CloudMarchNode extends TempNode {
     return this;
   }
 
-  _densityFn() {
+  /** { sample(p) → ρ, occupancy(p) → a smooth upper bound of ρ used to decide step growth }. */
+  _densityFns() {
     const dens = this.config.medium.density, u = this.uniforms;
     if (dens.kind === 'grid') {
       const bmin = vec3(...dens.boundsMin), size = vec3(...dens.boundsMax.map((v, i) => v - dens.boundsMin[i]));
-      return (p) => texture3D(this.textures.density, p.sub(bmin).div(size)).level(0).r;
+      const sample = (p) => texture3D(this.textures.density, p.sub(bmin).div(size)).level(0).r;
+      return { sample, occupancy: sample };
     }
-    if (dens.kind === 'box') return () => u.boxValue;
-    return weatherDensityNode(dens, this.textures, u).sample;
+    if (dens.kind === 'box') return { sample: () => u.boxValue, occupancy: () => u.boxValue };
+    const w = weatherDensityNode(dens, this.textures, u);
+    return { sample: w.sample, occupancy: w.upperBound };
   }
 
   _buildKernel() {
@@ -145,7 +149,7 @@ export class CloudMarchNode extends TempNode {
     // The kernel marches the bands the skipping policy allows (all merged bands, or one spanning band).
     const dens = config.medium.density.kind === 'weather'
       ? { ...config.medium.density, bands: marchedBands(config.medium.density, march) } : config.medium.density;
-    const density = this._densityFn();
+    const { sample: density, occupancy } = this._densityFns();
     const sceneDepth = this.sceneDepth;
     const adaptive = !!march.adaptive, earlyExit = !!march.earlyExit;
     const blueNoise = march.offset === 'blueNoise' ? this.textures.blueNoise : null;
@@ -171,7 +175,7 @@ export class CloudMarchNode extends TempNode {
       const xi = blueNoise
         ? fract(textureLoad(blueNoise, ivec2(int(x.mod(blueNoise.image.width)), int(y.mod(blueNoise.image.height)))).r.add(u.frameIndex.mul(GOLDEN))).toVar()
         : float(0.5);
-      const L = vec3(0).toVar(), Tsum = float(0).toVar(), fetches = float(0).toVar();
+      const L = vec3(0).toVar(), Tsum = float(0).toVar(), fetches = float(0).toVar(), probes = float(0).toVar();
       const n = u.subpixel, nf = float(n);
       Loop({ start: int(0), end: n.mul(n), type: 'int' }, ({ i: k }) => {
         const sx = float(k.mod(n)).add(0.5).div(nf), sy = float(k.div(n)).add(0.5).div(nf);
@@ -243,21 +247,27 @@ export class CloudMarchNode extends TempNode {
                   If(done.equal(1), () => { Break(); });
                 });
               } else {
-                // Steps double (to ≤ maxStepStretch·h0) after samples with ρ ≤ emptyDensity; a stretched
-                // step that lands on ρ > emptyDensity is thrown away and retaken at h0.
+                // Steps double (to ≤ maxStepStretch·h0) while the occupancy bound (weather coverage ×
+                // profile, which shape and erosion only lower) is ≤ emptyDensity; a stretched step whose
+                // sample sees a larger bound is thrown away and retaken at h0.
                 const t = s.t0.toVar(), stretch = float(1).toVar();
                 Loop({ start: int(0), end: int(count).mul(2).add(2), type: 'int' }, () => {
                   If(t.greaterThanEqual(s.t1.sub(h0.mul(1e-3))), () => { Break(); });
                   const h = min(h0.mul(stretch), s.t1.sub(t)).toVar();
-                  const pos = u.origin.add(dir.mul(t.add(xi.mul(h))));
-                  const rhoProbe = float(density(pos)).toVar();
-                  If(stretch.greaterThan(1).and(rhoProbe.greaterThan(u.emptyDensity)), () => {
-                    fetches.addAssign(1);
-                    stretch.assign(1);
-                  }).Else(() => {
-                    step(pos, h);
+                  const pos = u.origin.add(dir.mul(t.add(xi.mul(h)))).toVar();
+                  const grow = float(0).toVar(), reject = float(0).toVar();
+                  If(stretch.greaterThan(1), () => {
+                    probes.addAssign(1);
+                    If(float(occupancy(pos)).greaterThan(u.emptyDensity), () => { reject.assign(1); stretch.assign(1); }).Else(() => { grow.assign(1); });
+                  });
+                  If(reject.equal(0), () => {
+                    const rho = step(pos, h);
                     t.addAssign(h);
-                    stretch.assign(select(rhoProbe.lessThanEqual(u.emptyDensity), min(stretch.mul(2), u.maxStepStretch), float(1)));
+                    If(grow.equal(0).and(rho.lessThanEqual(u.emptyDensity)), () => {
+                      probes.addAssign(1);
+                      grow.assign(select(float(occupancy(pos)).lessThanEqual(u.emptyDensity), float(1), float(0)));
+                    });
+                    stretch.assign(select(grow.equal(1), min(stretch.mul(2), u.maxStepStretch), float(1)));
                     exitCheck(s.t1.sub(t).add(remaining));
                     If(done.equal(1), () => { Break(); });
                   });
@@ -271,7 +281,7 @@ export class CloudMarchNode extends TempNode {
       const inv = float(1).div(float(n.mul(n)));
       const coord = uvec2(x, y);
       textureStore(this.radianceTarget, coord, vec4(L.mul(inv), Tsum.mul(inv))).toWriteOnly();
-      textureStore(this.counterTarget, coord, vec4(fetches, 0, 0, 1)).toWriteOnly();
+      textureStore(this.counterTarget, coord, vec4(fetches, probes, 0, 1)).toWriteOnly();
     })().compute(W * H, [64]);
   }
 

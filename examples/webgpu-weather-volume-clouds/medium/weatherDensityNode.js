@@ -17,7 +17,9 @@ export const axesFor = (shell) => (shell.kind === 'slab' && shell.up === 'y' ? {
  * @param {object} density normalized weather density (config.medium.density)
  * @param {{ weatherMap: import('three/webgpu').Texture, shape: import('three/webgpu').Texture, detail: import('three/webgpu').Texture }} textures
  * @param {{ time: import('three/tsl').UniformNode }} uniforms
- * @returns {{ altitude: (p) => Node, sample: (p) => Node }}
+ * @returns {{ altitude: (p) => Node, sample: (p) => Node, upperBound: (p) => Node }}
+ *   upperBound: densityScale·(1 + precipitation)·c·P — the density with shape and erosion at their
+ *   maximum (they only lower it); smooth at weather-map scale, so it is the occupancy signal for adaptive steps
  */
 export function weatherDensityNode(density, textures, uniforms) {
   const shell = density.shell, ax = axesFor(shell);
@@ -51,5 +53,22 @@ export function weatherDensityNode(density, textures, uniforms) {
     }
     return rho;
   };
-  return { altitude, sample };
+  const upperBound = (p) => {
+    const h = altitude(p);
+    const ub = float(0).toVar();
+    for (const L of density.layers) {
+      const hn = h.sub(L.base).div(L.top - L.base);
+      If(hn.greaterThanEqual(0).and(hn.lessThanEqual(1)), () => {
+        const P = smoothstep(0, Math.max(L.profile.rampUp, 1e-4), hn)
+          .mul(float(1).sub(smoothstep(1 - Math.max(L.profile.rampDown, 1e-4), 1, hn)));
+        const wOffset = Ah.add(vec2(...L.motion.weather)).mul(t);
+        const uvW = horizontal(p).sub(vec2(...density.weatherMap.origin)).sub(wOffset).div(vec2(...density.weatherMap.extent));
+        const w = texture(textures.weatherMap, uvW).level(0)[L.channel].mul(L.coverage).max(0);
+        const c = select(w.greaterThan(0), pow(w, float(1).sub(hn.mul(0.7 * L.anvilBias))), float(0));
+        ub.assign(c.mul(P).mul(L.densityScale * (1 + L.precipitation)));
+      });
+    }
+    return ub;
+  };
+  return { altitude, sample, upperBound };
 }
