@@ -159,6 +159,8 @@ export class CloudMarchNode extends TempNode {
     const rhoMax = dens.kind === 'weather' ? weatherDensityUpperBound(dens) : dens.kind === 'box' ? dens.value : 1;
     const maxBetaS = Math.max(...config.medium.betaS), maxE = Math.max(...config.sun.irradiance);
     const lightCap = march.maxLightDistance ?? 20000;
+    const maxGrownStep = float(dens.kind === 'weather'
+      ? Math.min(dens.weatherMap.extent[0] / dens.weatherMap.size[0], dens.weatherMap.extent[1] / dens.weatherMap.size[1]) : 1e30);
 
     return Fn(() => {
       // The dispatch is rounded up to whole workgroups; surplus invocations must not store.
@@ -253,7 +255,9 @@ export class CloudMarchNode extends TempNode {
                 const t = s.t0.toVar(), stretch = float(1).toVar();
                 Loop({ start: int(0), end: int(count).mul(2).add(2), type: 'int' }, () => {
                   If(t.greaterThanEqual(s.t1.sub(h0.mul(1e-3))), () => { Break(); });
-                  const h = min(h0.mul(stretch), s.t1.sub(t)).toVar();
+                  // A grown step never exceeds one weather-map texel, so the bilinear occupancy bound
+                  // cannot step over a covered texel between two empty samples.
+                  const h = min(min(h0.mul(stretch), max(h0, maxGrownStep)), s.t1.sub(t)).toVar();
                   const pos = u.origin.add(dir.mul(t.add(xi.mul(h)))).toVar();
                   const grow = float(0).toVar(), reject = float(0).toVar();
                   If(stretch.greaterThan(1), () => {
