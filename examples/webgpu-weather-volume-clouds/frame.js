@@ -2,8 +2,9 @@
 //   1. host scene → hostTarget (linear HalfFloat colour + float32 depth)      owner: CloudFrame
 //   2. CloudMarchNode.updateBefore → compute march → cloudRadiance            owner: the march node
 //   3. RenderPipeline: scene·T + L → renderOutput() (tone map + sRGB, once)   owner: the pipeline
+import { readTexture } from './readback.js';
 import {
-  RenderTarget, DepthTexture, HalfFloatType, FloatType, RenderPipeline, PerspectiveCamera, Vector3,
+  Scene, Color, LinearSRGBColorSpace, RenderTarget, DepthTexture, HalfFloatType, FloatType, RenderPipeline, PerspectiveCamera, Vector3,
   NearestFilter, AgXToneMapping, ACESFilmicToneMapping, NeutralToneMapping, NoToneMapping, SRGBColorSpace,
 } from 'three/webgpu';
 import { texture, screenUV, renderOutput } from 'three/tsl';
@@ -93,7 +94,46 @@ export class CloudFrame {
     r.setRenderTarget(null);
   }
 
+  /** Re-run only the march for another frame index (the blue-noise offset); the host pass is unchanged. */
+  marchFrame(frameIndex) {
+    this.march.uniforms.frameIndex.value = frameIndex;
+    this.renderer.compute(this.march.marchKernel);
+  }
+
   dispose() {
     this.hostTarget.dispose(); this.march.dispose(); for (const t of this.ownedTextures) t.dispose(); this.pipeline.dispose();
   }
+}
+
+/**
+ * Render one config through a CloudFrame into a float target and read everything back:
+ * `radiance` (rgba: L.rgb, T), `preview` (the tone-mapped composite), `counters` (density fetches per
+ * pixel), `probes`, and `frames` (radiance for each extra frame index, when asked).
+ * @param {import('three/webgpu').WebGPURenderer} renderer
+ * @param {object} config normalized config
+ * @param {{ scene?: import('three/webgpu').Scene, densityData?: Float32Array, weatherMapData?: Float32Array,
+ *   frames?: number[], keep?: boolean }} [options] keep: return the live CloudFrame (caller disposes it)
+ */
+export async function renderAndRead(renderer, config, options = {}) {
+  const { width, height } = config.camera;
+  renderer.setSize(width, height, false);
+  const scene = options.scene ?? new Scene();
+  if (!options.scene) scene.background = new Color().setRGB(...config.background, LinearSRGBColorSpace);
+  const frame = new CloudFrame(renderer, config, { scene, densityData: options.densityData, weatherMapData: options.weatherMapData });
+  const out = new RenderTarget(width, height, { type: FloatType, depthBuffer: false });
+  await new Promise((r) => requestAnimationFrame(r));          // FRAME-update nodes run once per animation frame
+  frame.render(out);
+  const radiance = await readTexture(renderer, frame.march.radianceTarget, width, height);
+  const preview = await readTexture(renderer, out.texture, width, height);
+  const cnt = await readTexture(renderer, frame.march.counterTarget, width, height);
+  const counters = new Float32Array(width * height), probes = new Float32Array(width * height);
+  for (let i = 0; i < width * height; i++) { counters[i] = cnt[2 * i]; probes[i] = cnt[2 * i + 1]; }
+  const frames = [];
+  for (const f of options.frames ?? []) {
+    frame.marchFrame(f);
+    frames.push(await readTexture(renderer, frame.march.radianceTarget, width, height));
+  }
+  out.dispose();
+  if (!options.keep) frame.dispose();
+  return { width, height, radiance, preview, counters, probes, frames, frame: options.keep ? frame : null };
 }

@@ -2,18 +2,16 @@
 // through it, marched by the library's BeerLambertMarchNode and composited by its RenderPipeline.
 // The page checks itself: the GPU readback against the CPU float64 reference, including the
 // opaque-depth clip at the tower, and a homogeneous layer against its closed form.
-import { Scene, Color, Mesh, BoxGeometry, PlaneGeometry, MeshBasicMaterial, RenderTarget, FloatType, LinearSRGBColorSpace } from 'three/webgpu';
+import { Scene, Color, Mesh, BoxGeometry, PlaneGeometry, MeshBasicMaterial, LinearSRGBColorSpace } from 'three/webgpu';
 import { createCloudRenderer, CloudCapabilityError } from '../../examples/webgpu-weather-volume-clouds/capability.js';
 import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config.js';
-import { CloudFrame } from '../../examples/webgpu-weather-volume-clouds/frame.js';
-import { readTexture } from '../../examples/webgpu-weather-volume-clouds/readback.js';
+import { renderAndRead } from '../../examples/webgpu-weather-volume-clouds/frame.js';
+import { drawReadback } from '../../examples/webgpu-weather-volume-clouds/present.js';
 import { cameraBasis, rayDirection } from '../../examples/webgpu-weather-volume-clouds/camera-model.js';
 import { renderReference, rayBox } from '../../validation/reference/integrator.js';
 import { layerClosedFormImage } from '../../validation/reference/closed-forms.js';
 
 const TOWER = { min: [-400, -3400, 0], max: [400, -2600, 1437] };   // metres; crosses the slab base at 1000 m
-
-const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
 
 async function loadConfig(url) {
   const r = validateCloudConfig(await (await fetch(url)).json());
@@ -35,19 +33,6 @@ function hostScene(config, withTower) {
   return scene;
 }
 
-async function renderOnGpu(renderer, config, scene) {
-  const { width, height } = config.camera;
-  renderer.setSize(width, height, false);
-  const frame = new CloudFrame(renderer, config, { scene });
-  const out = new RenderTarget(width, height, { type: FloatType, depthBuffer: false });
-  await nextFrame();
-  frame.render(out);
-  const radiance = await readTexture(renderer, frame.march.radianceTarget, width, height);
-  const preview = await readTexture(renderer, out.texture, width, height);
-  frame.dispose(); out.dispose();
-  return { radiance, preview };
-}
-
 /** View depth of the opaque scene at each pixel centre (ground plane z = 0 and the tower). */
 function opaqueViewDepth(config) {
   const cam = config.camera, b = cameraBasis(cam);
@@ -66,18 +51,6 @@ function relRmse(gpu, ref, pick) {
   return Math.sqrt(num / den);
 }
 
-function draw(container, preview, width, height, caption) {
-  const fig = document.createElement('figure');
-  const canvas = document.createElement('canvas');
-  canvas.width = width; canvas.height = height;
-  canvas.style.cssText = `width:${width * 6}px;max-width:100%;image-rendering:pixelated`;
-  const img = new ImageData(width, height);
-  for (let i = 0; i < width * height * 4; i++) img.data[i] = i % 4 === 3 ? 255 : Math.round(255 * Math.min(1, Math.max(0, preview[i])));
-  canvas.getContext('2d').putImageData(img, 0, 0);
-  const cap = document.createElement('figcaption'); cap.textContent = caption;
-  fig.append(canvas, cap); container.append(fig);
-}
-
 export default async function run(container) {
   let renderer;
   try {
@@ -91,13 +64,12 @@ export default async function run(container) {
 
   // 1. The lesson scene: slab + ground + tower, GPU vs CPU reference with the same per-pixel depth.
   const config = await loadConfig(new URL('./scene.json', import.meta.url));
-  const gpu = await renderOnGpu(renderer, config, hostScene(config, true));
+  const gpu = await renderAndRead(renderer, config, { scene: hostScene(config, true) });
   const d = config.medium.density, thickness = d.boundsMax[2] - d.boundsMin[2];
   const tauVertical = d.value * (config.medium.betaS[0] + config.medium.betaA[0]) * thickness;   // Derived from the config
-  draw(container, gpu.preview, config.camera.width, config.camera.height,
+  drawReadback(container, gpu.preview, config.camera.width, config.camera.height,
     `GPU readback: a ${thickness} m homogeneous slab (vertical τ = ${tauVertical.toFixed(2)}) over a ground plane; the tower clips rays at its depth.`);
   const ref = renderReference(config, null, { ...config.march, opaqueViewDepth: opaqueViewDepth(config) });
-  if (globalThis.__debugLesson01) globalThis.__debugLesson01({ gpu, ref, config });
   const rmseL = relRmse(gpu.radiance, ref.radiance, (g, i) => g[4 * Math.floor(i / 3) + (i % 3)]);
   const rmseCov = relRmse(gpu.radiance, ref.transmittance.map((t) => 1 - t), (g, i) => 1 - g[4 * i + 3]);
   gates.push({ id: 'scene-radiance-vs-cpu', metric: 'relative RMSE of L (GPU vs CPU, tower depth clip included)', value: rmseL, threshold: 0.005, pass: rmseL <= 0.005 });
@@ -105,7 +77,7 @@ export default async function run(container) {
 
   // 2. The same slab seen from directly below without geometry: closed form per sub-pixel ray.
   const layer = await loadConfig(new URL('./layer-check.json', import.meta.url));
-  const g2 = await renderOnGpu(renderer, layer, hostScene(layer, false));
+  const g2 = await renderAndRead(renderer, layer, { scene: hostScene(layer, false) });
   const cf = layerClosedFormImage(layer, 'below');
   let maxRel = 0, maxDT = 0;
   for (let i = 0; i < cf.T.length; i++) {

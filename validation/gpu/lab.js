@@ -1,9 +1,9 @@
 // The browser side of the harness: one renderer, reused across fixtures. Each call renders a
 // normalized config through the library's CloudFrame and returns readbacks as base64 floats.
-import { Scene, Color, LinearSRGBColorSpace, RenderTarget, FloatType, REVISION } from 'three/webgpu';
+import { Scene, REVISION } from 'three/webgpu';
 import { createCloudRenderer } from '../../examples/webgpu-weather-volume-clouds/capability.js';
-import { CloudFrame, noiseCacheFor } from '../../examples/webgpu-weather-volume-clouds/frame.js';
-import { readTexture, readVolume, scopedErrors, gpuDone, toBase64, fromBase64 } from '../../examples/webgpu-weather-volume-clouds/readback.js';
+import { CloudFrame, noiseCacheFor, renderAndRead } from '../../examples/webgpu-weather-volume-clouds/frame.js';
+import { readVolume, scopedErrors, gpuDone, toBase64, fromBase64 } from '../../examples/webgpu-weather-volume-clouds/readback.js';
 
 const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
 
@@ -61,41 +61,23 @@ export function createLab() {
       await init();
       uncaptured.length = 0;
       const { width, height } = config.camera;
-      renderer.setSize(width, height, false);
-      const scene = new Scene();
-      const [r, g, b] = config.background;
-      scene.background = new Color().setRGB(r, g, b, LinearSRGBColorSpace);
       const data = gridB64 ? new Float32Array(fromBase64(gridB64).buffer) : null;
       const weather = config.medium.density.kind === 'weather';
       const generationsBefore = noiseCacheFor(renderer).generations;
-      const frame = new CloudFrame(renderer, config, { scene, densityData: weather ? null : data, weatherMapData: weather ? data : null });
-      const outTarget = new RenderTarget(width, height, { type: FloatType, depthBuffer: false });
       const result = { width, height };
       const { errors } = await scopedErrors(renderer, async () => {
-        await nextFrame();
-        frame.render(outTarget);
-        await gpuDone(renderer);
-        const rad = await readTexture(renderer, frame.march.radianceTarget, width, height);
-        const cnt = await readTexture(renderer, frame.march.counterTarget, width, height);
-        const pre = await readTexture(renderer, outTarget.texture, width, height);
-        const fetchesPx = new Float32Array(width * height), probesPx = new Float32Array(width * height);
-        for (let i = 0; i < width * height; i++) { fetchesPx[i] = cnt[2 * i]; probesPx[i] = cnt[2 * i + 1]; }
-        result.radiance = toBase64(rad); result.counters = toBase64(fetchesPx); result.probes = toBase64(probesPx); result.preview = toBase64(pre);
+        const r = await renderAndRead(renderer, config, { densityData: weather ? null : data, weatherMapData: weather ? data : null,
+          frames: opts.frames, keep: true });
+        const frame = r.frame;
+        result.radiance = toBase64(r.radiance); result.preview = toBase64(r.preview);
+        result.counters = toBase64(r.counters); result.probes = toBase64(r.probes);
+        if (opts.frames) result.frames = r.frames.map(toBase64);
         result.dispatches = frame.march.dispatches;
         result.noiseGenerations = noiseCacheFor(renderer).generations - generationsBefore;
         if (weather && opts.readNoise) {
           const { shape, detail } = config.medium.density.noise;
           result.shape = toBase64(await readVolume(renderer, frame.textures.shape, shape.size));
           result.detail = toBase64(await readVolume(renderer, frame.textures.detail, detail.size));
-        }
-        if (opts.frames) {
-          result.frames = [];
-          for (const f of opts.frames) {
-            frame.march.uniforms.frameIndex.value = f;
-            await nextFrame();
-            renderer.compute(frame.march.marchKernel);
-            result.frames.push(toBase64(await readTexture(renderer, frame.march.radianceTarget, width, height)));
-          }
         }
         // Timings: GPU timestamps of the march dispatch alone, repeated frames (relative work on SwiftShader).
         const n = opts.timingFrames ?? 0, samples = [];
@@ -106,9 +88,9 @@ export function createLab() {
           samples.push(await renderer.resolveTimestampsAsync('compute'));
         }
         if (n) result.timings = { method: 'webgpu timestamp-query (compute pass, march kernel only)', samplesMs: samples };
+        frame.dispose();
       });
       result.errors = [...errors, ...uncaptured];
-      frame.dispose(); outTarget.dispose();
       return result;
     },
   };

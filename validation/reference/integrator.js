@@ -158,7 +158,7 @@ export function opticalModel(config, data, steps) {
  * Render rows [rowStart, rowEnd) of the image. Each pixel averages subpixel² stratified rays.
  * opts.opaqueViewDepth(px, py), optional: view-space depth (m, along the camera forward axis) of the
  * opaque scene at the pixel centre, or Infinity; rays stop there.
- * opts.offset(px, py), optional: first-sample offset ξ ∈ [0, 1) of the pixel (default ½, midpoints).
+ * opts.firstSampleOffset(px, py), optional: first-sample offset ξ ∈ [0, 1) of the pixel (default ½, midpoints).
  * @returns {{ width, height, rowStart, rowEnd, radiance: Float64Array, transmittance: Float64Array, fetches: Float64Array }}
  *   radiance is rgb per pixel, row-major from the top-left, only the requested rows.
  */
@@ -180,7 +180,7 @@ export function renderReference(config, data, opts) {
     for (const [ox, oy] of offsets) {
       const d = rayDirection(basis, px + ox, py + oy, W, H);
       const cosF = d[0] * basis.forward[0] + d[1] * basis.forward[1] + d[2] * basis.forward[2];
-      const r = integrateRay(model, basis.origin, d, cam.near / cosF, Math.min(cam.far, depth) / cosF, opts.offset ? opts.offset(px, py) : 0.5);
+      const r = integrateRay(model, basis.origin, d, cam.near / cosF, Math.min(cam.far, depth) / cosF, opts.firstSampleOffset ? opts.firstSampleOffset(px, py) : 0.5);
       L[0] += r.L[0]; L[1] += r.L[1]; L[2] += r.L[2]; T += r.T; F += r.fetches;
     }
     const inv = 1 / offsets.length;

@@ -1,0 +1,46 @@
+// Lesson 04 live example: at 12 primary steps, a fixed midpoint offset bands; a blue-noise offset
+// averaged over 16 frames converges. Both are compared in the page with a converged CPU march.
+import { createCloudRenderer, CloudCapabilityError } from '../../examples/webgpu-weather-volume-clouds/capability.js';
+import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config.js';
+import { renderAndRead } from '../../examples/webgpu-weather-volume-clouds/frame.js';
+import { readVolume } from '../../examples/webgpu-weather-volume-clouds/readback.js';
+import { drawReadback, normalizedOrThrow } from '../../examples/webgpu-weather-volume-clouds/present.js';
+import { renderReference } from '../../validation/reference/integrator.js';
+import { makeWeatherMap, WEATHER_MAPS } from '../../validation/fixtures/weather-maps.js';
+
+const FRAMES = 16, STEPS = 12;
+
+function rmse(rgba, ref) {
+  let n = 0, d = 0;
+  for (let i = 0; i < ref.length; i++) { const g = rgba[4 * Math.floor(i / 3) + (i % 3)]; n += (g - ref[i]) ** 2; d += ref[i] ** 2; }
+  return Math.sqrt(n / d);
+}
+
+export default async function run(container) {
+  let renderer;
+  try { renderer = await createCloudRenderer(); } catch (e) {
+    if (e instanceof CloudCapabilityError) container.textContent = `This lesson needs WebGPU: ${e.message}`;
+    throw e;
+  }
+  renderer.setPixelRatio(1);
+  const raw = await (await fetch(new URL('../03-weather-density/live.json', import.meta.url))).json();
+  const recipe = WEATHER_MAPS['weather-two-layer.f32'];
+  const weatherMapData = makeWeatherMap(recipe.size, recipe.channels);
+  const cfg = (march) => normalizedOrThrow(validateCloudConfig, { ...raw, march: { ...raw.march, ...march } });
+  const fixed = cfg({ primarySteps: STEPS }), jitter = cfg({ primarySteps: STEPS, offset: 'blueNoise' });
+  const gF = await renderAndRead(renderer, fixed, { weatherMapData, keep: true });
+  const { shape, detail } = fixed.medium.density.noise;
+  const data = { weatherMap: weatherMapData, shape: await readVolume(renderer, gF.frame.textures.shape, shape.size),
+    detail: await readVolume(renderer, gF.frame.textures.detail, detail.size) };
+  gF.frame.dispose();
+  const gJ = await renderAndRead(renderer, jitter, { weatherMapData, frames: Array.from({ length: FRAMES }, (_, k) => k) });
+  const avg = new Float32Array(gJ.radiance.length);
+  for (const f of gJ.frames) for (let i = 0; i < f.length; i++) avg[i] += f[i] / FRAMES;
+  const converged = cfg({ primarySteps: 512 });
+  const ref = renderReference(converged, data, converged.march);
+  const eF = rmse(gF.radiance, ref.radiance), eJ = rmse(avg, ref.radiance);
+  drawReadback(container, gF.preview, fixed.camera.width, fixed.camera.height, `${STEPS} steps, fixed midpoint offset (relative RMSE ${eF.toFixed(4)})`);
+  drawReadback(container, gJ.preview, fixed.camera.width, fixed.camera.height, `${STEPS} steps, blue-noise offset, one frame`);
+  renderer.dispose();
+  return { gates: [{ id: 'jitter-average-beats-fixed', metric: `rel. RMSE vs converged, ${FRAMES}-frame blue-noise average ÷ fixed`, value: eJ / eF, threshold: 1, pass: eJ < eF }] };
+}
