@@ -40,7 +40,7 @@ export const OWNERSHIP = Object.freeze(
       resource: 'cloudCounterTarget',
       owner: 'CloudMarchNode',
       module: 'march/CloudMarchNode.js',
-      note: 'Per-pixel step/sample counters written by the primary march for cost readback.',
+      note: 'rg32float per pixel: r = density-field evaluations (light steps included), g = occupancy probes of the adaptive march.',
     },
     {
       resource: 'history',
@@ -60,6 +60,24 @@ export const OWNERSHIP = Object.freeze(
       module: 'frame.js',
       note: 'Opaque scene depth comes from the host render target owned by CloudFrame; the march only reads it.',
     },
+    {
+      resource: 'noiseVolumes',
+      owner: 'NoiseVolumeCache',
+      module: 'noise/noiseVolumes.js',
+      note: 'Shape and detail Storage3DTextures (r32float, repeat, linear, no mips), one cache per renderer; regenerated only when the recipe changes.',
+    },
+    {
+      resource: 'weatherMapTexture',
+      owner: 'CloudFrame',
+      module: 'frame.js',
+      note: 'rgba32float DataTexture, one layer per channel, repeat wrap, linear, no mips; created from config data and disposed with the frame.',
+    },
+    {
+      resource: 'blueNoiseTexture',
+      owner: 'CloudFrame',
+      module: 'frame.js',
+      note: 'r32float 64×64 void-and-cluster tile read with textureLoad (nearest, no mips); the per-frame offset is a uniform, not a new texture.',
+    },
   ].map((d) => Object.freeze(d)),
 );
 
@@ -72,6 +90,9 @@ export const REQUIRED_RESOURCES = Object.freeze([
   'history',
   'shadowProduct',
   'sceneDepth',
+  'noiseVolumes',
+  'weatherMapTexture',
+  'blueNoiseTexture',
 ]);
 
 /** @param {unknown} v */
