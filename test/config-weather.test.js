@@ -193,7 +193,7 @@ describe('weather density: good configs', () => {
     const r = validateCloudConfig(c);
     expect(r.errors).toEqual([]);
     const n = r.normalized;
-    expect(Object.keys(n)).toEqual(['camera', 'sun', 'medium', 'lighting', 'quality', 'march', 'output', 'background']);
+    expect(Object.keys(n)).toEqual(['camera', 'sun', 'medium', 'lighting', 'shadow', 'quality', 'march', 'output', 'background']);
     expect(n.medium.phase).toEqual({ kind: 'cornetteShanks', g: 0.8 });
     expect(n.lighting).toEqual({
       multipleScattering: { enabled: true, octaves: 4, a: 0.5, b: 0.6, c: 0.5 },
@@ -212,6 +212,7 @@ describe('weather density: good configs', () => {
       radianceBudget: 1e-4,
       emptySpaceSkipping: 'none',
       maxLightDistance: 20000,
+      macrocells: { texelsPerCell: 4, altitudeSlices: 8 },
     });
     expectIdempotent(r);
   });
@@ -222,7 +223,7 @@ describe('weather density: good configs', () => {
     const m = validateCloudConfig(c).normalized.march;
     const { approximations, ...preset } = QUALITY_PRESETS.default;
     expect(approximations).toEqual(QUALITY_PRESETS.reference.approximations);
-    expect(m).toEqual({ ...preset, frameIndex: 0 });
+    expect(m).toEqual({ ...preset, frameIndex: 0, macrocells: { texelsPerCell: 4, altitudeSlices: 8 } });
     expect(m.primarySteps).toBe(64);
   });
 

@@ -35,6 +35,7 @@ const REFERENCE_MARCH = {
   radianceBudget: 1e-4,
   emptySpaceSkipping: 'altitudeIntervals',
   maxLightDistance: 20000,
+  macrocells: { texelsPerCell: 4, altitudeSlices: 8 },
 };
 
 /** @param {any} r @param {string} path @param {string} code */
@@ -53,7 +54,7 @@ describe('validateCloudConfig: baseline', () => {
     expect(r.warnings).toEqual([]);
     expect(r.ok).toBe(true);
     const n = r.normalized;
-    expect(Object.keys(n)).toEqual(['camera', 'sun', 'medium', 'lighting', 'quality', 'march', 'output', 'background']);
+    expect(Object.keys(n)).toEqual(['camera', 'sun', 'medium', 'lighting', 'shadow', 'quality', 'march', 'output', 'background']);
     expect(n.camera.up).toEqual([0, 0, 1]);
     expect(n.camera.fovXDeg).toBe(40);
     const expectedY = (2 * Math.atan(Math.tan((20 * Math.PI) / 180) * 0.5) * 180) / Math.PI;
@@ -132,7 +133,8 @@ describe('validateCloudConfig: baseline', () => {
   });
 
   it('exports presets and defaults', () => {
-    const { frameIndex, ...presetMarch } = REFERENCE_MARCH;
+    const { frameIndex, macrocells, ...presetMarch } = REFERENCE_MARCH;
+    expect(macrocells).toEqual({ texelsPerCell: 4, altitudeSlices: 8 });
     expect(frameIndex).toBe(0);
     expect(QUALITY_PRESETS.reference).toEqual({
       ...presetMarch,

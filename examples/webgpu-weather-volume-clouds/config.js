@@ -130,7 +130,16 @@ export const SLAB_UP_AXES = deepFreeze(['z', 'y']);
 export const WEATHER_CHANNELS = deepFreeze(['r', 'g', 'b', 'a']);
 export const WEATHER_MAP_FORMATS = deepFreeze(['rgba32float']);
 export const MARCH_OFFSETS = deepFreeze(['fixed', 'blueNoise']);
-export const EMPTY_SPACE_SKIPPING = deepFreeze(['altitudeIntervals', 'none']);
+export const EMPTY_SPACE_SKIPPING = deepFreeze(['altitudeIntervals', 'macrocells', 'none']);
+export const SHADOW_MODES = deepFreeze(['march', 'map']);
+export const SHADOW_UPDATES = deepFreeze(['all', 'roundRobin']);
+
+/** Defaults of the macrocell grid (march.macrocells) and of the cloud shadow product (shadow). */
+export const MACROCELL_DEFAULTS = deepFreeze({ texelsPerCell: 4, altitudeSlices: 8 });
+export const SHADOW_DEFAULTS = deepFreeze({
+  mode: 'march', cascades: 2, resolution: 64, slices: 32, extents: [6000, 18000], substeps: 4,
+  shortSteps: 2, shortDistance: 100, update: 'all',
+});
 
 /** Defaults for every optional field. Required fields have no entry here. */
 export const CLOUD_CONFIG_DEFAULTS = deepFreeze({
@@ -190,7 +199,9 @@ export const LIMITS = deepFreeze({
 });
 
 const KEYS = {
-  root: ['camera', 'sun', 'medium', 'lighting', 'quality', 'march', 'output', 'background'],
+  root: ['camera', 'sun', 'medium', 'lighting', 'shadow', 'quality', 'march', 'output', 'background'],
+  shadow: ['mode', 'cascades', 'resolution', 'slices', 'extents', 'substeps', 'shortSteps', 'shortDistance', 'update'],
+  macrocells: ['texelsPerCell', 'altitudeSlices'],
   camera: ['position', 'target', 'up', 'fovXDeg', 'fovYDeg', 'width', 'height', 'near', 'far'],
   sun: ['directionToSun', 'irradiance'],
   medium: ['density', 'betaS', 'betaA', 'phase'],
@@ -216,7 +227,7 @@ const KEYS = {
   phaseDual: ['kind', 'g1', 'g2', 'w1', 'w2'],
   phaseAny: ['kind', 'g', 'g1', 'g2', 'w1', 'w2'],
   march: ['primarySteps', 'lightSteps', 'subpixel', 'offset', 'frameIndex', 'adaptive', 'maxStepStretch', 'emptyDensity',
-    'earlyExit', 'radianceBudget', 'emptySpaceSkipping', 'maxLightDistance'],
+    'earlyExit', 'radianceBudget', 'emptySpaceSkipping', 'maxLightDistance', 'macrocells'],
   marchIntegers: ['primarySteps', 'lightSteps', 'subpixel'],
   output: ['toneMapping', 'exposure'],
 };
@@ -1323,6 +1334,7 @@ function checkMarch(c, m, quality) {
     radianceBudget: preset.radianceBudget,
     emptySpaceSkipping: preset.emptySpaceSkipping,
     maxLightDistance: preset.maxLightDistance,
+    macrocells: { ...MACROCELL_DEFAULTS },
   };
   if (m === undefined) return out;
   if (!isObject(m)) {
@@ -1357,6 +1369,18 @@ function checkMarch(c, m, quality) {
   take(enumField(c, get(m, 'emptySpaceSkipping'), join(P, 'emptySpaceSkipping'), EMPTY_SPACE_SKIPPING, out.emptySpaceSkipping), (v) => (out.emptySpaceSkipping = v));
   const mlIn = get(m, 'maxLightDistance');
   if (mlIn !== undefined) take(positive(c, mlIn, join(P, 'maxLightDistance')), (v) => (out.maxLightDistance = v));
+  const mcIn = get(m, 'macrocells');
+  if (mcIn !== undefined) {
+    const MP = join(P, 'macrocells');
+    if (!isObject(mcIn)) { c.error(MP, 'not-object', `must be an object ({ texelsPerCell, altitudeSlices }), got ${describe(mcIn)}`); ok = false; }
+    else {
+      c.unknownKeys(mcIn, MP, KEYS.macrocells);
+      for (const [key, hi] of [['texelsPerCell', 64], ['altitudeSlices', 64]]) {
+        const v = get(mcIn, key);
+        if (v !== undefined) take(integerInRange(c, v, join(MP, key), 1, hi), (n) => (out.macrocells[key] = n));
+      }
+    }
+  }
 
   if (ok && quality === 'reference' && out.subpixel < REFERENCE_MIN_SUBPIXEL) {
     c.error(
@@ -1373,6 +1397,51 @@ function checkMarch(c, m, quality) {
         ok = false;
       }
     }
+  }
+  return ok ? out : null;
+}
+
+/** The cloud shadow product (lesson 06). @param {Collector} c @param {unknown} sh */
+function checkShadow(c, sh) {
+  const P = 'shadow', d = SHADOW_DEFAULTS;
+  const out = { ...d, extents: [...d.extents] };
+  if (sh === undefined) return out;
+  if (!isObject(sh)) { c.error(P, 'not-object', `must be an object ({ mode, cascades, resolution, ... }), got ${describe(sh)}`); return null; }
+  c.unknownKeys(sh, P, KEYS.shadow);
+  let ok = true;
+  const take = (v, set) => { if (v === null) ok = false; else set(v); };
+  take(enumField(c, get(sh, 'mode'), join(P, 'mode'), SHADOW_MODES, out.mode), (v) => (out.mode = v));
+  take(enumField(c, get(sh, 'update'), join(P, 'update'), SHADOW_UPDATES, out.update), (v) => (out.update = v));
+  for (const [key, lo, hi] of [['cascades', 1, 4], ['slices', 2, 256], ['substeps', 1, 16], ['shortSteps', 0, 8]]) {
+    const v = get(sh, key);
+    if (v !== undefined) take(integerInRange(c, v, join(P, key), lo, hi), (n) => (out[key] = n));
+  }
+  const res = get(sh, 'resolution');
+  if (res !== undefined) {
+    take(integerInRange(c, res, join(P, 'resolution'), 8, 2048), (n) => {
+      if ((n & (n - 1)) !== 0) { c.error(join(P, 'resolution'), 'not-power-of-two', `must be a power of two (texels per cascade side), got ${n}`); ok = false; }
+      else out.resolution = n;
+    });
+  }
+  const sd = get(sh, 'shortDistance');
+  if (sd !== undefined) take(positive(c, sd, join(P, 'shortDistance')), (v) => (out.shortDistance = v));
+  const ex = get(sh, 'extents');
+  if (ex !== undefined) {
+    if (!Array.isArray(ex)) { c.error(join(P, 'extents'), 'not-array', `must be an array of cascade half-widths in metres, got ${describe(ex)}`); ok = false; }
+    else {
+      const vals = ex.map((v, i) => positive(c, v, `${P}.extents[${i}]`));
+      if (vals.some((v) => v === null)) ok = false;
+      else {
+        for (let i = 1; i < vals.length; i++) if (!(vals[i] > vals[i - 1])) {
+          c.error(`${P}.extents[${i}]`, 'bad-order', `cascade extents must increase (${vals[i]} after ${vals[i - 1]})`); ok = false;
+        }
+        out.extents = vals;
+      }
+    }
+  }
+  if (ok && out.extents.length !== out.cascades) {
+    c.error(join(P, 'extents'), 'bad-length', `must list one half-width per cascade: ${out.cascades} cascades, ${out.extents.length} extents`);
+    ok = false;
   }
   return ok ? out : null;
 }
@@ -1426,17 +1495,25 @@ export function validateCloudConfig(config, options = {}) {
     const quality = checkQuality(c, get(config, 'quality'));
     const lighting = checkLighting(c, get(config, 'lighting'), quality);
     const march = checkMarch(c, get(config, 'march'), quality);
+    const shadow = checkShadow(c, get(config, 'shadow'));
     const output = checkOutput(c, get(config, 'output'));
+    // Macrocells and the shadow product are built over weather layers in a planar slab.
+    const slabWeather = medium && medium.density.kind === 'weather' && medium.density.shell.kind === 'slab';
+    if (medium && march && march.emptySpaceSkipping === 'macrocells' && !slabWeather) {
+      c.error('march.emptySpaceSkipping', 'unsupported', '"macrocells" needs a weather density in a slab shell (the grid is built over the weather map and altitude bands)');
+    }
+    if (medium && shadow && shadow.mode === 'map' && !slabWeather) {
+      c.error('shadow.mode', 'unsupported', '"map" needs a weather density in a slab shell (the shadow volume is indexed by the slab\'s altitude)');
+    }
     const bgIn = get(config, 'background');
     const background = bgIn === undefined ? /** @type {Vec3} */ ([...CLOUD_CONFIG_DEFAULTS.background]) : rgbNonNegative(c, bgIn, 'background');
 
-    const ok = c.errors.length === 0;
     /** @type {NormalizedCloudConfig | null} */
     let normalized = null;
-    if (ok && camera && sun && medium && lighting && quality !== null && march && output && background) {
-      normalized = { camera, sun, medium, lighting, quality, march, output, background };
+    if (c.errors.length === 0 && camera && sun && medium && lighting && shadow && quality !== null && march && output && background) {
+      normalized = { camera, sun, medium, lighting, shadow, quality, march, output, background };
     }
-    return { ok: ok && normalized !== null, errors: c.errors, warnings: c.warnings, normalized };
+    return { ok: c.errors.length === 0 && normalized !== null, errors: c.errors, warnings: c.warnings, normalized };
   } catch (err) {
     // Safety net: validation must never throw. Reaching here is a bug.
     const why = err instanceof Error ? err.message : 'unknown failure';
