@@ -212,7 +212,7 @@ describe('weather density: good configs', () => {
       radianceBudget: 1e-4,
       emptySpaceSkipping: 'none',
       maxLightDistance: 20000,
-      macrocells: { texelsPerCell: 4, altitudeSlices: 8 },
+      macrocells: { texelsPerCell: 1, altitudeSlices: 8 },
     });
     expectIdempotent(r);
   });
@@ -223,7 +223,7 @@ describe('weather density: good configs', () => {
     const m = validateCloudConfig(c).normalized.march;
     const { approximations, ...preset } = QUALITY_PRESETS.default;
     expect(approximations).toEqual(QUALITY_PRESETS.reference.approximations);
-    expect(m).toEqual({ ...preset, frameIndex: 0, macrocells: { texelsPerCell: 4, altitudeSlices: 8 } });
+    expect(m).toEqual({ ...preset, frameIndex: 0, macrocells: { texelsPerCell: 1, altitudeSlices: 8 } });
     expect(m.primarySteps).toBe(64);
   });
 

@@ -35,7 +35,7 @@ const REFERENCE_MARCH = {
   radianceBudget: 1e-4,
   emptySpaceSkipping: 'altitudeIntervals',
   maxLightDistance: 20000,
-  macrocells: { texelsPerCell: 4, altitudeSlices: 8 },
+  macrocells: { texelsPerCell: 1, altitudeSlices: 8 },
 };
 
 /** @param {any} r @param {string} path @param {string} code */
@@ -134,7 +134,7 @@ describe('validateCloudConfig: baseline', () => {
 
   it('exports presets and defaults', () => {
     const { frameIndex, macrocells, ...presetMarch } = REFERENCE_MARCH;
-    expect(macrocells).toEqual({ texelsPerCell: 4, altitudeSlices: 8 });
+    expect(macrocells).toEqual({ texelsPerCell: 1, altitudeSlices: 8 });
     expect(frameIndex).toBe(0);
     expect(QUALITY_PRESETS.reference).toEqual({
       ...presetMarch,

@@ -46,9 +46,9 @@ export function targetEntry(name, format, width, height, values) {
 export function derivedBytes(config) {
   const { width: w, height: h } = config.camera, px = w * h;
   const bytes = {
-    cloudRadianceTarget: px * BYTES_PER_TEXEL.rgba16float, cloudCounterTarget: px * BYTES_PER_TEXEL.rg32float,
+    cloudRadianceTarget: px * BYTES_PER_TEXEL.rgba16float, cloudCounterTarget: px * BYTES_PER_TEXEL.rgba32float,
     hostColorTarget: px * BYTES_PER_TEXEL.rgba16float, hostDepthTarget: px * 4,
-    marchWrittenPerDispatch: px * (BYTES_PER_TEXEL.rgba16float + BYTES_PER_TEXEL.rg32float),
+    marchWrittenPerDispatch: px * (BYTES_PER_TEXEL.rgba16float + BYTES_PER_TEXEL.rgba32float),
     marchDepthReadPerDispatch: px * 4,
   };
   if (config.medium.density.kind === 'grid') bytes.densityVolume = config.medium.density.dims.reduce((a, b) => a * b, 1) * BYTES_PER_TEXEL.r32float;
@@ -78,7 +78,7 @@ export function makeBundle({ fixtureId, config, gridBytes = null, adapter, rende
       lightSteps: config.march.lightSteps, subpixel: config.march.subpixel, resolutionScale: 1 },
     targets: [
       targetEntry('cloudRadiance', 'rgba16float', width, height, render.radiance),
-      targetEntry('cloudCounters.r (density fetches)', 'rg32float', width, height, render.counters),
+      targetEntry('cloudCounters.r (density fetches)', 'rgba32float', width, height, render.counters),
       targetEntry('composite', 'rgba32float', width, height, render.preview),
     ],
     gates,

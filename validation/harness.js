@@ -74,7 +74,8 @@ export async function openLab({ browser = null } = {}) {
     const r = await page.evaluate(([c, g, o]) => window.cloudLab.render(c, g, o), [config, b64, opts]);
     if (!r.radiance) throw new Error(`GPU render failed: ${[...r.errors, ...consoleErrors].join(' | ') || 'no readback'}`);
     const f32 = (s) => { const b = Buffer.from(s, 'base64'); return new Float32Array(b.buffer, b.byteOffset, b.byteLength / 4); };
-    return { ...r, radiance: f32(r.radiance), counters: f32(r.counters), probes: f32(r.probes), preview: f32(r.preview),
+    return { ...r, radiance: f32(r.radiance), counters: f32(r.counters), probes: f32(r.probes),
+      occupiedSkipped: f32(r.occupiedSkipped), skipped: f32(r.skipped), macrocells: r.macrocells ? f32(r.macrocells) : null, preview: f32(r.preview),
       shape: r.shape ? f32(r.shape) : null, detail: r.detail ? f32(r.detail) : null, frames: r.frames ? r.frames.map(f32) : null,
       errors: [...r.errors, ...consoleErrors.filter((e) => !/GPUAdapter|powerPreference/.test(e))] };
   }

@@ -8,8 +8,9 @@ import * as lesson01 from './gates/lesson-01.js';
 import * as lesson02 from './gates/lesson-02.js';
 import * as lesson03 from './gates/lesson-03.js';
 import * as lesson04 from './gates/lesson-04.js';
+import * as lesson05 from './gates/lesson-05.js';
 
-const LESSONS = [lesson01, lesson02, lesson03, lesson04];
+const LESSONS = [lesson01, lesson02, lesson03, lesson04, lesson05];
 const EVIDENCE = join(REPO_ROOT, 'validation', 'evidence');
 const log = (s) => console.log(s);
 

@@ -135,7 +135,7 @@ export const SHADOW_MODES = deepFreeze(['march', 'map']);
 export const SHADOW_UPDATES = deepFreeze(['all', 'roundRobin']);
 
 /** Defaults of the macrocell grid (march.macrocells) and of the cloud shadow product (shadow). */
-export const MACROCELL_DEFAULTS = deepFreeze({ texelsPerCell: 4, altitudeSlices: 8 });
+export const MACROCELL_DEFAULTS = deepFreeze({ texelsPerCell: 1, altitudeSlices: 8 });
 export const SHADOW_DEFAULTS = deepFreeze({
   mode: 'march', cascades: 2, resolution: 64, slices: 32, extents: [6000, 18000], substeps: 4,
   shortSteps: 2, shortDistance: 100, update: 'all',

@@ -10,6 +10,7 @@ import {
 import { texture, screenUV, renderOutput } from 'three/tsl';
 import { CloudMarchNode, createDensityTexture, createWeatherMapTexture, createBlueNoiseTexture } from './march/CloudMarchNode.js';
 import { NoiseVolumeCache } from './noise/noiseVolumes.js';
+import { MacrocellGrid } from './accel/MacrocellGrid.js';
 import { voidAndCluster, BLUE_NOISE_RECIPE } from './noise/blueNoise.js';
 
 /** One noise cache per renderer: volumes are regenerated only when their recipe changes. */
@@ -46,7 +47,7 @@ export class CloudFrame {
    * @param {object} config normalized config
    * @param {{ scene: import('three/webgpu').Scene, densityData?: Float32Array }} options
    */
-  constructor(renderer, config, { scene, densityData = null, weatherMapData = null }) {
+  constructor(renderer, config, { scene, densityData = null, weatherMapData = null, debugSkipped = false }) {
     const { width, height } = config.camera;
     this.renderer = renderer; this.config = config; this.scene = scene;
     this.camera = createConfigCamera(config.camera);
@@ -68,8 +69,12 @@ export class CloudFrame {
       const bn = blueNoiseTile();
       this.ownedTextures.push(textures.blueNoise = createBlueNoiseTexture(bn.values, bn.size));
     }
+    /** Lesson 05: conservative macrocells, rebuilt (on the GPU) whenever the weather state changes. */
+    this.macrocells = config.march.emptySpaceSkipping === 'macrocells' ? new MacrocellGrid(dens, config.march, textures.weatherMap) : null;
+    if (this.macrocells) textures.macrocells = this.macrocells.texture;
     this.textures = textures;
-    this.march = new CloudMarchNode({ config, textures, sceneDepth: this.hostTarget.depthTexture });
+    this.march = new CloudMarchNode({ config, textures, sceneDepth: this.hostTarget.depthTexture,
+      macrocellLayout: this.macrocells?.layout ?? null, debugSkipped });
     this.pipeline = new RenderPipeline(renderer);
     this.pipeline.outputColorTransform = false;          // renderOutput() below is the single output transform
     const composite = compositeCloudOverScene(texture(this.hostTarget.texture, screenUV), this.march);
@@ -77,12 +82,14 @@ export class CloudFrame {
     renderer.toneMappingExposure = config.output.exposure;
   }
 
-  /** Step 1 alone: the host scene into hostTarget (colour + depth the march reads). */
+  /** Step 1 alone: the host scene into hostTarget (colour + depth the march reads), and the
+   *  acceleration/lighting products the march reads, each on its own cadence. */
   renderHost() {
     const r = this.renderer, previous = r.getRenderTarget();
     r.setRenderTarget(this.hostTarget);
     r.render(this.scene, this.camera);
     r.setRenderTarget(previous);
+    this.macrocells?.update(r, this.config.medium.density);
   }
 
   /** Render the host scene, march the clouds and composite into `target` (null = canvas). */
@@ -101,7 +108,7 @@ export class CloudFrame {
   }
 
   dispose() {
-    this.hostTarget.dispose(); this.march.dispose(); for (const t of this.ownedTextures) t.dispose(); this.pipeline.dispose();
+    this.hostTarget.dispose(); this.march.dispose(); this.macrocells?.dispose(); for (const t of this.ownedTextures) t.dispose(); this.pipeline.dispose();
   }
 }
 
@@ -112,22 +119,23 @@ export class CloudFrame {
  * @param {import('three/webgpu').WebGPURenderer} renderer
  * @param {object} config normalized config
  * @param {{ scene?: import('three/webgpu').Scene, densityData?: Float32Array, weatherMapData?: Float32Array,
- *   frames?: number[], keep?: boolean }} [options] keep: return the live CloudFrame (caller disposes it)
+ *   frames?: number[], keep?: boolean, debugSkipped?: boolean }} [options] keep: return the live CloudFrame
+ *   (caller disposes it); debugSkipped: compile the check that counts occupied samples a macrocell skip jumped over
  */
 export async function renderAndRead(renderer, config, options = {}) {
   const { width, height } = config.camera;
   renderer.setSize(width, height, false);
   const scene = options.scene ?? new Scene();
   if (!options.scene) scene.background = new Color().setRGB(...config.background, LinearSRGBColorSpace);
-  const frame = new CloudFrame(renderer, config, { scene, densityData: options.densityData, weatherMapData: options.weatherMapData });
+  const frame = new CloudFrame(renderer, config, { scene, densityData: options.densityData, weatherMapData: options.weatherMapData, debugSkipped: options.debugSkipped });
   const out = new RenderTarget(width, height, { type: FloatType, depthBuffer: false });
   await new Promise((r) => requestAnimationFrame(r));          // FRAME-update nodes run once per animation frame
   frame.render(out);
   const radiance = await readTexture(renderer, frame.march.radianceTarget, width, height);
   const preview = await readTexture(renderer, out.texture, width, height);
   const cnt = await readTexture(renderer, frame.march.counterTarget, width, height);
-  const counters = new Float32Array(width * height), probes = new Float32Array(width * height);
-  for (let i = 0; i < width * height; i++) { counters[i] = cnt[2 * i]; probes[i] = cnt[2 * i + 1]; }
+  const n = width * height, counters = new Float32Array(n), probes = new Float32Array(n), occupiedSkipped = new Float32Array(n), skipped = new Float32Array(n);
+  for (let i = 0; i < n; i++) { counters[i] = cnt[4 * i]; probes[i] = cnt[4 * i + 1]; occupiedSkipped[i] = cnt[4 * i + 2]; skipped[i] = cnt[4 * i + 3]; }
   const frames = [];
   for (const f of options.frames ?? []) {
     frame.marchFrame(f);
@@ -135,5 +143,5 @@ export async function renderAndRead(renderer, config, options = {}) {
   }
   out.dispose();
   if (!options.keep) frame.dispose();
-  return { width, height, radiance, preview, counters, probes, frames, frame: options.keep ? frame : null };
+  return { width, height, radiance, preview, counters, probes, occupiedSkipped, skipped, frames, frame: options.keep ? frame : null };
 }

@@ -59,3 +59,10 @@ export async function readVolume(renderer, tex, n) {
   for (let z = 0; z < n; z++) out.set(await readTexture(renderer, tex, n, n, z), z * n * n);
   return out;
 }
+
+/** Read a whole single-channel 3D texture of size [nx, ny, nz] (x fastest, then y, then z). */
+export async function readVolumeXYZ(renderer, tex, [nx, ny, nz]) {
+  const out = new Float32Array(nx * ny * nz);
+  for (let z = 0; z < nz; z++) out.set(await readTexture(renderer, tex, nx, ny, z), z * nx * ny);
+  return out;
+}

@@ -3,7 +3,7 @@
 import { Scene, REVISION } from 'three/webgpu';
 import { createCloudRenderer } from '../../examples/webgpu-weather-volume-clouds/capability.js';
 import { CloudFrame, noiseCacheFor, renderAndRead } from '../../examples/webgpu-weather-volume-clouds/frame.js';
-import { readVolume, scopedErrors, gpuDone, toBase64, fromBase64 } from '../../examples/webgpu-weather-volume-clouds/readback.js';
+import { readVolume, readVolumeXYZ, scopedErrors, gpuDone, toBase64, fromBase64 } from '../../examples/webgpu-weather-volume-clouds/readback.js';
 
 const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
 
@@ -67,10 +67,12 @@ export function createLab() {
       const result = { width, height };
       const { errors } = await scopedErrors(renderer, async () => {
         const r = await renderAndRead(renderer, config, { densityData: weather ? null : data, weatherMapData: weather ? data : null,
-          frames: opts.frames, keep: true });
+          frames: opts.frames, keep: true, debugSkipped: opts.debugSkipped });
         const frame = r.frame;
         result.radiance = toBase64(r.radiance); result.preview = toBase64(r.preview);
         result.counters = toBase64(r.counters); result.probes = toBase64(r.probes);
+        result.occupiedSkipped = toBase64(r.occupiedSkipped); result.skipped = toBase64(r.skipped);
+        if (frame.macrocells) { result.macrocellBuilds = frame.macrocells.builds; result.macrocells = toBase64(await readVolumeXYZ(renderer, frame.macrocells.texture, frame.macrocells.layout.cells)); }
         if (opts.frames) result.frames = r.frames.map(toBase64);
         result.dispatches = frame.march.dispatches;
         result.noiseGenerations = noiseCacheFor(renderer).generations - generationsBefore;

@@ -34,7 +34,8 @@ export function mapSamplerRepeat(data, nx, ny) {
 const CH = { r: 0, g: 1, b: 2, a: 3 };
 
 /** Up axis index and the two horizontal axis indices of a shell. */
-export const shellAxes = (shell) => (shell.kind === 'slab' && shell.up === 'y' ? { up: 1, h: [0, 2] } : { up: 2, h: [0, 1] });
+export { shellAxes } from '../../examples/webgpu-weather-volume-clouds/accel/axes.js';
+import { shellAxes } from '../../examples/webgpu-weather-volume-clouds/accel/axes.js';
 
 /** Altitude of a point for a normalized shell (slab: the up coordinate; sphere: |x − c| − R). */
 export function altitudeFn(shell) {

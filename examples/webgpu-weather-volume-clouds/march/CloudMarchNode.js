@@ -18,7 +18,7 @@ import {
 } from 'three/webgpu';
 import {
   Fn, uniform, instanceIndex, textureStore, texture3D, textureLoad, texture, screenUV, vec3, vec4, float, int,
-  uvec2, ivec2, Loop, If, Return, Break, exp, max, min, normalize, dot, select, fract, ceil,
+  uvec2, ivec2, Loop, If, Return, Break, exp, max, min, normalize, dot, select, fract, ceil, floor,
 } from 'three/tsl';
 import { cameraBasis } from '../camera-model.js';
 import { phaseLobes } from '../medium/phase.js';
@@ -26,6 +26,7 @@ import { phaseDualLobeNode, phaseCornetteShanksNode } from '../medium/phaseNode.
 import { weatherDensityNode } from '../medium/weatherDensityNode.js';
 import { weatherDensityUpperBound, scatteringOctaves, powderWeight, marchedBands } from '../medium/shell.js';
 import { primarySegments, sunExitNode } from './intervals.js';
+import { rayBoxNode } from './rayBoxNode.js';
 
 const GOLDEN = 0.6180339887498949;
 
@@ -61,6 +62,29 @@ export function createBlueNoiseTexture(values, size) {
   return tex;
 }
 
+/**
+ * Macrocell lookup for a world point: the cell's bound and the distance along `dir` to the cell's exit.
+ * Cells are world-space boxes (periodic in the weather tile horizontally, altitude slices vertically).
+ */
+function macrocellLookup(layout, tex) {
+  const [cx, cy, cz] = layout.cells, [cw, ch] = layout.cellSize, [ox, oy] = layout.origin;
+  const names = ['x', 'y', 'z'], up = names[layout.axes.up], h0 = names[layout.axes.h[0]], h1 = names[layout.axes.h[1]];
+  return {
+    lookup(p, dir) {
+      const fi = floor(p[h0].sub(ox).div(cw)), fj = floor(p[h1].sub(oy).div(ch));
+      const fl = floor(p[up].sub(layout.altitude[0]).div(layout.sliceHeight)).clamp(0, cz - 1);
+      const i = fi.sub(floor(fi.div(cx)).mul(cx)), j = fj.sub(floor(fj.div(cy)).mul(cy));
+      const bound = texture3D(tex, vec3(i.add(0.5).div(cx), j.add(0.5).div(cy), fl.add(0.5).div(cz))).level(0).r;
+      const lo = {}, hi = {};
+      lo[h0] = fi.mul(cw).add(ox); hi[h0] = lo[h0].add(cw);
+      lo[h1] = fj.mul(ch).add(oy); hi[h1] = lo[h1].add(ch);
+      lo[up] = fl.mul(layout.sliceHeight).add(layout.altitude[0]); hi[up] = lo[up].add(layout.sliceHeight);
+      const exit = max(rayBoxNode(p, dir, vec3(lo.x, lo.y, lo.z), vec3(hi.x, hi.y, hi.z)).y, 0);
+      return { bound, exit };
+    },
+  };
+}
+
 /** (1 − e^{−x})/x, by series below 1e-3 where float32 1 − e^{−x} loses its digits. */
 const oneMinusExpOverX = (x) =>
   select(x.lessThan(1e-3), float(1).sub(x.mul(0.5)).add(x.mul(x).div(6)), float(1).sub(exp(x.negate())).div(x));
@@ -75,21 +99,24 @@ export class CloudMarchNode extends TempNode {
    * @param {{ density?, weatherMap?, shape?, detail?, blueNoise? }} [options.textures] GPU textures the density needs
    * @param {import('three/webgpu').DepthTexture} [options.sceneDepth] opaque host depth (WebGPU 0..1), same size
    */
-  constructor({ config, textures = {}, sceneDepth = null }) {
+  constructor({ config, textures = {}, sceneDepth = null, macrocellLayout = null, debugSkipped = false }) {
     super('vec4');
     this.updateBeforeType = NodeUpdateType.FRAME;
     const { width, height } = config.camera;
     this.width = width; this.height = height; this.config = config;
     this.textures = textures; this.sceneDepth = sceneDepth;
+    this.macrocellLayout = macrocellLayout; this.debugSkipped = debugSkipped;
 
     /** rgb = linear radiance (W m⁻² sr⁻¹ for E in W m⁻²), a = transmittance. */
     this.radianceTarget = new StorageTexture(width, height);
     Object.assign(this.radianceTarget, { format: RGBAFormat, type: HalfFloatType, minFilter: NearestFilter,
       magFilter: NearestFilter, generateMipmaps: false, mipmapsAutoUpdate: false, name: 'cloudRadiance' });
-    /** r = density-field evaluations for this pixel (all sub-pixel rays, light steps included);
-     *  g = occupancy-bound probes of the adaptive march (weather-map lookups, counted apart). */
+    /** Per pixel, summed over sub-pixel rays: r = density-field evaluations (light steps included);
+     *  g = occupancy probes (adaptive-step bound lookups, macrocell lookups), counted apart;
+     *  b = lattice samples skipped by macrocells where ρ > 0 (debug build only: must be 0);
+     *  a = lattice samples skipped by macrocells. */
     this.counterTarget = new StorageTexture(width, height);
-    Object.assign(this.counterTarget, { format: RGFormat, type: FloatType, minFilter: NearestFilter,
+    Object.assign(this.counterTarget, { format: RGBAFormat, type: FloatType, minFilter: NearestFilter,
       magFilter: NearestFilter, generateMipmaps: false, mipmapsAutoUpdate: false, name: 'cloudCounters' });
 
     this.uniforms = {
@@ -159,6 +186,7 @@ export class CloudMarchNode extends TempNode {
     const rhoMax = dens.kind === 'weather' ? weatherDensityUpperBound(dens) : dens.kind === 'box' ? dens.value : 1;
     const maxBetaS = Math.max(...config.medium.betaS), maxE = Math.max(...config.sun.irradiance);
     const lightCap = march.maxLightDistance ?? 20000;
+    const macro = march.emptySpaceSkipping === 'macrocells' ? macrocellLookup(this.macrocellLayout, this.textures.macrocells) : null;
     const maxGrownStep = float(dens.kind === 'weather'
       ? Math.min(dens.weatherMap.extent[0] / dens.weatherMap.size[0], dens.weatherMap.extent[1] / dens.weatherMap.size[1]) : 1e30);
 
@@ -178,6 +206,7 @@ export class CloudMarchNode extends TempNode {
         ? fract(textureLoad(blueNoise, ivec2(int(x.mod(blueNoise.image.width)), int(y.mod(blueNoise.image.height)))).r.add(u.frameIndex.mul(GOLDEN))).toVar()
         : float(0.5);
       const L = vec3(0).toVar(), Tsum = float(0).toVar(), fetches = float(0).toVar(), probes = float(0).toVar();
+      const occupiedSkipped = float(0).toVar(), skipped = float(0).toVar();
       const n = u.subpixel, nf = float(n);
       Loop({ start: int(0), end: n.mul(n), type: 'int' }, ({ i: k }) => {
         const sx = float(k.mod(n)).add(0.5).div(nf), sy = float(k.div(n)).add(0.5).div(nf);
@@ -210,10 +239,17 @@ export class CloudMarchNode extends TempNode {
               If(exitSun.greaterThan(0), () => {
                 const dl = exitSun.div(float(u.lightSteps));
                 Loop({ start: int(0), end: u.lightSteps, type: 'int' }, ({ i: j }) => {
-                  tauSun.addAssign(float(density(pos.add(u.directionToSun.mul(float(j).add(0.5).mul(dl)))))); 
+                  const q = pos.add(u.directionToSun.mul(float(j).add(0.5).mul(dl))).toVar();
+                  if (macro) {
+                    // Light samples in a cell whose bound is 0 add exactly nothing to τ☉: skip the fetch.
+                    probes.addAssign(1);
+                    If(macro.lookup(q, u.directionToSun).bound.greaterThan(0), () => { tauSun.addAssign(float(density(q))); fetches.addAssign(1); });
+                  } else {
+                    tauSun.addAssign(float(density(q)));
+                  }
                 });
                 tauSun.mulAssign(dl.mul(u.betaT));
-                fetches.addAssign(float(u.lightSteps));
+                if (!macro) fetches.addAssign(float(u.lightSteps));
               });
               const blocked = exitSun.lessThan(0);
               let source = float(0);
@@ -241,11 +277,39 @@ export class CloudMarchNode extends TempNode {
             If(lens[idx].greaterThan(0).and(done.equal(0)), () => {
               const count = max(ceil(lens[idx].div(delta).sub(1e-6)), 1);
               const h0 = lens[idx].div(count).toVar();
-              if (!adaptive) {
+              if (!adaptive && !macro) {
                 Loop({ start: int(0), end: int(count), type: 'int' }, ({ i }) => {
                   const t = s.t0.add(float(i).add(xi).mul(h0));
                   step(u.origin.add(dir.mul(t)), h0);
                   exitCheck(s.t1.sub(s.t0.add(float(i).add(1).mul(h0))).add(remaining));
+                  If(done.equal(1), () => { Break(); });
+                });
+              } else if (macro) {
+                // Lesson 05: the same lattice, but a sample whose macrocell bound is 0 (ρ ≡ 0 in the cell,
+                // proven by construction) jumps (3D DDA step) to the first lattice sample past the cell's exit.
+                const n = int(count), idx = int(0).toVar();
+                Loop({ start: int(0), end: n, type: 'int' }, () => {
+                  If(idx.greaterThanEqual(n), () => { Break(); });
+                  const t = s.t0.add(float(idx).add(xi).mul(h0));
+                  const pos = u.origin.add(dir.mul(t)).toVar();
+                  const cell = macro.lookup(pos, dir);
+                  probes.addAssign(1);
+                  If(cell.bound.lessThanEqual(0), () => {
+                    const next = max(idx.add(1), int(ceil(t.add(cell.exit).sub(s.t0).div(h0).sub(xi)))).toVar();
+                    const last = min(next, n);
+                    if (this.debugSkipped) {
+                      Loop({ start: idx, end: last, type: 'int', name: 'q' }, ({ q }) => {
+                        const r = float(density(u.origin.add(dir.mul(s.t0.add(float(q).add(xi).mul(h0))))));
+                        If(r.greaterThan(0), () => { occupiedSkipped.addAssign(1); });
+                      });
+                    }
+                    skipped.addAssign(float(last.sub(idx)));
+                    idx.assign(next);
+                  }).Else(() => {
+                    step(pos, h0);
+                    exitCheck(s.t1.sub(s.t0.add(float(idx).add(1).mul(h0))).add(remaining));
+                    idx.addAssign(1);
+                  });
                   If(done.equal(1), () => { Break(); });
                 });
               } else {
@@ -285,7 +349,7 @@ export class CloudMarchNode extends TempNode {
       const inv = float(1).div(float(n.mul(n)));
       const coord = uvec2(x, y);
       textureStore(this.radianceTarget, coord, vec4(L.mul(inv), Tsum.mul(inv))).toWriteOnly();
-      textureStore(this.counterTarget, coord, vec4(fetches, probes, 0, 1)).toWriteOnly();
+      textureStore(this.counterTarget, coord, vec4(fetches, probes, occupiedSkipped, skipped)).toWriteOnly();
     })().compute(W * H, [64]);
   }
 

@@ -1,0 +1,70 @@
+// Lesson 05 gates: conservative macrocells + DDA never change the picture, never skip an occupied
+// sample, cut density fetches, and are selected only where a paired A/B says they pay.
+import { loadConfigFile } from '../fixtures.js';
+import { gate, meanCounter, sig } from './common.js';
+import { splitRadianceT, relativeRmse, maxAbsError, percentile } from '../metrics.js';
+import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config.js';
+import { buildMacrocellsCPU, cellOf } from '../../examples/webgpu-weather-volume-clouds/accel/macrocellLayout.js';
+import { chooseEmptySpaceSkipping, occupiedCellFraction } from '../../examples/webgpu-weather-volume-clouds/accel/selection.js';
+import { weatherDensitySampler } from '../reference/weather.js';
+import { mulberry32 } from '../../examples/webgpu-weather-volume-clouds/noise/blueNoise.js';
+
+export const LESSON = '05-macrocells';
+const COVERAGES = [10, 30, 60, 90];
+
+const withSkipping = (config, mode) => {
+  const c = structuredClone(config); c.march.emptySpaceSkipping = mode;
+  const r = validateCloudConfig(c);
+  if (!r.ok) throw new Error(r.errors.map((e) => e.message).join('; '));
+  return r.normalized;
+};
+
+export async function runGates({ lab, log }) {
+  const gates = [], rows = [], abRows = [], images = [];
+  for (const cov of COVERAGES) {
+    log(`  weather-coverage-${cov}`);
+    const fx = loadConfigFile(`validation/fixtures/weather-coverage-${cov}.json`);
+    const plain = withSkipping(fx.config, 'altitudeIntervals'), macro = withSkipping(fx.config, 'macrocells');
+    const a = await lab.render(plain, fx.weatherMap, { readNoise: true });
+    const b = await lab.render(macro, fx.weatherMap, { debugSkipped: true });
+    const A = splitRadianceT(a.radiance), B = splitRadianceT(b.radiance);
+    const dL = relativeRmse(B.L, A.L), dT = maxAbsError(B.T, A.T);
+    const occSkipped = b.occupiedSkipped.reduce((s, v) => s + v, 0);
+    const ratio = meanCounter(a.counters) / meanCounter(b.counters);
+    // The GPU grid equals the CPU construction, and it bounds the density at random points (CPU oracle on the read-back noise).
+    const cpu = buildMacrocellsCPU(macro.medium.density, macro.march, fx.weatherMap);
+    const gridErr = maxAbsError(b.macrocells, cpu.bounds);
+    const rho = weatherDensitySampler(macro.medium.density, { weatherMap: fx.weatherMap, shape: a.shape, detail: a.detail });
+    const rnd = mulberry32(cov), [lo, hi] = cpu.layout.altitude, ext = macro.medium.density.weatherMap.extent;
+    let violations = 0;
+    for (let k = 0; k < 20000; k++) {
+      const p = [rnd() * ext[0] * 2 - ext[0], rnd() * ext[1] * 2 - ext[1], lo + rnd() * (hi - lo)];
+      const [i, j, l] = cellOf(cpu.layout, p), [cx, cy] = cpu.layout.cells;
+      if (rho(p) > cpu.bounds[i + cx * (j + cy * l)] + 1e-6) violations++;
+    }
+    gates.push(gate(`coverage-${cov}-picture-unchanged-L`, 'relative RMSE of L, macrocells vs altitudeIntervals', dL, 1e-4, dL <= 1e-4));
+    gates.push(gate(`coverage-${cov}-picture-unchanged-T`, 'max |ΔT|, macrocells vs altitudeIntervals', dT, 1e-4, dT <= 1e-4));
+    gates.push(gate(`coverage-${cov}-no-occupied-sample-skipped`, 'skipped lattice samples with ρ > 0 (debug counter)', occSkipped, 0, occSkipped === 0));
+    gates.push(gate(`coverage-${cov}-grid-gpu-equals-cpu`, 'max |bound_GPU − bound_CPU|', gridErr, 1e-5, gridErr <= 1e-5));
+    gates.push(gate(`coverage-${cov}-bound-is-conservative`, 'random points with ρ above their cell bound (of 20000)', violations, 0, violations === 0));
+    if (cov === 30) gates.push(gate('coverage-30-fetch-reduction', 'densityFetchesPerPixel, altitudeIntervals ÷ macrocells (must be ≥ 3)', ratio, 3, ratio >= 3));
+    const occ = occupiedCellFraction(cpu.bounds);
+    rows.push([`${cov} %`, sig(occ), Math.round(meanCounter(a.counters)), Math.round(meanCounter(b.counters)), sig(ratio), Math.round(meanCounter(b.probes)), sig(dL)]);
+    // Paired A/B timing: the two routes dispatched round-robin in one run.
+    const [tA, tB] = await lab.timePaired([plain, macro], fx.weatherMap, 9);
+    const p50 = { altitudeIntervals: percentile(tA, 50), macrocells: percentile(tB, 50) };
+    const faster = p50.macrocells < p50.altitudeIntervals ? 'macrocells' : 'altitudeIntervals';
+    const chosen = chooseEmptySpaceSkipping({ occupiedCellFraction: occ });
+    const penalty = p50[chosen] / Math.min(p50.macrocells, p50.altitudeIntervals) - 1;   // 0 when the rule picked the faster
+    abRows.push([`${cov} %`, sig(occ), sig(percentile(tA, 50)), sig(percentile(tA, 95)), sig(percentile(tB, 50)), sig(percentile(tB, 95)), faster, chosen]);
+    gates.push(gate(`coverage-${cov}-selection-follows-measurement`, `p50 of the route the rule picks (${chosen}) over the faster route's (${faster}), − 1 (≤ 5 %)`, penalty, 0.05, penalty <= 0.05));
+    if (cov === 30) images.push({ name: `${LESSON}-coverage-30.png`, rgba: b.preview, width: b.width, height: b.height, scale: 6, caption: 'weather-coverage-30 with macrocells (identical to the altitude-interval march)' });
+  }
+  const tables = [
+    { title: 'Macrocells against altitude intervals, by coverage (weather-coverage-* fixtures; high tier: 128 steps, 6 light steps, 1 sub-pixel ray)',
+      columns: ['coverage', 'occupied cells', 'fetches / px (intervals)', 'fetches / px (macrocells)', 'reduction', 'cell probes / px', 'rel. RMSE of L between them'], rows },
+    { title: 'Paired A/B march timings (9 frames round-robin, SwiftShader relative work) and the selection rule',
+      columns: ['coverage', 'occupied cells', 'intervals p50 ms', 'intervals p95 ms', 'macrocells p50 ms', 'macrocells p95 ms', 'measured faster', 'rule chooses'], rows: abRows },
+  ];
+  return { gates, tables, images, bundles: [] };
+}
