@@ -75,14 +75,14 @@ export async function openLab({ browser = null } = {}) {
     if (!r.radiance) throw new Error(`GPU render failed: ${[...r.errors, ...consoleErrors].join(' | ') || 'no readback'}`);
     const f32 = (s) => { const b = Buffer.from(s, 'base64'); return new Float32Array(b.buffer, b.byteOffset, b.byteLength / 4); };
     return { ...r, radiance: f32(r.radiance), counters: f32(r.counters), probes: f32(r.probes),
-      occupiedSkipped: f32(r.occupiedSkipped), skipped: f32(r.skipped), macrocells: r.macrocells ? f32(r.macrocells) : null, preview: f32(r.preview),
+      occupiedSkipped: f32(r.occupiedSkipped), skipped: f32(r.skipped), macrocells: r.macrocells ? f32(r.macrocells) : null, shadowCascades: r.shadowCascades ? r.shadowCascades.map(f32) : null, preview: f32(r.preview),
       shape: r.shape ? f32(r.shape) : null, detail: r.detail ? f32(r.detail) : null, frames: r.frames ? r.frames.map(f32) : null,
       errors: [...r.errors, ...consoleErrors.filter((e) => !/GPUAdapter|powerPreference/.test(e))] };
   }
   /** Paired GPU timestamps of several configs' march kernels, dispatched round-robin. */
-  async function timePaired(configs, grid = null, frames = 7) {
+  async function timePaired(configs, grid = null, frames = 7, what = null) {
     const b64 = grid ? Buffer.from(grid.buffer, grid.byteOffset, grid.byteLength).toString('base64') : null;
-    const r = await page.evaluate(([c, g, f]) => window.cloudLab.timePaired(c, g, f), [configs, b64, frames]);
+    const r = await page.evaluate(([c, g, f, w]) => window.cloudLab.timePaired(c, g, f, w), [configs, b64, frames, what]);
     if (r.errors.length) throw new Error('GPU timing failed: ' + r.errors.join(' | '));
     return r.samplesMs;
   }

@@ -9,8 +9,9 @@ import * as lesson02 from './gates/lesson-02.js';
 import * as lesson03 from './gates/lesson-03.js';
 import * as lesson04 from './gates/lesson-04.js';
 import * as lesson05 from './gates/lesson-05.js';
+import * as lesson06 from './gates/lesson-06.js';
 
-const LESSONS = [lesson01, lesson02, lesson03, lesson04, lesson05];
+const LESSONS = [lesson01, lesson02, lesson03, lesson04, lesson05, lesson06];
 const EVIDENCE = join(REPO_ROOT, 'validation', 'evidence');
 const log = (s) => console.log(s);
 

@@ -137,8 +137,10 @@ export const SHADOW_UPDATES = deepFreeze(['all', 'roundRobin']);
 /** Defaults of the macrocell grid (march.macrocells) and of the cloud shadow product (shadow). */
 export const MACROCELL_DEFAULTS = deepFreeze({ texelsPerCell: 1, altitudeSlices: 8 });
 export const SHADOW_DEFAULTS = deepFreeze({
-  mode: 'march', cascades: 2, resolution: 64, slices: 32, extents: [6000, 18000], substeps: 4,
-  shortSteps: 2, shortDistance: 100, update: 'all',
+  // 128² texels over ±3 km (47 m) and ±12 km; 4 short light steps over the first 300 m carry the
+  // detail the product's texels cannot (lesson 06 measures the error against the marched sun).
+  mode: 'march', cascades: 2, resolution: 128, slices: 32, extents: [3000, 12000], substeps: 4,
+  shortSteps: 4, shortDistance: 300, update: 'all',
 });
 
 /** Defaults for every optional field. Required fields have no entry here. */

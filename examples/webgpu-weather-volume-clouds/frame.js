@@ -11,6 +11,9 @@ import { texture, screenUV, renderOutput } from 'three/tsl';
 import { CloudMarchNode, createDensityTexture, createWeatherMapTexture, createBlueNoiseTexture } from './march/CloudMarchNode.js';
 import { NoiseVolumeCache } from './noise/noiseVolumes.js';
 import { MacrocellGrid } from './accel/MacrocellGrid.js';
+import { CloudShadowMap } from './shadow/CloudShadowMap.js';
+import { weatherDensityNode } from './medium/weatherDensityNode.js';
+import { uniform } from 'three/tsl';
 import { voidAndCluster, BLUE_NOISE_RECIPE } from './noise/blueNoise.js';
 
 /** One noise cache per renderer: volumes are regenerated only when their recipe changes. */
@@ -73,8 +76,11 @@ export class CloudFrame {
     this.macrocells = config.march.emptySpaceSkipping === 'macrocells' ? new MacrocellGrid(dens, config.march, textures.weatherMap) : null;
     if (this.macrocells) textures.macrocells = this.macrocells.texture;
     this.textures = textures;
+    /** Lesson 06: the cloud shadow product, marched by its own kernel on its own cadence. */
+    this.shadow = dens.kind === 'weather' && config.shadow.mode === 'map'
+      ? new CloudShadowMap(config, weatherDensityNode(dens, textures, { time: uniform(dens.time) }).sample) : null;
     this.march = new CloudMarchNode({ config, textures, sceneDepth: this.hostTarget.depthTexture,
-      macrocellLayout: this.macrocells?.layout ?? null, debugSkipped });
+      macrocellLayout: this.macrocells?.layout ?? null, debugSkipped, shadowMap: this.shadow });
     this.pipeline = new RenderPipeline(renderer);
     this.pipeline.outputColorTransform = false;          // renderOutput() below is the single output transform
     const composite = compositeCloudOverScene(texture(this.hostTarget.texture, screenUV), this.march);
@@ -86,6 +92,7 @@ export class CloudFrame {
    *  acceleration/lighting products the march reads, each on its own cadence. */
   renderHost() {
     const r = this.renderer, previous = r.getRenderTarget();
+    this.shadow?.update(r);                     // before the host pass: scene receivers sample it
     r.setRenderTarget(this.hostTarget);
     r.render(this.scene, this.camera);
     r.setRenderTarget(previous);
@@ -108,7 +115,7 @@ export class CloudFrame {
   }
 
   dispose() {
-    this.hostTarget.dispose(); this.march.dispose(); this.macrocells?.dispose(); for (const t of this.ownedTextures) t.dispose(); this.pipeline.dispose();
+    this.hostTarget.dispose(); this.march.dispose(); this.macrocells?.dispose(); this.shadow?.dispose(); for (const t of this.ownedTextures) t.dispose(); this.pipeline.dispose();
   }
 }
 

@@ -29,7 +29,7 @@ export function createLab() {
      * `frames` rounds, reading the GPU timestamp of each dispatch (so drift hits all variants alike).
      * @returns {Promise<{ samplesMs: number[][], errors: string[] }>}
      */
-    async timePaired(configs, gridB64, frames = 7) {
+    async timePaired(configs, gridB64, frames = 7, what = null) {
       await init();
       uncaptured.length = 0;
       const data = gridB64 ? new Float32Array(fromBase64(gridB64).buffer) : null;
@@ -43,7 +43,8 @@ export function createLab() {
         for (const f of built) { await nextFrame(); f.renderHost(); renderer.compute(f.march.marchKernel); await gpuDone(renderer); }   // warm-up: compile, host depth
         for (let k = 0; k < frames; k++) for (let i = 0; i < built.length; i++) {
           await nextFrame();
-          renderer.compute(built[i].march.marchKernel);
+          // what[i]: 'march' (default) or 'shadow' (one cascade refresh of the shadow product).
+          renderer.compute(what?.[i] === 'shadow' ? built[i].shadow.cascades[k % built[i].shadow.cascades.length].kernel : built[i].march.marchKernel);
           await gpuDone(renderer);
           samplesMs[i].push(await renderer.resolveTimestampsAsync('compute'));
         }
@@ -72,6 +73,11 @@ export function createLab() {
         result.radiance = toBase64(r.radiance); result.preview = toBase64(r.preview);
         result.counters = toBase64(r.counters); result.probes = toBase64(r.probes);
         result.occupiedSkipped = toBase64(r.occupiedSkipped); result.skipped = toBase64(r.skipped);
+        if (frame.shadow && opts.readShadow) {
+          const { res, slices } = frame.shadow.layout;
+          result.shadowCascades = [];
+          for (const c of frame.shadow.cascades) result.shadowCascades.push(toBase64(await readVolumeXYZ(renderer, c.texture, [res, res, slices])));
+        }
         if (frame.macrocells) { result.macrocellBuilds = frame.macrocells.builds; result.macrocells = toBase64(await readVolumeXYZ(renderer, frame.macrocells.texture, frame.macrocells.layout.cells)); }
         if (opts.frames) result.frames = r.frames.map(toBase64);
         result.dispatches = frame.march.dispatches;

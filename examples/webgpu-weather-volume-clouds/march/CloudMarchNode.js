@@ -99,13 +99,15 @@ export class CloudMarchNode extends TempNode {
    * @param {{ density?, weatherMap?, shape?, detail?, blueNoise? }} [options.textures] GPU textures the density needs
    * @param {import('three/webgpu').DepthTexture} [options.sceneDepth] opaque host depth (WebGPU 0..1), same size
    */
-  constructor({ config, textures = {}, sceneDepth = null, macrocellLayout = null, debugSkipped = false }) {
+  constructor({ config, textures = {}, sceneDepth = null, macrocellLayout = null, debugSkipped = false, shadowMap = null }) {
     super('vec4');
     this.updateBeforeType = NodeUpdateType.FRAME;
     const { width, height } = config.camera;
     this.width = width; this.height = height; this.config = config;
     this.textures = textures; this.sceneDepth = sceneDepth;
     this.macrocellLayout = macrocellLayout; this.debugSkipped = debugSkipped;
+    /** Lesson 06: when given (shadow.mode 'map'), sun transmittance beyond the first short light steps comes from it. */
+    this.shadowMap = shadowMap;
 
     /** rgb = linear radiance (W m⁻² sr⁻¹ for E in W m⁻²), a = transmittance. */
     this.radianceTarget = new StorageTexture(width, height);
@@ -177,7 +179,7 @@ export class CloudMarchNode extends TempNode {
     const dens = config.medium.density.kind === 'weather'
       ? { ...config.medium.density, bands: marchedBands(config.medium.density, march) } : config.medium.density;
     const { sample: density, occupancy } = this._densityFns();
-    const sceneDepth = this.sceneDepth;
+    const sceneDepth = this.sceneDepth, shadowMap = this.shadowMap;
     const adaptive = !!march.adaptive, earlyExit = !!march.earlyExit;
     const blueNoise = march.offset === 'blueNoise' ? this.textures.blueNoise : null;
     const octaves = scatteringOctaves(config.lighting);
@@ -234,9 +236,37 @@ export class CloudMarchNode extends TempNode {
             const rho = float(density(pos)).toVar();
             fetches.addAssign(1);
             If(rho.greaterThan(0), () => {
-              const exitSun = sunExitNode(dens, pos, u.directionToSun, lightCap);
+              const exitSun = sunExitNode(dens, pos, u.directionToSun, lightCap).toVar();
               const tauSun = float(0).toVar();
-              If(exitSun.greaterThan(0), () => {
+              if (shadowMap) {
+                // Short light steps near the sample (where the product is coarsest relative to the
+                // detail), then the shadow product's optical depth from there to the top of the clouds.
+                const near = min(float(shadowMap.config.shadow.shortDistance), max(exitSun, 0));
+                const nShort = shadowMap.config.shadow.shortSteps;
+                if (nShort > 0) {
+                  const dlShort = near.div(nShort);
+                  Loop({ start: int(0), end: int(nShort), type: 'int', name: 'js' }, ({ js }) => {
+                    tauSun.addAssign(float(density(pos.add(u.directionToSun.mul(float(js).add(0.5).mul(dlShort))))).mul(dlShort).mul(u.betaT));
+                  });
+                  fetches.addAssign(nShort);
+                }
+                const rest = exitSun.sub(near);
+                If(exitSun.greaterThan(0).and(rest.greaterThan(0)), () => {
+                  const tauMap = shadowMap.opticalDepthNode(pos.add(u.directionToSun.mul(near)));
+                  probes.addAssign(1);
+                  If(tauMap.greaterThanEqual(0), () => { tauSun.addAssign(tauMap); }).Else(() => {
+                    // Outside every cascade: march the rest of the light ray instead.
+                    const dl = rest.div(float(u.lightSteps));
+                    const acc = float(0).toVar();
+                    Loop({ start: int(0), end: u.lightSteps, type: 'int', name: 'jf' }, ({ jf }) => {
+                      acc.addAssign(float(density(pos.add(u.directionToSun.mul(near.add(float(jf).add(0.5).mul(dl)))))));
+                    });
+                    tauSun.addAssign(acc.mul(dl).mul(u.betaT));
+                    fetches.addAssign(float(u.lightSteps));
+                  });
+                });
+              }
+              if (!shadowMap) If(exitSun.greaterThan(0), () => {
                 const dl = exitSun.div(float(u.lightSteps));
                 Loop({ start: int(0), end: u.lightSteps, type: 'int' }, ({ i: j }) => {
                   const q = pos.add(u.directionToSun.mul(float(j).add(0.5).mul(dl))).toVar();
