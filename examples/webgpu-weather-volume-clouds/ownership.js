@@ -50,15 +50,21 @@ export const OWNERSHIP = Object.freeze(
     },
     {
       resource: 'shadowProduct',
-      owner: UNALLOCATED,
-      module: null,
-      note: 'None yet: no cached cloud shadow / light transmittance product is allocated.',
+      owner: 'CloudShadowMap',
+      module: 'shadow/CloudShadowMap.js',
+      note: 'r32float sun-space cascades of cumulative cloud optical depth (no atmospheric attenuation), marched by their own kernel on shadow.update cadence.',
     },
     {
       resource: 'sceneDepth',
       owner: 'CloudFrame.hostTarget',
       module: 'frame.js',
       note: 'Opaque scene depth comes from the host render target owned by CloudFrame; the march only reads it.',
+    },
+    {
+      resource: 'macrocellGrid',
+      owner: 'MacrocellGrid',
+      module: 'accel/MacrocellGrid.js',
+      note: 'r32float conservative max-density bounds per cell; rebuilt on the GPU when the weather state changes.',
     },
     {
       resource: 'noiseVolumes',

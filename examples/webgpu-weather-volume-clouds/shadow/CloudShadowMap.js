@@ -77,13 +77,14 @@ export class CloudShadowMap {
     const x0 = p[h0].add(s[h0].mul(along)), x1 = p[h1].add(s[h1].mul(along));
     const w = float(L.top).sub(p[up]).div(L.top - L.bottom).clamp(0, 1);
     const zTex = w.mul(L.slices - 1).add(0.5).div(L.slices);
-    const tau = float(-1).toVar();
-    // Coarsest first, so finer cascades that also hold the point overwrite it.
+    let tau = float(-1);
+    // Coarsest first, so finer cascades that also hold the point take precedence. Pure expressions
+    // (select, no control flow), so receivers' materials can use it outside a compute Fn.
     for (let i = this.cascades.length - 1; i >= 0; i--) {
       const c = this.cascades[i], margin = (2 * c.halfWidth) / L.res;    // one texel inside the edge
       const u = x0.sub(c.centre[0] - c.halfWidth).div(2 * c.halfWidth), v = x1.sub(c.centre[1] - c.halfWidth).div(2 * c.halfWidth);
       const inside = abs(x0.sub(c.centre[0])).lessThan(c.halfWidth - margin).and(abs(x1.sub(c.centre[1])).lessThan(c.halfWidth - margin));
-      If(inside, () => { tau.assign(texture3D(c.texture, vec3(u, v, zTex)).level(0).r); });
+      tau = select(inside, texture3D(c.texture, vec3(u, v, zTex)).level(0).r, tau);
     }
     return tau;
   }
