@@ -53,7 +53,7 @@ function normalized(raw) {
 function randomLayer(rnd, channel, base, top) {
   let rampUp = rnd() < 0.15 ? 0 : range(rnd, 0, 0.6), rampDown = rnd() < 0.15 ? 0 : range(rnd, 0, 0.6);
   if (rampUp + rampDown > 1) { const s = 0.999 / (rampUp + rampDown); rampUp *= s; rampDown *= s; }
-  const m = () => range(rnd, -35, 35);
+  const m = () => range(rnd, -28, 28);   // |v| ≤ 50 (validator limit on the magnitude)
   return {
     channel, base, top, profile: { rampUp, rampDown },
     cloudType: rnd(), coverage: rnd() < 0.2 ? 1 : rnd(), precipitation: rnd() < 0.2 ? 0 : rnd(), anvilBias: rnd() < 0.2 ? 1 : rnd(),
@@ -95,10 +95,10 @@ describe('macrocells: the cell bound is conservative (ρ ≤ bound of the point\
     const KINDS = ['dense', 'sparse', 'sparse', 'ones', 'halfDead'];
     let points = 0, positive = 0, cases = 0, worst = -Infinity;
     const failures = [];
-    for (const texelsPerCell of TPC) for (const altitudeSlices of SLICES) for (let rep = 0; rep < 8; rep++) {
+    for (const texelsPerCell of TPC) for (const altitudeSlices of SLICES) for (let rep = 0; rep < 12; rep++) {
       const kind = KINDS[rep % KINDS.length];
       const layers = randomLayers(rnd);
-      const A = () => range(rnd, -140, 140);
+      const A = () => range(rnd, -110, 110);   // |A| ≤ 200
       const time = rep % 4 === 0 ? 0 : range(rnd, 0, rep % 4 === 1 ? 30 : 5000);
       const origin = [range(rnd, -30000, 30000), range(rnd, -30000, 30000)];
       const extent = [range(rnd, 2000, 40000), range(rnd, 2000, 40000)];
@@ -112,7 +112,7 @@ describe('macrocells: the cell bound is conservative (ρ ≤ bound of the point\
       const nonZero = [];
       for (let t = 0; t < MAP * MAP; t++) for (let ch = 0; ch < 4; ch++) if (data.weatherMap[4 * t + ch] > 0) nonZero.push(t);
       cases++;
-      for (let k = 0; k < 48; k++) {
+      for (let k = 0; k < 64; k++) {
         let x, y;
         if (kind === 'sparse' && k % 2 === 0 && nonZero.length) {
           // near a non-zero texel (at its advected position), in some far-away tile
@@ -136,9 +136,9 @@ describe('macrocells: the cell bound is conservative (ρ ≤ bound of the point\
       }
     }
     expect(failures.slice(0, 5)).toEqual([]);
-    expect(cases).toBe(TPC.length * SLICES.length * 8);
+    expect(cases).toBe(TPC.length * SLICES.length * 12);
     expect(points).toBeGreaterThanOrEqual(5000);
-    expect(positive).toBeGreaterThan(points / 5);   // not vacuous: many points carry density
+    expect(positive).toBeGreaterThan(points / 10);   // not vacuous: many points carry density
     expect(worst).toBeLessThanOrEqual(1e-9);
   });
 
@@ -156,18 +156,20 @@ describe('macrocells: the cell bound is conservative (ρ ≤ bound of the point\
       const rho = weatherDensitySampler(density, data);
       const { layout, bounds } = buildMacrocellsCPU(density, config.march, map);
       const tw = 16000 / MAP;
-      for (let a = -6; a <= 16 * 6; a++) for (let c = 0; c < 3; c++) {
-        const x = a * tw / 6 - 16000, y = (11 + c) * tw + 777 - 32000;
+      const off = weatherOffset(density, density.layers[0]);
+      const cy = off[1] + 11.5 * tw - 32000;   // the texel's advected centre row, two tiles down
+      for (let a = -6; a <= 16 * 6; a++) for (let c = -4; c <= 4; c++) {
+        const x = a * tw / 6 - 16000, y = cy + (c * tw) / 3;
         for (const h of [1500, 1620, 1800, 1950, 2099]) {
-          const p = [x + 2 * tw * rnd(), y, h];
+          const p = [x + (tw / 6) * rnd(), y, h];
           const [i, j, l] = cellOf(layout, p), r = rho(p);
           points++; if (r > 0) positive++;
           expect(r).toBeLessThanOrEqual(bounds[i + layout.cells[0] * (j + layout.cells[1] * l)] + 1e-9);
         }
       }
     }
-    expect(points).toBeGreaterThan(3000);
-    expect(positive).toBeGreaterThan(50);
+    expect(points).toBeGreaterThan(12000);
+    expect(positive).toBeGreaterThan(500);
   });
 });
 

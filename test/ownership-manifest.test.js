@@ -22,7 +22,8 @@ describe('ownership', () => {
     expect(byRes.cloudRadianceTarget).toMatchObject({ owner: 'CloudMarchNode', module: 'march/CloudMarchNode.js' });
     expect(byRes.cloudCounterTarget.owner).toBe('CloudMarchNode');
     expect(byRes.history.owner).toBe('unallocated');
-    expect(byRes.shadowProduct.owner).toBe('unallocated');
+    expect(byRes.shadowProduct.owner).toBe('CloudShadowMap');
+    expect(byRes.macrocellGrid.owner).toBe('MacrocellGrid');
     expect(byRes.sceneDepth.owner).toBe('CloudFrame.hostTarget');
   });
 

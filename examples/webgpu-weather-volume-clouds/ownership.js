@@ -97,6 +97,7 @@ export const REQUIRED_RESOURCES = Object.freeze([
   'shadowProduct',
   'sceneDepth',
   'noiseVolumes',
+  'macrocellGrid',
   'weatherMapTexture',
   'blueNoiseTexture',
 ]);
