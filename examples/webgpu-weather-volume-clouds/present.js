@@ -1,6 +1,7 @@
 // Showing readbacks in a page: a display-referred (already tone-mapped, sRGB) rgba float readback is
 // drawn into a 2D canvas. Presenting through a 2D canvas works everywhere, including headless
 // SwiftShader where presenting to a WebGPU canvas destroys the device.
+import { createCloudRenderer, CloudCapabilityError } from './capability.js';
 
 /**
  * @param {HTMLElement} container
@@ -28,3 +29,27 @@ export function normalizedOrThrow(validate, raw) {
   if (!r.ok) throw new Error(r.errors.map((e) => e.message).join('; '));
   return r.normalized;
 }
+
+/**
+ * The lesson pages' renderer: one WebGPURenderer through the capability gate; when WebGPU is missing
+ * the container says so in words and the CloudCapabilityError is rethrown for the page to report.
+ */
+export async function createLessonRenderer(container) {
+  try {
+    const renderer = await createCloudRenderer();
+    renderer.setPixelRatio(1);
+    return renderer;
+  } catch (e) {
+    if (e instanceof CloudCapabilityError) container.textContent = `This lesson needs WebGPU: ${e.message}`;
+    throw e;
+  }
+}
+
+/** Fetch a config (JSON) next to a lesson and validate it, with optional top-level overrides. */
+export async function fetchConfig(validate, url, overrides = {}) {
+  const raw = await (await fetch(url)).json();
+  return { raw, config: normalizedOrThrow(validate, { ...raw, ...overrides }) };
+}
+
+/** Fetch a JSON file (a lesson's config) relative to a module URL. */
+export const fetchJson = async (url) => (await fetch(url)).json();

@@ -3,10 +3,9 @@
 // The page checks itself: the GPU readback against the CPU float64 reference, including the
 // opaque-depth clip at the tower, and a homogeneous layer against its closed form.
 import { Scene, Color, Mesh, BoxGeometry, PlaneGeometry, MeshBasicMaterial, LinearSRGBColorSpace } from 'three/webgpu';
-import { createCloudRenderer, CloudCapabilityError } from '../../examples/webgpu-weather-volume-clouds/capability.js';
 import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config.js';
 import { renderAndRead } from '../../examples/webgpu-weather-volume-clouds/frame.js';
-import { drawReadback } from '../../examples/webgpu-weather-volume-clouds/present.js';
+import { createLessonRenderer, drawReadback } from '../../examples/webgpu-weather-volume-clouds/present.js';
 import { cameraBasis, rayDirection } from '../../examples/webgpu-weather-volume-clouds/camera-model.js';
 import { renderReference, rayBox } from '../../validation/reference/integrator.js';
 import { layerClosedFormImage } from '../../validation/reference/closed-forms.js';
@@ -52,14 +51,7 @@ function relRmse(gpu, ref, pick) {
 }
 
 export default async function run(container) {
-  let renderer;
-  try {
-    renderer = await createCloudRenderer();
-  } catch (e) {
-    if (e instanceof CloudCapabilityError) container.textContent = `This lesson needs WebGPU: ${e.message}`;
-    throw e;
-  }
-  renderer.setPixelRatio(1);
+  const renderer = await createLessonRenderer(container);
   const gates = [];
 
   // 1. The lesson scene: slab + ground + tower, GPU vs CPU reference with the same per-pixel depth.

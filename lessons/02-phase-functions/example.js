@@ -1,9 +1,8 @@
 // Lesson 02 live example: the same slab under different phase functions, each checked in the page
 // against the closed form (GPU readback) and for normalization (numerical integral).
-import { createCloudRenderer, CloudCapabilityError } from '../../examples/webgpu-weather-volume-clouds/capability.js';
 import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config.js';
 import { renderAndRead } from '../../examples/webgpu-weather-volume-clouds/frame.js';
-import { drawReadback, normalizedOrThrow } from '../../examples/webgpu-weather-volume-clouds/present.js';
+import { createLessonRenderer, fetchJson, drawReadback, normalizedOrThrow } from '../../examples/webgpu-weather-volume-clouds/present.js';
 import { evaluatePhase } from '../../examples/webgpu-weather-volume-clouds/medium/phase.js';
 import { layerClosedFormImage } from '../../validation/reference/closed-forms.js';
 
@@ -24,15 +23,10 @@ function sphereIntegral(phase, n = 20000) {
 }
 
 export default async function run(container) {
-  let renderer;
-  try { renderer = await createCloudRenderer(); } catch (e) {
-    if (e instanceof CloudCapabilityError) container.textContent = `This lesson needs WebGPU: ${e.message}`;
-    throw e;
-  }
-  renderer.setPixelRatio(1);
+  const renderer = await createLessonRenderer(container);
   const gates = [];
-  const layerRaw = await (await fetch(new URL('../01-beer-lambert/layer-check.json', import.meta.url))).json();
-  const sceneRaw = await (await fetch(new URL('../01-beer-lambert/scene.json', import.meta.url))).json();
+  const layerRaw = await fetchJson(new URL('../01-beer-lambert/layer-check.json', import.meta.url));
+  const sceneRaw = await fetchJson(new URL('../01-beer-lambert/scene.json', import.meta.url));
   for (const [label, phase] of PHASES) {
     const norm = sphereIntegral(normalizedOrThrow(validateCloudConfig, { ...layerRaw, medium: { ...layerRaw.medium, phase } }).medium.phase);
     gates.push({ id: `normalized ${label}`, metric: '|2π∫p dμ − 1|', value: Math.abs(norm - 1), threshold: 1e-6, pass: Math.abs(norm - 1) <= 1e-6 });

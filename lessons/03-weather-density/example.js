@@ -1,28 +1,21 @@
 // Lesson 03 live example: two weather layers (packed in one RGBA map) shaped by GPU-generated noise,
 // marched only through their occupied altitude bands. The page reads the noise back once and runs
 // the CPU oracle on the same textures, then checks that the far plane does not change the cost.
-import { createCloudRenderer, CloudCapabilityError } from '../../examples/webgpu-weather-volume-clouds/capability.js';
 import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config.js';
 import { renderAndRead } from '../../examples/webgpu-weather-volume-clouds/frame.js';
 import { readVolume } from '../../examples/webgpu-weather-volume-clouds/readback.js';
-import { drawReadback, normalizedOrThrow } from '../../examples/webgpu-weather-volume-clouds/present.js';
+import { createLessonRenderer, fetchJson, drawReadback, normalizedOrThrow } from '../../examples/webgpu-weather-volume-clouds/present.js';
 import { renderReference } from '../../validation/reference/integrator.js';
-import { makeWeatherMap, WEATHER_MAPS } from '../../validation/fixtures/weather-maps.js';
+import { weatherMapFor } from '../../validation/fixtures/weather-maps.js';
 
 const relRmse = (a, b) => { let n = 0, d = 0; for (let i = 0; i < b.length; i++) { n += (a[i] - b[i]) ** 2; d += b[i] ** 2; } return Math.sqrt(n / d); };
 const mean = (a) => a.reduce((s, v) => s + v, 0) / a.length;
 
 export default async function run(container) {
-  let renderer;
-  try { renderer = await createCloudRenderer(); } catch (e) {
-    if (e instanceof CloudCapabilityError) container.textContent = `This lesson needs WebGPU: ${e.message}`;
-    throw e;
-  }
-  renderer.setPixelRatio(1);
-  const raw = await (await fetch(new URL('./live.json', import.meta.url))).json();
+  const renderer = await createLessonRenderer(container);
+  const raw = await fetchJson(new URL('./live.json', import.meta.url));
   const config = normalizedOrThrow(validateCloudConfig, raw);
-  const recipe = WEATHER_MAPS['weather-two-layer.f32'];
-  const weatherMapData = makeWeatherMap(recipe.size, recipe.channels);
+  const weatherMapData = weatherMapFor('weather-two-layer.f32');
   const g = await renderAndRead(renderer, config, { weatherMapData, keep: true });
   const { shape, detail } = config.medium.density.noise;
   const data = { weatherMap: weatherMapData, shape: await readVolume(renderer, g.frame.textures.shape, shape.size),

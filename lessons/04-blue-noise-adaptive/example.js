@@ -1,12 +1,11 @@
 // Lesson 04 live example: at 12 primary steps, a fixed midpoint offset bands; a blue-noise offset
 // averaged over 16 frames converges. Both are compared in the page with a converged CPU march.
-import { createCloudRenderer, CloudCapabilityError } from '../../examples/webgpu-weather-volume-clouds/capability.js';
 import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config.js';
 import { renderAndRead } from '../../examples/webgpu-weather-volume-clouds/frame.js';
 import { readVolume } from '../../examples/webgpu-weather-volume-clouds/readback.js';
-import { drawReadback, normalizedOrThrow } from '../../examples/webgpu-weather-volume-clouds/present.js';
+import { createLessonRenderer, fetchJson, drawReadback, normalizedOrThrow } from '../../examples/webgpu-weather-volume-clouds/present.js';
 import { renderReference } from '../../validation/reference/integrator.js';
-import { makeWeatherMap, WEATHER_MAPS } from '../../validation/fixtures/weather-maps.js';
+import { weatherMapFor } from '../../validation/fixtures/weather-maps.js';
 
 const FRAMES = 16, STEPS = 12;
 
@@ -17,15 +16,9 @@ function rmse(rgba, ref) {
 }
 
 export default async function run(container) {
-  let renderer;
-  try { renderer = await createCloudRenderer(); } catch (e) {
-    if (e instanceof CloudCapabilityError) container.textContent = `This lesson needs WebGPU: ${e.message}`;
-    throw e;
-  }
-  renderer.setPixelRatio(1);
-  const raw = await (await fetch(new URL('../03-weather-density/live.json', import.meta.url))).json();
-  const recipe = WEATHER_MAPS['weather-two-layer.f32'];
-  const weatherMapData = makeWeatherMap(recipe.size, recipe.channels);
+  const renderer = await createLessonRenderer(container);
+  const raw = await fetchJson(new URL('../03-weather-density/live.json', import.meta.url));
+  const weatherMapData = weatherMapFor('weather-two-layer.f32');
   const cfg = (march) => normalizedOrThrow(validateCloudConfig, { ...raw, march: { ...raw.march, ...march } });
   const fixed = cfg({ primarySteps: STEPS }), jitter = cfg({ primarySteps: STEPS, offset: 'blueNoise' });
   const gF = await renderAndRead(renderer, fixed, { weatherMapData, keep: true });

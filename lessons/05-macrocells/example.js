@@ -1,24 +1,17 @@
 // Lesson 05 live example: the same broad-coverage view marched with and without macrocells. The page
 // checks that the picture does not change, that no occupied sample was skipped (debug counter), and
 // shows the fetch reduction the grid bought.
-import { createCloudRenderer, CloudCapabilityError } from '../../examples/webgpu-weather-volume-clouds/capability.js';
 import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config.js';
 import { renderAndRead } from '../../examples/webgpu-weather-volume-clouds/frame.js';
-import { drawReadback, normalizedOrThrow } from '../../examples/webgpu-weather-volume-clouds/present.js';
-import { makeWeatherMap, WEATHER_MAPS } from '../../validation/fixtures/weather-maps.js';
+import { createLessonRenderer, fetchJson, drawReadback, normalizedOrThrow } from '../../examples/webgpu-weather-volume-clouds/present.js';
+import { weatherMapFor } from '../../validation/fixtures/weather-maps.js';
 
 const mean = (a) => a.reduce((s, v) => s + v, 0) / a.length;
 
 export default async function run(container) {
-  let renderer;
-  try { renderer = await createCloudRenderer(); } catch (e) {
-    if (e instanceof CloudCapabilityError) container.textContent = `This lesson needs WebGPU: ${e.message}`;
-    throw e;
-  }
-  renderer.setPixelRatio(1);
-  const raw = await (await fetch(new URL('./live.json', import.meta.url))).json();
-  const recipe = WEATHER_MAPS['weather-coverage-30.f32'];
-  const weatherMapData = makeWeatherMap(recipe.size, recipe.channels);
+  const renderer = await createLessonRenderer(container);
+  const raw = await fetchJson(new URL('./live.json', import.meta.url));
+  const weatherMapData = weatherMapFor('weather-coverage-30.f32');
   const macro = normalizedOrThrow(validateCloudConfig, raw);
   const plain = normalizedOrThrow(validateCloudConfig, { ...raw, march: { ...raw.march, emptySpaceSkipping: 'altitudeIntervals' } });
   const a = await renderAndRead(renderer, plain, { weatherMapData });

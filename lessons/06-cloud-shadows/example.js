@@ -3,29 +3,22 @@
 // along the sun ray, and the clouds lit through the product against the marched sun.
 import { Scene, Color, Mesh, PlaneGeometry, MeshBasicNodeMaterial, RenderTarget, FloatType, LinearSRGBColorSpace } from 'three/webgpu';
 import { vec3, positionWorld } from 'three/tsl';
-import { createCloudRenderer, CloudCapabilityError } from '../../examples/webgpu-weather-volume-clouds/capability.js';
 import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config.js';
 import { CloudFrame, renderAndRead } from '../../examples/webgpu-weather-volume-clouds/frame.js';
 import { readTexture, readVolume } from '../../examples/webgpu-weather-volume-clouds/readback.js';
-import { drawReadback, normalizedOrThrow } from '../../examples/webgpu-weather-volume-clouds/present.js';
+import { createLessonRenderer, fetchJson, drawReadback, normalizedOrThrow } from '../../examples/webgpu-weather-volume-clouds/present.js';
 import { cameraBasis, rayDirection } from '../../examples/webgpu-weather-volume-clouds/camera-model.js';
 import { weatherDensitySampler } from '../../validation/reference/weather.js';
 import { shadowLayout, shadowCoordinates } from '../../examples/webgpu-weather-volume-clouds/shadow/shadowLayout.js';
-import { makeWeatherMap, WEATHER_MAPS } from '../../validation/fixtures/weather-maps.js';
+import { weatherMapFor } from '../../validation/fixtures/weather-maps.js';
 
 const GROUND = [0.12, 0.14, 0.08];
 
 export default async function run(container) {
-  let renderer;
-  try { renderer = await createCloudRenderer(); } catch (e) {
-    if (e instanceof CloudCapabilityError) container.textContent = `This lesson needs WebGPU: ${e.message}`;
-    throw e;
-  }
-  renderer.setPixelRatio(1);
-  const raw = await (await fetch(new URL('./live.json', import.meta.url))).json();
+  const renderer = await createLessonRenderer(container);
+  const raw = await fetchJson(new URL('./live.json', import.meta.url));
   const config = normalizedOrThrow(validateCloudConfig, raw);
-  const recipe = WEATHER_MAPS['weather-two-layer.f32'];
-  const weatherMapData = makeWeatherMap(recipe.size, recipe.channels);
+  const weatherMapData = weatherMapFor('weather-two-layer.f32');
   const { width: W, height: H } = config.camera;
   renderer.setSize(W, H, false);
 

@@ -31,44 +31,39 @@ export function weatherDensityNode(density, textures, uniforms) {
   const horizontal = (p) => vec2(p[ax.h[0]], p[ax.h[1]]);
   const Ah = vec2(density.advection[ax.h[0] === 'x' ? 0 : 1], density.advection[ax.h[1] === 'y' ? 1 : 2]);
 
-  const sample = (p) => {
-    const h = altitude(p);
-    const rho = float(0).toVar();
+  /** Per-layer terms shared by the density and its bound: position in the layer, profile, coverage. */
+  const layerTerms = (L, p, hn) => {
+    const P = smoothstep(0, Math.max(L.profile.rampUp, 1e-4), hn)
+      .mul(float(1).sub(smoothstep(1 - Math.max(L.profile.rampDown, 1e-4), 1, hn)));
+    const wOffset = Ah.add(vec2(...L.motion.weather)).mul(t);
+    const uvW = horizontal(p).sub(vec2(...density.weatherMap.origin)).sub(wOffset).div(vec2(...density.weatherMap.extent));
+    const w = texture(textures.weatherMap, uvW).level(0)[L.channel].mul(L.coverage).max(0);
+    const c = select(w.greaterThan(0), pow(w, float(1).sub(hn.mul(0.7 * L.anvilBias))), float(0));
+    return { P, c };
+  };
+  /** Evaluate `perLayer(L, hn)` for the (single) layer containing p's altitude; 0 outside every layer. */
+  const inLayer = (p, perLayer) => {
+    const h = altitude(p), out = float(0).toVar();
     for (const L of density.layers) {
       const hn = h.sub(L.base).div(L.top - L.base);
-      If(hn.greaterThanEqual(0).and(hn.lessThanEqual(1)), () => {
-        const P = smoothstep(0, Math.max(L.profile.rampUp, 1e-4), hn)
-          .mul(float(1).sub(smoothstep(1 - Math.max(L.profile.rampDown, 1e-4), 1, hn)));
-        const wOffset = Ah.add(vec2(...L.motion.weather)).mul(t);
-        const uvW = horizontal(p).sub(vec2(...density.weatherMap.origin)).sub(wOffset).div(vec2(...density.weatherMap.extent));
-        const w = texture(textures.weatherMap, uvW).level(0)[L.channel].mul(L.coverage).max(0);
-        const c = select(w.greaterThan(0), pow(w, float(1).sub(hn.mul(0.7 * L.anvilBias))), float(0));
-        const S = texture3D(textures.shape, p.sub(A.add(vec3(...L.motion.shape)).mul(t)).div(L.shapeScale)).level(0).r;
-        const shaped = saturate(S.sub(float(1).sub(c)).div(max(c, 1e-4)));
-        const M = c.mul(P).mul(mix(S, shaped, L.cloudType)).mul(float(1).add(float(1).sub(hn).mul(L.precipitation)));
-        const D = texture3D(textures.detail, p.sub(A.add(vec3(...L.motion.detail)).mul(t)).div(L.detailScale)).level(0).r;
-        const e = float(1).sub(hn.mul(0.7)).mul(L.erosion);
-        rho.assign(max(M.sub(e.mul(D).mul(float(1).sub(saturate(M)))), 0).mul(L.densityScale));
-      });
+      If(hn.greaterThanEqual(0).and(hn.lessThanEqual(1)), () => { out.assign(perLayer(L, hn)); });
     }
-    return rho;
+    return out;
   };
-  const upperBound = (p) => {
-    const h = altitude(p);
-    const ub = float(0).toVar();
-    for (const L of density.layers) {
-      const hn = h.sub(L.base).div(L.top - L.base);
-      If(hn.greaterThanEqual(0).and(hn.lessThanEqual(1)), () => {
-        const P = smoothstep(0, Math.max(L.profile.rampUp, 1e-4), hn)
-          .mul(float(1).sub(smoothstep(1 - Math.max(L.profile.rampDown, 1e-4), 1, hn)));
-        const wOffset = Ah.add(vec2(...L.motion.weather)).mul(t);
-        const uvW = horizontal(p).sub(vec2(...density.weatherMap.origin)).sub(wOffset).div(vec2(...density.weatherMap.extent));
-        const w = texture(textures.weatherMap, uvW).level(0)[L.channel].mul(L.coverage).max(0);
-        const c = select(w.greaterThan(0), pow(w, float(1).sub(hn.mul(0.7 * L.anvilBias))), float(0));
-        ub.assign(c.mul(P).mul(L.densityScale * (1 + L.precipitation)));
-      });
-    }
-    return ub;
-  };
+
+  const sample = (p) => inLayer(p, (L, hn) => {
+    const { P, c } = layerTerms(L, p, hn);
+    const S = texture3D(textures.shape, p.sub(A.add(vec3(...L.motion.shape)).mul(t)).div(L.shapeScale)).level(0).r;
+    const shaped = saturate(S.sub(float(1).sub(c)).div(max(c, 1e-4)));
+    const M = c.mul(P).mul(mix(S, shaped, L.cloudType)).mul(float(1).add(float(1).sub(hn).mul(L.precipitation)));
+    const D = texture3D(textures.detail, p.sub(A.add(vec3(...L.motion.detail)).mul(t)).div(L.detailScale)).level(0).r;
+    const e = float(1).sub(hn.mul(0.7)).mul(L.erosion);
+    return max(M.sub(e.mul(D).mul(float(1).sub(saturate(M)))), 0).mul(L.densityScale);
+  });
+
+  const upperBound = (p) => inLayer(p, (L, hn) => {
+    const { P, c } = layerTerms(L, p, hn);
+    return c.mul(P).mul(L.densityScale * (1 + L.precipitation));
+  });
   return { altitude, sample, upperBound };
 }
