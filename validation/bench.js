@@ -24,7 +24,7 @@ const VARIANTS = {
 };
 
 function paretoSvg(results) {
-  const W = 760, H = 330, pad = 52, panelW = (W - 3 * pad) / 2;
+  const W = 800, H = 330, pad = 64, panelW = (W - 3 * pad) / 2;
   const colors = { fixed: '#c0392b', jittered: '#2471a3', adaptive: '#229954' };
   const dash = { 'weather-below': '', 'weather-horizon': '6 3', 'weather-above': '2 3' };
   const logScale = (v, lo, hi, a, b) => a + ((Math.log10(v) - Math.log10(lo)) / (Math.log10(hi) - Math.log10(lo))) * (b - a);
@@ -37,9 +37,9 @@ function paretoSvg(results) {
     const xs = results.map((r) => Math.max(r[key], 1e-3)), xLo = Math.min(...xs) / 1.3, xHi = Math.max(...xs) * 1.3;
     svg += `<rect x="${x0}" y="${y0}" width="${panelW}" height="${y1 - y0}" fill="none" stroke="#888"/>\n`;
     svg += `<text x="${(x0 + x1) / 2}" y="${y1 + 30}" text-anchor="middle">${label} (log)</text>\n`;
-    if (pi === 0) svg += `<text x="14" y="${(y0 + y1) / 2}" transform="rotate(-90 14 ${(y0 + y1) / 2})" text-anchor="middle">relative RMSE vs converged (log)</text>\n`;
+    if (pi === 0) svg += `<text x="12" y="${(y0 + y1) / 2}" transform="rotate(-90 14 ${(y0 + y1) / 2})" text-anchor="middle">relative RMSE vs converged (log)</text>\n`;
     for (const t of [xLo, xHi]) svg += `<text x="${logScale(t, xLo, xHi, x0, x1)}" y="${y1 + 14}" text-anchor="middle">${sig(t)}</text>\n`;
-    for (const t of [eLo, eHi]) svg += `<text x="${x0 - 4}" y="${logScale(t, eLo, eHi, y1, y0) + 4}" text-anchor="end">${sig(t)}</text>\n`;
+    for (const t of [eLo, eHi]) svg += `<text x="${x0 - 4}" y="${logScale(t, eLo, eHi, y1, y0) + 4}" text-anchor="end">${t.toExponential(1)}</text>\n`;
     for (const fixture of FIXTURES) for (const v of Object.keys(VARIANTS)) {
       const pts = results.filter((r) => r.fixture === fixture && r.variant === v)
         .map((r) => [logScale(Math.max(r[key], 1e-3), xLo, xHi, x0, x1), logScale(Math.max(r.rmse, 1e-5), eLo, eHi, y1, y0)]);
