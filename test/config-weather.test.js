@@ -188,7 +188,7 @@ describe('weather density: good configs', () => {
     const c = weatherBaseline();
     c.medium.phase = { kind: 'cornetteShanks', g: 0.8 };
     c.quality = 'high';
-    c.lighting = { multipleScattering: { enabled: true, octaves: 4 }, powder: { enabled: true, strength: 2 } };
+    c.lighting = { multipleScattering: { enabled: true, octaves: 4 }, powder: { enabled: true, strength: 0.7 } };
     c.march = { frameIndex: 7, maxStepStretch: 8, emptySpaceSkipping: 'none' };
     const r = validateCloudConfig(c);
     expect(r.errors).toEqual([]);
@@ -197,7 +197,7 @@ describe('weather density: good configs', () => {
     expect(n.medium.phase).toEqual({ kind: 'cornetteShanks', g: 0.8 });
     expect(n.lighting).toEqual({
       multipleScattering: { enabled: true, octaves: 4, a: 0.5, b: 0.6, c: 0.5 },
-      powder: { enabled: true, strength: 2 },
+      powder: { enabled: true, strength: 0.7 },
     });
     expect(n.march).toEqual({
       primarySteps: 96,
@@ -298,7 +298,11 @@ describe('weather density: bad inputs give exact path + code', () => {
     ['ms octaves 9', (c) => (c.lighting = { multipleScattering: { octaves: 9 } }), 'lighting.multipleScattering.octaves', 'out-of-range'],
     ['ms c 0', (c) => (c.lighting = { multipleScattering: { c: 0 } }), 'lighting.multipleScattering.c', 'out-of-range'],
     ['ms enabled "yes"', (c) => (c.lighting = { multipleScattering: { enabled: 'yes' } }), 'lighting.multipleScattering.enabled', 'not-boolean'],
-    ['powder strength -1', (c) => (c.lighting = { powder: { strength: -1 } }), 'lighting.powder.strength', 'negative'],
+    ['powder strength -1', (c) => (c.lighting = { powder: { strength: -1 } }), 'lighting.powder.strength', 'out-of-range'],
+    ['powder strength 3 (a blend weight)', (c) => (c.lighting = { powder: { strength: 3 } }), 'lighting.powder.strength', 'out-of-range'],
+    ['shadow map in reference quality', (c) => { c.quality = 'reference'; c.shadow = { mode: 'map' }; }, 'shadow.mode', 'approximation-in-reference'],
+    ['shadow map with a sun on the horizon', (c) => { c.quality = 'high'; c.sun.directionToSun = [1, 0, 0.01]; c.shadow = { mode: 'map' }; }, 'sun.directionToSun', 'out-of-range'],
+    ['irradiance that overflows half floats', (c) => { c.sun.irradiance = 1361; c.medium.phase = { kind: 'hg', g: 0.95 }; }, 'sun.irradiance', 'out-of-range'],
     ['lighting not object', (c) => (c.lighting = 3), 'lighting', 'not-object'],
     ['adaptive in reference', (c) => (c.march = { adaptive: true }), 'march.adaptive', 'out-of-range'],
     ['earlyExit in reference', (c) => (c.march = { earlyExit: true }), 'march.earlyExit', 'out-of-range'],

@@ -160,10 +160,11 @@ const densityArb = fc.oneof(
 );
 
 const phaseArb = fc.oneof(
-  num(-0.999, 0.999).map((g) => ({ kind: 'hg', g })),
+  // |g| ≤ 0.95 keeps E·max p inside the rgba16float range for E ≤ 10 (stronger lobes need a smaller E; see the overflow check)
+  num(-0.95, 0.95).map((g) => ({ kind: 'hg', g })),
   fc.constant({ kind: 'isotropic' }),
-  fc.tuple(num(0.001, 0.999), num(-0.999, -0.001), num(0, 1)).map(([g1, g2, w1]) => ({ kind: 'dualLobe', g1, g2, w1, w2: 1 - w1 })),
-  num(-0.999, 0.999).map((g) => ({ kind: 'cornetteShanks', g })),
+  fc.tuple(num(0.001, 0.95), num(-0.95, -0.001), num(0, 1)).map(([g1, g2, w1]) => ({ kind: 'dualLobe', g1, g2, w1, w2: 1 - w1 })),
+  num(-0.95, 0.95).map((g) => ({ kind: 'cornetteShanks', g })),
 );
 
 /** Multiple-scattering factors with a <= b (energy); given together or not at all. */
@@ -177,7 +178,7 @@ const lightingArb = fc.record(
         c: optional(num(1e-3, 1)),
       })
       .map(({ ab, ...rest }) => compact({ ...rest, ...(ab ? { a: ab[0] * ab[1], b: ab[1] } : {}) })),
-    powder: fc.record({ enabled: fc.boolean(), strength: num(0, 10) }, { requiredKeys: [] }),
+    powder: fc.record({ enabled: fc.boolean(), strength: num(0, 1) }, { requiredKeys: [] }),
   },
   { requiredKeys: [] },
 );

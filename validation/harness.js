@@ -32,7 +32,7 @@ export async function startStaticServer(root = REPO_ROOT) {
     try {
       const url = new URL(req.url, 'http://127.0.0.1');
       let p = normalize(join(root, decodeURIComponent(url.pathname)));
-      if (!p.startsWith(root)) { res.writeHead(403).end(); return; }
+      if (p !== root && !p.startsWith(root.endsWith('/') ? root : root + '/')) { res.writeHead(403).end(); return; }
       if ((await stat(p)).isDirectory()) p = join(p, 'index.html');
       const body = await readFile(p);
       res.writeHead(200, { 'content-type': TYPES[extname(p)] || 'application/octet-stream', 'cache-control': 'no-store' }).end(body);

@@ -1312,7 +1312,7 @@ function checkLighting(c, l, quality) {
   if (pw) {
     const enabled = notInReference(join(R, 'enabled'), booleanField(c, get(pw, 'enabled'), join(R, 'enabled'), d.powder.enabled));
     const stIn = get(pw, 'strength');
-    const strength = stIn === undefined ? d.powder.strength : nonNegative(c, stIn, join(R, 'strength'));
+    const strength = stIn === undefined ? d.powder.strength : closedInterval(c, stIn, join(R, 'strength'), 0, 1, ' (blend weight of the powder term)');
     if (enabled !== null && strength !== null) powder = { enabled, strength };
   }
   return multipleScattering && powder ? { multipleScattering, powder } : null;
@@ -1503,6 +1503,26 @@ export function validateCloudConfig(config, options = {}) {
     const slabWeather = medium && medium.density.kind === 'weather' && medium.density.shell.kind === 'slab';
     if (medium && march && march.emptySpaceSkipping === 'macrocells' && !slabWeather) {
       c.error('march.emptySpaceSkipping', 'unsupported', '"macrocells" needs a weather density in a slab shell (the grid is built over the weather map and altitude bands)');
+    }
+    if (shadow && shadow.mode === 'map' && quality === 'reference') {
+      c.error('shadow.mode', 'approximation-in-reference', '"map" must not be used in reference quality: the shadow product is a discretization of the sun ray (reference marches the sun)');
+    }
+    if (medium && sun && shadow && shadow.mode === 'map' && slabWeather) {
+      const upIndex = medium.density.shell.up === 'y' ? 1 : 2;
+      if (sun.directionToSun[upIndex] < 0.05) {
+        c.error('sun.directionToSun', 'out-of-range', `the sun must be at least 0.05 above the slab's horizon (up component ${sun.directionToSun[upIndex].toFixed(3)}) for shadow.mode "map": its columns shear by 1/up`);
+      }
+    }
+    // The radiance target is rgba16float (max 65504). Single scattering is bounded by E·max p (T ≤ 1,
+    // albedo ≤ 1): refuse inputs that could overflow rather than write Inf. Scale E and output.exposure instead.
+    if (medium && sun) {
+      const ph = medium.phase, g = Math.max(...(ph.kind === 'dualLobe' ? [ph.g1, -ph.g2] : [Math.abs(ph.g ?? 0)]));
+      const peak = ((1 + g) / (4 * Math.PI * (1 - g) ** 2)) * (ph.kind === 'cornetteShanks' ? 1.5 : 1);
+      const octaves = lighting?.multipleScattering?.enabled ? lighting.multipleScattering.octaves : 1;
+      const bound = Math.max(...sun.irradiance) * peak * octaves;
+      if (bound > 60000) {
+        c.error('sun.irradiance', 'out-of-range', `E·max p = ${bound.toExponential(2)} W m⁻² sr⁻¹ could overflow the rgba16float radiance target (max 65504); scale irradiance down and output.exposure up by the same factor`);
+      }
     }
     if (medium && shadow && shadow.mode === 'map' && !slabWeather) {
       c.error('shadow.mode', 'unsupported', '"map" needs a weather density in a slab shell (the shadow volume is indexed by the slab\'s altitude)');

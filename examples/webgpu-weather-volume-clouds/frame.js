@@ -24,6 +24,12 @@ export function noiseCacheFor(renderer) {
   return c;
 }
 
+/** Drop a renderer's noise cache (its volumes are disposed); the next frame regenerates from the recipe. */
+export function resetNoiseCache(renderer) {
+  noiseCaches.get(renderer)?.dispose();
+  noiseCaches.delete(renderer);
+}
+
 let blueNoiseValues = null;
 /** The project's blue-noise tile (void-and-cluster, BLUE_NOISE_RECIPE), generated once per page. */
 export function blueNoiseTile() {

@@ -40,7 +40,7 @@ export const OWNERSHIP = Object.freeze(
       resource: 'cloudCounterTarget',
       owner: 'CloudMarchNode',
       module: 'march/CloudMarchNode.js',
-      note: 'rg32float per pixel: r = density-field evaluations (light steps included), g = occupancy probes of the adaptive march.',
+      note: 'rgba32float per pixel: r = density-field evaluations (light steps included), g = occupancy probes, b = occupied samples skipped (debug), a = samples skipped by macrocells.',
     },
     {
       resource: 'history',

@@ -57,11 +57,14 @@ export async function runGates({ lab, log }) {
     gate('blob-nan-inf', 'NaN + Inf texels in cloudRadiance', st.nanCount + st.infCount, 0, st.nanCount + st.infCount === 0),
     gate('blob-no-gpu-errors', 'WebGPU validation errors', gpu.errors.length, 0, gpu.errors.length === 0, gpu.errors.join(' | ') || undefined),
   ];
-  // The CPU oracle counts the same density evaluations: the GPU counter must agree with it.
+  // The GPU counter counts what the CPU oracle counts at the same steps (1 per primary sample, the light
+  // steps of every sample with ρ > 0); the two may differ only where float32 and float64 disagree on ρ > 0.
   let cpuFetch = 0, gpuFetch = 0;
   for (let i = 0; i < ref.fetches.length; i++) { cpuFetch += ref.fetches[i]; gpuFetch += gpu.counters[i]; }
-  const cpuFetchAtGpuSteps = cpuFetch * (blob.config.march.primarySteps / CPU_STEPS.primarySteps); // light evaluations scale too; compare per ray sample below
-  void cpuFetchAtGpuSteps;
+  const same = await renderReferenceParallel(blob.config, blob.grid, { primarySteps: blob.config.march.primarySteps, lightSteps: blob.config.march.lightSteps, subpixel: blob.config.march.subpixel });
+  let cpuSame = 0; for (const v of same.fetches) cpuSame += v;
+  const counterErr = Math.abs(gpuFetch - cpuSame) / cpuSame;
+  blobGates.push(gate('blob-fetch-counter-matches-cpu', '|GPU densityFetchesPerPixel − CPU count at the same steps| / CPU', counterErr, 0.005, counterErr <= 0.005));
   gates.push(...blobGates);
 
   // Deliberately wrong variants: the same gate must fail for them.

@@ -42,7 +42,7 @@ export async function runGates({ lab, log }) {
   const plain = variant(blob.config, tier);
   const ms = variant(blob.config, (c) => { tier(c); c.lighting = { multipleScattering: { enabled: true, octaves: 4, a: 0.5, b: 0.6, c: 0.5 } }; });
   const pw = variant(blob.config, (c) => { tier(c); c.lighting = { powder: { enabled: true, strength: 1 } }; });
-  const off = variant(blob.config, (c) => { tier(c); c.lighting = { multipleScattering: { enabled: false, octaves: 6, a: 0.3, b: 0.9, c: 0.2 }, powder: { enabled: false, strength: 3 } }; });
+  const off = variant(blob.config, (c) => { tier(c); c.lighting = { multipleScattering: { enabled: false, octaves: 6, a: 0.3, b: 0.9, c: 0.2 }, powder: { enabled: false, strength: 0.5 } }; });
   const cpu = { primarySteps: 128, lightSteps: 32, subpixel: 2 };
   const cPlain = await compareWithReference(lab, blob, plain, cpu);
   const cMs = await compareWithReference(lab, blob, ms, cpu);

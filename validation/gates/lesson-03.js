@@ -71,10 +71,13 @@ export async function runGates({ lab, log }) {
   // 4. Generated noise: deterministic, regenerated only when its recipe changes, recorded in a manifest.
   log('  noise volumes');
   const again = await lab.render(below.fx.config, below.fx.weatherMap, { readNoise: true });
-  const h1 = { shape: sha256(new Uint8Array(below.c.gpu.shape.buffer)), detail: sha256(new Uint8Array(below.c.gpu.detail.buffer)) };
-  const h2 = { shape: sha256(new Uint8Array(again.shape.buffer)), detail: sha256(new Uint8Array(again.detail.buffer)) };
   gates.push(gate('noise-cached-same-recipe', 'noise volumes regenerated for an unchanged recipe', again.noiseGenerations, 0, again.noiseGenerations === 0));
-  gates.push(gate('noise-deterministic', 'readback hashes differing between two renders', (h1.shape !== h2.shape) + (h1.detail !== h2.detail), 0, h1.shape === h2.shape && h1.detail === h2.detail));
+  // Determinism: drop the cache so both volumes are generated again from the same recipe, and compare.
+  const fresh = await lab.render(below.fx.config, below.fx.weatherMap, { readNoise: true, freshNoise: true });
+  const h1 = { shape: sha256(new Uint8Array(below.c.gpu.shape.buffer)), detail: sha256(new Uint8Array(below.c.gpu.detail.buffer)) };
+  const h2 = { shape: sha256(new Uint8Array(fresh.shape.buffer)), detail: sha256(new Uint8Array(fresh.detail.buffer)) };
+  gates.push(gate('noise-deterministic', 'readback hashes differing between the first generation and a fresh regeneration (2 volumes regenerated)',
+    (h1.shape !== h2.shape) + (h1.detail !== h2.detail), 0, fresh.noiseGenerations === 2 && h1.shape === h2.shape && h1.detail === h2.detail));
   const reseeded = renormalize(below.fx.config, (c) => { c.medium.density.noise.shape.seed = 18; });
   const gSeed = await lab.render(reseeded, below.fx.weatherMap, { readNoise: true });
   const changed = sha256(new Uint8Array(gSeed.shape.buffer)) !== h1.shape;

@@ -2,7 +2,7 @@
 // normalized config through the library's CloudFrame and returns readbacks as base64 floats.
 import { Scene, REVISION } from 'three/webgpu';
 import { createCloudRenderer } from '../../examples/webgpu-weather-volume-clouds/capability.js';
-import { CloudFrame, noiseCacheFor, renderAndRead } from '../../examples/webgpu-weather-volume-clouds/frame.js';
+import { CloudFrame, noiseCacheFor, renderAndRead, resetNoiseCache } from '../../examples/webgpu-weather-volume-clouds/frame.js';
 import { readVolume, readVolumeXYZ, scopedErrors, gpuDone, toBase64, fromBase64 } from '../../examples/webgpu-weather-volume-clouds/readback.js';
 
 const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
@@ -64,6 +64,7 @@ export function createLab() {
       const { width, height } = config.camera;
       const data = gridB64 ? new Float32Array(fromBase64(gridB64).buffer) : null;
       const weather = config.medium.density.kind === 'weather';
+      if (opts.freshNoise) resetNoiseCache(renderer);        // regenerate the volumes from their recipe
       const generationsBefore = noiseCacheFor(renderer).generations;
       const result = { width, height };
       const { errors } = await scopedErrors(renderer, async () => {

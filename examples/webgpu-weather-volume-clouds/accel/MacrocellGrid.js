@@ -29,7 +29,7 @@ export class MacrocellGrid {
 
   /** Rebuild if the density (layers, weather, advection, time) changed since the last build. */
   update(renderer, density = this.density) {
-    const key = canonicalJSON({ ...density, bands: density.bands });
+    const key = canonicalJSON({ ...density, bands: density.bands }) + `#map-v${this.weatherMap.version}`;   // data edits bump version
     if (key === this.key) return false;
     this.density = density; this.time.value = density.time;
     renderer.compute(this.kernel);

@@ -1,10 +1,10 @@
 // Route selection from measured workload evidence (lesson 05). The macrocell DDA costs one cell
 // lookup per primary (and light) sample and saves every fetch in an empty cell; when nearly every cell
 // is occupied the lookups are pure overhead. The limit sits inside the crossover interval of the
-// paired A/B in the lesson-05 gate runs (validation/evidence/05-macrocells.json): macrocells win clearly
-// at 0.40 occupied, the routes are within timing noise of each other near 0.70 (either one up to 12 %
-// ahead across runs), and macrocells lose clearly at 0.94. Every gate run re-checks the rule: it fails
-// if the rule picks a route the measurement found slower by more than the run's noise (≥ 10 %).
+// paired A/B that the lesson-05 gates run on the 10/30/60/90 % coverage fixtures (the measured table
+// is in validation/evidence/05-macrocells.json and on the lesson page). Every gate run re-checks the
+// rule on its own paired frames and fails if the rule picks a route that is slower in ≥ 80 % of the
+// pairs by more than 10 % at p50.
 
 /** Occupied-cell fraction above which the macrocell lookups cost more than they save (measured crossover). */
 export const MACROCELL_OCCUPANCY_LIMIT = 0.6;

@@ -23,4 +23,4 @@ export function scatteringOctaves(lighting) {
 }
 
 /** Powder blend weight in [0, 1] (0 = off): source ×= mix(1, 1 − e^{−2τ☉}, weight). An approximation. */
-export const powderWeight = (lighting) => (lighting?.powder?.enabled ? Math.min(1, lighting.powder.strength) : 0);
+export const powderWeight = (lighting) => (lighting?.powder?.enabled ? lighting.powder.strength : 0);   // validated to [0, 1]
