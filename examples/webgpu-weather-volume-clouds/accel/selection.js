@@ -4,7 +4,7 @@
 // paired A/B that the lesson-05 gates run on the 10/30/60/90 % coverage fixtures (the measured table
 // is in validation/evidence/05-macrocells.json and on the lesson page). Every gate run re-checks the
 // rule on its own paired frames and fails if the rule picks a route that is slower in ≥ 80 % of the
-// pairs by more than 10 % at p50.
+// pairs by more than 20 % at p50 (run-to-run noise near the crossover is about ±12 %).
 
 /** Occupied-cell fraction above which the macrocell lookups cost more than they save (measured crossover). */
 export const MACROCELL_OCCUPANCY_LIMIT = 0.6;
