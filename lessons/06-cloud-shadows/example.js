@@ -38,9 +38,10 @@ export default async function run(container) {
   const { shape, detail } = config.medium.density.noise;
   const data = { weatherMap: weatherMapData, shape: await readVolume(renderer, frame.textures.shape, shape.size),
     detail: await readVolume(renderer, frame.textures.detail, detail.size) };
+  const texel = (2 * frame.shadow.layout.cascades[0].halfWidth) / frame.shadow.layout.res;   // Derived from the config
+  drawReadback(container, preview, W, H, `Clouds and their shadows on the ground, both from one shadow product (finest cascade texel ${texel.toFixed(0)} m).`);
   frame.dispose(); out.dispose();
-  drawReadback(container, preview, W, H, 'Clouds and their shadows on the ground, both from one shadow product (finest cascade texel 47 m).');
-
+  
   // Ground receivers vs the CPU: T = exp(−∫σt) along the sun ray from the ground point through the band.
   const rho = weatherDensitySampler(config.medium.density, data), s = config.sun.directionToSun;
   const betaT = config.medium.betaS[0] + config.medium.betaA[0], top = config.medium.density.bands.at(-1)[1];
@@ -67,8 +68,8 @@ export default async function run(container) {
   const litErr = Math.sqrt(a / c);
   renderer.dispose();
   return { gates: [
-    { id: 'ground-shadow-finest-cascade', metric: `relative RMSE of ground radiance vs CPU sun-ray integral, ${err[0].n} pixels in the finest cascade (47 m texels)`, value: fine, threshold: 0.1, pass: err[0].n > 0 && fine <= 0.1 },
-    { id: 'ground-shadow-coarser-cascade', metric: `the same, ${err[1].n} pixels in the coarser cascade (188 m texels)`, value: coarse, threshold: 0.2, pass: coarse <= 0.2 },
+    { id: 'ground-shadow-finest-cascade', metric: `relative RMSE of ground radiance vs CPU sun-ray integral, ${err[0].n} pixels in the finest cascade`, value: fine, threshold: 0.1, pass: err[0].n > 0 && fine <= 0.1 },
+    { id: 'ground-shadow-coarser-cascade', metric: `the same, ${err[1].n} pixels in the coarser cascade`, value: coarse, threshold: 0.2, pass: coarse <= 0.2 },
     { id: 'map-lit-vs-marched', metric: 'relative RMSE of cloud L, shadow product vs marched sun', value: litErr, threshold: 0.02, pass: litErr <= 0.02 },
   ] };
 }
