@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { validateCloudConfig, canonicalJSON, QUALITY_PRESETS, PHASE_KINDS, DENSITY_KINDS } from '../examples/webgpu-weather-volume-clouds/config.js';
+import { validateCloudConfig, canonicalJSON, QUALITY_PRESETS, PHASE_KINDS, DENSITY_KINDS } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 
 /** A valid two-layer slab weather config (fresh copy each call). Layers given out of altitude order. */
 function weatherBaseline() {
@@ -70,7 +70,7 @@ describe('weather density: good configs', () => {
     expect(r.warnings).toEqual([]);
     expect(r.ok).toBe(true);
     const d = r.normalized.medium.density;
-    expect(Object.keys(d)).toEqual(['kind', 'shell', 'weatherMap', 'layers', 'advection', 'time', 'noise', 'bands']);
+    expect(Object.keys(d)).toEqual(['kind', 'shell', 'weatherMap', 'layers', 'advection', 'time', 'coverageScale', 'noise', 'bands']);
     expect(d.shell).toEqual({ kind: 'slab', up: 'z' });
     expect(d.weatherMap).toEqual({ file: '/data/scene/weather.f32', size: [64, 64], format: 'rgba32float', origin: [-16000, -16000], extent: [32000, 32000] });
     expect(d.layers.map((l) => [l.index, l.channel, l.base, l.top])).toEqual([
@@ -91,7 +91,8 @@ describe('weather density: good configs', () => {
       shapeScale: 4000,
       detailScale: 800,
       erosion: 0.6,
-      motion: { weather: [0, 0], shape: [0, 0, 0], detail: [0, 0, 0] },
+      motion: { weather: [0, 0], shape: [0, 0, 0], detail: [0, 0, 0], turbulence: [0, 0, 0] },
+      turbulence: { amplitude: 0, scale: 500 },
     });
     expect(Object.keys(d.layers[1])).toEqual(Object.keys(d.layers[0]));
     expect(d.layers[1].erosion).toBe(0.5);
@@ -146,7 +147,7 @@ describe('weather density: good configs', () => {
       [0, 'b'],
       [2, 'a'],
     ]);
-    expect(d.layers[2].motion).toEqual({ weather: [3, 4], shape: [0, 0, 0], detail: [0, 0, 0] });
+    expect(d.layers[2].motion).toEqual({ weather: [3, 4], shape: [0, 0, 0], detail: [0, 0, 0], turbulence: [0, 0, 0] });
     expect(d.bands).toEqual([
       [1500, 4000],
       [7000, 9000],
@@ -193,7 +194,7 @@ describe('weather density: good configs', () => {
     const r = validateCloudConfig(c);
     expect(r.errors).toEqual([]);
     const n = r.normalized;
-    expect(Object.keys(n)).toEqual(['camera', 'sun', 'medium', 'lighting', 'shadow', 'quality', 'march', 'output', 'background']);
+    expect(Object.keys(n)).toEqual(['camera', 'sun', 'medium', 'lighting', 'shadow', 'quality', 'march', 'output', 'background', 'debug']);
     expect(n.medium.phase).toEqual({ kind: 'cornetteShanks', g: 0.8 });
     expect(n.lighting).toEqual({
       multipleScattering: { enabled: true, octaves: 4, a: 0.5, b: 0.6, c: 0.5 },
@@ -212,7 +213,8 @@ describe('weather density: good configs', () => {
       radianceBudget: 1e-4,
       emptySpaceSkipping: 'none',
       maxLightDistance: 20000,
-      macrocells: { texelsPerCell: 1, altitudeSlices: 8 },
+      maxDistance: n.camera.far,
+      macrocells: { texelsPerCell: 1, altitudeSlices: 8, windowTexels: 2 },
     });
     expectIdempotent(r);
   });
@@ -223,7 +225,7 @@ describe('weather density: good configs', () => {
     const m = validateCloudConfig(c).normalized.march;
     const { approximations, ...preset } = QUALITY_PRESETS.default;
     expect(approximations).toEqual(QUALITY_PRESETS.reference.approximations);
-    expect(m).toEqual({ ...preset, frameIndex: 0, macrocells: { texelsPerCell: 1, altitudeSlices: 8 } });
+    expect(m).toEqual({ ...preset, frameIndex: 0, maxDistance: c.camera.far, macrocells: { texelsPerCell: 1, altitudeSlices: 8, windowTexels: 2 } });
     expect(m.primarySteps).toBe(64);
   });
 
@@ -387,20 +389,18 @@ describe('weather density: bad inputs give exact path + code', () => {
     expect(r.normalized.medium.density.bands).toEqual([[1500, 8000]]);
   });
 
-  it('unknown layer key and boundsMin are warnings', () => {
+  it('unknown layer key and boundsMin are errors', () => {
     const c = weatherBaseline();
     c.medium.density.layers[1].wobble = 3;
     c.medium.density.boundsMin = [0, 0, 0];
     c.medium.density.layers[0].motion = { spin: [1, 2, 3] };
     const r = validateCloudConfig(c);
-    expect(r.ok).toBe(true);
-    expect(r.warnings.map((w) => [w.path, w.code])).toEqual([
+    expect(r.ok).toBe(false);
+    expect(r.errors.map((w) => [w.path, w.code])).toEqual([
       ['medium.density.boundsMin', 'unknown-key'],
       [`${L}[0].motion.spin`, 'unknown-key'],
       [`${L}[1].wobble`, 'unknown-key'],
     ]);
-    expect(r.normalized.medium.density).not.toHaveProperty('boundsMin');
-    expect(r.normalized.medium.density.layers[1]).not.toHaveProperty('wobble');
   });
 
   it('collects all errors across layers', () => {

@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config.js';
+import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 
 const PARAMS = { seed: 20261213, numRuns: 2000 };
 // fast-check prints the seed and a shrunk counterexample on failure; long timeouts for slow CI.
@@ -332,7 +332,7 @@ describe('validateCloudConfig properties (seed 20261213)', () => {
         expect(r1.ok).toBe(true);
         expect(r1.warnings).toEqual([]);
         const n = r1.normalized;
-        expect(Object.keys(n)).toEqual(['camera', 'sun', 'medium', 'lighting', 'shadow', 'quality', 'march', 'output', 'background']);
+        expect(Object.keys(n)).toEqual(['camera', 'sun', 'medium', 'lighting', 'shadow', 'quality', 'march', 'output', 'background', 'debug']);
         expect(Math.abs(Math.hypot(...n.camera.up) - 1)).toBeLessThan(1e-12);
         expect(Math.abs(Math.hypot(...n.sun.directionToSun) - 1)).toBeLessThan(1e-12);
         const ratio = Math.tan((n.camera.fovYDeg * Math.PI) / 360) / Math.tan((n.camera.fovXDeg * Math.PI) / 360);

@@ -5,7 +5,7 @@ import {
   CLOUD_CONFIG_DEFAULTS,
   canonicalJSON,
   resolveRelativePath,
-} from '../examples/webgpu-weather-volume-clouds/config.js';
+} from '../examples/webgpu-weather-volume-clouds/config/index.js';
 
 /** A valid baseline config (fresh copy each call). */
 function baseline() {
@@ -35,7 +35,8 @@ const REFERENCE_MARCH = {
   radianceBudget: 1e-4,
   emptySpaceSkipping: 'altitudeIntervals',
   maxLightDistance: 20000,
-  macrocells: { texelsPerCell: 1, altitudeSlices: 8 },
+  maxDistance: 1e6, // the baseline camera's far plane
+  macrocells: { texelsPerCell: 1, altitudeSlices: 8, windowTexels: 2 },
 };
 
 /** @param {any} r @param {string} path @param {string} code */
@@ -54,7 +55,7 @@ describe('validateCloudConfig: baseline', () => {
     expect(r.warnings).toEqual([]);
     expect(r.ok).toBe(true);
     const n = r.normalized;
-    expect(Object.keys(n)).toEqual(['camera', 'sun', 'medium', 'lighting', 'shadow', 'quality', 'march', 'output', 'background']);
+    expect(Object.keys(n)).toEqual(['camera', 'sun', 'medium', 'lighting', 'shadow', 'quality', 'march', 'output', 'background', 'debug']);
     expect(n.camera.up).toEqual([0, 0, 1]);
     expect(n.camera.fovXDeg).toBe(40);
     const expectedY = (2 * Math.atan(Math.tan((20 * Math.PI) / 180) * 0.5) * 180) / Math.PI;
@@ -133,8 +134,9 @@ describe('validateCloudConfig: baseline', () => {
   });
 
   it('exports presets and defaults', () => {
-    const { frameIndex, macrocells, ...presetMarch } = REFERENCE_MARCH;
-    expect(macrocells).toEqual({ texelsPerCell: 1, altitudeSlices: 8 });
+    const { frameIndex, macrocells, maxDistance, ...presetMarch } = REFERENCE_MARCH;
+    expect(macrocells).toEqual({ texelsPerCell: 1, altitudeSlices: 8, windowTexels: 2 });
+    expect(maxDistance).toBe(1e6);
     expect(frameIndex).toBe(0);
     expect(QUALITY_PRESETS.reference).toEqual({
       ...presetMarch,
@@ -250,20 +252,21 @@ describe('validateCloudConfig: bad inputs give exact path + code', () => {
     expect(r.errors.map((e) => e.path).sort()).toEqual(['camera.far', 'camera.width', 'medium.betaS', 'sun.directionToSun']);
   });
 
-  it('unknown keys are warnings with their path', () => {
+  it('unknown keys are errors with their path and a did-you-mean', () => {
     const c = baseline();
     c.camera.zoom = 2;
-    c.extra = true;
+    c.shadows = { mode: 'map' };
     c.medium.phase.g2 = 0.1;
     const r = validateCloudConfig(c);
-    expect(r.ok).toBe(true);
-    expect(r.warnings.map((w) => [w.path, w.code])).toEqual([
-      ['extra', 'unknown-key'],
+    expect(r.ok).toBe(false);
+    expect(r.errors.map((w) => [w.path, w.code])).toEqual([
+      ['shadows', 'unknown-key'],
       ['camera.zoom', 'unknown-key'],
       ['medium.phase.g2', 'unknown-key'],
     ]);
-    expect(r.normalized.camera).not.toHaveProperty('zoom');
-    expect(validateCloudConfig(r.normalized).warnings).toEqual([]);
+    expect(r.errors[0].message).toMatch(/did you mean "shadow"\?/);
+    expect(r.errors[2].message).toMatch(/did you mean "g"\?/);
+    expect(r.errors[1].message).not.toMatch(/did you mean/);
   });
 
   it('never throws on junk roots', () => {

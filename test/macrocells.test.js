@@ -1,18 +1,18 @@
-// The macrocell grid (accel/macrocellLayout.js) against the CPU weather oracle: every cell's bound is
+// The macrocell grid (majorant/macrocellLayout.js) against the CPU weather oracle: every cell's bound is
 // an upper bound of ρ over the cell (the property the DDA's skipping relies on), an empty map gives an
 // empty grid, a single texel lights only its dilated footprint, cellOf is periodic / clamped, the
 // route-selection rule, and profileBound over the layer profile.
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { weatherDensitySampler } from '../validation/reference/weather.js';
-import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config.js';
+import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 import { mulberry32 } from '../examples/webgpu-weather-volume-clouds/noise/blueNoise.js';
 import {
-  macrocellLayout, cellBound, buildMacrocellsCPU, cellOf, texelRange, profileBound, weatherOffset,
-} from '../examples/webgpu-weather-volume-clouds/accel/macrocellLayout.js';
+  macrocellLayout, cellBound, buildMacrocellsCPU, cellOf, texelRange, profileBound, weatherOffset, weatherShiftRange, majorantWindow,
+} from '../examples/webgpu-weather-volume-clouds/majorant/macrocellLayout.js';
 import {
   chooseEmptySpaceSkipping, occupiedCellFraction, MACROCELL_OCCUPANCY_LIMIT,
-} from '../examples/webgpu-weather-volume-clouds/accel/selection.js';
+} from '../examples/webgpu-weather-volume-clouds/majorant/selection.js';
 
 const FIXTURE = JSON.parse(readFileSync(new URL('../validation/fixtures/weather-coverage-30.json', import.meta.url), 'utf8'));
 const N = 8;      // noise volume edge (the validator's minimum)
@@ -173,6 +173,38 @@ describe('macrocells: the cell bound is conservative (ρ ≤ bound of the point\
   });
 });
 
+describe('macrocells: a grid built for a time window bounds every time in it', () => {
+  it('random points at random times inside [t0, t0 + window] stay under the grid built at t0; outside the window they need not', () => {
+    const rnd = mulberry32(4242);
+    let points = 0, positive = 0, outsideViolations = 0;
+    for (let rep = 0; rep < 24; rep++) {
+      const layers = randomLayers(rnd);
+      const t0 = rep % 3 === 0 ? 0 : range(rnd, 0, 1e6);     // large clocks too: the shift is reduced in float64
+      const config = normalized(rawConfig({ layers, advection: [range(rnd, -100, 100), range(rnd, -100, 100), 0], time: t0, texelsPerCell: 1 + (rep % 2), altitudeSlices: 4 }));
+      const density = config.medium.density;
+      const map = randomMap(rnd, rep % 2 ? 'sparse' : 'dense');
+      const data = { weatherMap: map, shape: new Float32Array(N ** 3).fill(1), detail: new Float32Array(N ** 3) };
+      const win = majorantWindow(density, 2);
+      expect(win).toBeGreaterThan(0);
+      const { layout, bounds } = buildMacrocellsCPU(density, config.march, map, [t0, t0 + win]);
+      const [lo, hi] = layout.altitude;
+      for (let k = 0; k < 200; k++) {
+        const t = t0 + rnd() * win, rho = weatherDensitySampler({ ...density, time: t }, data);
+        const p = [range(rnd, -40000, 40000), range(rnd, -40000, 40000), range(rnd, lo, hi)];
+        const [i, j, l] = cellOf(layout, p), r = rho(p);
+        points++; if (r > 0) positive++;
+        expect(r).toBeLessThanOrEqual(bounds[i + layout.cells[0] * (j + layout.cells[1] * l)] + 1e-9);
+        // far outside the window the weather has moved on: the same grid is not a bound there
+        const late = weatherDensitySampler({ ...density, time: t0 + 50 * win + rnd() * win }, data)(p);
+        if (late > bounds[i + layout.cells[0] * (j + layout.cells[1] * l)] + 1e-9) outsideViolations++;
+      }
+    }
+    expect(points).toBe(24 * 200);
+    expect(positive).toBeGreaterThan(points / 10);
+    expect(outsideViolations).toBeGreaterThan(0);   // the window is what makes the grid conservative
+  });
+});
+
 describe('macrocells: empty and single-texel maps', () => {
   const layer = { channel: 'r', base: 1500, top: 2100, profile: { rampUp: 0.2, rampDown: 0.4 }, cloudType: 0.7, coverage: 1,
     shapeScale: 3000, detailScale: 700, erosion: 0.6, densityScale: 1, precipitation: 0.3, anvilBias: 0.5 };
@@ -241,9 +273,8 @@ describe('macrocells: empty and single-texel maps', () => {
       const config = normalized(rawConfig({ layers: [layer], advection: [3.3, 1.1, 0], time: 100, texelsPerCell, altitudeSlices: 1 }));
       const density = config.medium.density, layout = macrocellLayout(density, config.march);
       const { bounds } = buildMacrocellsCPU(density, config.march, map);
-      const off = weatherOffset(density, density.layers[0]);
       const holds = (idx, k, t) => {
-        const [a, b] = texelRange(layout.origin[k] + idx * layout.cellSize[k], layout.origin[k] + (idx + 1) * layout.cellSize[k], layout.origin[k], off[k], layout.extent[k], MAP);
+        const [a, b] = texelRange(idx / layout.cells[k], (idx + 1) / layout.cells[k], weatherShiftRange(density, density.layers[0], [density.time, density.time])[k], MAP);
         for (let u = a; u <= b; u++) if (mod(u, MAP) === t) return true;
         return false;
       };

@@ -3,32 +3,46 @@ import { mkdtempSync, mkdirSync, writeFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { createHash } from 'node:crypto';
-import { OWNERSHIP, checkOwnership, REQUIRED_RESOURCES } from '../examples/webgpu-weather-volume-clouds/ownership.js';
+import { PerspectiveCamera } from 'three/webgpu';
+import { OWNERSHIP, checkOwnership, checkLiveResources, REQUIRED_RESOURCES } from '../examples/webgpu-weather-volume-clouds/ownership.js';
+import { RESOURCES } from '../examples/webgpu-weather-volume-clouds/resources.js';
+import { clouds } from '../examples/webgpu-weather-volume-clouds/CloudsNode.js';
 import { checkAssetManifest } from '../examples/webgpu-weather-volume-clouds/manifest.js';
 import { runValidation } from '../examples/webgpu-weather-volume-clouds/validation.js';
 
 const sha = (bytes) => createHash('sha256').update(bytes).digest('hex');
 
 describe('ownership', () => {
-  it('OWNERSHIP passes and covers every required resource once', () => {
+  it('OWNERSHIP is the resource registry and covers every required resource once', () => {
     const r = checkOwnership(OWNERSHIP);
     expect(r.errors).toEqual([]);
     expect(r.ok).toBe(true);
     expect(OWNERSHIP.map((d) => d.resource).sort()).toEqual([...REQUIRED_RESOURCES].sort());
     const byRes = Object.fromEntries(OWNERSHIP.map((d) => [d.resource, d]));
-    expect(byRes.toneMapping.owner).toBe('RenderPipeline.renderOutput');
-    expect(byRes.outputColorTransform.owner).toBe('RenderPipeline.renderOutput');
-    expect(byRes.outputColorTransform.note).toMatch(/outputColorTransform\s*=\s*false/);
-    expect(byRes.cloudRadianceTarget).toMatchObject({ owner: 'CloudMarchNode', module: 'march/CloudMarchNode.js' });
-    expect(byRes.cloudCounterTarget.owner).toBe('CloudMarchNode');
+    for (const [name, d] of Object.entries(RESOURCES)) expect(byRes[name]).toEqual({ resource: name, owner: d.owner, module: d.module, note: d.note });
+    expect(byRes.toneMapping.owner).toMatch(/the app/);
+    expect(byRes.cloudRadiance).toMatchObject({ owner: 'CloudsNode', module: 'CloudsNode.js' });
     expect(byRes.history.owner).toBe('unallocated');
-    expect(byRes.shadowProduct.owner).toBe('CloudShadowMap');
+    expect(byRes.shadowCascade.owner).toBe('CloudShadowMap');
     expect(byRes.macrocellGrid.owner).toBe('MacrocellGrid');
-    expect(byRes.sceneDepth.owner).toBe('CloudFrame.hostTarget');
+  });
+
+  it('a built node allocates only registered textures, by their declared owners, in their declared formats', () => {
+    const camera = new PerspectiveCamera(60, 2, 1, 1e4);
+    const full = clouds(null, camera, { quality: 'high', shadow: { mode: 'map' }, march: { emptySpaceSkipping: 'macrocells' }, debug: { counters: true } });
+    full.setSize(64, 32);
+    const live = full.resources();
+    expect(live.map((r) => r.name).sort()).toEqual(['blueNoise', 'cloudCounters', 'cloudRadiance', 'detailNoise', 'macrocellGrid', 'shadowCascade', 'shadowCascade', 'shapeNoise', 'weatherMap']);
+    expect(checkLiveResources(live)).toEqual({ ok: true, errors: [] });
+    expect(live.find((r) => r.name === 'cloudRadiance')).toMatchObject({ size: [64, 32], bytes: 64 * 32 * 8, format: 'rgba16float' });
+    // a texture the registry does not know, one made in the wrong format, or bytes that do not follow from the size, fail
+    const bad = checkLiveResources([...live, { ...live[0], name: 'mystery' }, { ...live[0], format: 'rgba32float' }, { ...live[0], bytes: 1 }]);
+    expect(bad.errors.map((e) => e.code)).toEqual(['unregistered', 'wrong-format', 'size-mismatch']);
+    full.dispose();
   });
 
   it('a resource with two owners fails with duplicate-owner', () => {
-    const r = checkOwnership([...OWNERSHIP, { resource: 'toneMapping', owner: 'CloudCompositeNode', module: 'x.js', note: '' }]);
+    const r = checkOwnership([...OWNERSHIP, { resource: 'toneMapping', owner: 'CloudsNode', module: 'x.js', note: '' }]);
     expect(r.ok).toBe(false);
     expect(r.errors).toEqual([expect.objectContaining({ path: `[${OWNERSHIP.length}].resource`, code: 'duplicate-owner' })]);
   });

@@ -5,10 +5,11 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { float } from 'three/tsl';
-import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config.js';
+import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 import { mulberry32 } from '../examples/webgpu-weather-volume-clouds/noise/blueNoise.js';
 import { shadowLayout, shadowCoordinates, columnPoint, shadowBytes } from '../examples/webgpu-weather-volume-clouds/shadow/shadowLayout.js';
 import { CloudShadowMap } from '../examples/webgpu-weather-volume-clouds/shadow/CloudShadowMap.js';
+import { CloudState } from '../examples/webgpu-weather-volume-clouds/state/CloudState.js';
 
 const FIXTURE = JSON.parse(readFileSync(new URL('../validation/fixtures/weather-coverage-30.json', import.meta.url), 'utf8'));
 const range = (rnd, lo, hi) => lo + rnd() * (hi - lo);
@@ -176,7 +177,7 @@ describe('shadowLayout: cascades', () => {
 describe('CloudShadowMap: cadence (fake renderer)', () => {
   const make = (shadow) => {
     const cfg = config({ shadow: { resolution: 16, slices: 4, substeps: 2, ...shadow } });
-    const map = new CloudShadowMap(cfg, () => float(0));
+    const map = new CloudShadowMap(cfg, { sample: () => float(0) }, new CloudState(cfg));
     const calls = [];
     const renderer = { compute: (k) => calls.push(k) };
     const kernelIndex = (k) => map.cascades.findIndex((c) => c.kernel === k);

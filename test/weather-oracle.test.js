@@ -4,7 +4,7 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
 import { weatherDensitySampler, volumeSamplerRepeat, mapSamplerRepeat, altitudeFn } from '../validation/reference/weather.js';
-import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config.js';
+import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 import { mulberry32 } from '../examples/webgpu-weather-volume-clouds/noise/blueNoise.js';
 
 const N = 8;   // noise volume edge (the validator's minimum)

@@ -5,7 +5,7 @@ import { createHash } from 'node:crypto';
 import { readFileSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import Ajv from 'ajv/dist/2020.js';
-import { canonicalJSON } from '../examples/webgpu-weather-volume-clouds/config.js';
+import { canonicalJSON } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 import { stats } from './metrics.js';
 import { REPO_ROOT } from './harness.js';
 

@@ -1,7 +1,7 @@
 // Loading shipped render-CLI configs: validate, resolve the grid file, read it.
 import { readFileSync } from 'node:fs';
 import { dirname, resolve, basename } from 'node:path';
-import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config.js';
+import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 import { REPO_ROOT } from './harness.js';
 
 export class ConfigError extends Error {

@@ -7,8 +7,8 @@ import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { REPO_ROOT } from './harness.js';
 import { loadConfigFile } from './fixtures.js';
-import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config.js';
-import { macrocellLayout } from '../examples/webgpu-weather-volume-clouds/accel/macrocellLayout.js';
+import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config/index.js';
+import { macrocellLayout } from '../examples/webgpu-weather-volume-clouds/majorant/macrocellLayout.js';
 import { shadowLayout } from '../examples/webgpu-weather-volume-clouds/shadow/shadowLayout.js';
 import { BLUE_NOISE_RECIPE } from '../examples/webgpu-weather-volume-clouds/noise/blueNoise.js';
 

@@ -2,8 +2,10 @@
 /**
  * Who owns each GPU resource / colour-pipeline stage. One owner per resource:
  * if two modules both tone-map, or both write the cloud radiance target, the
- * image is wrong in a way no single unit test sees. `checkOwnership` is run by
- * `validation.js` and by the unit tests. Browser-safe.
+ * image is wrong in a way no single unit test sees. The table is the resource
+ * registry's (resources.js); `checkOwnership` checks the table and
+ * `checkLiveResources` checks what a built node really allocated. Both run in
+ * `validation.js` and in the unit tests. Browser-safe.
  * @module ownership
  */
 
@@ -12,95 +14,35 @@
  * @typedef {{ path: string, code: string, message: string }} OwnershipIssue
  */
 
+import { RESOURCES, BYTES_PER_TEXEL } from './resources.js';
+
 /** Owner string for resources that exist in the design but no module allocates yet. */
 export const UNALLOCATED = 'unallocated';
 
-/** @type {readonly Readonly<OwnershipDescriptor>[]} */
-export const OWNERSHIP = Object.freeze(
-  [
-    {
-      resource: 'toneMapping',
-      owner: 'RenderPipeline.renderOutput',
-      module: 'frame.js',
-      note: 'Tone mapping happens exactly once, in RenderPipeline.renderOutput(); cloud nodes output linear scene-referred radiance.',
-    },
-    {
-      resource: 'outputColorTransform',
-      owner: 'RenderPipeline.renderOutput',
-      module: 'frame.js',
-      note: 'pipeline.outputColorTransform = false because renderOutput() is called explicitly; otherwise the sRGB transform would be applied twice.',
-    },
-    {
-      resource: 'cloudRadianceTarget',
-      owner: 'CloudMarchNode',
-      module: 'march/CloudMarchNode.js',
-      note: 'Linear in-scattered radiance (rgb) and transmittance (a) written by the primary march.',
-    },
-    {
-      resource: 'cloudCounterTarget',
-      owner: 'CloudMarchNode',
-      module: 'march/CloudMarchNode.js',
-      note: 'rgba32float per pixel: r = density-field evaluations (light steps included), g = occupancy probes, b = occupied samples skipped (debug), a = samples skipped by macrocells.',
-    },
-    {
-      resource: 'history',
-      owner: UNALLOCATED,
-      module: null,
-      note: 'None yet: temporal reprojection lands in a later lesson.',
-    },
-    {
-      resource: 'shadowProduct',
-      owner: 'CloudShadowMap',
-      module: 'shadow/CloudShadowMap.js',
-      note: 'r32float sun-space cascades of cumulative cloud optical depth (no atmospheric attenuation), marched by their own kernel on shadow.update cadence.',
-    },
-    {
-      resource: 'sceneDepth',
-      owner: 'CloudFrame.hostTarget',
-      module: 'frame.js',
-      note: 'Opaque scene depth comes from the host render target owned by CloudFrame; the march only reads it.',
-    },
-    {
-      resource: 'macrocellGrid',
-      owner: 'MacrocellGrid',
-      module: 'accel/MacrocellGrid.js',
-      note: 'r32float conservative max-density bounds per cell; rebuilt on the GPU when the weather state changes.',
-    },
-    {
-      resource: 'noiseVolumes',
-      owner: 'NoiseVolumeCache',
-      module: 'noise/noiseVolumes.js',
-      note: 'Shape and detail Storage3DTextures (r32float, repeat, linear, no mips), one cache per renderer; regenerated only when the recipe changes.',
-    },
-    {
-      resource: 'weatherMapTexture',
-      owner: 'CloudFrame',
-      module: 'frame.js',
-      note: 'rgba32float DataTexture, one layer per channel, repeat wrap, linear, no mips; created from config data and disposed with the frame.',
-    },
-    {
-      resource: 'blueNoiseTexture',
-      owner: 'CloudFrame',
-      module: 'frame.js',
-      note: 'r32float 64×64 void-and-cluster tile read with textureLoad (nearest, no mips); the per-frame offset is a uniform, not a new texture.',
-    },
-  ].map((d) => Object.freeze(d)),
-);
+/** The ownership table, read from the resource registry (resources.js) — not typed a second time. */
+export const OWNERSHIP = Object.freeze(Object.entries(RESOURCES).map(([resource, d]) => Object.freeze({ resource, owner: d.owner, module: d.module, note: d.note })));
 
 /** Resources every ownership table must describe. */
-export const REQUIRED_RESOURCES = Object.freeze([
-  'toneMapping',
-  'outputColorTransform',
-  'cloudRadianceTarget',
-  'cloudCounterTarget',
-  'history',
-  'shadowProduct',
-  'sceneDepth',
-  'noiseVolumes',
-  'macrocellGrid',
-  'weatherMapTexture',
-  'blueNoiseTexture',
-]);
+export const REQUIRED_RESOURCES = Object.freeze(['toneMapping', 'outputColorTransform', 'cloudRadiance', 'cloudCounters', 'history',
+  'shadowCascade', 'sceneDepth', 'shapeNoise', 'detailNoise', 'macrocellGrid', 'weatherMap', 'blueNoise', 'densityGrid']);
+
+/**
+ * Check live resources (a component's `resources()`) against the registry: every texture was made by
+ * createResource() under a declared name, by its declared owner, in its declared format.
+ * @param {Array<{ name: string, owner: string, format: string, size: number[], bytes: number }>} live
+ * @returns {{ ok: boolean, errors: OwnershipIssue[] }}
+ */
+export function checkLiveResources(live) {
+  const errors = [];
+  live.forEach((r, i) => {
+    const p = `[${i}]`, decl = RESOURCES[r?.name];
+    if (!decl) { errors.push({ path: `${p}.name`, code: 'unregistered', message: `${p}.name: "${r?.name}" (${r?.label}) is not in the resource registry (allocate textures with createResource)` }); return; }
+    if (r.owner !== decl.owner) errors.push({ path: `${p}.owner`, code: 'wrong-owner', message: `${p}.owner: ${r.name} is allocated by ${r.owner}, the registry says ${decl.owner}` });
+    if (r.format !== decl.format) errors.push({ path: `${p}.format`, code: 'wrong-format', message: `${p}.format: ${r.name} is ${r.format}, the registry says ${decl.format}` });
+    if (r.bytes !== r.size.reduce((a, b) => a * b, 1) * BYTES_PER_TEXEL[decl.format]) errors.push({ path: `${p}.bytes`, code: 'size-mismatch', message: `${p}.bytes: ${r.bytes} does not follow from ${r.size.join('×')} ${decl.format}` });
+  });
+  return { ok: errors.length === 0, errors };
+}
 
 /** @param {unknown} v */
 function isNonEmptyString(v) {

@@ -15,7 +15,7 @@ import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join, relative, resolve, sep } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 
-import { validateCloudConfig } from './config.js';
+import { validateCloudConfig } from './config/index.js';
 import { checkAssetManifest } from './manifest.js';
 import { OWNERSHIP, checkOwnership } from './ownership.js';
 

@@ -3,9 +3,9 @@
 // The page checks itself: the GPU readback against the CPU float64 reference, including the
 // opaque-depth clip at the tower, and a homogeneous layer against its closed form.
 import { Scene, Color, Mesh, BoxGeometry, PlaneGeometry, MeshBasicMaterial, LinearSRGBColorSpace } from 'three/webgpu';
-import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config.js';
-import { renderAndRead } from '../../examples/webgpu-weather-volume-clouds/frame.js';
-import { createLessonRenderer, drawReadback } from '../../examples/webgpu-weather-volume-clouds/present.js';
+import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
+import { renderAndRead } from '../../validation/gpu/CloudFrame.js';
+import { createLessonRenderer, drawReadback } from '../../validation/gpu/present.js';
 import { cameraBasis, rayDirection } from '../../examples/webgpu-weather-volume-clouds/camera-model.js';
 import { renderReference, rayBox } from '../../validation/reference/integrator.js';
 import { layerClosedFormImage } from '../../validation/reference/closed-forms.js';

@@ -1,8 +1,8 @@
 // Lesson 02 live example: the same slab under different phase functions, each checked in the page
 // against the closed form (GPU readback) and for normalization (numerical integral).
-import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config.js';
-import { renderAndRead } from '../../examples/webgpu-weather-volume-clouds/frame.js';
-import { createLessonRenderer, fetchJson, drawReadback, normalizedOrThrow } from '../../examples/webgpu-weather-volume-clouds/present.js';
+import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
+import { renderAndRead } from '../../validation/gpu/CloudFrame.js';
+import { createLessonRenderer, fetchJson, drawReadback, normalizedOrThrow } from '../../validation/gpu/present.js';
 import { evaluatePhase } from '../../examples/webgpu-weather-volume-clouds/medium/phase.js';
 import { layerClosedFormImage } from '../../validation/reference/closed-forms.js';
 

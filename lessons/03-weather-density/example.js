@@ -1,10 +1,10 @@
 // Lesson 03 live example: two weather layers (packed in one RGBA map) shaped by GPU-generated noise,
 // marched only through their occupied altitude bands. The page reads the noise back once and runs
 // the CPU oracle on the same textures, then checks that the far plane does not change the cost.
-import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config.js';
-import { renderAndRead } from '../../examples/webgpu-weather-volume-clouds/frame.js';
-import { readVolume } from '../../examples/webgpu-weather-volume-clouds/readback.js';
-import { createLessonRenderer, fetchJson, drawReadback, normalizedOrThrow } from '../../examples/webgpu-weather-volume-clouds/present.js';
+import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
+import { renderAndRead } from '../../validation/gpu/CloudFrame.js';
+import { readVolume } from '../../validation/gpu/readback.js';
+import { createLessonRenderer, fetchJson, drawReadback, normalizedOrThrow } from '../../validation/gpu/present.js';
 import { renderReference } from '../../validation/reference/integrator.js';
 import { weatherMapFor } from '../../validation/fixtures/weather-maps.js';
 
@@ -18,8 +18,8 @@ export default async function run(container) {
   const weatherMapData = weatherMapFor('weather-two-layer.f32');
   const g = await renderAndRead(renderer, config, { weatherMapData, keep: true });
   const { shape, detail } = config.medium.density.noise;
-  const data = { weatherMap: weatherMapData, shape: await readVolume(renderer, g.frame.textures.shape, shape.size),
-    detail: await readVolume(renderer, g.frame.textures.detail, detail.size) };
+  const data = { weatherMap: weatherMapData, shape: await readVolume(renderer, g.frame.sky.textures.shape, shape.size),
+    detail: await readVolume(renderer, g.frame.sky.textures.detail, detail.size) };
   g.frame.dispose();
   drawReadback(container, g.preview, config.camera.width, config.camera.height,
     `Two layers seen from the ground: bands ${config.medium.density.bands.map(([a, b]) => `${a}–${b} m`).join(' and ')}, the gap between them never marched.`);

@@ -1,9 +1,9 @@
 // Lesson 04 live example: at 12 primary steps, a fixed midpoint offset bands; a blue-noise offset
 // averaged over 16 frames converges. Both are compared in the page with a converged CPU march.
-import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config.js';
-import { renderAndRead } from '../../examples/webgpu-weather-volume-clouds/frame.js';
-import { readVolume } from '../../examples/webgpu-weather-volume-clouds/readback.js';
-import { createLessonRenderer, fetchJson, drawReadback, normalizedOrThrow } from '../../examples/webgpu-weather-volume-clouds/present.js';
+import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
+import { renderAndRead } from '../../validation/gpu/CloudFrame.js';
+import { readVolume } from '../../validation/gpu/readback.js';
+import { createLessonRenderer, fetchJson, drawReadback, normalizedOrThrow } from '../../validation/gpu/present.js';
 import { renderReference } from '../../validation/reference/integrator.js';
 import { weatherMapFor } from '../../validation/fixtures/weather-maps.js';
 
@@ -23,8 +23,8 @@ export default async function run(container) {
   const fixed = cfg({ primarySteps: STEPS }), jitter = cfg({ primarySteps: STEPS, offset: 'blueNoise' });
   const gF = await renderAndRead(renderer, fixed, { weatherMapData, keep: true });
   const { shape, detail } = fixed.medium.density.noise;
-  const data = { weatherMap: weatherMapData, shape: await readVolume(renderer, gF.frame.textures.shape, shape.size),
-    detail: await readVolume(renderer, gF.frame.textures.detail, detail.size) };
+  const data = { weatherMap: weatherMapData, shape: await readVolume(renderer, gF.frame.sky.textures.shape, shape.size),
+    detail: await readVolume(renderer, gF.frame.sky.textures.detail, detail.size) };
   gF.frame.dispose();
   const gJ = await renderAndRead(renderer, jitter, { weatherMapData, frames: Array.from({ length: FRAMES }, (_, k) => k) });
   const avg = new Float32Array(gJ.radiance.length);

@@ -1,9 +1,9 @@
 // Lesson 05 live example: the same broad-coverage view marched with and without macrocells. The page
 // checks that the picture does not change, that no occupied sample was skipped (debug counter), and
 // shows the fetch reduction the grid bought.
-import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config.js';
-import { renderAndRead } from '../../examples/webgpu-weather-volume-clouds/frame.js';
-import { createLessonRenderer, fetchJson, drawReadback, normalizedOrThrow } from '../../examples/webgpu-weather-volume-clouds/present.js';
+import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
+import { renderAndRead } from '../../validation/gpu/CloudFrame.js';
+import { createLessonRenderer, fetchJson, drawReadback, normalizedOrThrow } from '../../validation/gpu/present.js';
 import { weatherMapFor } from '../../validation/fixtures/weather-maps.js';
 
 const mean = (a) => a.reduce((s, v) => s + v, 0) / a.length;

@@ -3,10 +3,10 @@
 // along the sun ray, and the clouds lit through the product against the marched sun.
 import { Scene, Color, Mesh, PlaneGeometry, MeshBasicNodeMaterial, RenderTarget, FloatType, LinearSRGBColorSpace } from 'three/webgpu';
 import { vec3, positionWorld } from 'three/tsl';
-import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config.js';
-import { CloudFrame, renderAndRead } from '../../examples/webgpu-weather-volume-clouds/frame.js';
-import { readTexture, readVolume } from '../../examples/webgpu-weather-volume-clouds/readback.js';
-import { createLessonRenderer, fetchJson, drawReadback, normalizedOrThrow } from '../../examples/webgpu-weather-volume-clouds/present.js';
+import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
+import { CloudFrame, renderAndRead } from '../../validation/gpu/CloudFrame.js';
+import { readTexture, readVolume } from '../../validation/gpu/readback.js';
+import { createLessonRenderer, fetchJson, drawReadback, normalizedOrThrow } from '../../validation/gpu/present.js';
 import { cameraBasis, rayDirection } from '../../examples/webgpu-weather-volume-clouds/camera-model.js';
 import { weatherDensitySampler } from '../../validation/reference/weather.js';
 import { shadowLayout, shadowCoordinates } from '../../examples/webgpu-weather-volume-clouds/shadow/shadowLayout.js';
@@ -27,18 +27,19 @@ export default async function run(container) {
   scene.background = new Color().setRGB(...config.background, LinearSRGBColorSpace);
   const frame = new CloudFrame(renderer, config, { scene, weatherMapData });
   const ground = new MeshBasicNodeMaterial();
-  ground.colorNode = vec3(...GROUND).mul(frame.shadow.transmittanceNode(positionWorld));
+  ground.colorNode = vec3(...GROUND).mul(frame.sky.shadowTransmittance(positionWorld));
   scene.add(new Mesh(new PlaneGeometry(2e5, 2e5), ground));
   const out = new RenderTarget(W, H, { type: FloatType, depthBuffer: false });
-  await new Promise((r) => requestAnimationFrame(r));
-  frame.render(out);
-  const host = await readTexture(renderer, frame.hostTarget.texture, W, H);
+  // Two frames: receivers are drawn in the scene pass, before the clouds refresh the product, so the
+  // ground of frame n reads the product of frame n − 1.
+  for (let k = 0; k < 2; k++) { await new Promise((r) => requestAnimationFrame(r)); frame.render(out); }
+  const host = await readTexture(renderer, frame.scenePass.renderTarget.texture, W, H);
   const preview = await readTexture(renderer, out.texture, W, H);
-  const mapLit = await readTexture(renderer, frame.march.radianceTarget, W, H);
+  const mapLit = await readTexture(renderer, frame.sky.radianceTarget, W, H);
   const { shape, detail } = config.medium.density.noise;
-  const data = { weatherMap: weatherMapData, shape: await readVolume(renderer, frame.textures.shape, shape.size),
-    detail: await readVolume(renderer, frame.textures.detail, detail.size) };
-  const texel = (2 * frame.shadow.layout.cascades[0].halfWidth) / frame.shadow.layout.res;   // Derived from the config
+  const data = { weatherMap: weatherMapData, shape: await readVolume(renderer, frame.sky.textures.shape, shape.size),
+    detail: await readVolume(renderer, frame.sky.textures.detail, detail.size) };
+  const texel = (2 * frame.sky.shadowMap.geometry.extents[0]) / frame.sky.shadowMap.geometry.res;   // Derived from the config
   drawReadback(container, preview, W, H, `Clouds and their shadows on the ground, both from one shadow product (finest cascade texel ${texel.toFixed(0)} m).`);
   frame.dispose(); out.dispose();
   

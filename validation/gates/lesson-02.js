@@ -4,7 +4,7 @@ import { loadConfigFile } from '../fixtures.js';
 import { gate, compareWithReference, referenceGates, meanCounter, sig } from './common.js';
 import { fluxBias, splitRadianceT } from '../metrics.js';
 import { sha256 } from '../bundle.js';
-import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config.js';
+import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
 
 export const LESSON = '02-phase-functions';
 const CPU_STEPS = { primarySteps: 256, lightSteps: 64, subpixel: 4 };

@@ -6,7 +6,7 @@ import { gate, compareWithReference, referenceGates, compareImages, meanCounter,
 import { renderReferenceParallel } from '../reference/parallel.js';
 import { relativeRmse, splitRadianceT } from '../metrics.js';
 import { sha256 } from '../bundle.js';
-import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config.js';
+import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
 import { recipeKey, NOISE_BASE_FREQUENCY, SHAPE_CONTRAST } from '../../examples/webgpu-weather-volume-clouds/noise/noiseVolumes.js';
 import { checkAssetManifest } from '../../examples/webgpu-weather-volume-clouds/manifest.js';
 

@@ -5,7 +5,7 @@ import { loadConfigFile } from '../fixtures.js';
 import { gate, compareImages, meanCounter, sig } from './common.js';
 import { renderReferenceParallel } from '../reference/parallel.js';
 import { percentile } from '../metrics.js';
-import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config.js';
+import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
 import { blueNoiseSpectrumReport, BLUE_NOISE_RECIPE } from '../../examples/webgpu-weather-volume-clouds/noise/blueNoise.js';
 import { REPO_ROOT } from '../harness.js';
 

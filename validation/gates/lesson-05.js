@@ -3,9 +3,9 @@
 import { loadConfigFile } from '../fixtures.js';
 import { gate, meanCounter, sig } from './common.js';
 import { splitRadianceT, relativeRmse, maxAbsError, percentile } from '../metrics.js';
-import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config.js';
-import { buildMacrocellsCPU, cellOf } from '../../examples/webgpu-weather-volume-clouds/accel/macrocellLayout.js';
-import { chooseEmptySpaceSkipping, occupiedCellFraction } from '../../examples/webgpu-weather-volume-clouds/accel/selection.js';
+import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
+import { buildMacrocellsCPU, cellOf } from '../../examples/webgpu-weather-volume-clouds/majorant/macrocellLayout.js';
+import { chooseEmptySpaceSkipping, occupiedCellFraction } from '../../examples/webgpu-weather-volume-clouds/majorant/selection.js';
 import { weatherDensitySampler } from '../reference/weather.js';
 import { mulberry32 } from '../../examples/webgpu-weather-volume-clouds/noise/blueNoise.js';
 
@@ -32,7 +32,7 @@ export async function runGates({ lab, log }) {
     const occSkipped = b.occupiedSkipped.reduce((s, v) => s + v, 0);
     const ratio = meanCounter(a.counters) / meanCounter(b.counters);
     // The GPU grid equals the CPU construction, and it bounds the density at random points (CPU oracle on the read-back noise).
-    const cpu = buildMacrocellsCPU(macro.medium.density, macro.march, fx.weatherMap);
+    const cpu = buildMacrocellsCPU(macro.medium.density, macro.march, fx.weatherMap, b.macrocellWindow);
     const gridErr = maxAbsError(b.macrocells, cpu.bounds);
     const rho = weatherDensitySampler(macro.medium.density, { weatherMap: fx.weatherMap, shape: a.shape, detail: a.detail });
     const rnd = mulberry32(cov), [lo, hi] = cpu.layout.altitude, ext = macro.medium.density.weatherMap.extent;

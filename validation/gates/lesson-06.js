@@ -3,7 +3,7 @@
 import { loadConfigFile } from '../fixtures.js';
 import { gate, meanCounter, sig } from './common.js';
 import { splitRadianceT, relativeRmse, percentile } from '../metrics.js';
-import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config.js';
+import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
 import { shadowLayout, columnPoint, shadowBytes } from '../../examples/webgpu-weather-volume-clouds/shadow/shadowLayout.js';
 import { weatherDensitySampler } from '../reference/weather.js';
 import { mulberry32 } from '../../examples/webgpu-weather-volume-clouds/noise/blueNoise.js';

@@ -1,9 +1,10 @@
 // The browser side of the harness: one renderer, reused across fixtures. Each call renders a
 // normalized config through the library's CloudFrame and returns readbacks as base64 floats.
-import { Scene, REVISION } from 'three/webgpu';
+import { Scene, REVISION, RenderTarget, FloatType } from 'three/webgpu';
 import { createCloudRenderer } from '../../examples/webgpu-weather-volume-clouds/capability.js';
-import { CloudFrame, noiseCacheFor, renderAndRead, resetNoiseCache } from '../../examples/webgpu-weather-volume-clouds/frame.js';
-import { readVolume, readVolumeXYZ, scopedErrors, gpuDone, toBase64, fromBase64 } from '../../examples/webgpu-weather-volume-clouds/readback.js';
+import { noiseVolumes } from '../../examples/webgpu-weather-volume-clouds/noise/noiseVolumes.js';
+import { CloudFrame, renderAndRead } from './CloudFrame.js';
+import { readVolume, readVolumeXYZ, scopedErrors, gpuDone, toBase64, fromBase64 } from './readback.js';
 
 const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
 
@@ -35,20 +36,23 @@ export function createLab() {
       const data = gridB64 ? new Float32Array(fromBase64(gridB64).buffer) : null;
       const samplesMs = configs.map(() => []);
       const { errors } = await scopedErrors(renderer, async () => {
+        const warm = new RenderTarget(configs[0].camera.width, configs[0].camera.height, { type: FloatType, depthBuffer: false });
         const built = configs.map((config) => {
           const weather = config.medium.density.kind === 'weather';
           renderer.setSize(config.camera.width, config.camera.height, false);
           return new CloudFrame(renderer, config, { scene: new Scene(), densityData: weather ? null : data, weatherMapData: weather ? data : null });
         });
-        for (const f of built) { await nextFrame(); f.renderHost(); renderer.compute(f.march.marchKernel); await gpuDone(renderer); }   // warm-up: compile, host depth
+        for (const f of built) { await nextFrame(); f.render(warm); await gpuDone(renderer); }   // warm-up: compile, host depth, first march
         for (let k = 0; k < frames; k++) for (let i = 0; i < built.length; i++) {
           await nextFrame();
           // what[i]: 'march' (default) or 'shadow' (one cascade refresh of the shadow product).
-          renderer.compute(what?.[i] === 'shadow' ? built[i].shadow.cascades[k % built[i].shadow.cascades.length].kernel : built[i].march.marchKernel);
+          const sh = built[i].sky.shadowMap;
+          renderer.compute(what?.[i] === 'shadow' ? sh.cascades[k % sh.cascades.length].kernel : built[i].sky.marchKernel);
           await gpuDone(renderer);
           samplesMs[i].push(await renderer.resolveTimestampsAsync('compute'));
         }
         for (const f of built) f.dispose();
+        warm.dispose();
       });
       return { samplesMs, errors: [...errors, ...uncaptured] };
     },
@@ -64,8 +68,8 @@ export function createLab() {
       const { width, height } = config.camera;
       const data = gridB64 ? new Float32Array(fromBase64(gridB64).buffer) : null;
       const weather = config.medium.density.kind === 'weather';
-      if (opts.freshNoise) resetNoiseCache(renderer);        // regenerate the volumes from their recipe
-      const generationsBefore = noiseCacheFor(renderer).generations;
+      if (opts.freshNoise) noiseVolumes.reset();            // regenerate the volumes from their recipe
+      const generationsBefore = noiseVolumes.generations;
       const result = { width, height };
       const { errors } = await scopedErrors(renderer, async () => {
         const r = await renderAndRead(renderer, config, { densityData: weather ? null : data, weatherMapData: weather ? data : null,
@@ -74,25 +78,26 @@ export function createLab() {
         result.radiance = toBase64(r.radiance); result.preview = toBase64(r.preview);
         result.counters = toBase64(r.counters); result.probes = toBase64(r.probes);
         result.occupiedSkipped = toBase64(r.occupiedSkipped); result.skipped = toBase64(r.skipped);
-        if (frame.shadow && opts.readShadow) {
-          const { res, slices } = frame.shadow.layout;
+        const shadow = frame.sky.shadowMap, macrocells = frame.sky.macrocells;
+        if (shadow && opts.readShadow) {
+          const { res, slices } = shadow.geometry;
           result.shadowCascades = [];
-          for (const c of frame.shadow.cascades) result.shadowCascades.push(toBase64(await readVolumeXYZ(renderer, c.texture, [res, res, slices])));
+          for (const c of shadow.cascades) result.shadowCascades.push(toBase64(await readVolumeXYZ(renderer, c.texture, [res, res, slices])));
         }
-        if (frame.macrocells) { result.macrocellBuilds = frame.macrocells.builds; result.macrocells = toBase64(await readVolumeXYZ(renderer, frame.macrocells.texture, frame.macrocells.layout.cells)); }
+        if (macrocells) { result.macrocellBuilds = macrocells.builds; result.macrocellWindow = macrocells.bounded; result.macrocells = toBase64(await readVolumeXYZ(renderer, macrocells.texture, macrocells.layout.cells)); }
         if (opts.frames) result.frames = r.frames.map(toBase64);
-        result.dispatches = frame.march.dispatches;
-        result.noiseGenerations = noiseCacheFor(renderer).generations - generationsBefore;
+        result.dispatches = frame.sky.info.dispatches;
+        result.noiseGenerations = noiseVolumes.generations - generationsBefore;
         if (weather && opts.readNoise) {
           const { shape, detail } = config.medium.density.noise;
-          result.shape = toBase64(await readVolume(renderer, frame.textures.shape, shape.size));
-          result.detail = toBase64(await readVolume(renderer, frame.textures.detail, detail.size));
+          result.shape = toBase64(await readVolume(renderer, frame.sky.textures.shape, shape.size));
+          result.detail = toBase64(await readVolume(renderer, frame.sky.textures.detail, detail.size));
         }
         // Timings: GPU timestamps of the march dispatch alone, repeated frames (relative work on SwiftShader).
         const n = opts.timingFrames ?? 0, samples = [];
         for (let k = 0; k < n; k++) {
           await nextFrame();
-          renderer.compute(frame.march.marchKernel);
+          renderer.compute(frame.sky.marchKernel);
           await gpuDone(renderer);
           samples.push(await renderer.resolveTimestampsAsync('compute'));
         }

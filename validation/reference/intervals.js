@@ -1,4 +1,4 @@
-// Ray intervals through cloud shells (CPU float64), mirroring march/intervals.js on the GPU.
+// Ray intervals through cloud shells (CPU float64), mirroring march/segments.js on the GPU.
 // A shell's occupied altitude bands (merged on the CPU from the layers) each give at most two
 // segments along a ray; gaps between bands are never marched.
 

@@ -1,4 +1,4 @@
-// CPU float64 weather-shaped density: the oracle for medium/weatherDensityNode.js, term by term.
+// CPU float64 weather-shaped density: the oracle for medium/weatherDensity.js, term by term.
 // It samples the same generated noise volumes and weather map (read back from the GPU once) with
 // the GPU's filtering conventions: texel centres at (i + ½)/n, linear interpolation, repeat wrap.
 
@@ -34,8 +34,8 @@ export function mapSamplerRepeat(data, nx, ny) {
 const CH = { r: 0, g: 1, b: 2, a: 3 };
 
 /** Up axis index and the two horizontal axis indices of a shell. */
-export { shellAxes } from '../../examples/webgpu-weather-volume-clouds/accel/axes.js';
-import { shellAxes } from '../../examples/webgpu-weather-volume-clouds/accel/axes.js';
+export { shellAxes } from '../../examples/webgpu-weather-volume-clouds/majorant/axes.js';
+import { shellAxes } from '../../examples/webgpu-weather-volume-clouds/majorant/axes.js';
 
 /** Altitude of a point for a normalized shell (slab: the up coordinate; sphere: |x − c| − R). */
 export function altitudeFn(shell) {
@@ -46,6 +46,9 @@ export function altitudeFn(shell) {
   const up = shellAxes(shell).up;
   return (p) => p[up];
 }
+
+/** Offsets (uvw) of the detail volume giving the turbulence vector's components (medium/weatherDensity.js). */
+export const TURBULENCE_OFFSETS = [[0, 0, 0], [0.31, 0.57, 0.13], [0.71, 0.19, 0.47]];
 
 /**
  * ρ(x) for a normalized weather density.
@@ -60,6 +63,7 @@ export function weatherDensitySampler(density, data, opts = {}) {
   const S3 = volumeSamplerRepeat(data.shape, density.noise.shape.size);
   const D3 = volumeSamplerRepeat(data.detail, density.noise.detail.size);
   const A = density.advection, t = density.time, o = density.weatherMap.origin, ext = density.weatherMap.extent;
+  const scale = density.coverageScale ?? 1;
   const Ah = [A[ax.h[0]], A[ax.h[1]]];
   return (p) => {
     const h = altitude(p);
@@ -69,14 +73,21 @@ export function weatherDensitySampler(density, data, opts = {}) {
       const P = smoothstep(0, Math.max(L.profile.rampUp, 1e-4), hn) * (1 - smoothstep(1 - Math.max(L.profile.rampDown, 1e-4), 1, hn));
       const mw = L.motion.weather;
       const u = (p[ax.h[0]] - o[0] - (Ah[0] + mw[0]) * t) / ext[0], v = (p[ax.h[1]] - o[1] - (Ah[1] + mw[1]) * t) / ext[1];
-      const w = Math.max(0, W(u, v, CH[L.channel]) * L.coverage);
+      const w = Math.min(1, Math.max(0, W(u, v, CH[L.channel])) * L.coverage * scale);
       const c = w > 0 ? Math.pow(w, 1 - 0.7 * L.anvilBias * hn) : 0;
+      // Turbulence: a bounded displacement of the shape/detail lookups (never of coverage or altitude).
+      let q = p;
+      const turb = L.turbulence ?? { amplitude: 0, scale: 1 }, mt = L.motion.turbulence ?? [0, 0, 0];
+      if (turb.amplitude > 0) {
+        const a = [0, 1, 2].map((i) => (p[i] - (A[i] + mt[i]) * t) / turb.scale);
+        q = [0, 1, 2].map((i) => p[i] + turb.amplitude * (2 * D3(a[0] + TURBULENCE_OFFSETS[i][0], a[1] + TURBULENCE_OFFSETS[i][1], a[2] + TURBULENCE_OFFSETS[i][2]) - 1));
+      }
       const ms = L.motion.shape, md = L.motion.detail;
-      const S = S3((p[0] - (A[0] + ms[0]) * t) / L.shapeScale, (p[1] - (A[1] + ms[1]) * t) / L.shapeScale, (p[2] - (A[2] + ms[2]) * t) / L.shapeScale);
+      const S = S3((q[0] - (A[0] + ms[0]) * t) / L.shapeScale, (q[1] - (A[1] + ms[1]) * t) / L.shapeScale, (q[2] - (A[2] + ms[2]) * t) / L.shapeScale);
       const shaped = saturate((S - (1 - c)) / Math.max(c, 1e-4));
       const M = c * P * (S + (shaped - S) * L.cloudType) * (1 + L.precipitation * (1 - hn));
       if (!erode) return L.densityScale * M;
-      const D = D3((p[0] - (A[0] + md[0]) * t) / L.detailScale, (p[1] - (A[1] + md[1]) * t) / L.detailScale, (p[2] - (A[2] + md[2]) * t) / L.detailScale);
+      const D = D3((q[0] - (A[0] + md[0]) * t) / L.detailScale, (q[1] - (A[1] + md[1]) * t) / L.detailScale, (q[2] - (A[2] + md[2]) * t) / L.detailScale);
       const e = L.erosion * (1 - 0.7 * hn);
       return L.densityScale * Math.max(0, M - e * D * (1 - saturate(M)));
     }

@@ -12,9 +12,6 @@ export function marchedBands(density, march) {
   return march.emptySpaceSkipping === 'none' ? [[b[0][0], b[b.length - 1][1]]] : b.map(([lo, hi]) => [lo, hi]);
 }
 
-/** Largest density any layer can reach: shape ≤ 1 and erosion only lowers it, so ρ ≤ densityScale·(1 + precipitation). */
-export const weatherDensityUpperBound = (density) => Math.max(...density.layers.map((l) => l.densityScale * (1 + l.precipitation)));
-
 /** Octaves of the multiple-scattering approximation (Wrenninge 2013): [extinction, scattering, phase-g] scales. */
 export function scatteringOctaves(lighting) {
   const ms = lighting?.multipleScattering;

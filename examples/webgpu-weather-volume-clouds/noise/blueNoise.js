@@ -308,3 +308,10 @@ export function blueNoiseSpectrumReport(size = BLUE_NOISE_RECIPE.size) {
   whiteLowFraction /= WHITE_NOISE_SEEDS.length;
   return { blueLowFraction, whiteLowFraction, cutoff, ratio: blueLowFraction / whiteLowFraction };
 }
+
+let tileValues = null;
+/** The project's blue-noise tile (void-and-cluster, BLUE_NOISE_RECIPE), generated once per page. */
+export function blueNoiseTile() {
+  tileValues ??= voidAndCluster(BLUE_NOISE_RECIPE.size, { seed: BLUE_NOISE_RECIPE.seed, sigma: BLUE_NOISE_RECIPE.sigma });
+  return { values: tileValues, size: BLUE_NOISE_RECIPE.size };
+}

@@ -1,99 +1,118 @@
 // The cloud shadow product (lesson 06): its own compute kernel marches each sun-space column of each
 // cascade and stores cumulative cloud optical depth (r32float Storage3DTexture per cascade, linear,
-// clamp, no mips). It never reuses the beauty march. Cadence (config shadow.update): "all" refreshes
-// every cascade each frame; "roundRobin" refreshes cascade (frame mod count), amortizing the cost.
-import { Storage3DTexture, RedFormat, FloatType, LinearFilter, ClampToEdgeWrapping, Vector3 } from 'three/webgpu';
-import { Fn, instanceIndex, textureStore, texture3D, uvec3, vec3, vec4, float, int, uint, uniform, Loop, If, Return, exp, max, min, select, abs } from 'three/tsl';
-import { shadowLayout } from './shadowLayout.js';
+// clamp, no mips). It never reuses the beauty march. Cadence (shadow.update): "roundRobin" (default)
+// refreshes all cascades once, then cascade (frame mod count) per update; "all" refreshes every cascade
+// every update. A refreshed cascade re-centres on the camera and takes the current sun and time; it
+// keeps them until its next refresh, and every lookup uses the sun it was built with.
+import { Vector2, Vector3 } from 'three/webgpu';
+import { Fn, instanceIndex, textureStore, texture3D, uvec3, vec3, vec4, float, int, uint, uniform, Loop, If, Return, exp, select, abs } from 'three/tsl';
+import { shadowGeometry, cascadeCentres, sunUpOf } from './shadowLayout.js';
+import { altitudeNode } from '../medium/shellNode.js';
+import { axisNames } from '../majorant/axes.js';
+import { createResource, describeTexture } from '../resources.js';
+
+/** Below this up component of the sun the product is not refreshed (its columns shear by 1/up); lookups fall back to marching. */
+export const SHADOW_MIN_SUN_UP = 0.05;
 
 export class CloudShadowMap {
   /**
-   * @param {object} config normalized config (weather density in a slab shell)
-   * @param {(p: import('three/tsl').Node) => import('three/tsl').Node} density TSL density sampler
+   * @param {object} params normalized params (weather density in a slab shell)
+   * @param {{ sample: (x: import('three/tsl').Node) => import('three/tsl').Node }} field density of a camera-relative position
+   * @param {import('../state/CloudState.js').CloudState} state the shared physical state
    */
-  constructor(config, density) {
-    this.config = config;
-    this.layout = shadowLayout(config);
-    const { res, slices } = this.layout;
-    this.sun = uniform(new Vector3().fromArray(config.sun.directionToSun));
-    this.cascades = this.layout.cascades.map((c, index) => {
-      const texture = new Storage3DTexture(res, res, slices);
-      Object.assign(texture, { format: RedFormat, type: FloatType, minFilter: LinearFilter, magFilter: LinearFilter,
-        wrapS: ClampToEdgeWrapping, wrapT: ClampToEdgeWrapping, wrapR: ClampToEdgeWrapping, generateMipmaps: false, mipmapsAutoUpdate: false,
-        name: `cloudShadowCascade${index}` });
-      return { ...c, texture, kernel: null };
-    });
-    for (const [i, c] of this.cascades.entries()) c.kernel = this._buildKernel(i, density);
-    this.updates = 0;
-    this.frame = 0;
+  constructor(params, field, state) {
+    this.params = params; this.state = state;
+    this.settings = params.shadow;
+    this.geometry = shadowGeometry(params);
+    const { res, slices } = this.geometry;
+    this.cascades = this.geometry.extents.map((halfWidth, index) => ({
+      halfWidth, texture: createResource('shadowCascade', [res, res, slices], null, `cloudShadowCascade${index}`),
+      centre: [0, 0], centreRel: uniform(new Vector2()), sun: uniform(new Vector3(0, 0, 1)), sunUp: uniform(1), valid: uniform(0),
+      builtAt: null, kernel: null,
+    }));
+    for (const [i, c] of this.cascades.entries()) c.kernel = this._buildKernel(i, field);
+    this.updates = 0; this.frame = 0;
   }
 
-  /** Refresh cascades per the configured cadence; returns the indices refreshed. */
+  /** Refresh cascades per the cadence (re-centred on the camera, current sun and time); returns the indices refreshed. */
   update(renderer) {
-    const n = this.cascades.length;
-    const which = this.config.shadow.update === 'roundRobin' && this.updates > 0 ? [this.frame % n] : [...Array(n).keys()];
-    for (const i of which) renderer.compute(this.cascades[i].kernel);
+    const n = this.cascades.length, st = this.state;
+    const which = this.settings.update === 'roundRobin' && this.updates > 0 ? [this.frame % n] : [...Array(n).keys()];
+    const sun = st.uniforms.directionToSun.value.toArray(), sunUp = sun[this.geometry.axes.up];
+    const centres = cascadeCentres(this.geometry, st.cameraWorld, sun);
+    for (const i of which) {
+      const c = this.cascades[i];
+      c.centre = centres[i].centre; c.sun.value.fromArray(sun); c.sunUp.value = sunUpOf(this.geometry, sun);
+      c.valid.value = sunUp >= SHADOW_MIN_SUN_UP ? 1 : 0; c.builtAt = st.uniforms.time.value;
+    }
+    this.follow();
+    for (const i of which) if (this.cascades[i].valid.value) renderer.compute(this.cascades[i].kernel);
     this.updates++; this.frame++;
     return which;
   }
 
-  /** Density fetches one cascade refresh costs (Derived): res² × (slices − 1) × substeps. */
-  get fetchesPerCascade() { return this.layout.res ** 2 * (this.layout.slices - 1) * this.layout.substeps; }
+  /** Move every cascade's camera-relative centre to the current camera (float64; every frame). */
+  follow() {
+    const ax = this.geometry.axes, cam = this.state.cameraWorld;
+    for (const c of this.cascades) c.centreRel.value.set(c.centre[0] - cam[ax.h[0]], c.centre[1] - cam[ax.h[1]]);
+  }
 
-  _buildKernel(index, density) {
-    const L = this.layout, { res, slices, substeps } = L, ax = ['x', 'y', 'z'];
-    const up = ax[L.axes.up], h0 = ax[L.axes.h[0]], h1 = ax[L.axes.h[1]];
-    const { centre, halfWidth } = L.cascades[index], tex = this.cascades[index].texture;
-    const betaT = this.config.medium.betaS[0] + this.config.medium.betaA[0];
-    const sliceLength = (L.top - L.bottom) / (slices - 1) / L.sunUp;   // metres along the sun ray per slice
+  /** Density fetches one cascade refresh costs (Derived): res² × (slices − 1) × substeps. */
+  get fetchesPerCascade() { return this.geometry.res ** 2 * (this.geometry.slices - 1) * this.geometry.substeps; }
+
+  _buildKernel(index, field) {
+    const G = this.geometry, { res, slices, substeps } = G, ax = axisNames(this.params.medium.density.shell);
+    const c = this.cascades[index], hw = c.halfWidth, betaT = this.state.uniforms.betaT, alt = this.state.geometry.cameraAltitude;
+    const sliceLength = float((G.top - G.bottom) / (slices - 1)).div(c.sunUp);   // metres along the sun ray per slice
     return Fn(() => {
       If(instanceIndex.greaterThanEqual(uint(res * res)), () => { Return(); });
       const a = instanceIndex.mod(res), b = instanceIndex.div(res);
       const top = {};
-      top[h0] = float(centre[0] - halfWidth).add(float(a).add(0.5).mul((2 * halfWidth) / res));
-      top[h1] = float(centre[1] - halfWidth).add(float(b).add(0.5).mul((2 * halfWidth) / res));
-      top[up] = float(L.top);
+      top[ax.h[0]] = c.centreRel.x.sub(hw).add(float(a).add(0.5).mul((2 * hw) / res));
+      top[ax.h[1]] = c.centreRel.y.sub(hw).add(float(b).add(0.5).mul((2 * hw) / res));
+      top[ax.up] = float(G.top).sub(alt);
       const origin = vec3(top.x, top.y, top.z).toVar();
       const tau = float(0).toVar();
-      textureStore(tex, uvec3(a, b, uint(0)), vec4(0, 0, 0, 1)).toWriteOnly();
+      textureStore(c.texture, uvec3(a, b, uint(0)), vec4(0, 0, 0, 1)).toWriteOnly();
       Loop({ start: int(1), end: int(slices), type: 'int' }, ({ i: k }) => {
         Loop({ start: int(0), end: int(substeps), type: 'int', name: 'm' }, ({ m }) => {
           const t = float(k).sub(1).add(float(m).add(0.5).div(substeps)).mul(sliceLength);
-          tau.addAssign(float(density(origin.sub(this.sun.mul(t)))).mul(sliceLength / substeps * betaT));
+          tau.addAssign(float(field.sample(origin.sub(c.sun.mul(t)))).mul(sliceLength.div(substeps)).mul(betaT));
         });
-        textureStore(tex, uvec3(a, b, uint(k)), vec4(tau, 0, 0, 1)).toWriteOnly();
+        textureStore(c.texture, uvec3(a, b, uint(k)), vec4(tau, 0, 0, 1)).toWriteOnly();
       });
     })().compute(res * res, [64]);
   }
 
   /**
-   * TSL: cloud optical depth from world point p to the sun, read from the finest cascade that holds
-   * its column (−1 when no cascade does: the caller marches instead).
+   * TSL: cloud optical depth from camera-relative x to the sun, read from the finest cascade that
+   * holds its column (−1 when no valid cascade does: the caller marches instead).
    */
-  opticalDepthNode(p) {
-    const L = this.layout, ax = ['x', 'y', 'z'], up = ax[L.axes.up], h0 = ax[L.axes.h[0]], h1 = ax[L.axes.h[1]];
-    const s = this.sun;
-    const along = float(L.top).sub(p[up]).div(L.sunUp);
-    const x0 = p[h0].add(s[h0].mul(along)), x1 = p[h1].add(s[h1].mul(along));
-    const w = float(L.top).sub(p[up]).div(L.top - L.bottom).clamp(0, 1);
-    const zTex = w.mul(L.slices - 1).add(0.5).div(L.slices);
+  opticalDepthNode(x) {
+    const G = this.geometry, ax = axisNames(this.params.medium.density.shell);
+    const h = altitudeNode(this.params.medium.density.shell, this.state.geometry)(x);
+    const w = float(G.top).sub(h).div(G.top - G.bottom).clamp(0, 1);
+    const zTex = w.mul(G.slices - 1).add(0.5).div(G.slices);
     let tau = float(-1);
     // Coarsest first, so finer cascades that also hold the point take precedence. Pure expressions
     // (select, no control flow), so receivers' materials can use it outside a compute Fn.
     for (let i = this.cascades.length - 1; i >= 0; i--) {
-      const c = this.cascades[i], margin = (2 * c.halfWidth) / L.res;    // one texel inside the edge
-      const u = x0.sub(c.centre[0] - c.halfWidth).div(2 * c.halfWidth), v = x1.sub(c.centre[1] - c.halfWidth).div(2 * c.halfWidth);
-      const inside = abs(x0.sub(c.centre[0])).lessThan(c.halfWidth - margin).and(abs(x1.sub(c.centre[1])).lessThan(c.halfWidth - margin));
+      const c = this.cascades[i], hw = c.halfWidth, margin = (2 * hw) / G.res;    // one texel inside the edge
+      const along = float(G.top).sub(h).div(c.sunUp);
+      const x0 = x[ax.h[0]].add(c.sun[ax.h[0]].mul(along)), x1 = x[ax.h[1]].add(c.sun[ax.h[1]].mul(along));
+      const u = x0.sub(c.centreRel.x.sub(hw)).div(2 * hw), v = x1.sub(c.centreRel.y.sub(hw)).div(2 * hw);
+      const inside = abs(x0.sub(c.centreRel.x)).lessThan(hw - margin).and(abs(x1.sub(c.centreRel.y)).lessThan(hw - margin)).and(c.valid.greaterThan(0));
       tau = select(inside, texture3D(c.texture, vec3(u, v, zTex)).level(0).r, tau);
     }
     return tau;
   }
 
-  /** TSL: cloud-shadow transmittance at a scene receiver (1 outside every cascade: unknown, unshadowed). */
-  transmittanceNode(p) {
-    const tau = this.opticalDepthNode(p);
+  /** TSL: cloud-shadow transmittance at a world-space receiver (1 outside every cascade: unknown, unshadowed). */
+  transmittanceNode(positionWorld) {
+    const tau = this.opticalDepthNode(positionWorld.sub(this.state.uniforms.cameraPosition));
     return select(tau.lessThan(0), float(1), exp(tau.negate()));
   }
 
-  dispose() { for (const c of this.cascades) c.texture.dispose(); }
+  resources() { return this.cascades.map((c) => describeTexture(c.texture, 'CloudShadowMap')); }
+  dispose() { for (const c of this.cascades) { c.texture.dispose(); c.kernel.dispose(); } }
 }

@@ -3,27 +3,43 @@
 // columns run along the sun direction from the top plane of the outermost band (a sheared
 // orthographic projection); texel (a, b, k) holds the cloud optical depth τ from the top plane down to
 // normalized depth w_k = k/(slices − 1) of the occupied altitude range. Cloud optical depth only: no
-// atmospheric attenuation is baked in.
-import { shellAxes } from '../accel/axes.js';
+// atmospheric attenuation is baked in. Cascades are re-centred on the camera whenever they refresh.
+import { shellAxes } from '../majorant/axes.js';
+
+/** The camera-independent part: axes, top/bottom planes, resolution and the cascades' half-widths. */
+export function shadowGeometry(params) {
+  const d = params.medium.density, sh = params.shadow;
+  return { axes: shellAxes(d.shell), top: d.bands[d.bands.length - 1][1], bottom: d.bands[0][0],
+    res: sh.resolution, slices: sh.slices, substeps: sh.substeps, extents: [...sh.extents] };
+}
+
+/** Sun's up component, clamped away from 0 (columns shear by 1/sunUp). */
+export const sunUpOf = (geometry, sun) => Math.max(sun[geometry.axes.up], 1e-3);
 
 /**
+ * Cascade centres for a camera at world `cam` and a sun: the camera's sun-projection onto the top
+ * plane, snapped to whole texels so the grid does not swim as the camera moves.
+ * @returns {Array<{ centre: [number, number], halfWidth: number }>}
+ */
+export function cascadeCentres(geometry, cam, sun) {
+  const ax = geometry.axes, sunUp = sunUpOf(geometry, sun);
+  const along = (geometry.top - cam[ax.up]) / sunUp;
+  const c0 = cam[ax.h[0]] + sun[ax.h[0]] * along, c1 = cam[ax.h[1]] + sun[ax.h[1]] * along;
+  return geometry.extents.map((halfWidth) => {
+    const texel = (2 * halfWidth) / geometry.res;
+    return { centre: [Math.round(c0 / texel) * texel, Math.round(c1 / texel) * texel], halfWidth };
+  });
+}
+
+/**
+ * The full layout for a config camera (CPU reference and tests).
  * @param {object} config normalized config (weather density in a slab shell)
  * @returns {{ axes, top: number, bottom: number, sunUp: number, cascades: Array<{ centre: [number, number], halfWidth: number }>, res: number, slices: number, substeps: number }}
  */
 export function shadowLayout(config) {
-  const d = config.medium.density, sh = config.shadow, ax = shellAxes(d.shell), s = config.sun.directionToSun;
-  const top = d.bands[d.bands.length - 1][1], bottom = d.bands[0][0];
-  const sunUp = Math.max(s[ax.up], 1e-3);
-  const cam = config.camera.position;
-  // Cascades centre on the camera's sun-projection onto the top plane, snapped to whole texels so the
-  // grid does not swim as the camera moves.
-  const along = (top - cam[ax.up]) / sunUp;
-  const c0 = cam[ax.h[0]] + s[ax.h[0]] * along, c1 = cam[ax.h[1]] + s[ax.h[1]] * along;
-  const cascades = sh.extents.map((halfWidth) => {
-    const texel = (2 * halfWidth) / sh.resolution;
-    return { centre: [Math.round(c0 / texel) * texel, Math.round(c1 / texel) * texel], halfWidth };
-  });
-  return { axes: ax, top, bottom, sunUp, cascades, res: sh.resolution, slices: sh.slices, substeps: sh.substeps };
+  const g = shadowGeometry(config), s = config.sun.directionToSun;
+  return { axes: g.axes, top: g.top, bottom: g.bottom, sunUp: sunUpOf(g, s), cascades: cascadeCentres(g, config.camera.position, s),
+    res: g.res, slices: g.slices, substeps: g.substeps };
 }
 
 /** The top-plane entry point (horizontal coords) and normalized depth w of a world point. */

@@ -1,7 +1,7 @@
 // Showing readbacks in a page: a display-referred (already tone-mapped, sRGB) rgba float readback is
 // drawn into a 2D canvas. Presenting through a 2D canvas works everywhere, including headless
 // SwiftShader where presenting to a WebGPU canvas destroys the device.
-import { createCloudRenderer, CloudCapabilityError } from './capability.js';
+import { createCloudRenderer, CloudCapabilityError } from '../../examples/webgpu-weather-volume-clouds/capability.js';
 
 /**
  * @param {HTMLElement} container

@@ -1,0 +1,240 @@
+// The clouds node, in the shape of three's display nodes (GTAONode, TRAANode):
+//
+//   const scenePass = pass(scene, camera);
+//   const sky = clouds(scenePass.getTextureNode('depth'), camera, params);
+//   renderPipeline.outputNode = sky.over(scenePass.getTextureNode());   // C·T + L, linear HDR
+//
+// Per frame (updateBefore, after the app's scene pass, which it depends on): size from the drawing
+// buffer (targets reallocate, the kernel does not recompile), camera and sun read into the one
+// physical state (state/CloudState.js, camera-relative, float64 phases), the majorant grid and the
+// shadow product on their cadence, then the march kernel. Run-time tunables are uniforms
+// (`time`, `coverage`, `sunDirection`, `sunIrradiance`); a structural change of params rebuilds once
+// (`info.builds`). The node never touches tone mapping, exposure or the output colour space.
+import { TempNode, NodeUpdateType, Vector2, Vector3 } from 'three/webgpu';
+import { texture, screenUV } from 'three/tsl';
+import { validateCloudParams, CloudParamsError, canonicalJSON } from './config/index.js';
+import { irradianceBound } from './config/rules.js';
+import { CloudState } from './state/CloudState.js';
+import { CloudCapabilityError } from './capability.js';
+import { createResource, describeTexture } from './resources.js';
+import { densityField } from './medium/densityField.js';
+import { noiseVolumes } from './noise/noiseVolumes.js';
+import { blueNoiseTile } from './noise/blueNoise.js';
+import { proceduralWeatherMap } from './noise/weatherMap.js';
+import { MacrocellGrid } from './majorant/MacrocellGrid.js';
+import { CloudShadowMap } from './shadow/CloudShadowMap.js';
+import { buildMarchKernel } from './march/marchKernel.js';
+import { compositeCloudOverScene } from './composite/cloudComposite.js';
+
+const _size = /*@__PURE__*/ new Vector2();
+const _a = /*@__PURE__*/ new Vector3(), _b = /*@__PURE__*/ new Vector3();
+const issue = (path, code, text) => ({ path, code, message: `${path}: ${text}` });
+
+/** What of normalized params is compiled into the kernels (everything else is a uniform). */
+export function structureKey(p) {
+  const ids = new WeakMap();
+  let next = 0;
+  const strip = (v, key) => {
+    if (v && typeof v === 'object' && (ArrayBuffer.isView(v) || v.isTexture)) { if (!ids.has(v)) ids.set(v, ++next); return `object#${ids.get(v)}`; }
+    if (Array.isArray(v)) return v.map((x) => strip(x));
+    if (v && typeof v === 'object') return Object.fromEntries(Object.entries(v).map(([k, x]) => [k, strip(x, k)]));
+    return v;
+  };
+  const s = strip(p);
+  delete s.sun;
+  delete s.medium.betaS; delete s.medium.betaA;
+  s.medium.phase = { kind: s.medium.phase.kind === 'cornetteShanks' ? 'cornetteShanks' : 'lobes' };
+  delete s.medium.density.time; delete s.medium.density.coverageScale; delete s.medium.density.value;
+  for (const k of ['primarySteps', 'lightSteps', 'subpixel', 'radianceBudget', 'emptyDensity', 'maxStepStretch', 'frameIndex', 'maxDistance']) delete s.march[k];
+  return canonicalJSON(s);
+}
+
+export class CloudsNode extends TempNode {
+  static get type() { return 'CloudsNode'; }
+
+  /**
+   * @param {import('three/tsl').TextureNode | null} depthNode the app's opaque depth (e.g. `pass.getTextureNode('depth')`), or null
+   * @param {import('three/webgpu').PerspectiveCamera} camera the app's camera, read every frame
+   * @param {object} [params] config without camera (validateCloudParams); `sun` may be a DirectionalLight
+   */
+  constructor(depthNode, camera, params = {}) {
+    super('vec4');
+    if (!camera || camera.isPerspectiveCamera !== true) {
+      throw new CloudParamsError([issue('camera', 'not-perspective', `must be a THREE.PerspectiveCamera (the march unprojects its frustum), got ${camera?.type ?? typeof camera}`)]);
+    }
+    if (depthNode != null && !(depthNode.isTextureNode === true && depthNode.value?.isDepthTexture === true)) {
+      throw new CloudParamsError([issue('depthNode', 'not-depth-texture', 'must be a depth texture node (pass(scene, camera).getTextureNode("depth")) or null')]);
+    }
+    this.depthNode = depthNode ?? null;
+    this.camera = camera;
+    this.updateBeforeType = NodeUpdateType.FRAME;
+    const r = validateCloudParams(params);
+    if (!r.ok) throw new CloudParamsError(r.errors);
+    this.rawParams = params; this.params = r.normalized; this.sunLight = r.sunLight;
+    this.state = new CloudState(this.params);
+    const u = this.state.uniforms;
+    /** Public uniforms: change `.value` at run time, no rebuild. */
+    this.time = u.time; this.coverage = u.coverageScale; this.sunDirection = u.directionToSun; this.sunIrradiance = u.irradiance;
+    /** The blue-noise offset follows the renderer's frame id; set false to hold `params.march.frameIndex`. */
+    this.advanceFrameIndex = true;
+    this.state.setFrameIndex(this.params.march.frameIndex);
+    this.radianceTarget = createResource('cloudRadiance', [1, 1]);
+    this.counterTarget = null;
+    /** builds: structural (re)compiles; resizes: target reallocations; dispatches: march kernels run. */
+    this.info = { builds: 0, resizes: 0, dispatches: 0, width: 0, height: 0 };
+    this._parts = null;
+    this._build();
+  }
+
+  /** Change params: numbers go to uniforms; a structural change rebuilds the kernels once, next frame. */
+  setParams(params) {
+    const r = validateCloudParams(params);
+    if (!r.ok) throw new CloudParamsError(r.errors);
+    this.rawParams = params; this.params = r.normalized; this.sunLight = r.sunLight;
+    if (structureKey(this.params) === this._builtKey) this.state.setParams(this.params);
+    else this._build();
+    return this;
+  }
+
+  get quality() { return this.params.quality; }
+  set quality(q) { this.setParams({ ...this.rawParams, quality: q }); }
+
+  /** Size of the cloud target (pixels): from the drawing buffer every frame; reallocates, never recompiles. */
+  setSize(width, height) {
+    if (width === this.info.width && height === this.info.height) return;
+    this.radianceTarget.setSize(width, height);
+    this.counterTarget?.setSize(width, height);
+    this.state.uniforms.size.value.set(width, height);
+    if (this._parts) this._parts.kernel.count = width * height;
+    this.info.width = width; this.info.height = height; this.info.resizes++;
+  }
+
+  /** Build (or rebuild) everything the structure of the params decides; GPU work waits for the first frame. */
+  _build() {
+    this._disposeParts();
+    const p = this.params, d = p.medium.density, state = this.state;
+    state.setStructure(p);
+    const textures = {}, owned = [], noise = [];
+    if (d.kind === 'grid') {
+      if (!d.data) throw new CloudParamsError([issue('medium.density.data', 'required', 'clouds() needs the grid as data (a Float32Array); files are read by the render CLI')]);
+      owned.push(textures.densityGrid = createResource('densityGrid', d.dims, d.data));
+    }
+    if (d.kind === 'weather') {
+      const wm = d.weatherMap;
+      if (wm.file) throw new CloudParamsError([issue('medium.density.weatherMap.file', 'unsupported', 'clouds() takes the map as procedural, data or texture; files are read by the render CLI')]);
+      if (wm.texture) textures.weatherMap = wm.texture;
+      else owned.push(textures.weatherMap = createResource('weatherMap', wm.size, wm.data ?? proceduralWeatherMap(wm.procedural, wm.size)));
+      noise.push(noiseVolumes.acquire({ kind: 'shape', ...d.noise.shape }), noiseVolumes.acquire({ kind: 'detail', ...d.noise.detail }));
+      [textures.shape, textures.detail] = noise.map((e) => e.texture);
+    }
+    if (p.march.offset === 'blueNoise') {
+      const bn = blueNoiseTile();
+      owned.push(textures.blueNoise = createResource('blueNoise', [bn.size, bn.size], bn.values));
+    }
+    const field = densityField(d, textures, state);
+    const macro = p.march.emptySpaceSkipping === 'macrocells' ? new MacrocellGrid(d, p.march, textures.weatherMap, state) : null;
+    const shadow = d.kind === 'weather' && p.shadow.mode === 'map' ? new CloudShadowMap(p, field, state) : null;
+    if (p.debug.counters) { this.counterTarget = createResource('cloudCounters', [Math.max(1, this.info.width), Math.max(1, this.info.height)]); }
+    const kernel = buildMarchKernel({ params: p, state, field, textures, depthTexture: this.depthNode?.value ?? null,
+      targets: { radiance: this.radianceTarget, counters: this.counterTarget }, macro, shadow });
+    kernel.count = Math.max(1, this.info.width * this.info.height);
+    this._parts = { textures, owned, noise, field, macro, shadow, kernel };
+    this._builtKey = structureKey(p);
+    this.info.builds++;
+  }
+
+  /** Follow the sun light (direction light → target, E = colour × intensity), refusing half-float overflow. */
+  _followSun() {
+    const light = this.sunLight;
+    if (!light) return;
+    light.updateMatrixWorld(); light.target.updateMatrixWorld();
+    const dir = light.getWorldPosition(_a).sub(light.target.getWorldPosition(_b)).normalize();
+    const E = light.color.toArray().map((c) => c * light.intensity);
+    if (this.params.quality !== 'reference' && irradianceBound(this.params.medium.phase, this.params.lighting, E) > 60000) {
+      throw new CloudParamsError([issue('sun.intensity', 'out-of-range', `color × intensity = ${Math.max(...E)} W m⁻² could overflow the rgba16float cloud target with this phase function; lower the light's intensity and raise the exposure`)]);
+    }
+    this.state.setSun(dir.toArray(), E);
+  }
+
+  /** Per-frame work: sizes, camera, sun, clock → state; majorants and shadows on their cadence; the march. */
+  updateBefore(frame) {
+    const renderer = frame.renderer;
+    if (renderer.backend?.isWebGPUBackend !== true) {
+      throw new CloudCapabilityError('webgpu-backend', 'clouds() needs the WebGPU backend (compute shaders and storage textures); this renderer runs on the WebGL fallback.');
+    }
+    renderer.getDrawingBufferSize(_size);
+    this.setSize(Math.max(1, _size.x), Math.max(1, _size.y));
+    if (this.depthNode) { const img = this.depthNode.value.image; this.state.uniforms.depthSize.value.set(img.width, img.height); }
+    if (this.camera.parent === null && this.camera.matrixWorldAutoUpdate) this.camera.updateMatrixWorld();
+    this._followSun();
+    this.state.setCamera(this.camera);
+    if (this.advanceFrameIndex) this.state.setFrameIndex(frame.frameId);
+    const { noise, macro, shadow, kernel } = this._parts;
+    for (const e of noise) noiseVolumes.prepare(renderer, e);
+    macro?.update(renderer);
+    shadow?.update(renderer);
+    renderer.compute(kernel);
+    this.info.dispatches++;
+  }
+
+  /** The composited lookup: cloud radiance (rgb, linear) and transmittance (a) at this screen position. */
+  setup(builder) {
+    // Build the app's depth pass first, so its updateBefore (the scene render) runs before ours.
+    if (this.depthNode) this.depthNode.build(builder);
+    return texture(this.radianceTarget, screenUV);
+  }
+
+  /** C = C_scene·T + L in linear HDR: put this before the app's single output transform. */
+  over(sceneColorNode) { return compositeCloudOverScene(sceneColorNode, this); }
+
+  /** TSL: cloud-shadow transmittance at a world-space receiver (needs shadow.mode "map"). */
+  shadowTransmittance(positionWorld) {
+    if (this.params.shadow.mode !== 'map') throw new CloudParamsError([issue('shadow.mode', 'unsupported', 'shadowTransmittance() reads the shadow product: set shadow.mode to "map"')]);
+    return this._parts.shadow.transmittanceNode(positionWorld);
+  }
+
+  /** The march compute kernel (built on the first frame). */
+  get marchKernel() { return this._parts?.kernel ?? null; }
+  /** The textures the kernels sample (density grid, weather map, shape/detail noise, blue noise). */
+  get textures() { return this._parts?.textures ?? {}; }
+  /** The majorant grid (march.emptySpaceSkipping "macrocells") and the shadow product (shadow.mode "map"), once built. */
+  get macrocells() { return this._parts?.macro ?? null; }
+  get shadowMap() { return this._parts?.shadow ?? null; }
+
+  /** Every GPU resource this node uses, with its registry entry (owner, format, size, bytes). */
+  resources() {
+    const out = [describeTexture(this.radianceTarget, 'CloudsNode')];
+    if (this.counterTarget) out.push(describeTexture(this.counterTarget, 'CloudsNode'));
+    {
+      for (const t of this._parts.owned) out.push(describeTexture(t, 'CloudsNode'));
+      for (const e of this._parts.noise) out.push(noiseVolumes.describe(e));
+      if (this._parts.macro) out.push(...this._parts.macro.resources());
+      if (this._parts.shadow) out.push(...this._parts.shadow.resources());
+    }
+    return out;
+  }
+
+  _disposeParts() {
+    if (!this._parts) return;
+    const { owned, noise, macro, shadow, kernel } = this._parts;
+    for (const t of owned) t.dispose();
+    for (const e of noise) noiseVolumes.release(e);
+    macro?.dispose(); shadow?.dispose(); kernel.dispose();
+    this.counterTarget?.dispose(); this.counterTarget = null;
+    this._parts = null;
+  }
+
+  dispose() {
+    this._disposeParts();
+    this.radianceTarget.dispose();
+    super.dispose();
+  }
+}
+
+/**
+ * Clouds over an app's scene: `clouds(depthNode, camera, params).over(sceneColorNode)`.
+ * @param {import('three/tsl').TextureNode | null} depthNode
+ * @param {import('three/webgpu').PerspectiveCamera} camera
+ * @param {object} [params]
+ */
+export const clouds = (depthNode, camera, params) => new CloudsNode(depthNode, camera, params);

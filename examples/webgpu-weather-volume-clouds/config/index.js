@@ -1,0 +1,138 @@
+// @ts-check
+/**
+ * The cloud configuration: `validateCloudConfig` (the render CLI's JSON, camera included) and
+ * `validateCloudParams` (the clouds() node's params: the same without camera). Structure is the JSON
+ * Schema in schema.js (compiled by ajv, mapped to typed errors in structure.js); derived fields and
+ * the physics rules between fields are rules.js. Browser-safe. Both are pure and never throw: every
+ * problem is `{ path, code, message }` with `path` dotted (`camera.position[1]`) and `message`
+ * starting with that path. Unknown keys are errors with a did-you-mean.
+ *
+ * Units: lengths in metres, extinction/scattering coefficients in m⁻¹, irradiance in W m⁻²,
+ * angles in degrees, time in seconds.
+ * @module config
+ */
+import { checkStructure } from './structure.js';
+import * as rules from './rules.js';
+import { deepFreeze, QUALITY_PRESETS, NODE_DEFAULTS } from './presets.js';
+import { CONFIG_SCHEMA, PARAMS_SCHEMA, LIMITS, TONE_MAPPINGS, DENSITY_KINDS, PHASE_KINDS, SHELL_KINDS, WEATHER_CHANNELS } from './schema.js';
+
+export { QUALITY_PRESETS, LAYER_PRESETS, LAYER_DEFAULTS, SHADOW_DEFAULTS, MACROCELL_DEFAULTS, NODE_DEFAULTS, WEATHER_MAP_RECIPE_DEFAULTS } from './presets.js';
+export { CONFIG_SCHEMA, PARAMS_SCHEMA, LIMITS, TONE_MAPPINGS, DENSITY_KINDS, PHASE_KINDS, SHELL_KINDS, WEATHER_CHANNELS };
+export { resolveRelativePath } from './rules.js';
+export { didYouMean } from './structure.js';
+
+/** @typedef {{ path: string, code: string, message: string }} ConfigIssue */
+/** @typedef {{ ok: boolean, errors: ConfigIssue[], warnings: ConfigIssue[], normalized: any }} CloudConfigResult */
+
+/** Defaults of the render-CLI config that are not in the schema's per-field defaults. */
+export const CLOUD_CONFIG_DEFAULTS = deepFreeze({ quality: 'reference', background: [0, 0, 0], output: { toneMapping: 'agx', exposure: 1 } });
+
+/** Thrown by clouds() for invalid params: `errors` lists every offending path. */
+export class CloudParamsError extends Error {
+  /** @param {ConfigIssue[]} errors */
+  constructor(errors) {
+    super(`invalid cloud params:\n  ${errors.map((e) => e.message).join('\n  ')}`);
+    this.name = 'CloudParamsError';
+    this.errors = errors;
+  }
+}
+
+const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
+
+/**
+ * Validates and normalises a render-CLI cloud config. Pure; never throws.
+ * @param {unknown} config parsed JSON (or any JS value)
+ * @param {{ baseDir?: string }} [options] baseDir: folder the config lives in; relative
+ *   `medium.density.file` / `medium.density.weatherMap.file` are resolved against it
+ * @returns {CloudConfigResult}
+ */
+export function validateCloudConfig(config, options = {}) {
+  return run(config, isObject(options) ? options : {}, 'config');
+}
+
+/**
+ * Validates and normalises the clouds() node's params (no camera; every section optional, filled
+ * from NODE_DEFAULTS: three's Y-up slab, a procedural weather map, quality "default"). `sun` may be
+ * a THREE.DirectionalLight, followed every frame. Pure; never throws.
+ * @param {unknown} params
+ * @returns {CloudConfigResult & { sunLight: any }}
+ */
+export function validateCloudParams(params = {}) {
+  let sunLight = null, input = params;
+  if (isObject(params) && params.sun && /** @type {any} */ (params.sun).isDirectionalLight === true) {
+    sunLight = params.sun;
+    const light = /** @type {any} */ (params.sun);
+    // Placeholder for validation; the node reads the light every frame.
+    input = { ...params, sun: { directionToSun: [0, 1, 0], irradiance: light.color.toArray().map((c) => c * light.intensity) } };
+  }
+  return { ...run(input, {}, 'params'), sunLight };
+}
+
+/** @param {unknown} raw @param {{ baseDir?: unknown }} options @param {'config' | 'params'} mode */
+function run(raw, options, mode) {
+  const errors = [], warnings = [];
+  try {
+    const structural = checkStructure(raw, mode);
+    errors.push(...structural);
+    if (!isObject(raw)) return { ok: false, errors, warnings, normalized: null };
+    const data = mode === 'params' ? rules.withNodeDefaults(/** @type {any} */ (raw)) : /** @type {any} */ (raw);
+    const R = new rules.Rules(structural);
+    const quality = R.ok('quality') ? data.quality ?? CLOUD_CONFIG_DEFAULTS.quality : null;
+    const camera = mode === 'config' && isObject(data.camera) ? rules.camera(R, data.camera) : null;
+    const sun = isObject(data.sun) ? rules.sun(R, data.sun) : null;
+    const medium = isObject(data.medium) ? rules.medium(R, data.medium, options, mode) : null;
+    const section = (k) => (isObject(data[k]) ? data[k] : {});
+    const lighting = quality && rules.lighting(R, section('lighting'), quality);
+    const maxDistance = mode === 'config' ? (camera ? camera.far : 1) : NODE_DEFAULTS.march.maxDistance;
+    const march = quality && rules.march(R, section('march'), quality, maxDistance);
+    const shadow = rules.shadow(R, section('shadow'));
+    const debug = { counters: false, occupiedSkipCheck: false, ...section('debug') };
+    rules.crossRules(R, { medium, march, shadow, sun, lighting, quality });
+    errors.push(...R.errors); warnings.push(...R.warnings);
+    let normalized = null;
+    if (errors.length === 0 && sun && medium && lighting && shadow && quality && march && (mode === 'params' || camera)) {
+      normalized = mode === 'config'
+        ? { camera, sun, medium, lighting, shadow, quality, march,
+          output: { ...CLOUD_CONFIG_DEFAULTS.output, ...section('output') },
+          background: data.background === undefined ? [...CLOUD_CONFIG_DEFAULTS.background] : (typeof data.background === 'number' ? [data.background, data.background, data.background] : [...data.background]),
+          debug }
+        : { sun, medium, lighting, shadow, quality, march, debug };
+    }
+    return { ok: errors.length === 0 && normalized !== null, errors, warnings, normalized };
+  } catch (err) {
+    // Safety net: validation must never throw. Reaching here is a bug.
+    errors.push({ path: '', code: 'internal', message: `(config): internal validator error: ${err instanceof Error ? err.message : 'unknown failure'}` });
+    return { ok: false, errors, warnings, normalized: null };
+  }
+}
+
+/**
+ * Deterministic JSON: object keys sorted (code-unit order), arrays in order, `undefined`/function
+ * members dropped as JSON.stringify does; typed arrays and textures by a short tag. For hashing.
+ * Throws TypeError on cycles.
+ * @param {unknown} value
+ * @returns {string}
+ */
+export function canonicalJSON(value) {
+  const stack = new Set();
+  /** @param {any} v @param {boolean} inArray @returns {string | undefined} */
+  const enc = (v, inArray) => {
+    if (v !== null && typeof v === 'object' && v.isTexture) return JSON.stringify(`texture:${v.uuid}`);
+    if (v !== null && typeof v === 'object' && typeof v.toJSON === 'function') v = v.toJSON();
+    if (v === undefined || typeof v === 'function' || typeof v === 'symbol') return inArray ? 'null' : undefined;
+    if (v === null || typeof v !== 'object') return JSON.stringify(v);
+    if (ArrayBuffer.isView(v)) return JSON.stringify(`${v.constructor.name}(${/** @type {any} */ (v).length})`);
+    if (stack.has(v)) throw new TypeError('canonicalJSON: cyclic structure');
+    stack.add(v);
+    let s;
+    if (Array.isArray(v)) s = `[${v.map((e) => enc(e, true)).join(',')}]`;
+    else {
+      const parts = [];
+      for (const k of Object.keys(v).sort()) { const e = enc(v[k], false); if (e !== undefined) parts.push(`${JSON.stringify(k)}:${e}`); }
+      s = `{${parts.join(',')}}`;
+    }
+    stack.delete(v);
+    return s;
+  };
+  return enc(value, true) ?? 'null';
+}

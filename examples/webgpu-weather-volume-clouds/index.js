@@ -1,0 +1,18 @@
+// webgpu-volumetric-clouds — public entry.
+//
+//   import { clouds } from 'webgpu-volumetric-clouds';
+//   const scenePass = pass(scene, camera);
+//   const sky = clouds(scenePass.getTextureNode('depth'), camera, { sun: sunLight });
+//   renderPipeline.outputNode = sky.over(scenePass.getTextureNode());
+//
+// Physical for the declared coefficients (m, m⁻¹): Beer–Lambert attenuation and single scattering.
+// Approximations (declared, off in reference quality): dual-lobe fits, multiple-scattering octaves,
+// powder, procedural coverage, the shadow product's tails.
+export { clouds, CloudsNode, structureKey } from './CloudsNode.js';
+export {
+  validateCloudConfig, validateCloudParams, CloudParamsError, QUALITY_PRESETS, LAYER_PRESETS, LAYER_DEFAULTS, NODE_DEFAULTS,
+  SHADOW_DEFAULTS, MACROCELL_DEFAULTS, CONFIG_SCHEMA, PARAMS_SCHEMA, canonicalJSON,
+} from './config/index.js';
+export { CloudCapabilityError, assertWebGPUBackend, createCloudRenderer } from './capability.js';
+export { proceduralWeatherMap, makeWeatherMap } from './noise/weatherMap.js';
+export { RESOURCES } from './resources.js';

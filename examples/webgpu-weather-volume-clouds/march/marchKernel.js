@@ -1,0 +1,92 @@
+// The cloud march as one TSL compute kernel, wired from the physics modules:
+//   camera rays (cameraRays.js) → segments: shell bands ∩ [near, opaque depth, maxDistance]
+//   (segments.js) → a step walker per segment (walkers.js) → the scattering step (scatteringStep.js)
+//   with sun optical depth marched, macrocell-skipped or from the shadow product (sunTransmittance.js)
+//   → early exit on a bounded remaining contribution → linear HDR radiance + transmittance.
+// The pixel grid, camera, sun, clock and coefficients are uniforms (state/CloudState.js); only the
+// structure (density kind, layers, bands, walker, lighting terms, debug counters) is compiled in.
+import { Fn, instanceIndex, textureStore, textureLoad, vec3, vec4, float, int, uint, uvec2, ivec2, Loop, If, Return, exp, max, ceil, dot, fract } from 'three/tsl';
+import { marchedBands, scatteringOctaves, powderWeight } from '../medium/shell.js';
+import { primarySegments } from './segments.js';
+import { pixelRay, opaqueViewDepth } from './cameraRays.js';
+import { scatteringStep, octavePhases } from './scatteringStep.js';
+import { fixedWalker, macrocellWalker, adaptiveWalker } from './walkers.js';
+
+/**
+ * @param {object} o
+ * @param {object} o.params normalized cloud params
+ * @param {import('../state/CloudState.js').CloudState} o.state
+ * @param {{ sample, majorant, ceiling }} o.field density field (medium/densityField.js)
+ * @param {{ blueNoise? }} o.textures
+ * @param {import('three/webgpu').Texture | null} o.depthTexture the app's opaque depth
+ * @param {{ radiance, counters? }} o.targets storage textures written by the kernel
+ * @param {import('../majorant/MacrocellGrid.js').MacrocellGrid | null} o.macro
+ * @param {import('../shadow/CloudShadowMap.js').CloudShadowMap | null} o.shadow
+ * @returns {import('three/webgpu').ComputeNode} dispatch count = pixels (set by the owner on resize)
+ */
+export function buildMarchKernel({ params, state, field, textures, depthTexture, targets, macro, shadow }) {
+  const march = params.march, u = state.uniforms, d = params.medium.density;
+  // The kernel marches the bands the skipping policy allows (all merged bands, or one spanning band).
+  const density = d.kind === 'weather' ? { ...d, bands: marchedBands(d, march) } : d;
+  const counting = !!params.debug.counters;
+  const ctx = {
+    state, field, density, sun: u.directionToSun, macro, shadow,
+    octaves: scatteringOctaves(params.lighting), powder: powderWeight(params.lighting),
+    cornette: params.medium.phase.kind === 'cornetteShanks', lightCap: march.maxLightDistance,
+    occupiedSkipCheck: counting && !!params.debug.occupiedSkipCheck,
+    maxGrownStep: float(d.kind === 'weather' ? Math.min(d.weatherMap.extent[0] / d.weatherMap.size[0], d.weatherMap.extent[1] / d.weatherMap.size[1]) : 1e30),
+    count: () => {},
+  };
+  const walker = march.emptySpaceSkipping === 'macrocells' ? macrocellWalker : march.adaptive ? adaptiveWalker : fixedWalker;
+  const blueNoise = march.offset === 'blueNoise' ? textures.blueNoise : null;
+
+  return Fn(() => {
+    const W = uint(u.size.x), H = uint(u.size.y);
+    // The dispatch is rounded up to whole workgroups; surplus invocations must not store.
+    If(instanceIndex.greaterThanEqual(W.mul(H)), () => { Return(); });
+    const x = instanceIndex.mod(W), y = instanceIndex.div(W);
+    const counters = { fetches: float(0).toVar(), probes: float(0).toVar(), occupiedSkipped: float(0).toVar(), skipped: float(0).toVar() };
+    if (counting) ctx.count = (name, n) => counters[name].addAssign(n);
+    const viewDepth = opaqueViewDepth(state, depthTexture, x, y).toVar();
+    // First-sample offset ξ: ½ (midpoints), or per-pixel blue noise advanced by the golden ratio per frame.
+    const xi = blueNoise
+      ? fract(textureLoad(blueNoise, ivec2(int(x.mod(blueNoise.image.width)), int(y.mod(blueNoise.image.height)))).r.add(u.frameOffset)).toVar()
+      : float(0.5);
+    const Lsum = vec3(0).toVar(), Tsum = float(0).toVar();
+    const n = u.subpixel, nf = float(n);
+    Loop({ start: int(0), end: n.mul(n), type: 'int' }, ({ i: k }) => {
+      const sx = float(k.mod(n)).add(0.5).div(nf), sy = float(k.div(n)).add(0.5).div(nf);
+      const { dir, cosF } = pixelRay(state, float(x).add(sx), float(y).add(sy));
+      const segments = primarySegments(density, state, dir, u.near.div(cosF), viewDepth.div(cosF)).map((s) => ({ t0: s.t0.toVar(), t1: s.t1.toVar() }));
+      const lens = segments.map((s) => max(s.t1.sub(s.t0), 0).toVar());
+      const total = lens.reduce((a, b) => a.add(b), float(0)).toVar();
+      const ray = { L: vec3(0).toVar(), T: float(1).toVar(), phases: null };
+      If(total.greaterThan(0), () => {
+        const delta = total.div(float(u.primarySteps));
+        ray.phases = octavePhases(ctx, dot(dir, u.directionToSun));
+        const step = scatteringStep(ctx, ray);
+        // Early exit: the rest of the ray can add at most T·(1 − e^{−βt ρmax ℓrest})·sourceBound radiance
+        // and remove at most T·(1 − e^{−βt ρmax ℓrest}) transmittance; stop when both are within budget.
+        const sourceBound = ray.phases.reduce((acc, ph, i) => acc.add(ph.mul(ctx.octaves[i][1])), float(0)).mul(u.betaSMax.mul(u.irradianceMax)).div(u.betaT);
+        const done = float(0).toVar(), remaining = float(0).toVar();
+        const exitCheck = (lRest) => {
+          if (!march.earlyExit) return;
+          const bT = ray.T.mul(float(1).sub(exp(u.betaT.mul(field.ceiling).mul(lRest).negate())));
+          const lum = ray.L.x.add(ray.L.y).add(ray.L.z).div(3);
+          If(bT.lessThanEqual(u.radianceBudget).and(bT.mul(sourceBound).lessThanEqual(u.radianceBudget.mul(lum))), () => { done.assign(1); });
+        };
+        segments.forEach((s, idx) => {
+          remaining.assign(lens.slice(idx + 1).reduce((a, b) => a.add(b), float(0)));
+          If(lens[idx].greaterThan(0).and(done.equal(0)), () => {
+            const count = max(ceil(lens[idx].div(delta).sub(1e-6)), 1);
+            walker({ t0: s.t0, t1: s.t1, count, h0: lens[idx].div(count).toVar(), xi, dir, step, exitCheck, done, remaining }, ctx);
+          });
+        });
+      });
+      Lsum.addAssign(ray.L); Tsum.addAssign(ray.T);
+    });
+    const inv = float(1).div(float(n.mul(n))), coord = uvec2(x, y);
+    textureStore(targets.radiance, coord, vec4(Lsum.mul(inv), Tsum.mul(inv))).toWriteOnly();
+    if (counting) textureStore(targets.counters, coord, vec4(counters.fetches, counters.probes, counters.occupiedSkipped, counters.skipped)).toWriteOnly();
+  })().compute(1, [64]);
+}

@@ -1,0 +1,49 @@
+// One step of the primary march (lesson 01): energy-conserving Beer–Lambert integration of single
+// scattering, exact when σt and the source are constant over the step:
+//   L += T · (j/σt) · (1 − e^{−σt h})     (→ j h as σt → 0),      T *= e^{−σt h}
+// with σs = ρβs, σt = ρβt (m⁻¹), j = σs · E · Σ_i b^i p_i(cosθ) e^{−a^i τ☉} (one octave: single
+// scattering, collimated sun of irradiance E), times the powder factor when enabled. The octaves
+// and powder are declared approximations (medium/shell.js); reference quality refuses both.
+import { float, exp, select, If } from 'three/tsl';
+import { sunExitNode } from './segments.js';
+import { sunOpticalDepth } from './sunTransmittance.js';
+import { phaseDualLobeNode, phaseCornetteShanksNode } from '../medium/phaseNode.js';
+
+/** (1 − e^{−x})/x, by series below 1e-3 where float32 1 − e^{−x} loses its digits. */
+export const oneMinusExpOverX = (x) =>
+  select(x.lessThan(1e-3), float(1).sub(x.mul(0.5)).add(x.mul(x).div(6)), float(1).sub(exp(x.negate())).div(x));
+
+/** Per-octave phase values p_i(cosθ) with asymmetry scaled by c^i (one octave: the declared phase). */
+export function octavePhases(ctx, cosTheta) {
+  const u = ctx.state.uniforms;
+  return ctx.octaves.map(([, , c]) => (ctx.cornette
+    ? phaseCornetteShanksNode(cosTheta, u.g1.mul(c))
+    : phaseDualLobeNode(cosTheta, u.g1.mul(c), u.g2.mul(c), u.w1, u.w2)).toVar());
+}
+
+/**
+ * @param {object} ctx march context
+ * @param {{ L: Node, T: Node, phases: Node[] }} ray accumulators of this ray and its phase values
+ * @returns {(x: Node, h: Node) => Node} take a step of length h at camera-relative x; returns ρ(x)
+ */
+export function scatteringStep(ctx, ray) {
+  const { state, field, sun, count, octaves, powder } = ctx, u = state.uniforms;
+  const opticalDepthToSun = sunOpticalDepth(ctx);
+  return (x, h) => {
+    const rho = float(field.sample(x)).toVar();
+    count('fetches', 1);
+    If(rho.greaterThan(0), () => {
+      const exitSun = sunExitNode(ctx.density, state, x, sun, ctx.lightCap).toVar();
+      const tauSun = opticalDepthToSun(x, exitSun);
+      let source = float(0);
+      octaves.forEach(([a, b], i) => { source = source.add(ray.phases[i].mul(b).mul(exp(tauSun.mul(-a)))); });
+      if (powder) source = source.mul(float(1).sub(exp(tauSun.mul(-2))).mul(powder).add(1 - powder));
+      source = select(exitSun.lessThan(0), float(0), source);          // the planet blocks the sun
+      const sigmaT = rho.mul(u.betaT);
+      const weight = ray.T.mul(h).mul(oneMinusExpOverX(sigmaT.mul(h)));   // T (1 − e^{−σt h})/σt
+      ray.L.addAssign(u.betaS.mul(u.irradiance).mul(rho.mul(source).mul(weight)));
+      ray.T.mulAssign(exp(sigmaT.mul(h).negate()));
+    });
+    return rho;
+  };
+}

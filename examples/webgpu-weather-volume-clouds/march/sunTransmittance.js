@@ -1,0 +1,56 @@
+// Sun optical depth τ☉ from a sample toward the sun, one function for the three routes:
+//   marched     — lightSteps midpoint samples to where the light ray leaves the medium;
+//   macrocells  — the same samples, but a sample in a cell whose majorant is 0 adds exactly nothing
+//                 to τ☉, so its fetch is skipped (lesson 05);
+//   shadow map  — short light steps near the sample (where the product is coarsest relative to the
+//                 detail), then the shadow product's optical depth from there on, marching the rest
+//                 when the point lies outside every cascade (lesson 06).
+// Sun transmittance is e^{−τ☉}; only attenuation by cloud is in it (no atmosphere).
+import { float, int, Loop, If, min, max } from 'three/tsl';
+
+/**
+ * @param {object} ctx march context (march/marchKernel.js): state, field, sun, count, macro, shadow
+ * @returns {(x: Node, exitSun: Node) => Node} τ☉ (dimensionless) for a sample at camera-relative x
+ */
+export function sunOpticalDepth(ctx) {
+  const { state, field, sun, count, macro, shadow } = ctx, u = state.uniforms;
+  const marchLight = (x, from, length) => {
+    const dl = length.div(float(u.lightSteps)), acc = float(0).toVar();
+    Loop({ start: int(0), end: u.lightSteps, type: 'int', name: 'jl' }, ({ jl }) => {
+      const q = x.add(sun.mul(from.add(float(jl).add(0.5).mul(dl)))).toVar();
+      if (macro) {
+        count('probes', 1);
+        If(macro.lookup(q, sun).majorant.greaterThan(0), () => { acc.addAssign(field.sample(q)); count('fetches', 1); });
+      } else acc.addAssign(field.sample(q));
+    });
+    if (!macro) count('fetches', u.lightSteps);
+    return acc.mul(dl).mul(u.betaT);
+  };
+  if (!shadow) {
+    return (x, exitSun) => {
+      const tau = float(0).toVar();
+      If(exitSun.greaterThan(0), () => { tau.assign(marchLight(x, float(0), exitSun)); });
+      return tau;
+    };
+  }
+  const { shortSteps, shortDistance } = shadow.settings;
+  return (x, exitSun) => {
+    const tau = float(0).toVar();
+    const near = min(float(shortDistance), max(exitSun, 0)).toVar();
+    if (shortSteps > 0) {
+      const dl = near.div(shortSteps);
+      Loop({ start: int(0), end: int(shortSteps), type: 'int', name: 'js' }, ({ js }) => {
+        tau.addAssign(float(field.sample(x.add(sun.mul(float(js).add(0.5).mul(dl))))).mul(dl).mul(u.betaT));
+      });
+      count('fetches', shortSteps);
+    }
+    const rest = exitSun.sub(near);
+    If(exitSun.greaterThan(0).and(rest.greaterThan(0)), () => {
+      const tauMap = shadow.opticalDepthNode(x.add(sun.mul(near)));
+      count('probes', 1);
+      If(tauMap.greaterThanEqual(0), () => { tau.addAssign(tauMap); })
+        .Else(() => { tau.addAssign(marchLight(x, near, rest)); });   // outside every cascade: march the rest
+    });
+    return tau;
+  };
+}

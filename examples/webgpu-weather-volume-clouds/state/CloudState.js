@@ -1,0 +1,148 @@
+// The one physical state every cloud kernel reads: camera, sun, clock, medium coefficients, phase
+// lobes and march numbers, as TSL uniforms. The march, the shadow product and the macrocell
+// (majorant) kernels all take their uniforms from here, so there is one `time`, one sun, one βt.
+//
+// Camera-relative maths: every kernel works in a frame whose origin is the camera. Positions far
+// from the world origin (a planet surface 6.37e6 m out, a weather clock at t = 1e6 s) never reach
+// float32: `update()` computes in float64 on the CPU the camera's position inside each periodic
+// texture (weather map, shape/detail/turbulence volumes), the camera's altitude and the sphere
+// quantities, and hands the kernels only small numbers.
+import { Vector2, Vector3 } from 'three/webgpu';
+import { uniform } from 'three/tsl';
+import { phaseLobes } from '../medium/phase.js';
+import { shellAxes } from '../majorant/axes.js';
+
+const GOLDEN = 0.6180339887498949;
+const fract = (v) => v - Math.floor(v);
+
+/** Dimensionless upper bound of ρ for a weather density (shape ≤ 1, erosion only lowers it). */
+export const weatherDensityCeiling = (density) => Math.max(...density.layers.map((l) => l.densityScale * (1 + l.precipitation)));
+
+export class CloudState {
+  /** @param {object} params normalized cloud params (config.js without camera) */
+  constructor(params) {
+    const density = params.medium.density;
+    this.params = params;
+    /** Uniforms shared by every kernel. Public ones (time, coverageScale) are also exposed on the node. */
+    this.uniforms = {
+      // Camera, in the camera-relative frame (origin = eye): basis, ray scale/offset from the projection.
+      forward: uniform(new Vector3(0, 0, -1)), right: uniform(new Vector3(1, 0, 0)), up: uniform(new Vector3(0, 1, 0)),
+      rayScale: uniform(new Vector2(1, 1)), rayOffset: uniform(new Vector2(0, 0)),
+      near: uniform(0.1), maxDistance: uniform(1e5), cameraFar: uniform(1e5),
+      size: uniform(new Vector2(1, 1)), depthSize: uniform(new Vector2(1, 1)),
+      cameraPosition: uniform(new Vector3()),          // float32 copy, only to turn world receivers into camera-relative
+      // Sun: unit direction towards it and collimated irradiance E (W m⁻² normal to the beam).
+      directionToSun: uniform(new Vector3(0, 0, 1)), irradiance: uniform(new Vector3(1, 1, 1)), irradianceMax: uniform(1),
+      // Medium at ρ = 1 (m⁻¹) and the phase lobes (w1·HG(g1) + w2·HG(g2), or Cornette–Shanks g in g1).
+      betaS: uniform(new Vector3()), betaT: uniform(0), betaSMax: uniform(0), boxValue: uniform(1),
+      g1: uniform(0), g2: uniform(0), w1: uniform(1), w2: uniform(0),
+      // March numbers that change no structure.
+      primarySteps: uniform(128, 'int'), lightSteps: uniform(32, 'int'), subpixel: uniform(1, 'int'),
+      radianceBudget: uniform(1e-4), emptyDensity: uniform(1e-3), maxStepStretch: uniform(4),
+      frameOffset: uniform(0),
+      // Clock (s) and the coverage multiplier of every layer.
+      time: uniform(0), coverageScale: uniform(1),
+    };
+    this.cameraWorld = [0, 0, 0];
+    this.setStructure(params);
+    // The clock and coverage start from the params; after that they belong to the app (sky.time, sky.coverage).
+    if (density.kind === 'weather') { this.uniforms.time.value = density.time; this.uniforms.coverageScale.value = density.coverageScale; }
+  }
+
+  /** (Re)create the structure-dependent uniforms (shell edges, per-layer phases) for new params; shared uniforms stay. */
+  setStructure(params) {
+    const density = params.medium.density;
+    /** Shell geometry relative to the camera (see medium/shellNode.js). */
+    this.geometry = { cameraAltitude: uniform(0), centreToCamera: uniform(new Vector3()), k0: uniform(0),
+      edgeC: [], boxMin: uniform(new Vector3()), boxMax: uniform(new Vector3()) };
+    this.sphereEdges = [];
+    if (density.kind === 'weather' && density.shell.kind === 'sphere') {
+      // One c-term per distinct band edge radius (the outermost top serves sun exits too).
+      this.sphereEdges = [...new Set(density.bands.flat())].sort((a, b) => a - b);
+      this.geometry.edgeC = this.sphereEdges.map(() => uniform(0));
+    }
+    /** Per-layer phases of the periodic textures at the camera (float64-reduced, then uploaded). */
+    this.layers = density.kind === 'weather' ? density.layers.map(() => ({
+      weather: uniform(new Vector2()), shape: uniform(new Vector3()), detail: uniform(new Vector3()), turbulence: uniform(new Vector3()),
+    })) : [];
+    /** The camera's position in the weather tile (uv, no time): where macrocell cells sit. */
+    this.tilePhase = uniform(new Vector2());
+    this.setParams(params);
+    this.updatePhases();
+    return this;
+  }
+
+  /** Copy the numbers of normalized params into the uniforms (their structure is the kernels'). */
+  setParams(params) {
+    this.params = params;
+    const u = this.uniforms, m = params.medium, march = params.march;
+    if (params.sun && Array.isArray(params.sun.directionToSun)) this.setSun(params.sun.directionToSun, params.sun.irradiance);
+    u.betaS.value.fromArray(m.betaS); u.betaT.value = m.betaS[0] + m.betaA[0]; u.betaSMax.value = Math.max(...m.betaS);
+    u.boxValue.value = m.density.kind === 'box' ? m.density.value : 0;
+    if (m.phase.kind !== 'cornetteShanks') {
+      const l = phaseLobes(m.phase);
+      u.g1.value = l.g1; u.g2.value = l.g2; u.w1.value = l.w1; u.w2.value = l.w2;
+    } else { u.g1.value = m.phase.g; u.g2.value = 0; u.w1.value = 1; u.w2.value = 0; }
+    u.primarySteps.value = march.primarySteps; u.lightSteps.value = march.lightSteps; u.subpixel.value = march.subpixel;
+    u.radianceBudget.value = march.radianceBudget; u.emptyDensity.value = march.emptyDensity; u.maxStepStretch.value = march.maxStepStretch;
+    u.maxDistance.value = march.maxDistance;
+    return this;
+  }
+
+  /** @param {number[]} directionToSun unit vector @param {number[]} irradiance rgb, W m⁻² */
+  setSun(directionToSun, irradiance) {
+    this.uniforms.directionToSun.value.fromArray(directionToSun);
+    this.uniforms.irradiance.value.fromArray(irradiance);
+    this.uniforms.irradianceMax.value = Math.max(...irradiance);
+  }
+
+  /** Blue-noise offset of frame k: fract(k·φ⁻¹), in float64 so large frame ids stay exact. */
+  setFrameIndex(k) { this.uniforms.frameOffset.value = fract(k * GOLDEN); this.frameIndex = k; }
+
+  /**
+   * Follow a three camera: basis, projection (ray scale and offset, so view offsets and jitter are
+   * honoured), near, and the camera-relative geometry and texture phases (float64).
+   * @param {import('three/webgpu').PerspectiveCamera} camera world matrix and projection up to date
+   */
+  setCamera(camera) {
+    const u = this.uniforms, e = camera.matrixWorld.elements, p = camera.projectionMatrix.elements;
+    const col = (i) => new Vector3(e[4 * i], e[4 * i + 1], e[4 * i + 2]).normalize();
+    u.right.value.copy(col(0)); u.up.value.copy(col(1)); u.forward.value.copy(col(2)).negate();
+    // x_ndc = P00·(x/−z) − P02  ⇒  x/−z = (x_ndc + P02)/P00 (column-major: P02 is element 8).
+    u.rayScale.value.set(1 / p[0], 1 / p[5]); u.rayOffset.value.set(p[8], p[9]);
+    u.near.value = camera.near; u.cameraFar.value = camera.far;
+    this.cameraWorld = [e[12], e[13], e[14]];
+    u.cameraPosition.value.fromArray(this.cameraWorld);
+    this.updatePhases();
+  }
+
+  /** Recompute every camera- and time-dependent phase in float64 (call after time or camera changes). */
+  updatePhases() {
+    const d = this.params.medium.density, c = this.cameraWorld, g = this.geometry, t = this.uniforms.time.value;
+    if (d.kind !== 'weather') {
+      g.boxMin.value.set(d.boundsMin[0] - c[0], d.boundsMin[1] - c[1], d.boundsMin[2] - c[2]);
+      g.boxMax.value.set(d.boundsMax[0] - c[0], d.boundsMax[1] - c[1], d.boundsMax[2] - c[2]);
+      return;
+    }
+    const ax = shellAxes(d.shell), A = d.advection, o = d.weatherMap.origin, ext = d.weatherMap.extent;
+    if (d.shell.kind === 'sphere') {
+      const { planetRadius: R, planetCenter: C } = d.shell;
+      const w = [c[0] - C[0], c[1] - C[1], c[2] - C[2]], hCam = Math.hypot(...w) - R;
+      g.centreToCamera.value.fromArray(w);
+      g.k0.value = hCam * (2 * R + hCam);                                 // |w|² − R², without cancellation
+      this.sphereEdges.forEach((a, i) => { g.edgeC[i].value = (hCam - a) * (2 * R + hCam + a); });   // |w|² − (R + a)²
+      g.cameraAltitude.value = hCam;
+    } else {
+      g.cameraAltitude.value = c[ax.up];
+    }
+    this.tilePhase.value.set(fract((c[ax.h[0]] - o[0]) / ext[0]), fract((c[ax.h[1]] - o[1]) / ext[1]));
+    d.layers.forEach((L, k) => {
+      const ph = this.layers[k], mw = L.motion.weather;
+      ph.weather.value.set(fract((c[ax.h[0]] - o[0] - (A[ax.h[0]] + mw[0]) * t) / ext[0]), fract((c[ax.h[1]] - o[1] - (A[ax.h[1]] + mw[1]) * t) / ext[1]));
+      const vec = (motion, scale) => [0, 1, 2].map((i) => fract((c[i] - (A[i] + motion[i]) * t) / scale));
+      ph.shape.value.fromArray(vec(L.motion.shape, L.shapeScale));
+      ph.detail.value.fromArray(vec(L.motion.detail, L.detailScale));
+      ph.turbulence.value.fromArray(vec(L.motion.turbulence, L.turbulence.scale));
+    });
+  }
+}
