@@ -9,7 +9,11 @@ import { fileURLToPath } from 'node:url';
 export const REPO_ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 
 export const CHROMIUM_FLAGS = ['--enable-unsafe-webgpu', '--use-webgpu-adapter=swiftshader', '--no-sandbox',
-  '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+  '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync',
+  // Without these, presenting to a WebGPU canvas destroys the device under SwiftShader; with them
+  // page.screenshot() captures the presented canvas and compute results are unchanged
+  // (../shared/r185-probes/README.md). Every page — gates, viewers, the site — runs with them.
+  '--use-angle=swiftshader', '--enable-features=Vulkan', '--use-vulkan=swiftshader'];
 
 export class ChromiumMissingError extends Error {}
 
@@ -86,8 +90,19 @@ export async function openLab({ browser = null } = {}) {
     if (r.errors.length) throw new Error('GPU timing failed: ' + r.errors.join(' | '));
     return r.samplesMs;
   }
+  /** Run a browser scenario (validation/gpu/scenarios.js); Float32Arrays come back decoded. */
+  async function scenario(name, args) {
+    const data = args.data ? Buffer.from(args.data.buffer, args.data.byteOffset, args.data.byteLength).toString('base64') : null;
+    consoleErrors.length = 0;
+    const r = await page.evaluate(([n, a]) => window.cloudLab.scenario(n, a), [name, { ...args, data }]);
+    const decode = (v) => (v && typeof v === 'object' && typeof v.f32 === 'string' ? (() => { const b = Buffer.from(v.f32, 'base64'); return new Float32Array(b.buffer, b.byteOffset, b.byteLength / 4); })()
+      : Array.isArray(v) ? v.map(decode) : v && typeof v === 'object' ? Object.fromEntries(Object.entries(v).map(([k, x]) => [k, decode(x)])) : v);
+    const errors = [...r.errors, ...consoleErrors.filter((e) => !/GPUAdapter|powerPreference/.test(e))];
+    if (r.result === null) throw new Error(`scenario ${name} failed: ${errors.join(' | ') || 'no result'}`);
+    return { ...decode(r.result), errors };
+  }
   return {
-    browser, serverInfo, page, adapter, render, timePaired,
+    browser, serverInfo, page, adapter, render, timePaired, scenario,
     async close() { await page.close(); await serverInfo.close(); if (ownBrowser) await browser.close(); },
   };
 }

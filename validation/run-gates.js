@@ -10,8 +10,10 @@ import * as lesson03 from './gates/lesson-03.js';
 import * as lesson04 from './gates/lesson-04.js';
 import * as lesson05 from './gates/lesson-05.js';
 import * as lesson06 from './gates/lesson-06.js';
+import * as cloudsNode from './gates/clouds-node.js';
+import * as quickstart from './gates/quickstart.js';
 
-const LESSONS = [lesson01, lesson02, lesson03, lesson04, lesson05, lesson06];
+const LESSONS = [quickstart, cloudsNode, lesson01, lesson02, lesson03, lesson04, lesson05, lesson06];
 const EVIDENCE = join(REPO_ROOT, 'validation', 'evidence');
 const log = (s) => console.log(s);
 
@@ -40,7 +42,7 @@ async function main() {
       }
       for (const { id, bundle } of bundles) writeFileSync(join(EVIDENCE, 'bundles', `${id}.json`), JSON.stringify(bundle, null, 1) + '\n');
       for (const f of extraFiles) writeFileSync(join(EVIDENCE, f.name), JSON.stringify(f.json, null, 1) + '\n');
-      for (const im of images) if (!im.existing) writePng(join(EVIDENCE, im.name), im.rgba, im.width, im.height, im.scale);
+      for (const im of images) if (im.pngBytes) writeFileSync(join(EVIDENCE, im.name), im.pngBytes); else if (!im.existing) writePng(join(EVIDENCE, im.name), im.rgba, im.width, im.height, im.scale);
       const evidence = { lesson: lesson.LESSON, generatedAt: new Date().toISOString(), command: 'npm run test:gates',
         adapter: { vendor: lab.adapter.vendor, architecture: lab.adapter.architecture, description: lab.adapter.description, revision: lab.adapter.revision },
         durationS: +((Date.now() - t) / 1000).toFixed(1), gates, tables,

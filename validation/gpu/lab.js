@@ -4,6 +4,7 @@ import { Scene, REVISION, RenderTarget, FloatType } from 'three/webgpu';
 import { createCloudRenderer } from '../../examples/webgpu-weather-volume-clouds/capability.js';
 import { noiseVolumes } from '../../examples/webgpu-weather-volume-clouds/noise/noiseVolumes.js';
 import { CloudFrame, renderAndRead } from './CloudFrame.js';
+import { SCENARIOS } from './scenarios.js';
 import { readVolume, readVolumeXYZ, scopedErrors, gpuDone, toBase64, fromBase64 } from './readback.js';
 
 const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
@@ -18,7 +19,18 @@ export function createLab() {
     renderer.backend.device.addEventListener?.('uncapturederror', (e) => uncaptured.push('uncaptured: ' + e.error.message));
     renderer.setPixelRatio(1);
   }
+  /** Float32Arrays in a scenario's result travel as { f32: base64 }. */
+  const encode = (v) => (v instanceof Float32Array ? { f32: toBase64(v) } : Array.isArray(v) ? v.map(encode)
+    : v && typeof v === 'object' ? Object.fromEntries(Object.entries(v).map(([k, x]) => [k, encode(x)])) : v);
   return {
+    /** Run a scripted scenario (scenarios.js) and return its readbacks. */
+    async scenario(name, args) {
+      await init();
+      uncaptured.length = 0;
+      const input = { ...args, data: args.data ? new Float32Array(fromBase64(args.data).buffer) : null };
+      const { value, errors } = await scopedErrors(renderer, () => SCENARIOS[name](renderer, input));
+      return { result: encode(value ?? null), errors: [...errors, ...uncaptured] };
+    },
     async adapter() {
       await init();
       const info = renderer.backend.device.adapterInfo ?? renderer.backend.adapter?.info ?? {};

@@ -167,7 +167,7 @@ const debug = object({ counters: bool(false, 'Compile the per-pixel cost counter
 
 const SECTIONS = { camera, sun, medium, lighting, shadow, march, output, debug };
 const CLI_ONLY = ['camera', 'output', 'background'];
-const rootProperties = (section) => ({ $schema: { type: 'string' }, camera: section('camera'), sun: section('sun'), medium: section('medium'),
+const rootProperties = (section) => ({ $schema: { type: 'string' }, $comment: { type: 'string' }, camera: section('camera'), sun: section('sun'), medium: section('medium'),
   lighting: section('lighting'), shadow: section('shadow'), quality: oneOfValues(Object.keys(QUALITY_PRESETS)), march: section('march'),
   output: section('output'), background: rgb('Render CLI only: linear radiance behind the clouds.'), debug: section('debug') });
 const paramsOnly = (props) => Object.fromEntries(Object.entries(props).filter(([k]) => !CLI_ONLY.includes(k)));

@@ -2,7 +2,7 @@
 /* eslint-disable */
 "use strict";
 export const validateConfig = validate52;
-const schema19 = {"$id":"config","type":"object","additionalProperties":false,"properties":{"$schema":{"type":"string"},"camera":{"$ref":"cloud-camera"},"sun":{"$ref":"cloud-sun"},"medium":{"$ref":"cloud-medium"},"lighting":{"$ref":"cloud-lighting"},"shadow":{"$ref":"cloud-shadow"},"quality":{"enum":["reference","high","default"],"x-kind":"enum"},"march":{"$ref":"cloud-march"},"output":{"$ref":"cloud-output"},"background":{"type":["number","array"],"minimum":0,"items":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"minItems":3,"maxItems":3,"x-kind":"rgb","x-what":"a finite number >= 0 or an [r, g, b] array of them"},"debug":{"$ref":"cloud-debug"}},"required":["camera","sun","medium"]};
+const schema19 = {"$id":"config","type":"object","additionalProperties":false,"properties":{"$schema":{"type":"string"},"$comment":{"type":"string"},"camera":{"$ref":"cloud-camera"},"sun":{"$ref":"cloud-sun"},"medium":{"$ref":"cloud-medium"},"lighting":{"$ref":"cloud-lighting"},"shadow":{"$ref":"cloud-shadow"},"quality":{"enum":["reference","high","default"],"x-kind":"enum"},"march":{"$ref":"cloud-march"},"output":{"$ref":"cloud-output"},"background":{"type":["number","array"],"minimum":0,"items":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"minItems":3,"maxItems":3,"x-kind":"rgb","x-what":"a finite number >= 0 or an [r, g, b] array of them"},"debug":{"$ref":"cloud-debug"}},"required":["camera","sun","medium"]};
 const func1 = Object.prototype.hasOwnProperty;
 const schema20 = {"$id":"cloud-camera","type":"object","additionalProperties":false,"properties":{"position":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"},"target":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"},"up":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers","default":[0,0,1]},"fovXDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (horizontal field of view in degrees)"},"fovYDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (vertical field of view in degrees)"},"width":{"type":"integer","minimum":1,"maximum":4096,"x-kind":"positiveInteger"},"height":{"type":"integer","minimum":1,"maximum":4096,"x-kind":"positiveInteger"},"near":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""},"far":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""}},"required":["position","target","width","height","near","far"]};
 
@@ -5355,6 +5355,18 @@ vErrors.push(err4);
 errors++;
 }
 }
+if(data.$comment !== undefined){
+if(typeof data.$comment !== "string"){
+const err5 = {instancePath:instancePath+"/$comment",schemaPath:"#/properties/%24comment/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err5];
+}
+else {
+vErrors.push(err5);
+}
+errors++;
+}
+}
 if(data.camera !== undefined){
 if(!(validate53(data.camera, {instancePath:instancePath+"/camera",parentData:data,parentDataProperty:"camera",rootData,dynamicAnchors}))){
 vErrors = vErrors === null ? validate53.errors : vErrors.concat(validate53.errors);
@@ -5386,14 +5398,14 @@ errors = vErrors.length;
 }
 }
 if(data.quality !== undefined){
-let data6 = data.quality;
-if(!(((data6 === "reference") || (data6 === "high")) || (data6 === "default"))){
-const err5 = {instancePath:instancePath+"/quality",schemaPath:"#/properties/quality/enum",keyword:"enum",params:{allowedValues: schema19.properties.quality.enum},message:"must be equal to one of the allowed values"};
+let data7 = data.quality;
+if(!(((data7 === "reference") || (data7 === "high")) || (data7 === "default"))){
+const err6 = {instancePath:instancePath+"/quality",schemaPath:"#/properties/quality/enum",keyword:"enum",params:{allowedValues: schema19.properties.quality.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
-vErrors = [err5];
+vErrors = [err6];
 }
 else {
-vErrors.push(err5);
+vErrors.push(err6);
 }
 errors++;
 }
@@ -5411,20 +5423,9 @@ errors = vErrors.length;
 }
 }
 if(data.background !== undefined){
-let data9 = data.background;
-if((!((typeof data9 == "number") && (isFinite(data9)))) && (!(Array.isArray(data9)))){
-const err6 = {instancePath:instancePath+"/background",schemaPath:"#/properties/background/type",keyword:"type",params:{type: schema19.properties.background.type},message:"must be number,array"};
-if(vErrors === null){
-vErrors = [err6];
-}
-else {
-vErrors.push(err6);
-}
-errors++;
-}
-if((typeof data9 == "number") && (isFinite(data9))){
-if(data9 < 0 || isNaN(data9)){
-const err7 = {instancePath:instancePath+"/background",schemaPath:"#/properties/background/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+let data10 = data.background;
+if((!((typeof data10 == "number") && (isFinite(data10)))) && (!(Array.isArray(data10)))){
+const err7 = {instancePath:instancePath+"/background",schemaPath:"#/properties/background/type",keyword:"type",params:{type: schema19.properties.background.type},message:"must be number,array"};
 if(vErrors === null){
 vErrors = [err7];
 }
@@ -5433,10 +5434,9 @@ vErrors.push(err7);
 }
 errors++;
 }
-}
-if(Array.isArray(data9)){
-if(data9.length > 3){
-const err8 = {instancePath:instancePath+"/background",schemaPath:"#/properties/background/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
+if((typeof data10 == "number") && (isFinite(data10))){
+if(data10 < 0 || isNaN(data10)){
+const err8 = {instancePath:instancePath+"/background",schemaPath:"#/properties/background/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err8];
 }
@@ -5445,8 +5445,10 @@ vErrors.push(err8);
 }
 errors++;
 }
-if(data9.length < 3){
-const err9 = {instancePath:instancePath+"/background",schemaPath:"#/properties/background/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
+}
+if(Array.isArray(data10)){
+if(data10.length > 3){
+const err9 = {instancePath:instancePath+"/background",schemaPath:"#/properties/background/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
 if(vErrors === null){
 vErrors = [err9];
 }
@@ -5455,12 +5457,8 @@ vErrors.push(err9);
 }
 errors++;
 }
-const len0 = data9.length;
-for(let i0=0; i0<len0; i0++){
-let data10 = data9[i0];
-if((typeof data10 == "number") && (isFinite(data10))){
-if(data10 < 0 || isNaN(data10)){
-const err10 = {instancePath:instancePath+"/background/" + i0,schemaPath:"#/properties/background/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data10.length < 3){
+const err10 = {instancePath:instancePath+"/background",schemaPath:"#/properties/background/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
 if(vErrors === null){
 vErrors = [err10];
 }
@@ -5469,14 +5467,28 @@ vErrors.push(err10);
 }
 errors++;
 }
-}
-else {
-const err11 = {instancePath:instancePath+"/background/" + i0,schemaPath:"#/properties/background/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const len0 = data10.length;
+for(let i0=0; i0<len0; i0++){
+let data11 = data10[i0];
+if((typeof data11 == "number") && (isFinite(data11))){
+if(data11 < 0 || isNaN(data11)){
+const err11 = {instancePath:instancePath+"/background/" + i0,schemaPath:"#/properties/background/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err11];
 }
 else {
 vErrors.push(err11);
+}
+errors++;
+}
+}
+else {
+const err12 = {instancePath:instancePath+"/background/" + i0,schemaPath:"#/properties/background/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err12];
+}
+else {
+vErrors.push(err12);
 }
 errors++;
 }
@@ -5491,12 +5503,12 @@ errors = vErrors.length;
 }
 }
 else {
-const err12 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err13 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
-vErrors = [err12];
+vErrors = [err13];
 }
 else {
-vErrors.push(err12);
+vErrors.push(err13);
 }
 errors++;
 }
@@ -5506,7 +5518,7 @@ return errors === 0;
 validate52.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
 export const validateParams = validate69;
-const schema28 = {"$id":"params","type":"object","additionalProperties":false,"properties":{"$schema":{"type":"string"},"sun":{"$ref":"cloud-sun"},"medium":{"$ref":"cloud-medium"},"lighting":{"$ref":"cloud-lighting"},"shadow":{"$ref":"cloud-shadow"},"quality":{"enum":["reference","high","default"],"x-kind":"enum"},"march":{"$ref":"cloud-march"},"debug":{"$ref":"cloud-debug"}},"required":[]};
+const schema28 = {"$id":"params","type":"object","additionalProperties":false,"properties":{"$schema":{"type":"string"},"$comment":{"type":"string"},"sun":{"$ref":"cloud-sun"},"medium":{"$ref":"cloud-medium"},"lighting":{"$ref":"cloud-lighting"},"shadow":{"$ref":"cloud-shadow"},"quality":{"enum":["reference","high","default"],"x-kind":"enum"},"march":{"$ref":"cloud-march"},"debug":{"$ref":"cloud-debug"}},"required":[]};
 
 function validate69(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
 /*# sourceURL="params" */;
@@ -5521,7 +5533,7 @@ evaluated0.items = undefined;
 }
 if(data && typeof data == "object" && !Array.isArray(data)){
 for(const key0 in data){
-if(!((((((((key0 === "$schema") || (key0 === "sun")) || (key0 === "medium")) || (key0 === "lighting")) || (key0 === "shadow")) || (key0 === "quality")) || (key0 === "march")) || (key0 === "debug"))){
+if(!(func1.call(schema28.properties, key0))){
 const err0 = {instancePath,schemaPath:"#/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key0},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err0];
@@ -5540,6 +5552,18 @@ vErrors = [err1];
 }
 else {
 vErrors.push(err1);
+}
+errors++;
+}
+}
+if(data.$comment !== undefined){
+if(typeof data.$comment !== "string"){
+const err2 = {instancePath:instancePath+"/$comment",schemaPath:"#/properties/%24comment/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err2];
+}
+else {
+vErrors.push(err2);
 }
 errors++;
 }
@@ -5569,14 +5593,14 @@ errors = vErrors.length;
 }
 }
 if(data.quality !== undefined){
-let data5 = data.quality;
-if(!(((data5 === "reference") || (data5 === "high")) || (data5 === "default"))){
-const err2 = {instancePath:instancePath+"/quality",schemaPath:"#/properties/quality/enum",keyword:"enum",params:{allowedValues: schema28.properties.quality.enum},message:"must be equal to one of the allowed values"};
+let data6 = data.quality;
+if(!(((data6 === "reference") || (data6 === "high")) || (data6 === "default"))){
+const err3 = {instancePath:instancePath+"/quality",schemaPath:"#/properties/quality/enum",keyword:"enum",params:{allowedValues: schema28.properties.quality.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
-vErrors = [err2];
+vErrors = [err3];
 }
 else {
-vErrors.push(err2);
+vErrors.push(err3);
 }
 errors++;
 }
@@ -5595,12 +5619,12 @@ errors = vErrors.length;
 }
 }
 else {
-const err3 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err4 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
-vErrors = [err3];
+vErrors = [err4];
 }
 else {
-vErrors.push(err3);
+vErrors.push(err4);
 }
 errors++;
 }

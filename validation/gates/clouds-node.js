@@ -1,0 +1,155 @@
+// Gates of the clouds() node as an app drives it, GPU readbacks against the CPU oracle or a fresh
+// render: the camera moves, the clock runs (advection, per-layer motion, turbulence), the sun moves
+// under the shadow product, an occluder moves in the depth buffer, the camera sits 6.4e6 m from the
+// origin, and resizes / tier switches leave renderer.info.memory where it started.
+import { loadConfigFile } from '../fixtures.js';
+import { gate, compareImages, sig } from './common.js';
+import { relativeRmse, maxAbsError, splitRadianceT } from '../metrics.js';
+import { renderReferenceParallel } from '../reference/parallel.js';
+import { rayBox } from '../reference/integrator.js';
+import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
+import { cameraBasis, rayDirection } from '../../examples/webgpu-weather-volume-clouds/camera-model.js';
+
+export const LESSON = 'clouds-node';
+
+const normalize = (raw, patch = () => {}) => {
+  const c = structuredClone(raw); patch(c);
+  const r = validateCloudConfig(c);
+  if (!r.ok) throw new Error(r.errors.map((e) => e.message).join('; '));
+  return r.normalized;
+};
+const steps = (c) => ({ primarySteps: c.march.primarySteps, lightSteps: c.march.lightSteps, subpixel: c.march.subpixel });
+const noGpuErrors = (id, r) => gate(`${id}-no-gpu-errors`, 'WebGPU validation errors', r.errors.length, 0, r.errors.length === 0, r.errors.join(' | ') || undefined);
+/** Translation by whole periods of every tiling texture of the fixtures (weather 16 km, shape 3 km, detail 700 m, turbulence 600 m): 19 × 336 km. */
+export const FAR_OFFSET = 19 * 336000;
+
+export async function runGates({ lab, log }) {
+  const gates = [], tables = [], rows = [];
+
+  // 1. The camera moves over frames: the frame equals a fresh render from the final pose, no rebuild.
+  log('  camera motion (weather-coverage-30, macrocells, 6 frames)');
+  const cov = loadConfigFile('validation/fixtures/weather-coverage-30.json');
+  const moving = normalize(cov.config, (c) => { c.quality = 'high'; c.march = { ...c.march, emptySpaceSkipping: 'macrocells', offset: 'fixed' }; });
+  const to = { position: [moving.camera.position[0] + 320, moving.camera.position[1] - 180, moving.camera.position[2] + 90],
+    target: moving.camera.target.map((v, i) => v + [900, 400, -150][i]) };
+  const cm = await lab.scenario('cameraMotion', { config: moving, data: cov.weatherMap, to, frames: 6 });
+  const dMoved = relativeRmse(splitRadianceT(cm.moved).L, splitRadianceT(cm.fresh).L), dT = maxAbsError(splitRadianceT(cm.moved).T, splitRadianceT(cm.fresh).T);
+  const dStale = relativeRmse(splitRadianceT(cm.start).L, splitRadianceT(cm.fresh).L);
+  gates.push(gate('camera-motion-equals-fresh-render', 'relative RMSE of L, after 6 frames of motion vs a fresh render at the final pose', dMoved, 1e-6, dMoved <= 1e-6));
+  gates.push(gate('camera-motion-transmittance', 'max |ΔT|, moved vs fresh', dT, 1e-6, dT <= 1e-6));
+  gates.push(gate('camera-motion-stale-pose-is-caught', 'relative RMSE of L, start pose vs final pose (a node that ignored the camera; must exceed 1e-6)', dStale, 1e-6, dStale > 1e-6));
+  gates.push(gate('camera-motion-no-rebuilds', 'kernel builds during 6 frames of camera motion', cm.builds, 0, cm.builds === 0));
+  gates.push(noGpuErrors('camera-motion', cm));
+
+  // 2. The clock runs at run time: advection, per-layer weather/shape/detail motion and turbulence,
+  //    GPU = CPU oracle at that time (Y-up slab).
+  log('  time advance (weather-motion-yup, t = 120 s)');
+  const yup = loadConfigFile('validation/fixtures/weather-motion-yup.json');
+  const T = 120;
+  const ta = await lab.scenario('timeAdvance', { config: yup.config, data: yup.weatherMap, time: T });
+  const data = { weatherMap: yup.weatherMap, shape: ta.shape, detail: ta.detail };
+  const atT = normalize(yup.config, (c) => { c.medium.density.time = T; });
+  const refT = await renderReferenceParallel(atT, data, steps(atT)), ref0 = await renderReferenceParallel(yup.config, data, steps(yup.config));
+  const cT = compareImages(ta.after, refT), cWrong = compareImages(ta.after, ref0), moved = relativeRmse(splitRadianceT(ta.after).L, splitRadianceT(ta.before).L);
+  gates.push(gate('time-advance-gpu-vs-cpu', `relative RMSE of L, GPU after sky.time = ${T} s vs CPU oracle at ${T} s`, cT.rmse, 0.01, cT.rmse <= 0.01));
+  gates.push(gate('time-advance-coverage', 'relative RMSE of 1 − T, same', cT.covRmse, 0.01, cT.covRmse <= 0.01));
+  gates.push(gate('time-advance-flux-bias', '|flux bias| of L, same', Math.abs(cT.bias), 0.005, Math.abs(cT.bias) <= 0.005));
+  gates.push(gate('time-advance-wrong-time-is-caught', `relative RMSE of L, GPU at ${T} s vs CPU at 0 s (must exceed 0.01)`, cWrong.rmse, 0.01, cWrong.rmse > 0.01));
+  gates.push(gate('time-advance-clouds-moved', `relative RMSE of L between t = 0 and t = ${T} s (the clock moves the clouds; must exceed 0.01)`, moved, 0.01, moved > 0.01));
+  gates.push(gate('time-advance-no-rebuild', 'kernel builds over the run (1 = the first)', ta.builds, 1, ta.builds === 1));
+  gates.push(noGpuErrors('time-advance', ta));
+  rows.push(['time advance (Y-up slab, motion + turbulence)', `t = ${T} s`, sig(cT.rmse), sig(cWrong.rmse)]);
+
+  // 3. The sun moves under the shadow product: after one refresh per cascade it agrees with the marched sun.
+  log('  sun move (weather-below, shadow product)');
+  const wb = loadConfigFile('validation/fixtures/weather-below.json');
+  const sunB = [-0.5, 0.35, 0.79];
+  const tier = (c, mode, sun) => { c.quality = 'high'; c.march = { primarySteps: 64, lightSteps: 16, subpixel: 1, offset: 'fixed', adaptive: false, earlyExit: false }; c.shadow = { mode }; if (sun) c.sun.directionToSun = sun; };
+  const mapConfig = normalize(wb.config, (c) => tier(c, 'map'));
+  const marchB = normalize(wb.config, (c) => tier(c, 'march', sunB));
+  const sm = await lab.scenario('sunMove', { mapConfig, marchConfig: marchB, data: wb.weatherMap, sun: marchB.sun.directionToSun, frames: mapConfig.shadow.cascades });
+  const eB = relativeRmse(splitRadianceT(sm.mapLit).L, splitRadianceT(sm.marched).L), eStale = relativeRmse(splitRadianceT(sm.beforeMove).L, splitRadianceT(sm.marched).L);
+  const allNewSun = sm.refreshed.at(-1).every((s) => s.every((v, i) => Math.abs(v - marchB.sun.directionToSun[i]) < 1e-6));
+  gates.push(gate('sun-move-product-vs-marched-sun', 'relative RMSE of L, shadow product after the sun moved vs the marched sun in the new direction', eB, 0.02, eB <= 0.02));
+  gates.push(gate('sun-move-stale-product-is-caught', 'the same against the image lit by the old sun (must exceed 0.02)', eStale, 0.02, eStale > 0.02));
+  gates.push(gate('sun-move-every-cascade-refreshed', `cascades carrying the new sun after ${mapConfig.shadow.cascades} frames (round robin)`, allNewSun ? 1 : 0, 1, allNewSun));
+  gates.push(noGpuErrors('sun-move', sm));
+  rows.push(['sun moves (shadow product, round robin)', `${mapConfig.shadow.cascades} frames`, sig(eB), sig(eStale)]);
+
+  // 4. An occluder in the app's depth buffer hides the clouds behind it, in the frame it moves.
+  log('  occluder (lesson 01 slab, a box moving in front of it)');
+  gates.push(...await occluderGates(lab));
+
+  // 5. A camera 6.4e6 m from the origin renders the image it renders at the origin (camera-relative maths).
+  log('  far from the origin (Y-up slab translated in x; planet translated in z)');
+  for (const [id, fx, axis] of [['slab-yup', yup, 0], ['planet', loadConfigFile('validation/fixtures/weather-sphere-below.json'), 2]]) {
+    const shift = (c, s) => { c.camera.position[axis] += s; c.camera.target[axis] += s;
+      const d = c.medium.density;
+      if (d.shell.kind === 'sphere') d.shell.planetCenter = d.shell.planetCenter.map((v, i) => (i === axis ? v + s : v));
+      else d.weatherMap.origin[0] += s; };
+    const near = await lab.render(fx.config, fx.weatherMap);
+    const far = await lab.render(normalize(fx.config, (c) => shift(c, FAR_OFFSET)), fx.weatherMap);
+    // What float32 world coordinates would lose there: the camera off by one float32 ulp at 6.4e6 m (0.5 m).
+    const ulp = await lab.render(normalize(fx.config, (c) => { c.camera.position[axis] += 0.5; c.camera.target[axis] += 0.5; }), fx.weatherMap);
+    const e = relativeRmse(splitRadianceT(far.radiance).L, splitRadianceT(near.radiance).L);
+    const eUlp = relativeRmse(splitRadianceT(ulp.radiance).L, splitRadianceT(near.radiance).L);
+    gates.push(gate(`far-from-origin-${id}`, `relative RMSE of L, camera ${FAR_OFFSET / 1e6} × 10⁶ m from the origin vs at the origin`, e, 1e-5, e <= 1e-5));
+    gates.push(gate(`far-from-origin-${id}-half-metre-is-caught`, 'the same for the camera moved 0.5 m (one float32 ulp at that distance; must exceed 1e-5)', eUlp, 1e-5, eUlp > 1e-5));
+    rows.push([`camera ${FAR_OFFSET} m from the origin (${id})`, '—', sig(e), sig(eUlp)]);
+  }
+
+  // 6. Resizes and tier switches return renderer.info.memory to its start; motion rebuilds nothing.
+  log('  100 resizes, 20 tier switches (weather-coverage-30)');
+  const cyc = normalize(cov.config, (c) => { c.quality = 'high'; c.march = { ...c.march, subpixel: 1, emptySpaceSkipping: 'macrocells' }; c.shadow = { mode: 'map' }; });
+  const qualities = ['default', 'high'], switches = 20;
+  const mc = await lab.scenario('memoryCycles', { config: cyc, data: cov.weatherMap, resizes: 100, switches,
+    sizes: [[64, 40], [33, 17], [120, 70], [40, 24]], qualities });
+  // Every change of tier is one rebuild; setting the tier it already has is none.
+  const sequence = [cyc.quality, ...Array.from({ length: switches }, (_, k) => qualities[k % qualities.length]), cyc.quality];
+  const changes = sequence.slice(1).filter((q, k) => q !== sequence[k]).length;
+  const KEYS = ['textures', 'texturesSize', 'renderTargets', 'programs', 'uniformBuffers', 'storageAttributes', 'geometries', 'attributes'];
+  const diff = (a, b) => KEYS.filter((k) => a[k] !== b[k]).map((k) => `${k} ${a[k]} → ${b[k]}`);
+  const dResize = diff(mc.start, mc.afterResize), dSwitch = diff(mc.start, mc.afterSwitch), dEnd = diff(mc.base, mc.end);
+  gates.push(gate('resize-100-memory-returns', `renderer.info.memory fields changed after 100 resizes (${mc.resizeCount} reallocations)`, dResize.length, 0, dResize.length === 0, dResize.join('; ') || undefined));
+  gates.push(gate('resize-100-no-rebuild', 'kernel builds caused by 100 resizes', mc.buildsAfterResize - mc.buildsStart, 0, mc.buildsAfterResize === mc.buildsStart));
+  gates.push(gate('quality-switch-20-memory-returns', 'renderer.info.memory fields changed after 20 tier switches and back', dSwitch.length, 0, dSwitch.length === 0, dSwitch.join('; ') || undefined));
+  gates.push(gate('quality-switch-20-rebuilds', `kernel builds caused by ${changes} changes of tier (one each)`, mc.buildsAfterSwitch - mc.buildsAfterResize, changes, mc.buildsAfterSwitch - mc.buildsAfterResize === changes));
+  gates.push(gate('camera-motion-10-no-rebuild', 'kernel builds caused by 10 frames of camera motion', mc.buildsAfterMotion - mc.buildsAfterSwitch, 0, mc.buildsAfterMotion === mc.buildsAfterSwitch));
+  gates.push(gate('dispose-memory-returns', 'renderer.info.memory fields changed from before the node to after its dispose()', dEnd.length, 0, dEnd.length === 0, dEnd.join('; ') || undefined));
+  gates.push(noGpuErrors('memory-cycles', mc));
+  tables.push({ title: 'The node under change (GPU readback vs the CPU oracle or a fresh render; each wrong variant must fail the same tolerance)',
+    columns: ['scenario', 'change', 'error (relative RMSE of L)', 'wrong variant'], rows });
+  tables.push({ title: 'renderer.info.memory around 100 resizes and 20 tier switches (weather-coverage-30, high tier, macrocells, shadow product)',
+    columns: ['moment', ...KEYS], rows: [['before the node', ...KEYS.map((k) => mc.base[k])], ['first frame', ...KEYS.map((k) => mc.start[k])],
+      ['after 100 resizes', ...KEYS.map((k) => mc.afterResize[k])], ['after 20 switches and back', ...KEYS.map((k) => mc.afterSwitch[k])], ['after dispose()', ...KEYS.map((k) => mc.end[k])]] });
+  return { gates, tables, images: [], bundles: [] };
+}
+
+/** Lesson 01's slab behind a box that moves between two frames. */
+async function occluderGates(lab) {
+  const fx = loadConfigFile('lessons/01-beer-lambert/scene.json');
+  const config = normalize(fx.config, (c) => { c.camera.width = 48; c.camera.height = 30; });
+  const box = [700, 700, 900], poses = [[-700, -4000, 350], [700, -4000, 350]];
+  const r = await lab.scenario('occluder', { config, data: null, box, poses });
+  const cam = config.camera, basis = cameraBasis(cam), W = cam.width, H = cam.height;
+  const covered = (pose, x, y) => {
+    const d = rayDirection(basis, x + 0.5, y + 0.5, W, H);
+    const [t0, t1] = rayBox(basis.origin, d, pose.map((v, i) => v - box[i] / 2), pose.map((v, i) => v + box[i] / 2));
+    return t1 > t0 && t0 > cam.near ? d : null;
+  };
+  const last = r.frames[1];
+  let hidden = 0, leaked = 0, vacated = 0, empty = 0;
+  for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) {
+    const k = 4 * (y * W + x), L = last[k] + last[k + 1] + last[k + 2], Tr = last[k + 3];
+    if (covered(poses[1], x, y)) { hidden++; if (L > 1e-6 || Tr < 1 - 1e-6) leaked++; }
+    else if (covered(poses[0], x, y)) {
+      const d = rayDirection(basis, x + 0.5, y + 0.5, W, H);
+      if (d[2] > 0.05) { vacated++; if (!(L > 0) || !(Tr < 1)) empty++; }
+    }
+  }
+  return [
+    gate('occluder-hides-clouds', `pixels behind the box (at its new position) with any cloud radiance or attenuation, of ${hidden}`, leaked, 0, leaked === 0 && hidden > 20),
+    gate('occluder-vacated-pixels-show-clouds', `pixels the box left (looking up into the slab) without clouds in the same frame, of ${vacated}`, empty, 0, empty === 0 && vacated > 10),
+    noGpuErrors('occluder', r),
+  ];
+}

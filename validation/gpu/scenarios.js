@@ -1,0 +1,124 @@
+// Browser side of the clouds() node gates: scripted frames through the node as an app drives it
+// (camera moves, the clock runs, the sun moves, an occluder moves, the canvas resizes, the tier
+// changes), read back for the Node-side comparisons in validation/gates/clouds-node.js.
+import { Scene, Color, Mesh, BoxGeometry, MeshBasicMaterial, RenderTarget, FloatType, LinearSRGBColorSpace, Vector3 } from 'three/webgpu';
+import { CloudFrame, createConfigCamera } from './CloudFrame.js';
+import { readTexture, readVolume } from './readback.js';
+
+const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
+
+function sceneFor(config) {
+  const scene = new Scene();
+  scene.background = new Color().setRGB(...config.background, LinearSRGBColorSpace);
+  return scene;
+}
+
+/** A frame of `config` ready to render into a float target; `data` is the grid or weather map. */
+function open(renderer, config, data, scene = sceneFor(config)) {
+  const { width, height } = config.camera;
+  renderer.setSize(width, height, false);
+  const weather = config.medium.density.kind === 'weather';
+  const frame = new CloudFrame(renderer, config, { scene, densityData: weather ? null : data, weatherMapData: weather ? data : null });
+  const out = new RenderTarget(width, height, { type: FloatType, depthBuffer: false });
+  return { frame, out, async step() { await nextFrame(); frame.render(out); },
+    read: () => readTexture(renderer, frame.sky.radianceTarget, width, height), close() { frame.dispose(); out.dispose(); } };
+}
+
+/** Move a frame's camera to a config camera pose (position, target, up). */
+function pose(camera, cam) {
+  camera.position.fromArray(cam.position); camera.up.fromArray(cam.up);
+  camera.lookAt(new Vector3().fromArray(cam.target)); camera.updateMatrixWorld();
+}
+
+const lerp = (a, b, s) => (s === 1 ? [...b] : a.map((v, i) => v + (b[i] - v) * s));
+
+export const SCENARIOS = {
+  /** Render at the config pose, move the camera over `frames` frames to `to`, read; then a fresh render at `to`. */
+  async cameraMotion(renderer, { config, data, to, frames }) {
+    const a = open(renderer, config, data);
+    await a.step();
+    const buildsBefore = a.frame.sky.info.builds;
+    for (let k = 1; k <= frames; k++) {
+      const s = k / frames;
+      pose(a.frame.camera, { position: lerp(config.camera.position, to.position, s), target: lerp(config.camera.target, to.target, s), up: config.camera.up });
+      await a.step();
+    }
+    const moved = await a.read(), builds = a.frame.sky.info.builds - buildsBefore;
+    const stale = open(renderer, config, data); await stale.step(); const start = await stale.read(); stale.close();
+    a.close();
+    const b = open(renderer, { ...config, camera: { ...config.camera, ...to } }, data);
+    await b.step();
+    const fresh = await b.read(); b.close();
+    return { moved, fresh, start, builds };
+  },
+
+  /** Render at the config time, set sky.time at run time, render, read (plus the noise for the CPU oracle). */
+  async timeAdvance(renderer, { config, data, time }) {
+    const a = open(renderer, config, data);
+    await a.step();
+    const before = await a.read();
+    a.frame.sky.time.value = time;
+    await a.step();
+    const after = await a.read(), d = config.medium.density.noise;
+    const shape = await readVolume(renderer, a.frame.sky.textures.shape, d.shape.size), detail = await readVolume(renderer, a.frame.sky.textures.detail, d.detail.size);
+    const builds = a.frame.sky.info.builds, macrocellBuilds = a.frame.sky.macrocells?.builds ?? 0;
+    a.close();
+    return { before, after, shape, detail, builds, macrocellBuilds };
+  },
+
+  /** The shadow product with the sun moved at run time (sky.sunDirection), after `frames` frames, and the marched sun for the new direction. */
+  async sunMove(renderer, { mapConfig, marchConfig, data, sun, frames }) {
+    const a = open(renderer, mapConfig, data);
+    await a.step();
+    const beforeMove = await a.read();
+    a.frame.sky.sunDirection.value.fromArray(sun);
+    const refreshed = [];
+    for (let k = 0; k < frames; k++) { await a.step(); refreshed.push(a.frame.sky.shadowMap.cascades.map((c) => c.sun.value.toArray())); }
+    const mapLit = await a.read();
+    a.close();
+    const b = open(renderer, marchConfig, data);
+    await b.step();
+    const marched = await b.read(); b.close();
+    return { beforeMove, mapLit, marched, refreshed };
+  },
+
+  /** A box in the depth buffer, moved between two frames: the clouds behind it must follow it in the same frame. */
+  async occluder(renderer, { config, data, box, poses }) {
+    const scene = sceneFor(config);
+    const mesh = new Mesh(new BoxGeometry(...box), new MeshBasicMaterial({ color: 0x404040 }));
+    scene.add(mesh);
+    const a = open(renderer, config, data, scene), out = [];
+    for (const p of poses) { mesh.position.fromArray(p); mesh.updateMatrixWorld(); await a.step(); out.push(await a.read()); }
+    a.close(); mesh.geometry.dispose(); mesh.material.dispose();
+    return { frames: out };
+  },
+
+  /** 100 resizes and 20 tier switches, then back to the start: renderer.info.memory before and after, and rebuild counts. */
+  async memoryCycles(renderer, { config, data, resizes, switches, sizes, qualities }) {
+    const snapshot = () => ({ ...renderer.info.memory });
+    await nextFrame();
+    const base = snapshot();
+    const a = open(renderer, config, data);
+    await a.step();
+    const start = snapshot(), buildsStart = a.frame.sky.info.builds;
+    for (let k = 0; k < resizes; k++) { const [w, h] = sizes[k % sizes.length]; renderer.setSize(w, h, false); await a.step(); }
+    renderer.setSize(config.camera.width, config.camera.height, false);
+    await a.step();
+    const afterResize = snapshot(), buildsAfterResize = a.frame.sky.info.builds, resizeCount = a.frame.sky.info.resizes;
+    for (let k = 0; k < switches; k++) { a.frame.sky.quality = qualities[k % qualities.length]; await a.step(); }
+    a.frame.sky.quality = config.quality;
+    await a.step();
+    const afterSwitch = snapshot(), buildsAfterSwitch = a.frame.sky.info.builds;
+    for (let k = 0; k < 10; k++) { a.frame.camera.position.x += 50; a.frame.camera.updateMatrixWorld(); await a.step(); }
+    const buildsAfterMotion = a.frame.sky.info.builds;
+    a.close();
+    await nextFrame();
+    return { base, start, afterResize, afterSwitch, end: snapshot(), buildsStart, buildsAfterResize, buildsAfterSwitch, buildsAfterMotion, resizeCount };
+  },
+
+  /** Export the config camera for Node-side ray tests (three's own camera model). */
+  cameraMatrices(renderer, { config }) {
+    const c = createConfigCamera(config.camera);
+    return { world: c.matrixWorld.toArray(), projection: c.projectionMatrix.toArray() };
+  },
+};
