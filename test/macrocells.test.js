@@ -1,14 +1,14 @@
 // The macrocell grid (majorant/macrocellLayout.js) against the CPU weather oracle: every cell's bound is
 // an upper bound of ρ over the cell (the property the DDA's skipping relies on), an empty map gives an
 // empty grid, a single texel lights only its dilated footprint, cellOf is periodic / clamped, the
-// route-selection rule, and profileBound over the layer profile.
+// route-selection rule, and profileMajorant over the layer profile.
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { weatherDensitySampler } from '../validation/reference/weather.js';
 import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 import { mulberry32 } from '../examples/webgpu-weather-volume-clouds/noise/blueNoise.js';
 import {
-  macrocellLayout, cellBound, buildMacrocellsCPU, cellOf, texelRange, profileBound, weatherOffset, weatherShiftRange, majorantWindow,
+  macrocellLayout, cellMajorant, buildMacrocellsCPU, cellOf, texelRange, profileMajorant, weatherOffset, weatherShiftRange, majorantWindow,
 } from '../examples/webgpu-weather-volume-clouds/majorant/macrocellLayout.js';
 import {
   chooseEmptySpaceSkipping, occupiedCellFraction, MACROCELL_OCCUPANCY_LIMIT,
@@ -106,7 +106,7 @@ describe('macrocells: the cell bound is conservative (ρ ≤ bound of the point\
       const density = config.medium.density;
       const data = { weatherMap: randomMap(rnd, kind), shape: randomVolume(rnd), detail: randomVolume(rnd) };
       const rho = weatherDensitySampler(density, data);
-      const { layout, bounds } = buildMacrocellsCPU(density, config.march, data.weatherMap);
+      const { layout, majorants: bounds } = buildMacrocellsCPU(density, config.march, data.weatherMap);
       expect(bounds.length).toBe(layout.cells[0] * layout.cells[1] * layout.cells[2]);
       const [lo, hi] = layout.altitude;
       const nonZero = [];
@@ -154,7 +154,7 @@ describe('macrocells: the cell bound is conservative (ρ ≤ bound of the point\
       map[4 * (5 + MAP * 11)] = 1;
       const data = { weatherMap: map, shape: new Float32Array(N ** 3).fill(1), detail: new Float32Array(N ** 3) };
       const rho = weatherDensitySampler(density, data);
-      const { layout, bounds } = buildMacrocellsCPU(density, config.march, map);
+      const { layout, majorants: bounds } = buildMacrocellsCPU(density, config.march, map);
       const tw = 16000 / MAP;
       const off = weatherOffset(density, density.layers[0]);
       const cy = off[1] + 11.5 * tw - 32000;   // the texel's advected centre row, two tiles down
@@ -186,7 +186,7 @@ describe('macrocells: a grid built for a time window bounds every time in it', (
       const data = { weatherMap: map, shape: new Float32Array(N ** 3).fill(1), detail: new Float32Array(N ** 3) };
       const win = majorantWindow(density, 2);
       expect(win).toBeGreaterThan(0);
-      const { layout, bounds } = buildMacrocellsCPU(density, config.march, map, [t0, t0 + win]);
+      const { layout, majorants: bounds } = buildMacrocellsCPU(density, config.march, map, [t0, t0 + win]);
       const [lo, hi] = layout.altitude;
       for (let k = 0; k < 200; k++) {
         const t = t0 + rnd() * win, rho = weatherDensitySampler({ ...density, time: t }, data);
@@ -212,7 +212,7 @@ describe('macrocells: empty and single-texel maps', () => {
   it('an exactly-empty map gives an all-zero grid (every texelsPerCell / altitudeSlices, moving weather)', () => {
     for (const texelsPerCell of TPC) for (const altitudeSlices of SLICES) for (const time of [0, 777]) {
       const config = normalized(rawConfig({ layers: [layer], advection: [6, 2, 0], time, texelsPerCell, altitudeSlices }));
-      const { layout, bounds } = buildMacrocellsCPU(config.medium.density, config.march, new Float32Array(MAP * MAP * 4));
+      const { layout, majorants: bounds } = buildMacrocellsCPU(config.medium.density, config.march, new Float32Array(MAP * MAP * 4));
       expect(layout.cells).toEqual([MAP / texelsPerCell, MAP / texelsPerCell, altitudeSlices]);
       expect(bounds.every((b) => b === 0)).toBe(true);
       expect(occupiedCellFraction(bounds)).toBe(0);
@@ -223,7 +223,7 @@ describe('macrocells: empty and single-texel maps', () => {
     const map = new Float32Array(MAP * MAP * 4);
     for (let t = 0; t < MAP * MAP; t++) map[4 * t + 1] = 1;   // g; the layer reads r
     const config = normalized(rawConfig({ layers: [layer] }));
-    expect(buildMacrocellsCPU(config.medium.density, config.march, map).bounds.every((b) => b === 0)).toBe(true);
+    expect(buildMacrocellsCPU(config.medium.density, config.march, map).majorants.every((b) => b === 0)).toBe(true);
   });
 
   // Per axis, a cell's texel range (bilinear footprint dilated by one texel) spans texelsPerCell + 4
@@ -239,7 +239,7 @@ describe('macrocells: empty and single-texel maps', () => {
       map[4 * (tx + MAP * ty)] = range(rnd, 0.1, 1);
       const config = normalized(rawConfig({ layers: [layer], advection: [6, -2, 0], time, texelsPerCell, altitudeSlices: 4 }));
       const density = config.medium.density;
-      const { layout, bounds } = buildMacrocellsCPU(density, config.march, map);
+      const { layout, majorants: bounds } = buildMacrocellsCPU(density, config.march, map);
       const [cx, cy, cz] = layout.cells;
       const off = weatherOffset(density, density.layers[0]);
       expect(off).toEqual([6 * time, -2 * time]);
@@ -272,7 +272,7 @@ describe('macrocells: empty and single-texel maps', () => {
     for (const texelsPerCell of TPC) {
       const config = normalized(rawConfig({ layers: [layer], advection: [3.3, 1.1, 0], time: 100, texelsPerCell, altitudeSlices: 1 }));
       const density = config.medium.density, layout = macrocellLayout(density, config.march);
-      const { bounds } = buildMacrocellsCPU(density, config.march, map);
+      const { majorants: bounds } = buildMacrocellsCPU(density, config.march, map);
       const holds = (idx, k, t) => {
         const [a, b] = texelRange(idx / layout.cells[k], (idx + 1) / layout.cells[k], weatherShiftRange(density, density.layers[0], [density.time, density.time])[k], MAP);
         for (let u = a; u <= b; u++) if (mod(u, MAP) === t) return true;
@@ -280,7 +280,7 @@ describe('macrocells: empty and single-texel maps', () => {
       };
       for (let j = 0; j < layout.cells[1]; j++) for (let i = 0; i < layout.cells[0]; i++) {
         expect(bounds[i + layout.cells[0] * j] > 0).toBe(holds(i, 0, tx) && holds(j, 1, ty));
-        expect(bounds[i + layout.cells[0] * j]).toBe(Math.fround(cellBound(density, layout, map, i, j, 0)));
+        expect(bounds[i + layout.cells[0] * j]).toBe(Math.fround(cellMajorant(density, layout, map, i, j, 0)));
       }
     }
   });
@@ -369,15 +369,15 @@ describe('route selection: chooseEmptySpaceSkipping / occupiedCellFraction', () 
   it('end to end: an empty grid selects macrocells, an all-ones map selects altitudeIntervals', () => {
     const config = normalized(rawConfig({ layers: [{ channel: 'r', base: 1500, top: 2100, shapeScale: 3000, detailScale: 700 }] }));
     const d = config.medium.density;
-    const empty = buildMacrocellsCPU(d, config.march, new Float32Array(MAP * MAP * 4)).bounds;
-    const full = buildMacrocellsCPU(d, config.march, new Float32Array(MAP * MAP * 4).fill(1)).bounds;
+    const empty = buildMacrocellsCPU(d, config.march, new Float32Array(MAP * MAP * 4)).majorants;
+    const full = buildMacrocellsCPU(d, config.march, new Float32Array(MAP * MAP * 4).fill(1)).majorants;
     expect(chooseEmptySpaceSkipping({ occupiedCellFraction: occupiedCellFraction(empty) })).toBe('macrocells');
     expect(occupiedCellFraction(full)).toBe(1);
     expect(chooseEmptySpaceSkipping({ occupiedCellFraction: occupiedCellFraction(full) })).toBe('altitudeIntervals');
   });
 });
 
-describe('profileBound', () => {
+describe('profileMajorant', () => {
   it('≥ the profile P(hn) for random hn in [hn0, hn1] (random ramps, including zero ramps)', () => {
     const rnd = mulberry32(555);
     let samples = 0;
@@ -387,24 +387,24 @@ describe('profileBound', () => {
       const L = { profile: { rampUp, rampDown } };
       const a = rnd(), b = rnd();
       const hn0 = c % 7 === 0 ? 0 : Math.min(a, b), hn1 = c % 11 === 0 ? 1 : Math.max(a, b);
-      const B = profileBound(L, hn0, hn1);
+      const B = profileMajorant(L, hn0, hn1);
       expect(B).toBeGreaterThanOrEqual(0);
       expect(B).toBeLessThanOrEqual(1);
       for (let k = 0; k < 1000; k++) {
         const hn = k === 0 ? hn0 : k === 1 ? hn1 : hn0 + rnd() * (hn1 - hn0);
         const P = profile(L, hn);
-        if (!(P <= B + 1e-15)) throw new Error(`profileBound(${JSON.stringify(L.profile)}, ${hn0}, ${hn1}) = ${B} < P(${hn}) = ${P}`);
+        if (!(P <= B + 1e-15)) throw new Error(`profileMajorant(${JSON.stringify(L.profile)}, ${hn0}, ${hn1}) = ${B} < P(${hn}) = ${P}`);
         samples++;
       }
     }
     expect(samples).toBe(200 * 1000);
   });
 
-  it('is tight at a point: profileBound(L, h, h) = min(rise(h), fall(h)) ≥ P(h), equal on the plateau', () => {
+  it('is tight at a point: profileMajorant(L, h, h) = min(rise(h), fall(h)) ≥ P(h), equal on the plateau', () => {
     const L = { profile: { rampUp: 0.2, rampDown: 0.4 } };
-    for (const h of [0.2, 0.3, 0.6]) { expect(profileBound(L, h, h)).toBe(1); expect(profile(L, h)).toBe(1); }
-    expect(profileBound(L, 0, 0)).toBe(0);
-    expect(profileBound(L, 1, 1)).toBe(0);
-    expect(profileBound(L, 0, 1)).toBe(1);
+    for (const h of [0.2, 0.3, 0.6]) { expect(profileMajorant(L, h, h)).toBe(1); expect(profile(L, h)).toBe(1); }
+    expect(profileMajorant(L, 0, 0)).toBe(0);
+    expect(profileMajorant(L, 1, 1)).toBe(0);
+    expect(profileMajorant(L, 0, 1)).toBe(1);
   });
 });

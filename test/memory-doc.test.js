@@ -13,6 +13,8 @@ describe('memory and bandwidth table', () => {
     const { config } = loadConfigFile('validation/fixtures/weather-below.json');
     const m = memoryRows(config, 480, 270, 1920, 1080);
     expect(m.rows.find((r) => r.name.startsWith('cloudRadiance')).bytes).toBe(480 * 270 * 8);
-    expect(m.rows.find((r) => r.name === 'host depth').bytes).toBe(1920 * 1080 * 4);
+    expect(m.rows.find((r) => r.name === 'scene pass depth').bytes).toBe(1920 * 1080 * 4);
+    // the rows are what the node allocates: a route with macrocells lists the grid, one without does not
+    expect(m.rows.some((r) => r.name === 'macrocells')).toBe(false);
   });
 });

@@ -5,7 +5,9 @@ import { createHash } from 'node:crypto';
 import { readFileSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import Ajv from 'ajv/dist/2020.js';
-import { canonicalJSON } from '../examples/webgpu-weather-volume-clouds/config/index.js';
+import { canonicalJSON, defaultsApplied } from '../examples/webgpu-weather-volume-clouds/config/index.js';
+import { BYTES_PER_TEXEL } from '../examples/webgpu-weather-volume-clouds/resources.js';
+import { resourcesOf, hostRows } from './resources-of.js';
 import { stats } from './metrics.js';
 import { REPO_ROOT } from './harness.js';
 
@@ -31,8 +33,6 @@ export function gitInfo() {
 
 const PKG = JSON.parse(readFileSync(new URL('../package.json', import.meta.url), 'utf8'));
 
-const BYTES_PER_TEXEL = { rgba16float: 8, r32float: 4, rg32float: 8, rgba32float: 16, rgba8unorm: 4 };
-
 /** A readback target's entry: format, size, content hash and value statistics. */
 export function targetEntry(name, format, width, height, values) {
   const s = stats(values);
@@ -40,19 +40,27 @@ export function targetEntry(name, format, width, height, values) {
 }
 
 /**
- * Derived bytes for the lesson-01 route: allocations, and bytes written per march dispatch.
- * Reads of the density volume go through the texture cache and are reported as fetch counts, not bytes.
+ * Derived bytes of the route: every allocation the node (and the CLI's host pass) makes, read from
+ * the library's own resources() (validation/resources-of.js), and the bytes the march writes and
+ * reads per dispatch. Density reads go through the texture cache: counted as fetches, not bytes.
  */
 export function derivedBytes(config) {
   const { width: w, height: h } = config.camera, px = w * h;
-  const bytes = {
-    cloudRadianceTarget: px * BYTES_PER_TEXEL.rgba16float, cloudCounterTarget: px * BYTES_PER_TEXEL.rgba32float,
-    hostColorTarget: px * BYTES_PER_TEXEL.rgba16float, hostDepthTarget: px * 4,
-    marchWrittenPerDispatch: px * (BYTES_PER_TEXEL.rgba16float + BYTES_PER_TEXEL.rgba32float),
-    marchDepthReadPerDispatch: px * 4,
-  };
-  if (config.medium.density.kind === 'grid') bytes.densityVolume = config.medium.density.dims.reduce((a, b) => a * b, 1) * BYTES_PER_TEXEL.r32float;
+  const bytes = {};
+  for (const r of [...resourcesOf(config), ...hostRows(w, h)]) bytes[r.label] = (bytes[r.label] ?? 0) + r.bytes;
+  bytes.marchWrittenPerDispatch = px * (BYTES_PER_TEXEL.rgba16float + BYTES_PER_TEXEL.rgba32float);   // radiance + counters
+  bytes.marchDepthReadPerDispatch = px * 4;
   return bytes;
+}
+
+/** The route the validator resolved: tier, march, skipping, shadow product, lighting terms, and every default it applied. */
+export function resolvedRoute(config, raw = null) {
+  const m = config.march, sh = config.shadow, l = config.lighting;
+  return { tier: config.quality, kernel: 'clouds() march (march/marchKernel.js)', primarySteps: m.primarySteps, lightSteps: m.lightSteps, subpixel: m.subpixel,
+    resolutionScale: 1, offset: m.offset, adaptive: m.adaptive, earlyExit: m.earlyExit, emptySpaceSkipping: m.emptySpaceSkipping, maxDistance: m.maxDistance,
+    shadow: { mode: sh.mode, update: sh.update, cascades: sh.cascades, resolution: sh.resolution },
+    lighting: { multipleScattering: l.multipleScattering.enabled, powder: l.powder.enabled, phase: config.medium.phase.kind },
+    ...(raw ? { defaultsApplied: defaultsApplied(raw, config) } : {}) };
 }
 
 export const DEFAULT_NUMBER_CLASSES = {
@@ -62,7 +70,7 @@ export const DEFAULT_NUMBER_CLASSES = {
 };
 
 /** Assemble a bundle. `render` is the harness result; `gates` are gate records. */
-export function makeBundle({ fixtureId, config, gridBytes = null, adapter, render, gates = [], timings = null }) {
+export function makeBundle({ fixtureId, config, raw = null, gridBytes = null, adapter, render, gates = [], timings = null }) {
   const { commit, dirty } = gitInfo();
   const { width, height } = config.camera;
   const counters = render.counters;
@@ -74,8 +82,7 @@ export function makeBundle({ fixtureId, config, gridBytes = null, adapter, rende
     adapter: { vendor: adapter.vendor, architecture: adapter.architecture, device: adapter.device, description: adapter.description, features: adapter.features },
     viewport: { width, height },
     fixture: { id: fixtureId, configSha256: configSha256(config, gridBytes) },
-    route: { tier: config.quality, kernel: 'CloudMarchNode', primarySteps: config.march.primarySteps,
-      lightSteps: config.march.lightSteps, subpixel: config.march.subpixel, resolutionScale: 1 },
+    route: resolvedRoute(config, raw),
     targets: [
       targetEntry('cloudRadiance', 'rgba16float', width, height, render.radiance),
       targetEntry('cloudCounters.r (density fetches)', 'rgba32float', width, height, render.counters),

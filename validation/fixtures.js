@@ -10,7 +10,7 @@ export class ConfigError extends Error {
 
 /**
  * @param {string} file path of a render-CLI config (relative to the repo root or absolute)
- * @returns {{ id: string, config: object, grid: Float32Array|null, gridBytes: Uint8Array|null, weatherMap: Float32Array|null, warnings: object[] }}
+ * @returns {{ id: string, raw: object, config: object, grid: Float32Array|null, gridBytes: Uint8Array|null, weatherMap: Float32Array|null, warnings: object[] }}
  *   gridBytes holds the bytes of whichever data file the config names (grid or weather map), for hashing
  */
 export function loadConfigFile(file) {
@@ -62,5 +62,5 @@ export function loadConfigObject(raw, baseDir, id) {
     }
     gridBytes = bytes;
   }
-  return { id, config, grid, gridBytes, weatherMap, warnings: r.warnings };
+  return { id, raw, config, grid, gridBytes, weatherMap, warnings: r.warnings };
 }

@@ -1,7 +1,8 @@
 #!/usr/bin/env node
 // npm run memory — the memory and bandwidth table (Derived: formats × sizes). Writes
 // references/memory-and-bandwidth.md and validation/evidence/memory.json from the shipped fixtures'
-// configs and from 1920×1080 at the tier scales. Every number here follows from a format and a size.
+// configs and from 1920×1080 at the tier scales. The rows are what the library's node allocates for
+// each route (CloudsNode#resources(), read in Node), so the table follows the code.
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -10,45 +11,35 @@ import { loadConfigFile } from './fixtures.js';
 import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 import { macrocellLayout } from '../examples/webgpu-weather-volume-clouds/majorant/macrocellLayout.js';
 import { shadowLayout } from '../examples/webgpu-weather-volume-clouds/shadow/shadowLayout.js';
-import { BLUE_NOISE_RECIPE } from '../examples/webgpu-weather-volume-clouds/noise/blueNoise.js';
+import { BYTES_PER_TEXEL } from '../examples/webgpu-weather-volume-clouds/resources.js';
+import { resourcesOf, hostRows } from './resources-of.js';
 
-const BPT = { rgba16float: 8, rgba32float: 16, r32float: 4, depth32float: 4 };
+const BPT = BYTES_PER_TEXEL;
 /** Linear resolution scales of the spec's workload tuples (a full-resolution row for reference). */
 export const TIER_SCALES = [['reference (full)', 1], ['ultra / high (½)', 0.5], ['default / reduced (¼)', 0.25]];
 
-/** Every texture and target of a config's route, with format, size and bytes; and bytes per dispatch. */
-export function memoryRows(config, cloudW, cloudH, hostW = cloudW, hostH = cloudH) {
-  const d = config.medium.density, rows = [];
-  const add = (name, format, size, owner) => rows.push({ name, format, size: size.join('×'), bytes: size.reduce((a, b) => a * b, 1) * BPT[format], owner });
-  add('cloudRadiance (L.rgb, T)', 'rgba16float', [cloudW, cloudH], 'CloudMarchNode');
-  add('cloudCounters (fetches, probes, debug)', 'rgba32float', [cloudW, cloudH], 'CloudMarchNode');
-  add('host colour', 'rgba16float', [hostW, hostH], 'CloudFrame');
-  add('host depth', 'depth32float', [hostW, hostH], 'CloudFrame');
-  if (d.kind === 'grid') add('density grid', 'r32float', d.dims, 'CloudFrame');
-  if (d.kind === 'weather') {
-    add('weather map', 'rgba32float', d.weatherMap.size, 'CloudFrame');
-    add('shape noise', 'r32float', [d.noise.shape.size, d.noise.shape.size, d.noise.shape.size], 'NoiseVolumeCache');
-    add('detail noise', 'r32float', [d.noise.detail.size, d.noise.detail.size, d.noise.detail.size], 'NoiseVolumeCache');
-    if (config.march.emptySpaceSkipping === 'macrocells') add('macrocells', 'r32float', macrocellLayout(d, config.march).cells, 'MacrocellGrid');
-    if (config.shadow.mode === 'map') {
-      const L = shadowLayout(config);
-      L.cascades.forEach((c, i) => add(`shadow cascade ${i}`, 'r32float', [L.res, L.res, L.slices], 'CloudShadowMap'));
-    }
-  }
-  if (config.march.offset === 'blueNoise') add('blue-noise tile', 'r32float', [BLUE_NOISE_RECIPE.size, BLUE_NOISE_RECIPE.size], 'CloudFrame');
+/**
+ * Every texture and target of a config's route — what the library's node allocates for it
+ * (resources()) plus the CLI's host pass — with format, size and bytes; and bytes per dispatch.
+ * @param {{ counters?: boolean }} [opts] whether the debug counters are compiled (the CLI and gates do)
+ */
+export function memoryRows(config, cloudW, cloudH, hostW = cloudW, hostH = cloudH, { counters = true } = {}) {
+  const d = config.medium.density;
+  const rows = [...resourcesOf(config, { width: cloudW, height: cloudH, counters }), ...hostRows(hostW, hostH)]
+    .map((r) => ({ name: r.label, format: r.format, size: r.size.join('×'), bytes: r.bytes, owner: r.owner }));
   const px = cloudW * cloudH;
   const perDispatch = [
-    { pass: 'march: writes cloudRadiance + cloudCounters', bytes: px * (BPT.rgba16float + BPT.rgba32float) },
+    { pass: `march: writes cloudRadiance${counters ? ' + cloudCounters' : ''}`, bytes: px * (BPT.rgba16float + (counters ? BPT.rgba32float : 0)) },
     { pass: 'march: reads host depth (one texel per pixel)', bytes: px * BPT.depth32float },
     { pass: 'composite: reads host colour + cloudRadiance, writes output (rgba16float)', bytes: hostW * hostH * 3 * BPT.rgba16float },
   ];
   if (d.kind === 'weather' && config.shadow.mode === 'map') {
     const L = shadowLayout(config);
-    perDispatch.push({ pass: 'shadow: one cascade refresh writes', bytes: L.res * L.res * L.slices * BPT.r32float });
+    perDispatch.push({ pass: `shadow: one cascade refresh writes (${config.shadow.update === 'roundRobin' ? 'one per frame, round robin' : 'every cascade per frame'})`, bytes: L.res * L.res * L.slices * BPT.r32float });
   }
   if (d.kind === 'weather' && config.march.emptySpaceSkipping === 'macrocells') {
     const cells = macrocellLayout(d, config.march).cells;
-    perDispatch.push({ pass: 'macrocells: rebuild writes', bytes: cells.reduce((a, b) => a * b, 1) * BPT.r32float });
+    perDispatch.push({ pass: 'macrocells: rebuild writes (when the time window, map or coverage changes)', bytes: cells.reduce((a, b) => a * b, 1) * BPT.r32float });
   }
   return { rows, perDispatch, total: rows.reduce((s, r) => s + r.bytes, 0) };
 }
@@ -81,7 +72,7 @@ export function memoryDocument() {
   const cfg = validateCloudConfig(c).normalized;
   for (const [tier, scale] of TIER_SCALES) {
     const w = Math.round(1920 * scale), h = Math.round(1080 * scale);
-    const m = memoryRows(cfg, w, h, 1920, 1080);
+    const m = memoryRows(cfg, w, h, 1920, 1080, { counters: false });
     out.sections.push({ title: `1920×1080, ${tier}`, ...m });
     md += `\n## 1920×1080 output, cloud target at ${tier}: ${w}×${h}\n\n${table(m)}\n`;
   }

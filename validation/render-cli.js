@@ -53,7 +53,7 @@ export async function main(argv) {
     const gates = [{ id: 'nan-inf', metric: 'NaN + Inf texels in cloudRadiance', value: s.nanCount + s.infCount, threshold: 0, pass: s.nanCount + s.infCount === 0 }];
     const timings = r.timings ? { method: r.timings.method, samples: r.timings.samplesMs.length, p50: percentile(r.timings.samplesMs, 50),
       p95: percentile(r.timings.samplesMs, 95), unit: 'ms', note: 'relative work on this adapter; SwiftShader ms are not GPU time' } : null;
-    const bundle = makeBundle({ fixtureId: basename(args.config).replace(/\.json$/, ''), config, gridBytes, adapter: lab.adapter, render: r, gates, timings });
+    const bundle = makeBundle({ fixtureId: basename(args.config).replace(/\.json$/, ''), config, raw: fixture.raw, gridBytes, adapter: lab.adapter, render: r, gates, timings });
     const v = validateBundle(bundle);
     if (!v.ok) { console.error('render: bundle failed its schema:\n  ' + v.errors.join('\n  ')); return 1; }
     const out = resolve(process.cwd(), args.out);

@@ -2,10 +2,13 @@
 // @ts-check
 /**
  * Static validation of everything the example ships: render-CLI configs,
- * their referenced density grids, the asset manifest, and the ownership table.
+ * their referenced density grids, the asset manifest, the ownership table and
+ * what a built node really allocates — or, given files, of your own configs:
  *
  *   node examples/webgpu-weather-volume-clouds/validation.js
+ *   node examples/webgpu-weather-volume-clouds/validation.js my-clouds.json [more.json]
  *
+ * A file with a "camera" is a render-CLI config; one without is clouds() params.
  * Prints one line per item and `validation: N checked, M failed`; exits 1 on
  * any failure. Runs in well under a second (no GPU, no browser).
  * @module validation
@@ -15,9 +18,9 @@ import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join, relative, resolve, sep } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 
-import { validateCloudConfig } from './config/index.js';
+import { validateCloudConfig, validateCloudParams } from './config/index.js';
 import { checkAssetManifest } from './manifest.js';
-import { OWNERSHIP, checkOwnership } from './ownership.js';
+import { OWNERSHIP, checkOwnership, checkLiveResources } from './ownership.js';
 
 const HERE = dirname(fileURLToPath(import.meta.url));
 /** Repo root: this file lives in examples/webgpu-weather-volume-clouds/. */
@@ -76,7 +79,7 @@ function fileSize(p) {
  * @param {{ root?: string }} [opts]
  * @returns {{ checked: number, failed: number, lines: string[] }}
  */
-export function runValidation({ root = REPO_ROOT } = {}) {
+export function runValidation({ root = REPO_ROOT, liveNodes = null } = {}) {
   /** @type {string[]} */
   const lines = [];
   let checked = 0;
@@ -152,9 +155,18 @@ export function runValidation({ root = REPO_ROOT } = {}) {
     lines.push(`skip ${rel(manifestPath)} (not present)`);
   }
 
-  // 3. ownership table
+  // 3. ownership table, and what built nodes allocate (every route the library has)
   const own = checkOwnership(OWNERSHIP);
   report(`${EXAMPLE_REL}/ownership.js (OWNERSHIP)`, own.errors.map((e) => e.message));
+  if (liveNodes) {
+    const problems = [];
+    for (const params of [{}, { quality: 'high', shadow: { mode: 'map' }, march: { emptySpaceSkipping: 'macrocells' }, debug: { counters: true } }]) {
+      const sky = liveNodes(params);
+      problems.push(...checkLiveResources(sky.resources()).errors.map((e) => `${JSON.stringify(params)}: ${e.message}`));
+      sky.dispose();
+    }
+    report(`${EXAMPLE_REL}/CloudsNode.js (resources() of built nodes vs the registry)`, problems);
+  }
 
   lines.push(`validation: ${checked} checked, ${failed} failed`);
   return { checked, failed, lines };
@@ -178,8 +190,41 @@ function readBytes(p) {
   }
 }
 
+/**
+ * Check the user's own files: a render-CLI config (has "camera") or clouds() params (no camera).
+ * @param {string[]} files
+ * @returns {{ checked: number, failed: number, lines: string[] }}
+ */
+export function validateFiles(files) {
+  const lines = [];
+  let failed = 0;
+  for (const file of files) {
+    let data;
+    try { data = JSON.parse(readFileSync(file, 'utf8')); } catch (e) {
+      failed++; lines.push(`FAIL ${file}`, `       error: cannot read it as JSON: ${e instanceof Error ? e.message : e}`); continue;
+    }
+    const asConfig = data !== null && typeof data === 'object' && Object.prototype.hasOwnProperty.call(data, 'camera');
+    const res = asConfig ? validateCloudConfig(data, { baseDir: dirname(resolve(file)) }) : validateCloudParams(data);
+    if (!res.ok) failed++;
+    lines.push(`${res.ok ? 'ok  ' : 'FAIL'} ${file} (${asConfig ? 'render config' : 'clouds() params'})`);
+    for (const e of res.errors) lines.push(`       error: ${e.message}`);
+    for (const w of res.warnings) lines.push(`       warning: ${w.message}`);
+  }
+  lines.push(`validation: ${files.length} checked, ${failed} failed`);
+  return { checked: files.length, failed, lines };
+}
+
+/** A clouds() node for live resource checks (imported lazily: three is only needed here). */
+async function liveNodeFactory() {
+  const [{ PerspectiveCamera }, { CloudsNode }] = await Promise.all([import('three/webgpu'), import('./CloudsNode.js')]);
+  return (params) => new CloudsNode(null, new PerspectiveCamera(60, 2, 1, 1e4), params);
+}
+
 if (process.argv[1] && import.meta.url === pathToFileURL(resolve(process.argv[1])).href) {
-  const { failed, lines } = runValidation();
+  const files = process.argv.slice(2);
+  const { failed, lines } = files.length ? validateFiles(files) : runValidation({ liveNodes: await liveNodeFactory() });
   for (const l of lines) console.log(l);
   process.exitCode = failed > 0 ? 1 : 0;
 }
+
+export { liveNodeFactory };

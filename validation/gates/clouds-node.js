@@ -9,6 +9,7 @@ import { renderReferenceParallel } from '../reference/parallel.js';
 import { rayBox } from '../reference/integrator.js';
 import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
 import { cameraBasis, rayDirection } from '../../examples/webgpu-weather-volume-clouds/camera-model.js';
+import { majorantWindow } from '../../examples/webgpu-weather-volume-clouds/majorant/macrocellLayout.js';
 
 export const LESSON = 'clouds-node';
 
@@ -59,6 +60,29 @@ export async function runGates({ lab, log }) {
   gates.push(gate('time-advance-no-rebuild', 'kernel builds over the run (1 = the first)', ta.builds, 1, ta.builds === 1));
   gates.push(noGpuErrors('time-advance', ta));
   rows.push(['time advance (Y-up slab, motion + turbulence)', `t = ${T} s`, sig(cT.rmse), sig(cWrong.rmse)]);
+
+  // 2b. Macrocells stay conservative while the clock runs: the picture equals the altitude-interval
+  //     route and no occupied sample is skipped, across many rebuilds of the grid's time window.
+  log('  macrocells over time (weather-coverage-30, windows of 2 texels of travel)');
+  const macroT = normalize(cov.config, (c) => { c.quality = 'high'; c.march = { ...c.march, subpixel: 1, offset: 'fixed', emptySpaceSkipping: 'macrocells' }; c.debug = { counters: true, occupiedSkipCheck: true }; });
+  const plainT = normalize(macroT, (c) => { c.march.emptySpaceSkipping = 'altitudeIntervals'; c.debug = { counters: false, occupiedSkipCheck: false }; });
+  const times = [0, 35, 140, 900, 3600, 86400];
+  const mt = await lab.scenario('macrocellsOverTime', { macroConfig: macroT, plainConfig: plainT, data: cov.weatherMap, times });
+  let worstL = 0, occupied = 0, skippedTotal = 0;
+  for (const st of mt.steps) {
+    worstL = Math.max(worstL, relativeRmse(splitRadianceT(st.macro).L, splitRadianceT(st.plain).L));
+    occupied += st.occupiedSkipped; skippedTotal += st.skipped;
+  }
+  const builds = mt.steps.at(-1).builds;
+  // The window logic on the CPU: a build at t0 covers [t0, t0 + W]; the next build happens at the first time past it.
+  const W = majorantWindow(macroT.medium.density, macroT.march.macrocells.windowTexels);
+  let expectedBuilds = 0, end = -Infinity;
+  for (const t of times) if (t > end) { expectedBuilds++; end = t + W; }
+  gates.push(gate('macrocells-over-time-picture-unchanged', `worst relative RMSE of L, macrocells vs altitude intervals, at t = ${times.join(', ')} s`, worstL, 1e-4, worstL <= 1e-4));
+  gates.push(gate('macrocells-over-time-no-occupied-sample-skipped', 'skipped lattice samples with ρ > 0 over every frame (debug counter)', occupied, 0, occupied === 0 && skippedTotal > 0));
+  gates.push(gate('macrocells-over-time-rebuilds', `grid builds over ${times.length} frames: one each time the clock leaves the ${W.toFixed(0)} s window (expected ${expectedBuilds})`, builds, expectedBuilds, builds === expectedBuilds));
+  gates.push(noGpuErrors('macrocells-over-time', mt));
+  rows.push(['macrocells while the clock runs', `t up to ${times.at(-1)} s, ${builds} grid builds`, sig(worstL), '—']);
 
   // 3. The sun moves under the shadow product: after one refresh per cascade it agrees with the marched sun.
   log('  sun move (weather-below, shadow product)');

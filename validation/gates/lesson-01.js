@@ -13,7 +13,7 @@ const CPU_STEPS = { primarySteps: 256, lightSteps: 64, subpixel: 4 };
 const gate = (id, metric, value, threshold, pass, note) => ({ id, metric, value, threshold, pass, ...(note ? { note } : {}) });
 
 async function layerGates(lab, file, side) {
-  const { id, config } = loadConfigFile(file);
+  const { id, config, raw } = loadConfigFile(file);
   const gpu = await lab.render(config, null);
   const { L, T } = splitRadianceT(gpu.radiance);
   const cf = layerClosedFormImage(config, side);
@@ -23,7 +23,7 @@ async function layerGates(lab, file, side) {
       side === 'below-mu-eq-mu0' ? `μ = μ0 limit; rays within ${cf.maxMuOffset.toExponential(1)} of μ0` : undefined),
     gate(`${id}-no-gpu-errors`, 'WebGPU validation errors', gpu.errors.length, 0, gpu.errors.length === 0, gpu.errors.join(' | ') || undefined),
   ];
-  return { id, config, gpu, gates };
+  return { id, config, raw, gpu, gates };
 }
 
 /**
@@ -38,7 +38,7 @@ export async function runGates({ lab, log }) {
     log(`  ${file}`);
     const r = await layerGates(lab, file, side);
     gates.push(...r.gates);
-    bundles.push({ id: r.id, bundle: makeBundle({ fixtureId: r.id, config: r.config, adapter, render: r.gpu, gates: r.gates }) });
+    bundles.push({ id: r.id, bundle: makeBundle({ fixtureId: r.id, config: r.config, raw: r.raw, adapter, render: r.gpu, gates: r.gates }) });
   }
 
   // Voxel blob vs the CPU float64 integrator.
@@ -97,7 +97,7 @@ export async function runGates({ lab, log }) {
   const ms = gpu.timings.samplesMs;
   const timings = { method: gpu.timings.method, samples: ms.length, p50: percentile(ms, 50), p95: percentile(ms, 95), unit: 'ms',
     note: 'SwiftShader (CPU) timings: relative work only, not GPU time' };
-  const blobBundle = makeBundle({ fixtureId: blob.id, config: blob.config, gridBytes: blob.gridBytes, adapter, render: gpu, gates: blobGates, timings });
+  const blobBundle = makeBundle({ fixtureId: blob.id, config: blob.config, raw: blob.raw, gridBytes: blob.gridBytes, adapter, render: gpu, gates: blobGates, timings });
   bundles.push({ id: blob.id, bundle: blobBundle });
   images.push({ name: `${LESSON}-blob.png`, rgba: gpu.preview, width: gpu.width, height: gpu.height, scale: 4,
     caption: `Voxel blob, reference quality, GPU readback (${gpu.width}×${gpu.height}, AgX, sRGB; shown 4× nearest)` });

@@ -33,14 +33,14 @@ export async function runGates({ lab, log }) {
     const ratio = meanCounter(a.counters) / meanCounter(b.counters);
     // The GPU grid equals the CPU construction, and it bounds the density at random points (CPU oracle on the read-back noise).
     const cpu = buildMacrocellsCPU(macro.medium.density, macro.march, fx.weatherMap, b.macrocellWindow);
-    const gridErr = maxAbsError(b.macrocells, cpu.bounds);
+    const gridErr = maxAbsError(b.macrocells, cpu.majorants);
     const rho = weatherDensitySampler(macro.medium.density, { weatherMap: fx.weatherMap, shape: a.shape, detail: a.detail });
     const rnd = mulberry32(cov), [lo, hi] = cpu.layout.altitude, ext = macro.medium.density.weatherMap.extent;
     let violations = 0;
     for (let k = 0; k < 20000; k++) {
       const p = [rnd() * ext[0] * 2 - ext[0], rnd() * ext[1] * 2 - ext[1], lo + rnd() * (hi - lo)];
       const [i, j, l] = cellOf(cpu.layout, p), [cx, cy] = cpu.layout.cells;
-      if (rho(p) > cpu.bounds[i + cx * (j + cy * l)] + 1e-6) violations++;
+      if (rho(p) > cpu.majorants[i + cx * (j + cy * l)] + 1e-6) violations++;
     }
     gates.push(gate(`coverage-${cov}-picture-unchanged-L`, 'relative RMSE of L, macrocells vs altitudeIntervals', dL, 1e-4, dL <= 1e-4));
     gates.push(gate(`coverage-${cov}-picture-unchanged-T`, 'max |ΔT|, macrocells vs altitudeIntervals', dT, 1e-4, dT <= 1e-4));
@@ -48,7 +48,7 @@ export async function runGates({ lab, log }) {
     gates.push(gate(`coverage-${cov}-grid-gpu-equals-cpu`, 'max |bound_GPU − bound_CPU|', gridErr, 1e-5, gridErr <= 1e-5));
     gates.push(gate(`coverage-${cov}-bound-is-conservative`, 'random points with ρ above their cell bound (of 20000)', violations, 0, violations === 0));
     if (cov === 30) gates.push(gate('coverage-30-fetch-reduction', 'densityFetchesPerPixel, altitudeIntervals ÷ macrocells (must be ≥ 3)', ratio, 3, ratio >= 3));
-    const occ = occupiedCellFraction(cpu.bounds);
+    const occ = occupiedCellFraction(cpu.majorants);
     rows.push([`${cov} %`, sig(occ), Math.round(meanCounter(a.counters)), Math.round(meanCounter(b.counters)), sig(ratio), Math.round(meanCounter(b.probes)), sig(dL)]);
     // Paired A/B timing: the two routes dispatched round-robin in one run.
     const [tA, tB] = await lab.timePaired([plain, macro], fx.weatherMap, 11);

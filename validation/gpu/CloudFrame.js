@@ -27,12 +27,12 @@ export function createConfigCamera(cam) {
  * The node's params for a normalized config: everything but camera/output/background, the data in
  * place of its files, the cost counters compiled in, the sky marched to the camera's far plane.
  */
-export function paramsFromConfig(config, { densityData = null, weatherMapData = null, debugSkipped = false } = {}) {
+export function paramsFromConfig(config, { densityData = null, weatherMapData = null, debugSkipped = false, counters = true } = {}) {
   const { camera, output, background, debug, ...rest } = config;
   const p = structuredClone(rest), d = p.medium.density;
   if (d.kind === 'grid') { delete d.file; d.data = densityData; }
   if (d.kind === 'weather' && d.weatherMap.file) { delete d.weatherMap.file; d.weatherMap.data = weatherMapData; }
-  p.debug = { counters: true, occupiedSkipCheck: !!debugSkipped };
+  p.debug = { counters, occupiedSkipCheck: counters && !!debugSkipped };
   return p;
 }
 

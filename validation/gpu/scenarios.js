@@ -66,6 +66,22 @@ export const SCENARIOS = {
     return { before, after, shape, detail, builds, macrocellBuilds };
   },
 
+  /** The macrocell route and the altitude-interval route side by side while the clock runs across many grid windows. */
+  async macrocellsOverTime(renderer, { macroConfig, plainConfig, data, times }) {
+    const a = open(renderer, macroConfig, data), b = open(renderer, plainConfig, data), out = [];
+    const { width, height } = macroConfig.camera;
+    for (const t of times) {
+      a.frame.sky.time.value = t; b.frame.sky.time.value = t;
+      await a.step(); await b.step();
+      const counters = await readTexture(renderer, a.frame.sky.counterTarget, width, height);
+      let occupiedSkipped = 0, skipped = 0;
+      for (let i = 0; i < width * height; i++) { occupiedSkipped += counters[4 * i + 2]; skipped += counters[4 * i + 3]; }
+      out.push({ t, macro: await a.read(), plain: await b.read(), occupiedSkipped, skipped, builds: a.frame.sky.macrocells.builds, window: [...a.frame.sky.macrocells.bounded] });
+    }
+    a.close(); b.close();
+    return { steps: out };
+  },
+
   /** The shadow product with the sun moved at run time (sky.sunDirection), after `frames` frames, and the marched sun for the new direction. */
   async sunMove(renderer, { mapConfig, marchConfig, data, sun, frames }) {
     const a = open(renderer, mapConfig, data);

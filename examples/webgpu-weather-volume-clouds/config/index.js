@@ -72,10 +72,11 @@ export function validateCloudParams(params = {}) {
 function run(raw, options, mode) {
   const errors = [], warnings = [];
   try {
-    const structural = checkStructure(raw, mode);
+    // Params: the node's defaults fill absent sections first, so the schema sees what will run.
+    const data = /** @type {any} */ (mode === 'params' ? rules.withNodeDefaults(raw) : raw);
+    const structural = checkStructure(data, mode);
     errors.push(...structural);
-    if (!isObject(raw)) return { ok: false, errors, warnings, normalized: null };
-    const data = mode === 'params' ? rules.withNodeDefaults(/** @type {any} */ (raw)) : /** @type {any} */ (raw);
+    if (!isObject(data)) return { ok: false, errors, warnings, normalized: null };
     const R = new rules.Rules(structural);
     const quality = R.ok('quality') ? data.quality ?? CLOUD_CONFIG_DEFAULTS.quality : null;
     const camera = mode === 'config' && isObject(data.camera) ? rules.camera(R, data.camera) : null;
@@ -104,6 +105,30 @@ function run(raw, options, mode) {
     errors.push({ path: '', code: 'internal', message: `(config): internal validator error: ${err instanceof Error ? err.message : 'unknown failure'}` });
     return { ok: false, errors, warnings, normalized: null };
   }
+}
+
+/**
+ * Fields the validator filled in: the leaf paths of `normalized` that `raw` does not give (arrays are
+ * leaves; derived fields such as bands and layer indices are included, marked by the caller if needed).
+ * @param {unknown} raw @param {object} normalized
+ * @returns {string[]}
+ */
+export function defaultsApplied(raw, normalized) {
+  const out = [];
+  const walk = (n, r, path) => {
+    if (n === null || typeof n !== 'object' || Array.isArray(n) || ArrayBuffer.isView(n) || n.isTexture) {
+      if (r === undefined) out.push(path);
+      return;
+    }
+    for (const [k, v] of Object.entries(n)) {
+      const rv = r !== null && typeof r === 'object' && !Array.isArray(r) ? r[k] : undefined;
+      if (Array.isArray(v) && v.length && typeof v[0] === 'object' && !Array.isArray(v[0])) {
+        v.forEach((item, i) => walk(item, Array.isArray(rv) ? rv.find((x) => x && x.channel === item.channel) ?? rv[i] : undefined, `${path ? `${path}.` : ''}${k}[${i}]`));
+      } else walk(v, rv, path ? `${path}.${k}` : k);
+    }
+  };
+  walk(normalized, raw, '');
+  return out;
 }
 
 /**

@@ -66,7 +66,7 @@ export function what(node) {
     case 'path': return 'a non-empty string path';
     default:
       if (node.type === 'boolean') return 'true or false';
-      if (node.type === 'object') return node.properties ? `an object ({ ${Object.keys(node.properties).filter((k) => k !== '$schema').join(', ')} })` : 'an object';
+      if (node.type === 'object') return node.properties ? `an object ({ ${Object.keys(node.properties).filter((k) => !k.startsWith('$')).join(', ')} })` : 'an object';
       return 'a valid value';
   }
 }
@@ -143,7 +143,7 @@ export function checkStructure(data, kind) {
         break;
       }
       case 'additionalProperties': {
-        const key = e.params.additionalProperty, allowed = Object.keys(node?.properties ?? {}).filter((k) => k !== '$schema');
+        const key = e.params.additionalProperty, allowed = Object.keys(node?.properties ?? {}).filter((k) => !k.startsWith('$'));
         const guess = didYouMean(key, allowed);
         add(join(path, key), 'unknown-key', `unknown key "${key}"${guess ? ` (did you mean "${guess}"?)` : ''}; allowed: ${allowed.join(', ')}`);
         break;

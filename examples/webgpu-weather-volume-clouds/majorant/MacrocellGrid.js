@@ -1,5 +1,5 @@
 // Conservative majorant grid (lesson 05), built on the GPU by a TSL compute pass that mirrors
-// macrocellLayout.js#cellBound term by term with the layer terms the density itself uses
+// macrocellLayout.js#cellMajorant term by term with the layer terms the density itself uses
 // (medium/layerTerms.js). One r32float Storage3DTexture (nearest, no mips): texel (i, j, l) bounds ρ
 // over that cell for every time in a window [t0, t1]. Cadence: rebuilt when `time` leaves the window,
 // or the weather map, coverage scale or layers change; never otherwise. The march reads it through
@@ -56,7 +56,7 @@ export class MacrocellGrid {
       If(instanceIndex.greaterThanEqual(uint(cx * cy * cz)), () => { Return(); });
       const i = instanceIndex.mod(cx), j = instanceIndex.div(cx).mod(cy), l = instanceIndex.div(cx * cy);
       const a0 = float(lay.altitude[0]).add(float(l).mul(lay.sliceHeight)), a1 = a0.add(lay.sliceHeight);
-      const bound = float(0).toVar();
+      const majorant = float(0).toVar();
       d.layers.forEach((L, k) => {
         If(a1.greaterThanEqual(L.base).and(a0.lessThanEqual(L.top)), () => {
           const hn0 = a0.sub(L.base).div(L.top - L.base).clamp(0, 1), hn1 = a1.sub(L.base).div(L.top - L.base).clamp(0, 1);
@@ -72,10 +72,10 @@ export class MacrocellGrid {
             });
           });
           const c = coverageAt(L, scaledCoverage(L, w, scale), hn1);
-          bound.assign(max(bound, c.mul(profileMajorant(L, hn0, hn1)).mul(massCeiling(L))));
+          majorant.assign(max(majorant, c.mul(profileMajorant(L, hn0, hn1)).mul(massCeiling(L))));
         });
       });
-      textureStore(this.texture, uvec3(i, j, l), vec4(bound, 0, 0, 1)).toWriteOnly();
+      textureStore(this.texture, uvec3(i, j, l), vec4(majorant, 0, 0, 1)).toWriteOnly();
     })().compute(cx * cy * cz, [64]);
   }
 

@@ -66,7 +66,7 @@ export function texelRange(u0, u1, [sMin, sMax], n) {
 }
 
 /** Upper bound of the profile P over [hn0, hn1]. */
-export function profileBound(L, hn0, hn1) {
+export function profileMajorant(L, hn0, hn1) {
   const rise = smoothstep(0, Math.max(L.profile.rampUp, 1e-4), hn1);
   const fall = 1 - smoothstep(1 - Math.max(L.profile.rampDown, 1e-4), 1, hn0);
   return Math.min(rise, fall);
@@ -78,14 +78,14 @@ const CH = { r: 0, g: 1, b: 2, a: 3 };
  * The majorant of cell (i, j, l) from the weather map (rgba floats) over the time window.
  * @param {[number, number]} [window] [t0, t1] (s); default the density's own time
  */
-export function cellBound(density, layout, map, i, j, l, window = [density.time, density.time]) {
+export function cellMajorant(density, layout, map, i, j, l, window = [density.time, density.time]) {
   const a0 = layout.altitude[0] + l * layout.sliceHeight, a1 = a0 + layout.sliceHeight;
   const scale = density.coverageScale ?? 1;
-  let bound = 0;
+  let majorant = 0;
   for (const L of density.layers) {
     if (L.top < a0 || L.base > a1) continue;
     const hn0 = Math.min(1, Math.max(0, (a0 - L.base) / (L.top - L.base))), hn1 = Math.min(1, Math.max(0, (a1 - L.base) / (L.top - L.base)));
-    const P = profileBound(L, hn0, hn1);
+    const P = profileMajorant(L, hn0, hn1);
     if (P <= 0) continue;
     const [su, sv] = weatherShiftRange(density, L, window), [nx, ny] = layout.texels, [cx, cy] = layout.cells;
     const [tx0, tx1] = texelRange(i / cx, (i + 1) / cx, su, nx), [ty0, ty1] = texelRange(j / cy, (j + 1) / cy, sv, ny);
@@ -93,17 +93,17 @@ export function cellBound(density, layout, map, i, j, l, window = [density.time,
     for (let ty = ty0; ty <= ty1; ty++) for (let tx = tx0; tx <= tx1; tx++) w = Math.max(w, map[4 * (mod(tx, nx) + nx * mod(ty, ny)) + CH[L.channel]]);
     const cw = Math.min(1, Math.max(0, w) * L.coverage * scale);
     const c = cw > 0 ? Math.pow(cw, 1 - 0.7 * L.anvilBias * hn1) : 0;
-    bound = Math.max(bound, L.densityScale * (1 + L.precipitation) * c * P);
+    majorant = Math.max(majorant, L.densityScale * (1 + L.precipitation) * c * P);
   }
-  return bound;
+  return majorant;
 }
 
-/** The whole grid on the CPU (x fastest, then y, then altitude slice). */
+/** The whole grid on the CPU (x fastest, then y, then altitude slice): `majorants[i + cx·(j + cy·l)]`. */
 export function buildMacrocellsCPU(density, march, map, window) {
   const layout = macrocellLayout(density, march), [cx, cy, cz] = layout.cells;
   const out = new Float32Array(cx * cy * cz);
-  for (let l = 0; l < cz; l++) for (let j = 0; j < cy; j++) for (let i = 0; i < cx; i++) out[i + cx * (j + cy * l)] = cellBound(density, layout, map, i, j, l, window);
-  return { layout, bounds: out };
+  for (let l = 0; l < cz; l++) for (let j = 0; j < cy; j++) for (let i = 0; i < cx; i++) out[i + cx * (j + cy * l)] = cellMajorant(density, layout, map, i, j, l, window);
+  return { layout, majorants: out };
 }
 
 /** Cell index of a world point (periodic horizontally, clamped vertically). */

@@ -11,8 +11,8 @@
 /** Occupied-cell fraction above which the macrocell lookups cost more than they save (measured crossover). */
 export const MACROCELL_OCCUPANCY_LIMIT = 0.8;
 
-/** Fraction of macrocells whose bound is above zero. */
-export const occupiedCellFraction = (bounds) => bounds.reduce((n, b) => n + (b > 0), 0) / bounds.length;
+/** Fraction of macrocells whose majorant is above zero. */
+export const occupiedCellFraction = (majorants) => majorants.reduce((n, b) => n + (b > 0), 0) / majorants.length;
 
 /**
  * @param {{ occupiedCellFraction: number }} evidence
