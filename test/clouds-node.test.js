@@ -122,6 +122,11 @@ describe('clouds(): inputs, uniforms and rebuilds', () => {
     expect(structureKey(alt)).toBe(key);
     alt.march.adaptive = !alt.march.adaptive;
     expect(structureKey(alt)).not.toBe(key);
+    // a new weather-map array is a new map: a rebuild, even at the same size
+    const withData = (data) => ({ ...p, medium: { ...p.medium, density: { ...p.medium.density, weatherMap: { size: [8, 8], extent: [1, 1], origin: [0, 0], format: 'rgba32float', data } } } });
+    const a = new Float32Array(256), b = new Float32Array(256);
+    expect(structureKey(withData(a))).toBe(structureKey(withData(a)));
+    expect(structureKey(withData(a))).not.toBe(structureKey(withData(b)));
   });
 
   it('follows a DirectionalLight: direction from its target to it, E = colour × intensity', () => {

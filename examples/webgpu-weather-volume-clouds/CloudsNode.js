@@ -30,12 +30,14 @@ const _size = /*@__PURE__*/ new Vector2();
 const _a = /*@__PURE__*/ new Vector3(), _b = /*@__PURE__*/ new Vector3();
 const issue = (path, code, text) => ({ path, code, message: `${path}: ${text}` });
 
+/** Identity of data arrays and textures in params: a new array is a new map (and a rebuild). */
+const objectIds = new WeakMap();
+let nextObjectId = 0;
+
 /** What of normalized params is compiled into the kernels (everything else is a uniform). */
 export function structureKey(p) {
-  const ids = new WeakMap();
-  let next = 0;
   const strip = (v, key) => {
-    if (v && typeof v === 'object' && (ArrayBuffer.isView(v) || v.isTexture)) { if (!ids.has(v)) ids.set(v, ++next); return `object#${ids.get(v)}`; }
+    if (v && typeof v === 'object' && (ArrayBuffer.isView(v) || v.isTexture)) { if (!objectIds.has(v)) objectIds.set(v, ++nextObjectId); return `object#${objectIds.get(v)}`; }
     if (Array.isArray(v)) return v.map((x) => strip(x));
     if (v && typeof v === 'object') return Object.fromEntries(Object.entries(v).map(([k, x]) => [k, strip(x, k)]));
     return v;
