@@ -13,10 +13,13 @@ import { createRequire } from 'node:module';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import MarkdownIt from 'markdown-it';
 import katexPluginModule from '@vscode/markdown-it-katex';
+import hljs from 'highlight.js/lib/core';
+import hljsJavascript from 'highlight.js/lib/languages/javascript';
 import {
 	escapeHtml, relUrl, renderPage, formatValue, gatesTableHtml, dataTableHtml,
 } from './template.js';
 
+hljs.registerLanguage('javascript', hljsJavascript);
 const posix = path.posix;
 const katexPlugin = katexPluginModule.default ?? katexPluginModule;
 const SITE_DIR = path.dirname(fileURLToPath(import.meta.url));
@@ -91,6 +94,26 @@ function inlineText(token) {
 	return token.children.map((c) => (c.type === 'text' || c.type === 'code_inline' || c.type.startsWith('math')) ? c.content : (c.children ? inlineText(c) : '')).join('');
 }
 
+// ------------------------------------------------------------- listings
+
+/**
+ * The lines between `// #region NAME` and the next `// #endregion` of a source file, dedented, with
+ * any other region markers inside dropped. Throws when the file or the region is missing: a page
+ * that names a listing the code no longer has must not build.
+ */
+export function extractRegion(root, file, name, from) {
+	const abs = path.join(root, file);
+	if (!isFile(abs)) throw new Error(`build-site: ${from}: listing "${file}#${name}": no such file`);
+	const lines = readText(abs).split('\n');
+	const start = lines.findIndex((l) => l.trim() === `// #region ${name}`);
+	if (start < 0) throw new Error(`build-site: ${from}: listing "${file}#${name}": region "${name}" not found in ${file}`);
+	const end = lines.findIndex((l, i) => i > start && l.trim() === '// #endregion');
+	if (end < 0) throw new Error(`build-site: ${from}: listing "${file}#${name}": region "${name}" has no // #endregion`);
+	const body = lines.slice(start + 1, end).filter((l) => !/^\s*\/\/ #(end)?region\b/.test(l));
+	const indent = Math.min(...body.filter((l) => l.trim()).map((l) => l.match(/^\s*/)[0].length));
+	return { code: body.map((l) => l.slice(Number.isFinite(indent) ? indent : 0)).join('\n').replace(/\s+$/, ''), line: start + 2 };
+}
+
 // ------------------------------------------------------------- markdown-it
 
 function createMarkdown() {
@@ -127,6 +150,10 @@ class SiteBuilder {
 		this.outDir = path.resolve(outDir);
 		this.log = log;
 		this.md = createMarkdown();
+		const fence = this.md.renderer.rules.fence;
+		this.md.renderer.rules.fence = (tokens, idx, options, env, self) => (tokens[idx].info.trim() === 'listing'
+			? this.listingHtml(tokens[idx].content, env) : fence(tokens, idx, options, env, self));
+		this.listings = [];
 		this.warnings = [];
 		this.pages = new Map();      // source rel (md) -> page record
 		this.pageByDist = new Map(); // dist rel -> page record
@@ -287,12 +314,28 @@ class SiteBuilder {
 
 	renderMarkdown(srcRel, distRel, { stripTitle = false } = {}) {
 		if (!this.exists(srcRel)) return { html: '', hasMath: false, mathCount: 0, firstH1: null };
-		const env = { stripTitle };
+		const env = { stripTitle, srcRel, distRel };
 		let html = this.md.render(readText(this.abs(srcRel)), env);
 		html = this.rewriteHtmlUrls(html, srcRel, distRel);
 		const mathCount = (html.match(/class="katex"/g) || []).length;
 		if (/class="katex-error"/.test(html)) this.warn(`${srcRel}: KaTeX could not render some math (katex-error)`);
 		return { html, hasMath: !!env.hasMath || mathCount > 0, mathCount, firstH1: env.firstH1 || null };
+	}
+
+	// --------------------------------------------------------- listings
+
+	/** A ```listing block: one `path#region` per line, each rendered highlighted with a link to the file. */
+	listingHtml(content, env) {
+		const from = env.srcRel, distRel = env.distRel;
+		return content.split('\n').map((l) => l.trim()).filter(Boolean).map((spec) => {
+			const [file, name] = spec.split('#');
+			const { code, line } = extractRegion(this.root, file, name, from);
+			this.listings.push({ page: from, file, region: name });
+			if (!this.written.has(file) && this.exists(file)) this.copyToDist(this.abs(file), file);
+			const href = escapeHtml(encodeURI(relUrl(distRel, file)));
+			return `<figure class="listing"><figcaption><a href="${href}"><code>${escapeHtml(file)}</code></a> · <code>#region ${escapeHtml(name)}</code> (line ${line})</figcaption>` +
+				`<pre><code class="hljs language-javascript">${hljs.highlight(code, { language: 'javascript' }).value}</code></pre></figure>\n`;
+		}).join('');
 	}
 
 	// ---------------------------------------------------------- navigation
@@ -347,6 +390,8 @@ class SiteBuilder {
 				'three/tsl': to('vendor/three/build/three.tsl.js'),
 				'three/addons/': to('vendor/three/examples/jsm/') + (to('vendor/three/examples/jsm/').endsWith('/') ? '' : '/'),
 				'three/examples/jsm/': to('vendor/three/examples/jsm/') + (to('vendor/three/examples/jsm/').endsWith('/') ? '' : '/'),
+				...(this.exists(`${LIBRARY_DIR}/index.js`) ? { 'webgpu-volumetric-clouds': to(`${LIBRARY_DIR}/index.js`),
+					'webgpu-volumetric-clouds/config': to(`${LIBRARY_DIR}/config/index.js`) } : {}),
 			},
 		};
 		return `  <script type="importmap">\n${JSON.stringify(map, null, 2)}\n  </script>`;
@@ -495,6 +540,9 @@ window.__lessonExample = import('./example.js')
 		const klicense = path.join(packageDir('katex', this.root), 'LICENSE');
 		if (isFile(klicense)) this.copyToDist(klicense, 'vendor/katex/LICENSE', { scan: false });
 		this.copyToDist(path.join(SITE_DIR, 'style.css'), 'style.css', { scan: false });
+		const hljsStyles = path.join(packageDir('highlight.js', this.root), 'styles');
+		this.copyToDist(path.join(hljsStyles, 'github.min.css'), 'vendor/highlight.js/github.min.css', { scan: false });
+		this.copyToDist(path.join(hljsStyles, 'github-dark.min.css'), 'vendor/highlight.js/github-dark.min.css', { scan: false });
 	}
 
 	copyRuntimeCode() {
@@ -532,7 +580,8 @@ window.__lessonExample = import('./example.js')
 						this.warn(`${distRel}: relative import "${spec}" not found`);
 					}
 				} else if (!vendor && !/^[a-z][a-z0-9+.-]*:/i.test(spec) && !spec.startsWith('/') && /\bfrom\s*$|\bimport\s*\(?\s*$/.test(m[0].slice(0, m[0].length - spec.length - 2))) {
-					const known = spec === 'three' || spec === 'three/webgpu' || spec === 'three/tsl' || spec.startsWith('three/addons/') || spec.startsWith('three/examples/jsm/');
+					const known = spec === 'three' || spec === 'three/webgpu' || spec === 'three/tsl' || spec.startsWith('three/addons/') || spec.startsWith('three/examples/jsm/')
+						|| spec === 'webgpu-volumetric-clouds' || spec === 'webgpu-volumetric-clouds/config';
 					if (!known && !bare.has(spec)) {
 						bare.add(spec);
 						this.warn(`${distRel}: bare import "${spec}" is not in the site import map`);
@@ -570,11 +619,12 @@ window.__lessonExample = import('./example.js')
 				hasMath: !!p.hasMath, mathCount: p.mathCount || 0,
 				...(p.kind === 'lesson' ? { lesson: p.lessonDir, hasExample: !!p.hasExample } : {}),
 			})),
+			listings: this.listings,
 			warnings: this.warnings,
 		};
 		this.writeDist('site-manifest.json', JSON.stringify(manifest, null, 2) + '\n');
 		this.writeDist('.nojekyll', '');
-		return { pages, outDir: this.outDir, warnings: this.warnings, manifest };
+		return { pages, outDir: this.outDir, warnings: this.warnings, manifest, listings: this.listings };
 	}
 }
 

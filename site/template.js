@@ -99,6 +99,8 @@ export function renderPage(o) {
   <title>${escapeHtml(fullTitle)}</title>
   <link rel="icon" href="data:,">
   <link rel="stylesheet" href="${r('vendor/katex/katex.min.css')}">
+  <link rel="stylesheet" href="${r('vendor/highlight.js/github.min.css')}" media="(prefers-color-scheme: light)">
+  <link rel="stylesheet" href="${r('vendor/highlight.js/github-dark.min.css')}" media="(prefers-color-scheme: dark)">
   <link rel="stylesheet" href="${r('style.css')}">
 ${head}
 </head>

@@ -255,3 +255,31 @@ describe('site builder on this repository', () => {
 		fs.rmSync(path.dirname(dist), { recursive: true, force: true });
 	});
 });
+
+describe('site builder: code listings from #region markers', () => {
+	it('renders a named region highlighted, links the file, and fails the build when the region is missing', () => {
+		const root = tmp('site-listing-');
+		write(root, 'README.md', '# Home\n');
+		write(root, 'examples/webgpu-weather-volume-clouds/march/step.js', [
+			'const before = 0;',
+			'  // #region lesson-01-step',
+			'  const tau = sigma * h;          // optical depth of the step',
+			'  T *= Math.exp(-tau);',
+			'  // #endregion',
+			'export default before;',
+		].join('\n'));
+		write(root, 'lessons/01-one/README.md', '# One\n\nThe step:\n\n```listing\nexamples/webgpu-weather-volume-clouds/march/step.js#lesson-01-step\n```\n');
+		const dist = path.join(tmp('site-listing-dist-'), 'dist');
+		const r = buildSite({ root, outDir: dist });
+		expect(r.listings).toEqual([{ page: 'lessons/01-one/README.md', file: 'examples/webgpu-weather-volume-clouds/march/step.js', region: 'lesson-01-step' }]);
+		const html = fs.readFileSync(path.join(dist, 'lessons/01-one/index.html'), 'utf8');
+		expect(html).toMatch(/<figure class="listing">/);
+		expect(html).toMatch(/<span class="hljs-keyword">const<\/span> tau/);
+		expect(html).not.toMatch(/#endregion/);
+		expect(html).not.toMatch(/before = 0/);
+		expect(html).toMatch(/href="\.\.\/\.\.\/examples\/webgpu-weather-volume-clouds\/march\/step\.js"/);
+		expect(brokenLinks(dist)).toEqual([]);
+		write(root, 'lessons/01-one/README.md', '# One\n\n```listing\nexamples/webgpu-weather-volume-clouds/march/step.js#lesson-01-gone\n```\n');
+		expect(() => buildSite({ root, outDir: dist })).toThrow(/region "lesson-01-gone" not found/);
+	});
+});
