@@ -141,7 +141,7 @@ describe('weather density: good configs', () => {
     expect(r.errors).toEqual([]);
     expect(r.warnings).toEqual([]);
     const d = r.normalized.medium.density;
-    expect(d.shell).toEqual({ kind: 'sphere', planetRadius: 6360000, planetCenter: [0, 0, -6360000] });
+    expect(d.shell).toEqual({ kind: 'sphere', planetRadius: 6360000, planetCenter: [0, 0, -6360000], up: 'z' });
     expect(d.layers.map((l) => [l.index, l.channel])).toEqual([
       [1, 'r'],
       [0, 'b'],
@@ -158,7 +158,10 @@ describe('weather density: good configs', () => {
   it('sphere planetCenter defaults to [0, 0, -planetRadius]', () => {
     const c = sphereConfig();
     c.medium.density.shell = { kind: 'sphere', planetRadius: 1e6 };
-    expect(validateCloudConfig(c).normalized.medium.density.shell).toEqual({ kind: 'sphere', planetRadius: 1e6, planetCenter: [0, 0, -1e6] });
+    expect(validateCloudConfig(c).normalized.medium.density.shell).toEqual({ kind: 'sphere', planetRadius: 1e6, planetCenter: [0, 0, -1e6], up: 'z' });
+    // a Y-up planet puts its surface at the origin of a Y-up world and projects the map along y
+    c.medium.density.shell = { kind: 'sphere', planetRadius: 1e6, up: 'y' };
+    expect(validateCloudConfig(c).normalized.medium.density.shell).toEqual({ kind: 'sphere', planetRadius: 1e6, planetCenter: [0, -1e6, 0], up: 'y' });
   });
 
   it('merges layers that touch within 1e-9 m', () => {

@@ -88,13 +88,25 @@ export class CloudsNode extends TempNode {
     this._build();
   }
 
-  /** Change params: numbers go to uniforms; a structural change rebuilds the kernels once, next frame. */
+  /**
+   * Change params. Numbers go to uniforms (and a changed `medium.density.time`, `coverageScale` or
+   * `march.frameIndex` is written to `sky.time`, `sky.coverage`, the frame offset); a structural change
+   * rebuilds the kernels once. Invalid params throw before anything changes.
+   */
   setParams(params) {
     const r = validateCloudParams(params);
     if (!r.ok) throw new CloudParamsError(r.errors);
+    const before = this.params;
     this.rawParams = params; this.params = r.normalized; this.sunLight = r.sunLight;
     if (structureKey(this.params) === this._builtKey) this.state.setParams(this.params);
     else this._build();
+    const d0 = before.medium.density, d1 = this.params.medium.density, u = this.state.uniforms;
+    if (d1.kind === 'weather' && d0.kind === 'weather') {
+      if (d1.time !== d0.time) u.time.value = d1.time;
+      if (d1.coverageScale !== d0.coverageScale) u.coverageScale.value = d1.coverageScale;
+    }
+    if (this.params.march.frameIndex !== before.march.frameIndex) this.state.setFrameIndex(this.params.march.frameIndex);
+    this._parts.shadow?.refreshAll();          // coefficients may have changed: rebuild every cascade next frame
     return this;
   }
 
@@ -111,19 +123,18 @@ export class CloudsNode extends TempNode {
     this.info.width = width; this.info.height = height; this.info.resizes++;
   }
 
-  /** Build (or rebuild) everything the structure of the params decides; GPU work waits for the first frame. */
+  /**
+   * Build (or rebuild) everything the structure of the params decides; GPU work waits for the first
+   * frame. The new parts are made before the old ones are released. The shadow product survives a
+   * rebuild when its own layout is unchanged (its kernels are remade), so receivers keep working.
+   */
   _build() {
-    this._disposeParts();
-    const p = this.params, d = p.medium.density, state = this.state;
+    const p = this.params, d = p.medium.density, state = this.state, old = this._parts;
     state.setStructure(p);
     const textures = {}, owned = [], noise = [];
-    if (d.kind === 'grid') {
-      if (!d.data) throw new CloudParamsError([issue('medium.density.data', 'required', 'clouds() needs the grid as data (a Float32Array); files are read by the render CLI')]);
-      owned.push(textures.densityGrid = createResource('densityGrid', d.dims, d.data));
-    }
+    if (d.kind === 'grid') owned.push(textures.densityGrid = createResource('densityGrid', d.dims, d.data));
     if (d.kind === 'weather') {
       const wm = d.weatherMap;
-      if (wm.file) throw new CloudParamsError([issue('medium.density.weatherMap.file', 'unsupported', 'clouds() takes the map as procedural, data or texture; files are read by the render CLI')]);
       if (wm.texture) textures.weatherMap = wm.texture;
       else owned.push(textures.weatherMap = createResource('weatherMap', wm.size, wm.data ?? proceduralWeatherMap(wm.procedural, wm.size)));
       noise.push(noiseVolumes.acquire({ kind: 'shape', ...d.noise.shape }), noiseVolumes.acquire({ kind: 'detail', ...d.noise.detail }));
@@ -135,27 +146,38 @@ export class CloudsNode extends TempNode {
     }
     const field = densityField(d, textures, state);
     const macro = p.march.emptySpaceSkipping === 'macrocells' ? new MacrocellGrid(d, p.march, textures.weatherMap, state) : null;
-    const shadow = d.kind === 'weather' && p.shadow.mode === 'map' ? new CloudShadowMap(p, field, state) : null;
-    if (p.debug.counters) { this.counterTarget = createResource('cloudCounters', [Math.max(1, this.info.width), Math.max(1, this.info.height)]); }
+    let shadow = null;
+    if (d.kind === 'weather' && p.shadow.mode === 'map') {
+      shadow = old?.shadow && old.shadow.layoutKey === CloudShadowMap.layoutKey(p) ? old.shadow.rebuild(p, field) : new CloudShadowMap(p, field, state);
+    }
+    const counters = p.debug.counters ? createResource('cloudCounters', [Math.max(1, this.info.width), Math.max(1, this.info.height)]) : null;
     const kernel = buildMarchKernel({ params: p, state, field, textures, depthTexture: this.depthNode?.value ?? null,
-      targets: { radiance: this.radianceTarget, counters: this.counterTarget }, macro, shadow });
+      targets: { radiance: this.radianceTarget, counters }, macro, shadow });
     kernel.count = Math.max(1, this.info.width * this.info.height);
+    if (old) this._disposeParts(shadow);
+    this.counterTarget = counters;
     this._parts = { textures, owned, noise, field, macro, shadow, kernel };
     this._builtKey = structureKey(p);
     this.info.builds++;
   }
 
-  /** Follow the sun light (direction light → target, E = colour × intensity), refusing half-float overflow. */
+  /**
+   * The sun for this frame: a DirectionalLight (direction from its target to it, E = colour ×
+   * intensity) or the public uniforms (normalized here). Refuses irradiance that could overflow the
+   * half-float cloud target, naming the field, rather than writing Inf.
+   */
   _followSun() {
-    const light = this.sunLight;
-    if (!light) return;
-    light.updateMatrixWorld(); light.target.updateMatrixWorld();
-    const dir = light.getWorldPosition(_a).sub(light.target.getWorldPosition(_b)).normalize();
-    const E = light.color.toArray().map((c) => c * light.intensity);
-    if (this.params.quality !== 'reference' && irradianceBound(this.params.medium.phase, this.params.lighting, E) > 60000) {
-      throw new CloudParamsError([issue('sun.intensity', 'out-of-range', `color × intensity = ${Math.max(...E)} W m⁻² could overflow the rgba16float cloud target with this phase function; lower the light's intensity and raise the exposure`)]);
+    const u = this.state.uniforms, light = this.sunLight;
+    if (light) {
+      light.updateMatrixWorld(); light.target.updateMatrixWorld();
+      const dir = light.getWorldPosition(_a).sub(light.target.getWorldPosition(_b));
+      if (dir.lengthSq() > 0) this.state.setSun(dir.normalize().toArray(), light.color.toArray().map((c) => c * light.intensity));
+    } else if (u.directionToSun.value.lengthSq() > 0) u.directionToSun.value.normalize();
+    const E = u.irradiance.value.toArray();
+    if (irradianceBound(this.params.medium.phase, this.params.lighting, E) > 60000) {
+      const field = light ? 'sun.intensity' : 'sunIrradiance';
+      throw new CloudParamsError([issue(field, 'out-of-range', `irradiance ${Math.max(...E)} W m⁻² × the phase peak could overflow the rgba16float cloud target; lower ${light ? "the light's intensity" : 'sky.sunIrradiance'} and raise the exposure`)]);
     }
-    this.state.setSun(dir.toArray(), E);
   }
 
   /** Per-frame work: sizes, camera, sun, clock → state; majorants and shadows on their cadence; the march. */
@@ -163,6 +185,9 @@ export class CloudsNode extends TempNode {
     const renderer = frame.renderer;
     if (renderer.backend?.isWebGPUBackend !== true) {
       throw new CloudCapabilityError('webgpu-backend', 'clouds() needs the WebGPU backend (compute shaders and storage textures); this renderer runs on the WebGL fallback.');
+    }
+    if (this.depthNode && (renderer.reversedDepthBuffer || renderer.logarithmicDepthBuffer)) {
+      throw new CloudCapabilityError('depth-buffer', 'clouds() reads standard [0, 1] perspective depth; this renderer uses a reversed or logarithmic depth buffer.');
     }
     renderer.getDrawingBufferSize(_size);
     this.setSize(Math.max(1, _size.x), Math.max(1, _size.y));
@@ -189,13 +214,18 @@ export class CloudsNode extends TempNode {
   /** C = C_scene·T + L in linear HDR: put this before the app's single output transform. */
   over(sceneColorNode) { return compositeCloudOverScene(sceneColorNode, this); }
 
-  /** TSL: cloud-shadow transmittance at a world-space receiver (needs shadow.mode "map"). */
+  /**
+   * TSL: cloud-shadow transmittance at a world-space receiver (needs shadow.mode "map"). Receivers are
+   * drawn in the app's pass, before the clouds update: they read the previous frame's product. The
+   * node keeps the product across rebuilds unless its layout (shadow.*, the layers' altitude range)
+   * changes; then call this again and set the material's needsUpdate.
+   */
   shadowTransmittance(positionWorld) {
     if (this.params.shadow.mode !== 'map') throw new CloudParamsError([issue('shadow.mode', 'unsupported', 'shadowTransmittance() reads the shadow product: set shadow.mode to "map"')]);
     return this._parts.shadow.transmittanceNode(positionWorld);
   }
 
-  /** The march compute kernel (built on the first frame). */
+  /** The march compute kernel. */
   get marchKernel() { return this._parts?.kernel ?? null; }
   /** The textures the kernels sample (density grid, weather map, shape/detail noise, blue noise). */
   get textures() { return this._parts?.textures ?? {}; }
@@ -216,12 +246,13 @@ export class CloudsNode extends TempNode {
     return out;
   }
 
-  _disposeParts() {
+  /** Release the current parts (keeping `keep`, a shadow product carried into the next build). */
+  _disposeParts(keep = null) {
     if (!this._parts) return;
     const { owned, noise, macro, shadow, kernel } = this._parts;
     for (const t of owned) t.dispose();
     for (const e of noise) noiseVolumes.release(e);
-    macro?.dispose(); shadow?.dispose(); kernel.dispose();
+    macro?.dispose(); if (shadow !== keep) shadow?.dispose(); kernel.dispose();
     this.counterTarget?.dispose(); this.counterTarget = null;
     this._parts = null;
   }

@@ -16,3 +16,4 @@ export {
 export { CloudCapabilityError, assertWebGPUBackend, createCloudRenderer } from './capability.js';
 export { proceduralWeatherMap, makeWeatherMap } from './noise/weatherMap.js';
 export { RESOURCES } from './resources.js';
+export { noiseVolumes } from './noise/noiseVolumes.js';

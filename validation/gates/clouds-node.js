@@ -3,7 +3,7 @@
 // under the shadow product, an occluder moves in the depth buffer, the camera sits 6.4e6 m from the
 // origin, and resizes / tier switches leave renderer.info.memory where it started.
 import { loadConfigFile } from '../fixtures.js';
-import { gate, compareImages, sig } from './common.js';
+import { gate, compareImages, compareWithReference, referenceGates, sig } from './common.js';
 import { relativeRmse, maxAbsError, splitRadianceT } from '../metrics.js';
 import { renderReferenceParallel } from '../reference/parallel.js';
 import { rayBox } from '../reference/integrator.js';
@@ -52,14 +52,34 @@ export async function runGates({ lab, log }) {
   const atT = normalize(yup.config, (c) => { c.medium.density.time = T; });
   const refT = await renderReferenceParallel(atT, data, steps(atT)), ref0 = await renderReferenceParallel(yup.config, data, steps(yup.config));
   const cT = compareImages(ta.after, refT), cWrong = compareImages(ta.after, ref0), moved = relativeRmse(splitRadianceT(ta.after).L, splitRadianceT(ta.before).L);
-  gates.push(gate('time-advance-gpu-vs-cpu', `relative RMSE of L, GPU after sky.time = ${T} s vs CPU oracle at ${T} s`, cT.rmse, 0.01, cT.rmse <= 0.01));
-  gates.push(gate('time-advance-coverage', 'relative RMSE of 1 − T, same', cT.covRmse, 0.01, cT.covRmse <= 0.01));
+  const TOL = 0.005;   // the GPU–CPU difference at the same time is ~7e-4 (float32 vs float64): a dropped motion term must show above this
+  gates.push(gate('time-advance-gpu-vs-cpu', `relative RMSE of L, GPU after sky.time = ${T} s vs CPU oracle at ${T} s`, cT.rmse, TOL, cT.rmse <= TOL));
+  gates.push(gate('time-advance-coverage', 'relative RMSE of 1 − T, same', cT.covRmse, TOL, cT.covRmse <= TOL));
   gates.push(gate('time-advance-flux-bias', '|flux bias| of L, same', Math.abs(cT.bias), 0.005, Math.abs(cT.bias) <= 0.005));
-  gates.push(gate('time-advance-wrong-time-is-caught', `relative RMSE of L, GPU at ${T} s vs CPU at 0 s (must exceed 0.01)`, cWrong.rmse, 0.01, cWrong.rmse > 0.01));
-  gates.push(gate('time-advance-clouds-moved', `relative RMSE of L between t = 0 and t = ${T} s (the clock moves the clouds; must exceed 0.01)`, moved, 0.01, moved > 0.01));
+  gates.push(gate('time-advance-wrong-time-is-caught', `relative RMSE of L, GPU at ${T} s vs CPU at 0 s (must exceed ${TOL})`, cWrong.rmse, TOL, cWrong.rmse > TOL));
+  // Each motion term on its own: the CPU oracle with that term zeroed must miss the GPU image.
+  for (const [k, kind] of [[0, 'weather'], [0, 'shape'], [0, 'detail'], [0, 'turbulence'], [1, 'weather'], [1, 'shape']]) {
+    const variant = normalize(atT, (c) => { const m = c.medium.density.layers[k].motion; m[kind] = m[kind].map(() => 0); });
+    const e = compareImages(ta.after, await renderReferenceParallel(variant, data, steps(variant))).rmse;
+    gates.push(gate(`time-advance-layer${k}-${kind}-motion-is-caught`, `relative RMSE of L, GPU vs CPU with layer ${k}'s ${kind} motion dropped (must exceed ${TOL})`, e, TOL, e > TOL));
+  }
+  gates.push(gate('time-advance-clouds-moved', `relative RMSE of L between t = 0 and t = ${T} s (the clock moves the clouds; must exceed ${TOL})`, moved, TOL, moved > TOL));
   gates.push(gate('time-advance-no-rebuild', 'kernel builds over the run (1 = the first)', ta.builds, 1, ta.builds === 1));
   gates.push(noGpuErrors('time-advance', ta));
   rows.push(['time advance (Y-up slab, motion + turbulence)', `t = ${T} s`, sig(cT.rmse), sig(cWrong.rmse)]);
+
+  // 2a. A Y-up planet (three's axes): GPU vs the CPU oracle.
+  log('  Y-up planet (weather-sphere-below with y and z swapped)');
+  const zPlanet = loadConfigFile('validation/fixtures/weather-sphere-below.json');
+  const swap = (v) => [v[0], v[2], v[1]];
+  const yPlanet = normalize(zPlanet.config, (c) => {
+    c.camera.position = swap(c.camera.position); c.camera.target = swap(c.camera.target); c.camera.up = [0, 1, 0];
+    c.sun.directionToSun = swap(c.sun.directionToSun); c.medium.density.advection = swap(c.medium.density.advection);
+    c.medium.density.shell = { ...c.medium.density.shell, planetCenter: swap(c.medium.density.shell.planetCenter), up: 'y' };
+  });
+  const yp = await compareWithReference(lab, { ...zPlanet, config: yPlanet }, yPlanet, steps(yPlanet));
+  gates.push(...referenceGates('planet-yup', yp, { rmse: 0.01, bias: 0.005, label: 'CPU oracle' }));
+  rows.push(['Y-up planet (sphere shell, up "y")', 'GPU vs CPU', sig(yp.rmse), '—']);
 
   // 2b. Macrocells stay conservative while the clock runs: the picture equals the altitude-interval
   //     route and no occupied sample is skipped, across many rebuilds of the grid's time window.
@@ -82,23 +102,37 @@ export async function runGates({ lab, log }) {
   gates.push(gate('macrocells-over-time-no-occupied-sample-skipped', 'skipped lattice samples with ρ > 0 over every frame (debug counter)', occupied, 0, occupied === 0 && skippedTotal > 0));
   gates.push(gate('macrocells-over-time-rebuilds', `grid builds over ${times.length} frames: one each time the clock leaves the ${W.toFixed(0)} s window (expected ${expectedBuilds})`, builds, expectedBuilds, builds === expectedBuilds));
   gates.push(noGpuErrors('macrocells-over-time', mt));
+  const frozen = await lab.scenario('macrocellsOverTime', { macroConfig: macroT, plainConfig: plainT, data: cov.weatherMap, times, freezeGrid: true });
+  const frozenSkipped = frozen.steps.reduce((a, st) => a + st.occupiedSkipped, 0);
+  gates.push(gate('macrocells-frozen-grid-is-caught', 'occupied samples skipped by a grid built for its first instant and never rebuilt (must exceed 0)', frozenSkipped, 0, frozenSkipped > 0));
   rows.push(['macrocells while the clock runs', `t up to ${times.at(-1)} s, ${builds} grid builds`, sig(worstL), '—']);
 
-  // 3. The sun moves under the shadow product: after one refresh per cascade it agrees with the marched sun.
-  log('  sun move (weather-below, shadow product)');
+  // 3. The sun moves, and the clock runs, under the shadow product: after one refresh per cascade it
+  //    agrees with the marched sun for the new state.
+  log('  sun move and clock under the shadow product (weather-below)');
   const wb = loadConfigFile('validation/fixtures/weather-below.json');
   const sunB = [-0.5, 0.35, 0.79];
   const tier = (c, mode, sun) => { c.quality = 'high'; c.march = { primarySteps: 64, lightSteps: 16, subpixel: 1, offset: 'fixed', adaptive: false, earlyExit: false }; c.shadow = { mode }; if (sun) c.sun.directionToSun = sun; };
   const mapConfig = normalize(wb.config, (c) => tier(c, 'map'));
-  const marchB = normalize(wb.config, (c) => tier(c, 'march', sunB));
-  const sm = await lab.scenario('sunMove', { mapConfig, marchConfig: marchB, data: wb.weatherMap, sun: marchB.sun.directionToSun, frames: mapConfig.shadow.cascades });
-  const eB = relativeRmse(splitRadianceT(sm.mapLit).L, splitRadianceT(sm.marched).L), eStale = relativeRmse(splitRadianceT(sm.beforeMove).L, splitRadianceT(sm.marched).L);
-  const allNewSun = sm.refreshed.at(-1).every((s) => s.every((v, i) => Math.abs(v - marchB.sun.directionToSun[i]) < 1e-6));
+  const marchB = normalize(wb.config, (c) => tier(c, 'march', sunB)), marchA = normalize(wb.config, (c) => tier(c, 'march'));
+  const n = mapConfig.shadow.cascades;
+  const sm = await lab.scenario('shadowChange', { mapConfig, marchConfig: marchB, data: wb.weatherMap, sun: marchB.sun.directionToSun, frames: n });
+  const eB = relativeRmse(splitRadianceT(sm.mapLit).L, splitRadianceT(sm.marched).L), eStale = relativeRmse(splitRadianceT(sm.beforeChange).L, splitRadianceT(sm.marched).L);
+  const allNewSun = sm.refreshed.at(-1).every((c) => c.sun.every((v, i) => Math.abs(v - marchB.sun.directionToSun[i]) < 1e-6));
   gates.push(gate('sun-move-product-vs-marched-sun', 'relative RMSE of L, shadow product after the sun moved vs the marched sun in the new direction', eB, 0.02, eB <= 0.02));
   gates.push(gate('sun-move-stale-product-is-caught', 'the same against the image lit by the old sun (must exceed 0.02)', eStale, 0.02, eStale > 0.02));
-  gates.push(gate('sun-move-every-cascade-refreshed', `cascades carrying the new sun after ${mapConfig.shadow.cascades} frames (round robin)`, allNewSun ? 1 : 0, 1, allNewSun));
+  gates.push(gate('sun-move-every-cascade-refreshed', `cascades carrying the new sun after ${n} frames (round robin)`, allNewSun ? 1 : 0, 1, allNewSun));
   gates.push(noGpuErrors('sun-move', sm));
-  rows.push(['sun moves (shadow product, round robin)', `${mapConfig.shadow.cascades} frames`, sig(eB), sig(eStale)]);
+  rows.push(['sun moves (shadow product, round robin)', `${n} frames`, sig(eB), sig(eStale)]);
+  const TT = 150;
+  const st = await lab.scenario('shadowChange', { mapConfig, marchConfig: marchA, data: wb.weatherMap, time: TT, frames: n });
+  const eT = relativeRmse(splitRadianceT(st.mapLit).L, splitRadianceT(st.marched).L), eTStale = relativeRmse(splitRadianceT(st.beforeChange).L, splitRadianceT(st.marched).L);
+  const allNewTime = st.refreshed.at(-1).every((c) => c.builtAt === TT);
+  gates.push(gate('clock-product-vs-marched-sun', `relative RMSE of L, shadow product after sky.time = ${TT} s vs the marched sun at ${TT} s`, eT, 0.02, eT <= 0.02));
+  gates.push(gate('clock-stale-product-is-caught', `the same against the image at t = 0 (must exceed 0.02)`, eTStale, 0.02, eTStale > 0.02));
+  gates.push(gate('clock-every-cascade-refreshed', `cascades built at t = ${TT} s after ${n} frames (round robin)`, allNewTime ? 1 : 0, 1, allNewTime));
+  gates.push(noGpuErrors('clock-shadow', st));
+  rows.push(['the clock runs (shadow product, round robin)', `${n} frames`, sig(eT), sig(eTStale)]);
 
   // 4. An occluder in the app's depth buffer hides the clouds behind it, in the frame it moves.
   log('  occluder (lesson 01 slab, a box moving in front of it)');
@@ -139,6 +173,8 @@ export async function runGates({ lab, log }) {
   gates.push(gate('quality-switch-20-memory-returns', 'renderer.info.memory fields changed after 20 tier switches and back', dSwitch.length, 0, dSwitch.length === 0, dSwitch.join('; ') || undefined));
   gates.push(gate('quality-switch-20-rebuilds', `kernel builds caused by ${changes} changes of tier (one each)`, mc.buildsAfterSwitch - mc.buildsAfterResize, changes, mc.buildsAfterSwitch - mc.buildsAfterResize === changes));
   gates.push(gate('camera-motion-10-no-rebuild', 'kernel builds caused by 10 frames of camera motion', mc.buildsAfterMotion - mc.buildsAfterSwitch, 0, mc.buildsAfterMotion === mc.buildsAfterSwitch));
+  const allocated = mc.start.textures - mc.base.textures, expected = mc.resources.length + 3;
+  gates.push(gate('gpu-textures-are-the-registry', `GPU textures the frame allocated (renderer.info.memory) vs the node's resources() (${mc.resources.length}: ${mc.resources.join(', ')}) + the app's 3 targets`, allocated, expected, allocated === expected));
   gates.push(gate('dispose-memory-returns', 'renderer.info.memory fields changed from before the node to after its dispose()', dEnd.length, 0, dEnd.length === 0, dEnd.join('; ') || undefined));
   gates.push(noGpuErrors('memory-cycles', mc));
   tables.push({ title: 'The node under change (GPU readback vs the CPU oracle or a fresh render; each wrong variant must fail the same tolerance)',

@@ -32,7 +32,7 @@ export function paramsFromConfig(config, { densityData = null, weatherMapData = 
   const p = structuredClone(rest), d = p.medium.density;
   if (d.kind === 'grid') { delete d.file; d.data = densityData; }
   if (d.kind === 'weather' && d.weatherMap.file) { delete d.weatherMap.file; d.weatherMap.data = weatherMapData; }
-  p.debug = { counters, occupiedSkipCheck: counters && !!debugSkipped };
+  p.debug = { counters, occupiedSkipCheck: counters && (!!debugSkipped || !!debug?.occupiedSkipCheck) };
   return p;
 }
 

@@ -4,6 +4,7 @@
 import { Scene, Color, Mesh, BoxGeometry, MeshBasicMaterial, RenderTarget, FloatType, LinearSRGBColorSpace, Vector3 } from 'three/webgpu';
 import { CloudFrame, createConfigCamera } from './CloudFrame.js';
 import { readTexture, readVolume } from './readback.js';
+import { noiseVolumes } from '../../examples/webgpu-weather-volume-clouds/noise/noiseVolumes.js';
 
 const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
 
@@ -67,12 +68,15 @@ export const SCENARIOS = {
   },
 
   /** The macrocell route and the altitude-interval route side by side while the clock runs across many grid windows. */
-  async macrocellsOverTime(renderer, { macroConfig, plainConfig, data, times }) {
+  async macrocellsOverTime(renderer, { macroConfig, plainConfig, data, times, freezeGrid = false }) {
     const a = open(renderer, macroConfig, data), b = open(renderer, plainConfig, data), out = [];
     const { width, height } = macroConfig.camera;
+    // The wrong variant: a grid built for its first instant alone and never rebuilt as the clock runs.
+    if (freezeGrid) a.frame.sky.macrocells.windowLength = 0;
     for (const t of times) {
       a.frame.sky.time.value = t; b.frame.sky.time.value = t;
       await a.step(); await b.step();
+      if (freezeGrid) a.frame.sky.macrocells.window = [times[0], Infinity];
       const counters = await readTexture(renderer, a.frame.sky.counterTarget, width, height);
       let occupiedSkipped = 0, skipped = 0;
       for (let i = 0; i < width * height; i++) { occupiedSkipped += counters[4 * i + 2]; skipped += counters[4 * i + 3]; }
@@ -82,20 +86,22 @@ export const SCENARIOS = {
     return { steps: out };
   },
 
-  /** The shadow product with the sun moved at run time (sky.sunDirection), after `frames` frames, and the marched sun for the new direction. */
-  async sunMove(renderer, { mapConfig, marchConfig, data, sun, frames }) {
+  /** The shadow product after the sun or the clock changed at run time, after `frames` frames, and the marched sun for the new state. */
+  async shadowChange(renderer, { mapConfig, marchConfig, data, sun = null, time = null, frames }) {
     const a = open(renderer, mapConfig, data);
     await a.step();
-    const beforeMove = await a.read();
-    a.frame.sky.sunDirection.value.fromArray(sun);
+    const beforeChange = await a.read();
+    if (sun) a.frame.sky.sunDirection.value.fromArray(sun);
+    if (time !== null) a.frame.sky.time.value = time;
     const refreshed = [];
-    for (let k = 0; k < frames; k++) { await a.step(); refreshed.push(a.frame.sky.shadowMap.cascades.map((c) => c.sun.value.toArray())); }
+    for (let k = 0; k < frames; k++) { await a.step(); refreshed.push(a.frame.sky.shadowMap.cascades.map((c) => ({ sun: c.sun.value.toArray(), builtAt: c.builtAt }))); }
     const mapLit = await a.read();
     a.close();
     const b = open(renderer, marchConfig, data);
+    if (time !== null) b.frame.sky.time.value = time;
     await b.step();
     const marched = await b.read(); b.close();
-    return { beforeMove, mapLit, marched, refreshed };
+    return { beforeChange, mapLit, marched, refreshed };
   },
 
   /** A box in the depth buffer, moved between two frames: the clouds behind it must follow it in the same frame. */
@@ -112,11 +118,12 @@ export const SCENARIOS = {
   /** 100 resizes and 20 tier switches, then back to the start: renderer.info.memory before and after, and rebuild counts. */
   async memoryCycles(renderer, { config, data, resizes, switches, sizes, qualities }) {
     const snapshot = () => ({ ...renderer.info.memory });
+    noiseVolumes.trim();                                  // so the node's noise volumes count as its own
     await nextFrame();
     const base = snapshot();
     const a = open(renderer, config, data);
     await a.step();
-    const start = snapshot(), buildsStart = a.frame.sky.info.builds;
+    const start = snapshot(), buildsStart = a.frame.sky.info.builds, resources = a.frame.sky.resources().map((r) => r.label);
     for (let k = 0; k < resizes; k++) { const [w, h] = sizes[k % sizes.length]; renderer.setSize(w, h, false); await a.step(); }
     renderer.setSize(config.camera.width, config.camera.height, false);
     await a.step();
@@ -128,8 +135,9 @@ export const SCENARIOS = {
     for (let k = 0; k < 10; k++) { a.frame.camera.position.x += 50; a.frame.camera.updateMatrixWorld(); await a.step(); }
     const buildsAfterMotion = a.frame.sky.info.builds;
     a.close();
+    noiseVolumes.trim();
     await nextFrame();
-    return { base, start, afterResize, afterSwitch, end: snapshot(), buildsStart, buildsAfterResize, buildsAfterSwitch, buildsAfterMotion, resizeCount };
+    return { resources, base, start, afterResize, afterSwitch, end: snapshot(), buildsStart, buildsAfterResize, buildsAfterSwitch, buildsAfterMotion, resizeCount };
   },
 
   /** Export the config camera for Node-side ray tests (three's own camera model). */

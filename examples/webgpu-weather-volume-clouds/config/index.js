@@ -61,11 +61,19 @@ export function validateCloudParams(params = {}) {
   let sunLight = null, input = params;
   if (isObject(params) && params.sun && /** @type {any} */ (params.sun).isDirectionalLight === true) {
     sunLight = params.sun;
-    const light = /** @type {any} */ (params.sun);
-    // Placeholder for validation; the node reads the light every frame.
-    input = { ...params, sun: { directionToSun: [0, 1, 0], irradiance: light.color.toArray().map((c) => c * light.intensity) } };
+    input = { ...params, sun: lightAsSun(sunLight) };      // checked as the node will read it, every frame
   }
   return { ...run(input, {}, 'params'), sunLight };
+}
+
+/**
+ * A DirectionalLight as a sun: direction from its target to it (world space), E = colour × intensity.
+ * @param {any} light
+ */
+export function lightAsSun(light) {
+  light.updateMatrixWorld(); light.target.updateMatrixWorld();
+  const a = light.matrixWorld.elements, b = light.target.matrixWorld.elements;
+  return { directionToSun: [a[12] - b[12], a[13] - b[13], a[14] - b[14]], irradiance: light.color.toArray().map((c) => c * light.intensity) };
 }
 
 /** @param {unknown} raw @param {{ baseDir?: unknown }} options @param {'config' | 'params'} mode */

@@ -108,6 +108,7 @@ export function density(R, d, options, mode) {
       if (!(d.data instanceof Float32Array) || d.data.length !== need) { R.error(`${P}.data`, 'bad-length', `must be a Float32Array of ${need} densities (dims ${d.dims.join('×')}), got ${describe(d.data)}`); return null; }
       return { ...grid, data: d.data };
     }
+    if (mode === 'params') { R.error(d.file === undefined ? `${P}.data` : `${P}.file`, d.file === undefined ? 'required' : 'unsupported', 'clouds() needs the grid as data (a Float32Array of dims[0]·dims[1]·dims[2] densities); files are read by the render CLI'); return null; }
     if (d.file === undefined) { R.error(`${P}.file`, 'required', 'is required and must be a non-empty path to a float32 little-endian volume (required for kind "grid")'); return null; }
     const file = filePath(R, d.file, `${P}.file`, options.baseDir);
     return file === null ? null : { kind: 'grid', file, dims: grid.dims, boundsMin: grid.boundsMin, boundsMax: grid.boundsMax };

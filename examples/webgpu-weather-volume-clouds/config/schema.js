@@ -112,8 +112,9 @@ const density = union([
   tagged('box', { value: nonNegative('', { default: 1 }), ...bounds }, ['boundsMin', 'boundsMax']),
   tagged('weather', {
     shell: union([tagged('slab', { up: oneOfValues(['z', 'y'], { default: 'z' }) }),
-      tagged('sphere', { planetRadius: positive(' (m)'), planetCenter: finiteVec(3, null, { description: 'Default [0, 0, −planetRadius].' }) }, ['planetRadius'])],
-    'Slab (planar, Z-up or Y-up) or planet sphere. Default { kind: "slab", up: "z" }.'),
+      tagged('sphere', { planetRadius: positive(' (m)'), planetCenter: finiteVec(3, null, { description: 'Default: the surface at the origin, [0, 0, −R] (up z) or [0, −R, 0] (up y).' }),
+        up: oneOfValues(['z', 'y'], { default: 'z', description: 'The world axis the weather map is projected along (z: onto x-y; y: onto x-z).' }) }, ['planetRadius'])],
+    'Slab (planar, Z-up or Y-up) or planet sphere. Default { kind: "slab", up: "z" } (clouds(): up "y").'),
     weatherMap,
     layers: { type: 'array', items: layer, minItems: 1, maxItems: LIMITS.maxLayers, 'x-kind': 'layers' },
     advection: velocity(3, { default: [0, 0, 0], description: 'Common macro advection of every layer (m/s, |v| <= 200).' }),

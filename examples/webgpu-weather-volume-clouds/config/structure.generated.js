@@ -627,7 +627,7 @@ return errors === 0;
 }
 validate55.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
-const schema22 = {"$id":"cloud-medium","type":"object","additionalProperties":false,"properties":{"density":{"type":"object","properties":{"kind":{"type":"string","x-kind":"enum"}},"required":["kind"],"discriminator":{"propertyName":"kind"},"oneOf":[{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"grid"},"file":{"type":"string","x-kind":"path"},"data":{"type":"object","x-kind":"runtime"},"dims":{"type":"array","items":{"type":"integer","minimum":1,"maximum":1024,"x-kind":"positiveInteger"},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 positive integers <= 1024"},"boundsMin":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"},"boundsMax":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"}},"required":["kind","dims","boundsMin","boundsMax"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"box"},"value":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":"","default":1},"boundsMin":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"},"boundsMax":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"}},"required":["kind","boundsMin","boundsMax"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"weather"},"shell":{"type":"object","properties":{"kind":{"type":"string","x-kind":"enum"}},"required":["kind"],"discriminator":{"propertyName":"kind"},"oneOf":[{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"slab"},"up":{"enum":["z","y"],"x-kind":"enum","default":"z"}},"required":["kind"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"sphere"},"planetRadius":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)"},"planetCenter":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"}},"required":["kind","planetRadius"]}]},"weatherMap":{"type":"object","additionalProperties":false,"properties":{"file":{"type":"string","x-kind":"path"},"procedural":{"type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":2147483647,"x-kind":"integer","default":1},"octaves":{"type":"integer","minimum":1,"maximum":6,"x-kind":"integer","default":4},"cellsPerTile":{"type":"integer","minimum":1,"maximum":64,"x-kind":"integer","default":4},"coverage":{"type":"array","items":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":""},"minItems":4,"maxItems":4,"x-kind":"vector","x-what":"an array of 4 fractions in [0, 1] (covered share of the map per channel)","default":[0.45,0.35,0,0]}},"required":[]},"data":{"type":"object","x-kind":"runtime"},"texture":{"type":"object","x-kind":"runtime"},"size":{"type":"array","items":{"type":"integer","minimum":1,"maximum":4096,"x-kind":"positiveInteger"},"minItems":2,"maxItems":2,"x-kind":"vector","x-what":"an array of 2 positive integers <= 4096 ([nx, ny] texels)"},"format":{"enum":["rgba32float"],"x-kind":"enum","default":"rgba32float","x-why":" (only rgba32float is supported: four little-endian float32 channels per texel)"},"origin":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":2,"maxItems":2,"x-kind":"vector","x-what":"an array of 2 finite numbers (m, world position of texel (0, 0)'s corner)","default":[0,0]},"extent":{"type":"array","items":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""},"minItems":2,"maxItems":2,"x-kind":"vector","x-what":"an array of 2 finite numbers > 0 (m per tile; the map repeats)"}},"required":["size","extent"]},"layers":{"type":"array","items":{"type":"object","additionalProperties":false,"properties":{"preset":{"enum":["cumulus","stratocumulus"],"x-kind":"enum"},"index":{"type":"integer","minimum":0,"x-kind":"integer"},"channel":{"enum":["r","g","b","a"],"x-kind":"enum","x-why":" (the weather-map channel holding this layer's coverage)"},"base":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (m, altitude of the layer base)"},"top":{"type":"number","x-kind":"finite","x-why":" (m, altitude of the layer top)"},"profile":{"type":"object","additionalProperties":false,"properties":{"rampUp":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (fraction of the layer thickness)","default":0.15},"rampDown":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (fraction of the layer thickness)","default":0.35}},"required":[]},"cloudType":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (0 stratiform ... 1 cumuliform)","default":0.5},"coverage":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (multiplier of the weather channel)","default":1},"precipitation":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":"","default":0},"anvilBias":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":"","default":0},"densityScale":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":"","default":1},"shapeScale":{"type":"number","exclusiveMinimum":0,"x-kind":"positiveLength","x-why":" (m, period of the shape noise)"},"detailScale":{"type":"number","exclusiveMinimum":0,"x-kind":"positiveLength","x-why":" (m, period of the detail noise)"},"erosion":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (how much detail noise erodes the shape)","default":0.5},"motion":{"type":"object","additionalProperties":false,"properties":{"weather":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":" (m/s)"},"minItems":2,"maxItems":2,"x-kind":"vector","x-what":"an array of 2 finite numbers (m/s)","default":[0,0]},"shape":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":" (m/s)"},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers (m/s)","default":[0,0,0]},"detail":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":" (m/s)"},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers (m/s)","default":[0,0,0]},"turbulence":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":" (m/s)"},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers (m/s)","default":[0,0,0]}},"required":[]},"turbulence":{"type":"object","additionalProperties":false,"properties":{"amplitude":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (m)","default":0},"scale":{"type":"number","exclusiveMinimum":0,"x-kind":"positiveLength","x-why":" (m, period of the turbulence field)","default":500}},"required":[]}},"required":[],"if":{"properties":{"preset":false}},"then":{"required":["channel","base","top","shapeScale","detailScale"]}},"minItems":1,"maxItems":4,"x-kind":"layers"},"advection":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":" (m/s)"},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers (m/s)","default":[0,0,0]},"time":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (s)","default":0},"coverageScale":{"type":"number","minimum":0,"maximum":10,"x-kind":"interval","x-why":" (multiplier of every layer's coverage)","default":1},"noise":{"type":"object","additionalProperties":false,"properties":{"shape":{"type":"object","additionalProperties":false,"properties":{"size":{"type":"integer","minimum":8,"maximum":256,"x-kind":"integer","default":64},"seed":{"type":"integer","minimum":0,"maximum":2147483647,"x-kind":"integer","default":17},"octaves":{"type":"integer","minimum":1,"maximum":6,"x-kind":"integer","default":3}},"required":[]},"detail":{"type":"object","additionalProperties":false,"properties":{"size":{"type":"integer","minimum":8,"maximum":256,"x-kind":"integer","default":32},"seed":{"type":"integer","minimum":0,"maximum":2147483647,"x-kind":"integer","default":29},"octaves":{"type":"integer","minimum":1,"maximum":6,"x-kind":"integer","default":3}},"required":[]}},"required":[]},"bands":{"type":"array","items":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":2,"maxItems":2,"x-kind":"vector","x-what":"an array of 2 finite numbers"},"x-kind":"vector","x-what":"an array of [base, top] pairs"}},"required":["kind","weatherMap","layers"]}]},"betaS":{"type":["number","array"],"minimum":0,"items":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"minItems":3,"maxItems":3,"x-kind":"rgb","x-what":"a finite number >= 0 or an [r, g, b] array of them"},"betaA":{"type":["number","array"],"minimum":0,"items":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"minItems":3,"maxItems":3,"x-kind":"rgb","x-what":"a finite number >= 0 or an [r, g, b] array of them"},"phase":{"type":"object","properties":{"kind":{"type":"string","x-kind":"enum"}},"required":["kind"],"discriminator":{"propertyName":"kind"},"oneOf":[{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"hg"},"g":{"type":"number","exclusiveMinimum":-1,"exclusiveMaximum":1,"x-kind":"interval","x-why":" (Henyey-Greenstein asymmetry)"}},"required":["kind","g"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"isotropic"}},"required":["kind"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"dualLobe"},"g1":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":1,"x-kind":"interval","x-why":" (forward lobe)"},"g2":{"type":"number","exclusiveMinimum":-1,"exclusiveMaximum":0,"x-kind":"interval","x-why":" (backward lobe)"},"w1":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"w2":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""}},"required":["kind","g1","g2","w1","w2"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"cornetteShanks"},"g":{"type":"number","exclusiveMinimum":-1,"exclusiveMaximum":1,"x-kind":"interval","x-why":" (Cornette-Shanks asymmetry)"}},"required":["kind","g"]}]}},"required":["density","betaS","betaA"]};
+const schema22 = {"$id":"cloud-medium","type":"object","additionalProperties":false,"properties":{"density":{"type":"object","properties":{"kind":{"type":"string","x-kind":"enum"}},"required":["kind"],"discriminator":{"propertyName":"kind"},"oneOf":[{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"grid"},"file":{"type":"string","x-kind":"path"},"data":{"type":"object","x-kind":"runtime"},"dims":{"type":"array","items":{"type":"integer","minimum":1,"maximum":1024,"x-kind":"positiveInteger"},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 positive integers <= 1024"},"boundsMin":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"},"boundsMax":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"}},"required":["kind","dims","boundsMin","boundsMax"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"box"},"value":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":"","default":1},"boundsMin":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"},"boundsMax":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"}},"required":["kind","boundsMin","boundsMax"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"weather"},"shell":{"type":"object","properties":{"kind":{"type":"string","x-kind":"enum"}},"required":["kind"],"discriminator":{"propertyName":"kind"},"oneOf":[{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"slab"},"up":{"enum":["z","y"],"x-kind":"enum","default":"z"}},"required":["kind"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"sphere"},"planetRadius":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)"},"planetCenter":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"},"up":{"enum":["z","y"],"x-kind":"enum","default":"z"}},"required":["kind","planetRadius"]}]},"weatherMap":{"type":"object","additionalProperties":false,"properties":{"file":{"type":"string","x-kind":"path"},"procedural":{"type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":2147483647,"x-kind":"integer","default":1},"octaves":{"type":"integer","minimum":1,"maximum":6,"x-kind":"integer","default":4},"cellsPerTile":{"type":"integer","minimum":1,"maximum":64,"x-kind":"integer","default":4},"coverage":{"type":"array","items":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":""},"minItems":4,"maxItems":4,"x-kind":"vector","x-what":"an array of 4 fractions in [0, 1] (covered share of the map per channel)","default":[0.45,0.35,0,0]}},"required":[]},"data":{"type":"object","x-kind":"runtime"},"texture":{"type":"object","x-kind":"runtime"},"size":{"type":"array","items":{"type":"integer","minimum":1,"maximum":4096,"x-kind":"positiveInteger"},"minItems":2,"maxItems":2,"x-kind":"vector","x-what":"an array of 2 positive integers <= 4096 ([nx, ny] texels)"},"format":{"enum":["rgba32float"],"x-kind":"enum","default":"rgba32float","x-why":" (only rgba32float is supported: four little-endian float32 channels per texel)"},"origin":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":2,"maxItems":2,"x-kind":"vector","x-what":"an array of 2 finite numbers (m, world position of texel (0, 0)'s corner)","default":[0,0]},"extent":{"type":"array","items":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""},"minItems":2,"maxItems":2,"x-kind":"vector","x-what":"an array of 2 finite numbers > 0 (m per tile; the map repeats)"}},"required":["size","extent"]},"layers":{"type":"array","items":{"type":"object","additionalProperties":false,"properties":{"preset":{"enum":["cumulus","stratocumulus"],"x-kind":"enum"},"index":{"type":"integer","minimum":0,"x-kind":"integer"},"channel":{"enum":["r","g","b","a"],"x-kind":"enum","x-why":" (the weather-map channel holding this layer's coverage)"},"base":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (m, altitude of the layer base)"},"top":{"type":"number","x-kind":"finite","x-why":" (m, altitude of the layer top)"},"profile":{"type":"object","additionalProperties":false,"properties":{"rampUp":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (fraction of the layer thickness)","default":0.15},"rampDown":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (fraction of the layer thickness)","default":0.35}},"required":[]},"cloudType":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (0 stratiform ... 1 cumuliform)","default":0.5},"coverage":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (multiplier of the weather channel)","default":1},"precipitation":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":"","default":0},"anvilBias":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":"","default":0},"densityScale":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":"","default":1},"shapeScale":{"type":"number","exclusiveMinimum":0,"x-kind":"positiveLength","x-why":" (m, period of the shape noise)"},"detailScale":{"type":"number","exclusiveMinimum":0,"x-kind":"positiveLength","x-why":" (m, period of the detail noise)"},"erosion":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (how much detail noise erodes the shape)","default":0.5},"motion":{"type":"object","additionalProperties":false,"properties":{"weather":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":" (m/s)"},"minItems":2,"maxItems":2,"x-kind":"vector","x-what":"an array of 2 finite numbers (m/s)","default":[0,0]},"shape":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":" (m/s)"},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers (m/s)","default":[0,0,0]},"detail":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":" (m/s)"},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers (m/s)","default":[0,0,0]},"turbulence":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":" (m/s)"},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers (m/s)","default":[0,0,0]}},"required":[]},"turbulence":{"type":"object","additionalProperties":false,"properties":{"amplitude":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (m)","default":0},"scale":{"type":"number","exclusiveMinimum":0,"x-kind":"positiveLength","x-why":" (m, period of the turbulence field)","default":500}},"required":[]}},"required":[],"if":{"properties":{"preset":false}},"then":{"required":["channel","base","top","shapeScale","detailScale"]}},"minItems":1,"maxItems":4,"x-kind":"layers"},"advection":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":" (m/s)"},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers (m/s)","default":[0,0,0]},"time":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (s)","default":0},"coverageScale":{"type":"number","minimum":0,"maximum":10,"x-kind":"interval","x-why":" (multiplier of every layer's coverage)","default":1},"noise":{"type":"object","additionalProperties":false,"properties":{"shape":{"type":"object","additionalProperties":false,"properties":{"size":{"type":"integer","minimum":8,"maximum":256,"x-kind":"integer","default":64},"seed":{"type":"integer","minimum":0,"maximum":2147483647,"x-kind":"integer","default":17},"octaves":{"type":"integer","minimum":1,"maximum":6,"x-kind":"integer","default":3}},"required":[]},"detail":{"type":"object","additionalProperties":false,"properties":{"size":{"type":"integer","minimum":8,"maximum":256,"x-kind":"integer","default":32},"seed":{"type":"integer","minimum":0,"maximum":2147483647,"x-kind":"integer","default":29},"octaves":{"type":"integer","minimum":1,"maximum":6,"x-kind":"integer","default":3}},"required":[]}},"required":[]},"bands":{"type":"array","items":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":2,"maxItems":2,"x-kind":"vector","x-what":"an array of 2 finite numbers"},"x-kind":"vector","x-what":"an array of [base, top] pairs"}},"required":["kind","weatherMap","layers"]}]},"betaS":{"type":["number","array"],"minimum":0,"items":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"minItems":3,"maxItems":3,"x-kind":"rgb","x-what":"a finite number >= 0 or an [r, g, b] array of them"},"betaA":{"type":["number","array"],"minimum":0,"items":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"minItems":3,"maxItems":3,"x-kind":"rgb","x-what":"a finite number >= 0 or an [r, g, b] array of them"},"phase":{"type":"object","properties":{"kind":{"type":"string","x-kind":"enum"}},"required":["kind"],"discriminator":{"propertyName":"kind"},"oneOf":[{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"hg"},"g":{"type":"number","exclusiveMinimum":-1,"exclusiveMaximum":1,"x-kind":"interval","x-why":" (Henyey-Greenstein asymmetry)"}},"required":["kind","g"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"isotropic"}},"required":["kind"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"dualLobe"},"g1":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":1,"x-kind":"interval","x-why":" (forward lobe)"},"g2":{"type":"number","exclusiveMinimum":-1,"exclusiveMaximum":0,"x-kind":"interval","x-why":" (backward lobe)"},"w1":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"w2":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""}},"required":["kind","g1","g2","w1","w2"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"cornetteShanks"},"g":{"type":"number","exclusiveMinimum":-1,"exclusiveMaximum":1,"x-kind":"interval","x-why":" (Cornette-Shanks asymmetry)"}},"required":["kind","g"]}]}},"required":["density","betaS","betaA"]};
 
 function validate57(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
 /*# sourceURL="cloud-medium" */;
@@ -1345,7 +1345,7 @@ vErrors.push(err58);
 errors++;
 }
 for(const key5 in data18){
-if(!(((key5 === "kind") || (key5 === "planetRadius")) || (key5 === "planetCenter"))){
+if(!((((key5 === "kind") || (key5 === "planetRadius")) || (key5 === "planetCenter")) || (key5 === "up"))){
 const err59 = {instancePath:instancePath+"/density/shell",schemaPath:"#/properties/density/oneOf/2/properties/shell/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key5},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err59];
@@ -1442,9 +1442,10 @@ vErrors.push(err66);
 errors++;
 }
 }
-}
-else {
-const err67 = {instancePath:instancePath+"/density/shell",schemaPath:"#/properties/density/oneOf/2/properties/shell/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data18.up !== undefined){
+let data26 = data18.up;
+if(!((data26 === "z") || (data26 === "y"))){
+const err67 = {instancePath:instancePath+"/density/shell/up",schemaPath:"#/properties/density/oneOf/2/properties/shell/oneOf/1/properties/up/enum",keyword:"enum",params:{allowedValues: schema22.properties.density.oneOf[2].properties.shell.oneOf[1].properties.up.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err67];
 }
@@ -1453,12 +1454,10 @@ vErrors.push(err67);
 }
 errors++;
 }
-if(props1 !== true){
-props1 = true;
 }
 }
 else {
-const err68 = {instancePath:instancePath+"/density/shell",schemaPath:"#/properties/density/oneOf/2/properties/shell/discriminator",keyword:"discriminator",params:{error: "mapping", tag: "kind", tagValue: tag1},message:"value of tag \"kind\" must be in oneOf"};
+const err68 = {instancePath:instancePath+"/density/shell",schemaPath:"#/properties/density/oneOf/2/properties/shell/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err68];
 }
@@ -1467,9 +1466,12 @@ vErrors.push(err68);
 }
 errors++;
 }
+if(props1 !== true){
+props1 = true;
+}
 }
 else {
-const err69 = {instancePath:instancePath+"/density/shell",schemaPath:"#/properties/density/oneOf/2/properties/shell/discriminator",keyword:"discriminator",params:{error: "tag", tag: "kind", tagValue: tag1},message:"tag \"kind\" must be string"};
+const err69 = {instancePath:instancePath+"/density/shell",schemaPath:"#/properties/density/oneOf/2/properties/shell/discriminator",keyword:"discriminator",params:{error: "mapping", tag: "kind", tagValue: tag1},message:"value of tag \"kind\" must be in oneOf"};
 if(vErrors === null){
 vErrors = [err69];
 }
@@ -1480,7 +1482,7 @@ errors++;
 }
 }
 else {
-const err70 = {instancePath:instancePath+"/density/shell",schemaPath:"#/properties/density/oneOf/2/properties/shell/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err70 = {instancePath:instancePath+"/density/shell",schemaPath:"#/properties/density/oneOf/2/properties/shell/discriminator",keyword:"discriminator",params:{error: "tag", tag: "kind", tagValue: tag1},message:"tag \"kind\" must be string"};
 if(vErrors === null){
 vErrors = [err70];
 }
@@ -1490,11 +1492,8 @@ vErrors.push(err70);
 errors++;
 }
 }
-if(data0.weatherMap !== undefined){
-let data26 = data0.weatherMap;
-if(data26 && typeof data26 == "object" && !Array.isArray(data26)){
-if(data26.size === undefined){
-const err71 = {instancePath:instancePath+"/density/weatherMap",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/required",keyword:"required",params:{missingProperty: "size"},message:"must have required property '"+"size"+"'"};
+else {
+const err71 = {instancePath:instancePath+"/density/shell",schemaPath:"#/properties/density/oneOf/2/properties/shell/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err71];
 }
@@ -1503,8 +1502,12 @@ vErrors.push(err71);
 }
 errors++;
 }
-if(data26.extent === undefined){
-const err72 = {instancePath:instancePath+"/density/weatherMap",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/required",keyword:"required",params:{missingProperty: "extent"},message:"must have required property '"+"extent"+"'"};
+}
+if(data0.weatherMap !== undefined){
+let data27 = data0.weatherMap;
+if(data27 && typeof data27 == "object" && !Array.isArray(data27)){
+if(data27.size === undefined){
+const err72 = {instancePath:instancePath+"/density/weatherMap",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/required",keyword:"required",params:{missingProperty: "size"},message:"must have required property '"+"size"+"'"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -1513,9 +1516,8 @@ vErrors.push(err72);
 }
 errors++;
 }
-for(const key6 in data26){
-if(!((((((((key6 === "file") || (key6 === "procedural")) || (key6 === "data")) || (key6 === "texture")) || (key6 === "size")) || (key6 === "format")) || (key6 === "origin")) || (key6 === "extent"))){
-const err73 = {instancePath:instancePath+"/density/weatherMap",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key6},message:"must NOT have additional properties"};
+if(data27.extent === undefined){
+const err73 = {instancePath:instancePath+"/density/weatherMap",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/required",keyword:"required",params:{missingProperty: "extent"},message:"must have required property '"+"extent"+"'"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -1524,10 +1526,9 @@ vErrors.push(err73);
 }
 errors++;
 }
-}
-if(data26.file !== undefined){
-if(typeof data26.file !== "string"){
-const err74 = {instancePath:instancePath+"/density/weatherMap/file",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/file/type",keyword:"type",params:{type: "string"},message:"must be string"};
+for(const key6 in data27){
+if(!((((((((key6 === "file") || (key6 === "procedural")) || (key6 === "data")) || (key6 === "texture")) || (key6 === "size")) || (key6 === "format")) || (key6 === "origin")) || (key6 === "extent"))){
+const err74 = {instancePath:instancePath+"/density/weatherMap",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key6},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -1537,12 +1538,9 @@ vErrors.push(err74);
 errors++;
 }
 }
-if(data26.procedural !== undefined){
-let data28 = data26.procedural;
-if(data28 && typeof data28 == "object" && !Array.isArray(data28)){
-for(const key7 in data28){
-if(!((((key7 === "seed") || (key7 === "octaves")) || (key7 === "cellsPerTile")) || (key7 === "coverage"))){
-const err75 = {instancePath:instancePath+"/density/weatherMap/procedural",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key7},message:"must NOT have additional properties"};
+if(data27.file !== undefined){
+if(typeof data27.file !== "string"){
+const err75 = {instancePath:instancePath+"/density/weatherMap/file",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/file/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -1552,10 +1550,12 @@ vErrors.push(err75);
 errors++;
 }
 }
-if(data28.seed !== undefined){
-let data29 = data28.seed;
-if(!(((typeof data29 == "number") && (!(data29 % 1) && !isNaN(data29))) && (isFinite(data29)))){
-const err76 = {instancePath:instancePath+"/density/weatherMap/procedural/seed",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data27.procedural !== undefined){
+let data29 = data27.procedural;
+if(data29 && typeof data29 == "object" && !Array.isArray(data29)){
+for(const key7 in data29){
+if(!((((key7 === "seed") || (key7 === "octaves")) || (key7 === "cellsPerTile")) || (key7 === "coverage"))){
+const err76 = {instancePath:instancePath+"/density/weatherMap/procedural",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key7},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -1564,9 +1564,11 @@ vErrors.push(err76);
 }
 errors++;
 }
-if((typeof data29 == "number") && (isFinite(data29))){
-if(data29 > 2147483647 || isNaN(data29)){
-const err77 = {instancePath:instancePath+"/density/weatherMap/procedural/seed",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 2147483647},message:"must be <= 2147483647"};
+}
+if(data29.seed !== undefined){
+let data30 = data29.seed;
+if(!(((typeof data30 == "number") && (!(data30 % 1) && !isNaN(data30))) && (isFinite(data30)))){
+const err77 = {instancePath:instancePath+"/density/weatherMap/procedural/seed",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -1575,8 +1577,9 @@ vErrors.push(err77);
 }
 errors++;
 }
-if(data29 < 0 || isNaN(data29)){
-const err78 = {instancePath:instancePath+"/density/weatherMap/procedural/seed",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data30 == "number") && (isFinite(data30))){
+if(data30 > 2147483647 || isNaN(data30)){
+const err78 = {instancePath:instancePath+"/density/weatherMap/procedural/seed",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 2147483647},message:"must be <= 2147483647"};
 if(vErrors === null){
 vErrors = [err78];
 }
@@ -1585,12 +1588,8 @@ vErrors.push(err78);
 }
 errors++;
 }
-}
-}
-if(data28.octaves !== undefined){
-let data30 = data28.octaves;
-if(!(((typeof data30 == "number") && (!(data30 % 1) && !isNaN(data30))) && (isFinite(data30)))){
-const err79 = {instancePath:instancePath+"/density/weatherMap/procedural/octaves",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/octaves/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data30 < 0 || isNaN(data30)){
+const err79 = {instancePath:instancePath+"/density/weatherMap/procedural/seed",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err79];
 }
@@ -1599,9 +1598,12 @@ vErrors.push(err79);
 }
 errors++;
 }
-if((typeof data30 == "number") && (isFinite(data30))){
-if(data30 > 6 || isNaN(data30)){
-const err80 = {instancePath:instancePath+"/density/weatherMap/procedural/octaves",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/octaves/maximum",keyword:"maximum",params:{comparison: "<=", limit: 6},message:"must be <= 6"};
+}
+}
+if(data29.octaves !== undefined){
+let data31 = data29.octaves;
+if(!(((typeof data31 == "number") && (!(data31 % 1) && !isNaN(data31))) && (isFinite(data31)))){
+const err80 = {instancePath:instancePath+"/density/weatherMap/procedural/octaves",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/octaves/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err80];
 }
@@ -1610,8 +1612,9 @@ vErrors.push(err80);
 }
 errors++;
 }
-if(data30 < 1 || isNaN(data30)){
-const err81 = {instancePath:instancePath+"/density/weatherMap/procedural/octaves",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/octaves/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data31 == "number") && (isFinite(data31))){
+if(data31 > 6 || isNaN(data31)){
+const err81 = {instancePath:instancePath+"/density/weatherMap/procedural/octaves",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/octaves/maximum",keyword:"maximum",params:{comparison: "<=", limit: 6},message:"must be <= 6"};
 if(vErrors === null){
 vErrors = [err81];
 }
@@ -1620,12 +1623,8 @@ vErrors.push(err81);
 }
 errors++;
 }
-}
-}
-if(data28.cellsPerTile !== undefined){
-let data31 = data28.cellsPerTile;
-if(!(((typeof data31 == "number") && (!(data31 % 1) && !isNaN(data31))) && (isFinite(data31)))){
-const err82 = {instancePath:instancePath+"/density/weatherMap/procedural/cellsPerTile",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/cellsPerTile/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data31 < 1 || isNaN(data31)){
+const err82 = {instancePath:instancePath+"/density/weatherMap/procedural/octaves",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/octaves/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err82];
 }
@@ -1634,9 +1633,12 @@ vErrors.push(err82);
 }
 errors++;
 }
-if((typeof data31 == "number") && (isFinite(data31))){
-if(data31 > 64 || isNaN(data31)){
-const err83 = {instancePath:instancePath+"/density/weatherMap/procedural/cellsPerTile",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/cellsPerTile/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+}
+}
+if(data29.cellsPerTile !== undefined){
+let data32 = data29.cellsPerTile;
+if(!(((typeof data32 == "number") && (!(data32 % 1) && !isNaN(data32))) && (isFinite(data32)))){
+const err83 = {instancePath:instancePath+"/density/weatherMap/procedural/cellsPerTile",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/cellsPerTile/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err83];
 }
@@ -1645,8 +1647,9 @@ vErrors.push(err83);
 }
 errors++;
 }
-if(data31 < 1 || isNaN(data31)){
-const err84 = {instancePath:instancePath+"/density/weatherMap/procedural/cellsPerTile",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/cellsPerTile/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data32 == "number") && (isFinite(data32))){
+if(data32 > 64 || isNaN(data32)){
+const err84 = {instancePath:instancePath+"/density/weatherMap/procedural/cellsPerTile",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/cellsPerTile/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
 if(vErrors === null){
 vErrors = [err84];
 }
@@ -1655,13 +1658,8 @@ vErrors.push(err84);
 }
 errors++;
 }
-}
-}
-if(data28.coverage !== undefined){
-let data32 = data28.coverage;
-if(Array.isArray(data32)){
-if(data32.length > 4){
-const err85 = {instancePath:instancePath+"/density/weatherMap/procedural/coverage",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/coverage/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+if(data32 < 1 || isNaN(data32)){
+const err85 = {instancePath:instancePath+"/density/weatherMap/procedural/cellsPerTile",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/cellsPerTile/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err85];
 }
@@ -1670,8 +1668,13 @@ vErrors.push(err85);
 }
 errors++;
 }
-if(data32.length < 4){
-const err86 = {instancePath:instancePath+"/density/weatherMap/procedural/coverage",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/coverage/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+}
+}
+if(data29.coverage !== undefined){
+let data33 = data29.coverage;
+if(Array.isArray(data33)){
+if(data33.length > 4){
+const err86 = {instancePath:instancePath+"/density/weatherMap/procedural/coverage",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/coverage/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
 if(vErrors === null){
 vErrors = [err86];
 }
@@ -1680,12 +1683,8 @@ vErrors.push(err86);
 }
 errors++;
 }
-const len6 = data32.length;
-for(let i6=0; i6<len6; i6++){
-let data33 = data32[i6];
-if((typeof data33 == "number") && (isFinite(data33))){
-if(data33 > 1 || isNaN(data33)){
-const err87 = {instancePath:instancePath+"/density/weatherMap/procedural/coverage/" + i6,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/coverage/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data33.length < 4){
+const err87 = {instancePath:instancePath+"/density/weatherMap/procedural/coverage",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/coverage/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
 if(vErrors === null){
 vErrors = [err87];
 }
@@ -1694,8 +1693,12 @@ vErrors.push(err87);
 }
 errors++;
 }
-if(data33 < 0 || isNaN(data33)){
-const err88 = {instancePath:instancePath+"/density/weatherMap/procedural/coverage/" + i6,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/coverage/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const len6 = data33.length;
+for(let i6=0; i6<len6; i6++){
+let data34 = data33[i6];
+if((typeof data34 == "number") && (isFinite(data34))){
+if(data34 > 1 || isNaN(data34)){
+const err88 = {instancePath:instancePath+"/density/weatherMap/procedural/coverage/" + i6,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/coverage/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err88];
 }
@@ -1704,9 +1707,8 @@ vErrors.push(err88);
 }
 errors++;
 }
-}
-else {
-const err89 = {instancePath:instancePath+"/density/weatherMap/procedural/coverage/" + i6,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/coverage/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data34 < 0 || isNaN(data34)){
+const err89 = {instancePath:instancePath+"/density/weatherMap/procedural/coverage/" + i6,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/coverage/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err89];
 }
@@ -1716,9 +1718,8 @@ vErrors.push(err89);
 errors++;
 }
 }
-}
 else {
-const err90 = {instancePath:instancePath+"/density/weatherMap/procedural/coverage",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/coverage/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err90 = {instancePath:instancePath+"/density/weatherMap/procedural/coverage/" + i6,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/coverage/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err90];
 }
@@ -1730,7 +1731,7 @@ errors++;
 }
 }
 else {
-const err91 = {instancePath:instancePath+"/density/weatherMap/procedural",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err91 = {instancePath:instancePath+"/density/weatherMap/procedural/coverage",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/coverage/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err91];
 }
@@ -1740,10 +1741,9 @@ vErrors.push(err91);
 errors++;
 }
 }
-if(data26.data !== undefined){
-let data34 = data26.data;
-if(!(data34 && typeof data34 == "object" && !Array.isArray(data34))){
-const err92 = {instancePath:instancePath+"/density/weatherMap/data",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/data/type",keyword:"type",params:{type: "object"},message:"must be object"};
+}
+else {
+const err92 = {instancePath:instancePath+"/density/weatherMap/procedural",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err92];
 }
@@ -1753,10 +1753,10 @@ vErrors.push(err92);
 errors++;
 }
 }
-if(data26.texture !== undefined){
-let data35 = data26.texture;
+if(data27.data !== undefined){
+let data35 = data27.data;
 if(!(data35 && typeof data35 == "object" && !Array.isArray(data35))){
-const err93 = {instancePath:instancePath+"/density/weatherMap/texture",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/texture/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err93 = {instancePath:instancePath+"/density/weatherMap/data",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/data/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err93];
 }
@@ -1766,11 +1766,10 @@ vErrors.push(err93);
 errors++;
 }
 }
-if(data26.size !== undefined){
-let data36 = data26.size;
-if(Array.isArray(data36)){
-if(data36.length > 2){
-const err94 = {instancePath:instancePath+"/density/weatherMap/size",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+if(data27.texture !== undefined){
+let data36 = data27.texture;
+if(!(data36 && typeof data36 == "object" && !Array.isArray(data36))){
+const err94 = {instancePath:instancePath+"/density/weatherMap/texture",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/texture/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err94];
 }
@@ -1779,8 +1778,12 @@ vErrors.push(err94);
 }
 errors++;
 }
-if(data36.length < 2){
-const err95 = {instancePath:instancePath+"/density/weatherMap/size",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+}
+if(data27.size !== undefined){
+let data37 = data27.size;
+if(Array.isArray(data37)){
+if(data37.length > 2){
+const err95 = {instancePath:instancePath+"/density/weatherMap/size",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err95];
 }
@@ -1789,11 +1792,8 @@ vErrors.push(err95);
 }
 errors++;
 }
-const len7 = data36.length;
-for(let i7=0; i7<len7; i7++){
-let data37 = data36[i7];
-if(!(((typeof data37 == "number") && (!(data37 % 1) && !isNaN(data37))) && (isFinite(data37)))){
-const err96 = {instancePath:instancePath+"/density/weatherMap/size/" + i7,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data37.length < 2){
+const err96 = {instancePath:instancePath+"/density/weatherMap/size",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err96];
 }
@@ -1802,9 +1802,11 @@ vErrors.push(err96);
 }
 errors++;
 }
-if((typeof data37 == "number") && (isFinite(data37))){
-if(data37 > 4096 || isNaN(data37)){
-const err97 = {instancePath:instancePath+"/density/weatherMap/size/" + i7,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4096},message:"must be <= 4096"};
+const len7 = data37.length;
+for(let i7=0; i7<len7; i7++){
+let data38 = data37[i7];
+if(!(((typeof data38 == "number") && (!(data38 % 1) && !isNaN(data38))) && (isFinite(data38)))){
+const err97 = {instancePath:instancePath+"/density/weatherMap/size/" + i7,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err97];
 }
@@ -1813,8 +1815,9 @@ vErrors.push(err97);
 }
 errors++;
 }
-if(data37 < 1 || isNaN(data37)){
-const err98 = {instancePath:instancePath+"/density/weatherMap/size/" + i7,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data38 == "number") && (isFinite(data38))){
+if(data38 > 4096 || isNaN(data38)){
+const err98 = {instancePath:instancePath+"/density/weatherMap/size/" + i7,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4096},message:"must be <= 4096"};
 if(vErrors === null){
 vErrors = [err98];
 }
@@ -1823,11 +1826,8 @@ vErrors.push(err98);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err99 = {instancePath:instancePath+"/density/weatherMap/size",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data38 < 1 || isNaN(data38)){
+const err99 = {instancePath:instancePath+"/density/weatherMap/size/" + i7,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err99];
 }
@@ -1837,9 +1837,10 @@ vErrors.push(err99);
 errors++;
 }
 }
-if(data26.format !== undefined){
-if(!(data26.format === "rgba32float")){
-const err100 = {instancePath:instancePath+"/density/weatherMap/format",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/format/enum",keyword:"enum",params:{allowedValues: schema22.properties.density.oneOf[2].properties.weatherMap.properties.format.enum},message:"must be equal to one of the allowed values"};
+}
+}
+else {
+const err100 = {instancePath:instancePath+"/density/weatherMap/size",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err100];
 }
@@ -1849,11 +1850,9 @@ vErrors.push(err100);
 errors++;
 }
 }
-if(data26.origin !== undefined){
-let data39 = data26.origin;
-if(Array.isArray(data39)){
-if(data39.length > 2){
-const err101 = {instancePath:instancePath+"/density/weatherMap/origin",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/origin/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+if(data27.format !== undefined){
+if(!(data27.format === "rgba32float")){
+const err101 = {instancePath:instancePath+"/density/weatherMap/format",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/format/enum",keyword:"enum",params:{allowedValues: schema22.properties.density.oneOf[2].properties.weatherMap.properties.format.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err101];
 }
@@ -1862,8 +1861,12 @@ vErrors.push(err101);
 }
 errors++;
 }
-if(data39.length < 2){
-const err102 = {instancePath:instancePath+"/density/weatherMap/origin",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/origin/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+}
+if(data27.origin !== undefined){
+let data40 = data27.origin;
+if(Array.isArray(data40)){
+if(data40.length > 2){
+const err102 = {instancePath:instancePath+"/density/weatherMap/origin",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/origin/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err102];
 }
@@ -1872,11 +1875,8 @@ vErrors.push(err102);
 }
 errors++;
 }
-const len8 = data39.length;
-for(let i8=0; i8<len8; i8++){
-let data40 = data39[i8];
-if(!((typeof data40 == "number") && (isFinite(data40)))){
-const err103 = {instancePath:instancePath+"/density/weatherMap/origin/" + i8,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/origin/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data40.length < 2){
+const err103 = {instancePath:instancePath+"/density/weatherMap/origin",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/origin/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err103];
 }
@@ -1885,10 +1885,11 @@ vErrors.push(err103);
 }
 errors++;
 }
-}
-}
-else {
-const err104 = {instancePath:instancePath+"/density/weatherMap/origin",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/origin/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len8 = data40.length;
+for(let i8=0; i8<len8; i8++){
+let data41 = data40[i8];
+if(!((typeof data41 == "number") && (isFinite(data41)))){
+const err104 = {instancePath:instancePath+"/density/weatherMap/origin/" + i8,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/origin/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err104];
 }
@@ -1898,11 +1899,9 @@ vErrors.push(err104);
 errors++;
 }
 }
-if(data26.extent !== undefined){
-let data41 = data26.extent;
-if(Array.isArray(data41)){
-if(data41.length > 2){
-const err105 = {instancePath:instancePath+"/density/weatherMap/extent",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/extent/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+}
+else {
+const err105 = {instancePath:instancePath+"/density/weatherMap/origin",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/origin/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err105];
 }
@@ -1911,8 +1910,12 @@ vErrors.push(err105);
 }
 errors++;
 }
-if(data41.length < 2){
-const err106 = {instancePath:instancePath+"/density/weatherMap/extent",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/extent/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+}
+if(data27.extent !== undefined){
+let data42 = data27.extent;
+if(Array.isArray(data42)){
+if(data42.length > 2){
+const err106 = {instancePath:instancePath+"/density/weatherMap/extent",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/extent/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err106];
 }
@@ -1921,12 +1924,8 @@ vErrors.push(err106);
 }
 errors++;
 }
-const len9 = data41.length;
-for(let i9=0; i9<len9; i9++){
-let data42 = data41[i9];
-if((typeof data42 == "number") && (isFinite(data42))){
-if(data42 <= 0 || isNaN(data42)){
-const err107 = {instancePath:instancePath+"/density/weatherMap/extent/" + i9,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/extent/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data42.length < 2){
+const err107 = {instancePath:instancePath+"/density/weatherMap/extent",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/extent/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err107];
 }
@@ -1935,9 +1934,12 @@ vErrors.push(err107);
 }
 errors++;
 }
-}
-else {
-const err108 = {instancePath:instancePath+"/density/weatherMap/extent/" + i9,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/extent/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const len9 = data42.length;
+for(let i9=0; i9<len9; i9++){
+let data43 = data42[i9];
+if((typeof data43 == "number") && (isFinite(data43))){
+if(data43 <= 0 || isNaN(data43)){
+const err108 = {instancePath:instancePath+"/density/weatherMap/extent/" + i9,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/extent/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err108];
 }
@@ -1947,9 +1949,8 @@ vErrors.push(err108);
 errors++;
 }
 }
-}
 else {
-const err109 = {instancePath:instancePath+"/density/weatherMap/extent",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/extent/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err109 = {instancePath:instancePath+"/density/weatherMap/extent/" + i9,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/extent/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err109];
 }
@@ -1961,7 +1962,7 @@ errors++;
 }
 }
 else {
-const err110 = {instancePath:instancePath+"/density/weatherMap",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err110 = {instancePath:instancePath+"/density/weatherMap/extent",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/extent/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err110];
 }
@@ -1971,11 +1972,9 @@ vErrors.push(err110);
 errors++;
 }
 }
-if(data0.layers !== undefined){
-let data43 = data0.layers;
-if(Array.isArray(data43)){
-if(data43.length > 4){
-const err111 = {instancePath:instancePath+"/density/layers",schemaPath:"#/properties/density/oneOf/2/properties/layers/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+}
+else {
+const err111 = {instancePath:instancePath+"/density/weatherMap",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err111];
 }
@@ -1984,8 +1983,12 @@ vErrors.push(err111);
 }
 errors++;
 }
-if(data43.length < 1){
-const err112 = {instancePath:instancePath+"/density/layers",schemaPath:"#/properties/density/oneOf/2/properties/layers/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+if(data0.layers !== undefined){
+let data44 = data0.layers;
+if(Array.isArray(data44)){
+if(data44.length > 4){
+const err112 = {instancePath:instancePath+"/density/layers",schemaPath:"#/properties/density/oneOf/2/properties/layers/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
 if(vErrors === null){
 vErrors = [err112];
 }
@@ -1994,15 +1997,8 @@ vErrors.push(err112);
 }
 errors++;
 }
-const len10 = data43.length;
-for(let i10=0; i10<len10; i10++){
-let data44 = data43[i10];
-const _errs160 = errors;
-let valid39 = true;
-const _errs161 = errors;
-if(data44 && typeof data44 == "object" && !Array.isArray(data44)){
-if(data44.preset !== undefined){
-const err113 = {};
+if(data44.length < 1){
+const err113 = {instancePath:instancePath+"/density/layers",schemaPath:"#/properties/density/oneOf/2/properties/layers/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err113];
 }
@@ -2011,22 +2007,15 @@ vErrors.push(err113);
 }
 errors++;
 }
-}
-var _valid0 = _errs161 === errors;
-errors = _errs160;
-if(vErrors !== null){
-if(_errs160){
-vErrors.length = _errs160;
-}
-else {
-vErrors = null;
-}
-}
-if(_valid0){
+const len10 = data44.length;
+for(let i10=0; i10<len10; i10++){
+let data45 = data44[i10];
 const _errs162 = errors;
-if(data44 && typeof data44 == "object" && !Array.isArray(data44)){
-if(data44.channel === undefined){
-const err114 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/then/required",keyword:"required",params:{missingProperty: "channel"},message:"must have required property '"+"channel"+"'"};
+let valid39 = true;
+const _errs163 = errors;
+if(data45 && typeof data45 == "object" && !Array.isArray(data45)){
+if(data45.preset !== undefined){
+const err114 = {};
 if(vErrors === null){
 vErrors = [err114];
 }
@@ -2035,8 +2024,22 @@ vErrors.push(err114);
 }
 errors++;
 }
-if(data44.base === undefined){
-const err115 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/then/required",keyword:"required",params:{missingProperty: "base"},message:"must have required property '"+"base"+"'"};
+}
+var _valid0 = _errs163 === errors;
+errors = _errs162;
+if(vErrors !== null){
+if(_errs162){
+vErrors.length = _errs162;
+}
+else {
+vErrors = null;
+}
+}
+if(_valid0){
+const _errs164 = errors;
+if(data45 && typeof data45 == "object" && !Array.isArray(data45)){
+if(data45.channel === undefined){
+const err115 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/then/required",keyword:"required",params:{missingProperty: "channel"},message:"must have required property '"+"channel"+"'"};
 if(vErrors === null){
 vErrors = [err115];
 }
@@ -2045,8 +2048,8 @@ vErrors.push(err115);
 }
 errors++;
 }
-if(data44.top === undefined){
-const err116 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/then/required",keyword:"required",params:{missingProperty: "top"},message:"must have required property '"+"top"+"'"};
+if(data45.base === undefined){
+const err116 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/then/required",keyword:"required",params:{missingProperty: "base"},message:"must have required property '"+"base"+"'"};
 if(vErrors === null){
 vErrors = [err116];
 }
@@ -2055,8 +2058,8 @@ vErrors.push(err116);
 }
 errors++;
 }
-if(data44.shapeScale === undefined){
-const err117 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/then/required",keyword:"required",params:{missingProperty: "shapeScale"},message:"must have required property '"+"shapeScale"+"'"};
+if(data45.top === undefined){
+const err117 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/then/required",keyword:"required",params:{missingProperty: "top"},message:"must have required property '"+"top"+"'"};
 if(vErrors === null){
 vErrors = [err117];
 }
@@ -2065,8 +2068,8 @@ vErrors.push(err117);
 }
 errors++;
 }
-if(data44.detailScale === undefined){
-const err118 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/then/required",keyword:"required",params:{missingProperty: "detailScale"},message:"must have required property '"+"detailScale"+"'"};
+if(data45.shapeScale === undefined){
+const err118 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/then/required",keyword:"required",params:{missingProperty: "shapeScale"},message:"must have required property '"+"shapeScale"+"'"};
 if(vErrors === null){
 vErrors = [err118];
 }
@@ -2075,12 +2078,8 @@ vErrors.push(err118);
 }
 errors++;
 }
-}
-var _valid0 = _errs162 === errors;
-valid39 = _valid0;
-}
-if(!valid39){
-const err119 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/if",keyword:"if",params:{failingKeyword: "then"},message:"must match \"then\" schema"};
+if(data45.detailScale === undefined){
+const err119 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/then/required",keyword:"required",params:{missingProperty: "detailScale"},message:"must have required property '"+"detailScale"+"'"};
 if(vErrors === null){
 vErrors = [err119];
 }
@@ -2089,10 +2088,12 @@ vErrors.push(err119);
 }
 errors++;
 }
-if(data44 && typeof data44 == "object" && !Array.isArray(data44)){
-for(const key8 in data44){
-if(!(func1.call(schema22.properties.density.oneOf[2].properties.layers.items.properties, key8))){
-const err120 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
+}
+var _valid0 = _errs164 === errors;
+valid39 = _valid0;
+}
+if(!valid39){
+const err120 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/if",keyword:"if",params:{failingKeyword: "then"},message:"must match \"then\" schema"};
 if(vErrors === null){
 vErrors = [err120];
 }
@@ -2101,11 +2102,10 @@ vErrors.push(err120);
 }
 errors++;
 }
-}
-if(data44.preset !== undefined){
-let data46 = data44.preset;
-if(!((data46 === "cumulus") || (data46 === "stratocumulus"))){
-const err121 = {instancePath:instancePath+"/density/layers/" + i10+"/preset",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/preset/enum",keyword:"enum",params:{allowedValues: schema22.properties.density.oneOf[2].properties.layers.items.properties.preset.enum},message:"must be equal to one of the allowed values"};
+if(data45 && typeof data45 == "object" && !Array.isArray(data45)){
+for(const key8 in data45){
+if(!(func1.call(schema22.properties.density.oneOf[2].properties.layers.items.properties, key8))){
+const err121 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err121];
 }
@@ -2115,10 +2115,10 @@ vErrors.push(err121);
 errors++;
 }
 }
-if(data44.index !== undefined){
-let data47 = data44.index;
-if(!(((typeof data47 == "number") && (!(data47 % 1) && !isNaN(data47))) && (isFinite(data47)))){
-const err122 = {instancePath:instancePath+"/density/layers/" + i10+"/index",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/index/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data45.preset !== undefined){
+let data47 = data45.preset;
+if(!((data47 === "cumulus") || (data47 === "stratocumulus"))){
+const err122 = {instancePath:instancePath+"/density/layers/" + i10+"/preset",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/preset/enum",keyword:"enum",params:{allowedValues: schema22.properties.density.oneOf[2].properties.layers.items.properties.preset.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err122];
 }
@@ -2127,9 +2127,11 @@ vErrors.push(err122);
 }
 errors++;
 }
-if((typeof data47 == "number") && (isFinite(data47))){
-if(data47 < 0 || isNaN(data47)){
-const err123 = {instancePath:instancePath+"/density/layers/" + i10+"/index",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/index/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data45.index !== undefined){
+let data48 = data45.index;
+if(!(((typeof data48 == "number") && (!(data48 % 1) && !isNaN(data48))) && (isFinite(data48)))){
+const err123 = {instancePath:instancePath+"/density/layers/" + i10+"/index",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/index/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err123];
 }
@@ -2138,12 +2140,9 @@ vErrors.push(err123);
 }
 errors++;
 }
-}
-}
-if(data44.channel !== undefined){
-let data48 = data44.channel;
-if(!((((data48 === "r") || (data48 === "g")) || (data48 === "b")) || (data48 === "a"))){
-const err124 = {instancePath:instancePath+"/density/layers/" + i10+"/channel",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/channel/enum",keyword:"enum",params:{allowedValues: schema22.properties.density.oneOf[2].properties.layers.items.properties.channel.enum},message:"must be equal to one of the allowed values"};
+if((typeof data48 == "number") && (isFinite(data48))){
+if(data48 < 0 || isNaN(data48)){
+const err124 = {instancePath:instancePath+"/density/layers/" + i10+"/index",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/index/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err124];
 }
@@ -2153,11 +2152,11 @@ vErrors.push(err124);
 errors++;
 }
 }
-if(data44.base !== undefined){
-let data49 = data44.base;
-if((typeof data49 == "number") && (isFinite(data49))){
-if(data49 < 0 || isNaN(data49)){
-const err125 = {instancePath:instancePath+"/density/layers/" + i10+"/base",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/base/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data45.channel !== undefined){
+let data49 = data45.channel;
+if(!((((data49 === "r") || (data49 === "g")) || (data49 === "b")) || (data49 === "a"))){
+const err125 = {instancePath:instancePath+"/density/layers/" + i10+"/channel",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/channel/enum",keyword:"enum",params:{allowedValues: schema22.properties.density.oneOf[2].properties.layers.items.properties.channel.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err125];
 }
@@ -2167,8 +2166,11 @@ vErrors.push(err125);
 errors++;
 }
 }
-else {
-const err126 = {instancePath:instancePath+"/density/layers/" + i10+"/base",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/base/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data45.base !== undefined){
+let data50 = data45.base;
+if((typeof data50 == "number") && (isFinite(data50))){
+if(data50 < 0 || isNaN(data50)){
+const err126 = {instancePath:instancePath+"/density/layers/" + i10+"/base",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/base/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err126];
 }
@@ -2178,10 +2180,8 @@ vErrors.push(err126);
 errors++;
 }
 }
-if(data44.top !== undefined){
-let data50 = data44.top;
-if(!((typeof data50 == "number") && (isFinite(data50)))){
-const err127 = {instancePath:instancePath+"/density/layers/" + i10+"/top",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/top/type",keyword:"type",params:{type: "number"},message:"must be number"};
+else {
+const err127 = {instancePath:instancePath+"/density/layers/" + i10+"/base",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/base/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err127];
 }
@@ -2191,12 +2191,10 @@ vErrors.push(err127);
 errors++;
 }
 }
-if(data44.profile !== undefined){
-let data51 = data44.profile;
-if(data51 && typeof data51 == "object" && !Array.isArray(data51)){
-for(const key9 in data51){
-if(!((key9 === "rampUp") || (key9 === "rampDown"))){
-const err128 = {instancePath:instancePath+"/density/layers/" + i10+"/profile",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
+if(data45.top !== undefined){
+let data51 = data45.top;
+if(!((typeof data51 == "number") && (isFinite(data51)))){
+const err128 = {instancePath:instancePath+"/density/layers/" + i10+"/top",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/top/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err128];
 }
@@ -2206,11 +2204,12 @@ vErrors.push(err128);
 errors++;
 }
 }
-if(data51.rampUp !== undefined){
-let data52 = data51.rampUp;
-if((typeof data52 == "number") && (isFinite(data52))){
-if(data52 > 1 || isNaN(data52)){
-const err129 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampUp",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampUp/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data45.profile !== undefined){
+let data52 = data45.profile;
+if(data52 && typeof data52 == "object" && !Array.isArray(data52)){
+for(const key9 in data52){
+if(!((key9 === "rampUp") || (key9 === "rampDown"))){
+const err129 = {instancePath:instancePath+"/density/layers/" + i10+"/profile",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err129];
 }
@@ -2219,8 +2218,12 @@ vErrors.push(err129);
 }
 errors++;
 }
-if(data52 < 0 || isNaN(data52)){
-const err130 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampUp",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampUp/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data52.rampUp !== undefined){
+let data53 = data52.rampUp;
+if((typeof data53 == "number") && (isFinite(data53))){
+if(data53 > 1 || isNaN(data53)){
+const err130 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampUp",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampUp/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err130];
 }
@@ -2229,9 +2232,8 @@ vErrors.push(err130);
 }
 errors++;
 }
-}
-else {
-const err131 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampUp",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampUp/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data53 < 0 || isNaN(data53)){
+const err131 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampUp",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampUp/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err131];
 }
@@ -2241,11 +2243,8 @@ vErrors.push(err131);
 errors++;
 }
 }
-if(data51.rampDown !== undefined){
-let data53 = data51.rampDown;
-if((typeof data53 == "number") && (isFinite(data53))){
-if(data53 > 1 || isNaN(data53)){
-const err132 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampDown",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampDown/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+else {
+const err132 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampUp",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampUp/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err132];
 }
@@ -2254,8 +2253,12 @@ vErrors.push(err132);
 }
 errors++;
 }
-if(data53 < 0 || isNaN(data53)){
-const err133 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampDown",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampDown/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data52.rampDown !== undefined){
+let data54 = data52.rampDown;
+if((typeof data54 == "number") && (isFinite(data54))){
+if(data54 > 1 || isNaN(data54)){
+const err133 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampDown",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampDown/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err133];
 }
@@ -2264,9 +2267,8 @@ vErrors.push(err133);
 }
 errors++;
 }
-}
-else {
-const err134 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampDown",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampDown/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data54 < 0 || isNaN(data54)){
+const err134 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampDown",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampDown/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err134];
 }
@@ -2276,9 +2278,8 @@ vErrors.push(err134);
 errors++;
 }
 }
-}
 else {
-const err135 = {instancePath:instancePath+"/density/layers/" + i10+"/profile",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err135 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampDown",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampDown/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err135];
 }
@@ -2288,11 +2289,9 @@ vErrors.push(err135);
 errors++;
 }
 }
-if(data44.cloudType !== undefined){
-let data54 = data44.cloudType;
-if((typeof data54 == "number") && (isFinite(data54))){
-if(data54 > 1 || isNaN(data54)){
-const err136 = {instancePath:instancePath+"/density/layers/" + i10+"/cloudType",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/cloudType/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+}
+else {
+const err136 = {instancePath:instancePath+"/density/layers/" + i10+"/profile",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err136];
 }
@@ -2301,8 +2300,12 @@ vErrors.push(err136);
 }
 errors++;
 }
-if(data54 < 0 || isNaN(data54)){
-const err137 = {instancePath:instancePath+"/density/layers/" + i10+"/cloudType",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/cloudType/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data45.cloudType !== undefined){
+let data55 = data45.cloudType;
+if((typeof data55 == "number") && (isFinite(data55))){
+if(data55 > 1 || isNaN(data55)){
+const err137 = {instancePath:instancePath+"/density/layers/" + i10+"/cloudType",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/cloudType/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err137];
 }
@@ -2311,9 +2314,8 @@ vErrors.push(err137);
 }
 errors++;
 }
-}
-else {
-const err138 = {instancePath:instancePath+"/density/layers/" + i10+"/cloudType",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/cloudType/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data55 < 0 || isNaN(data55)){
+const err138 = {instancePath:instancePath+"/density/layers/" + i10+"/cloudType",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/cloudType/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err138];
 }
@@ -2323,11 +2325,8 @@ vErrors.push(err138);
 errors++;
 }
 }
-if(data44.coverage !== undefined){
-let data55 = data44.coverage;
-if((typeof data55 == "number") && (isFinite(data55))){
-if(data55 > 1 || isNaN(data55)){
-const err139 = {instancePath:instancePath+"/density/layers/" + i10+"/coverage",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/coverage/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+else {
+const err139 = {instancePath:instancePath+"/density/layers/" + i10+"/cloudType",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/cloudType/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err139];
 }
@@ -2336,8 +2335,12 @@ vErrors.push(err139);
 }
 errors++;
 }
-if(data55 < 0 || isNaN(data55)){
-const err140 = {instancePath:instancePath+"/density/layers/" + i10+"/coverage",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/coverage/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data45.coverage !== undefined){
+let data56 = data45.coverage;
+if((typeof data56 == "number") && (isFinite(data56))){
+if(data56 > 1 || isNaN(data56)){
+const err140 = {instancePath:instancePath+"/density/layers/" + i10+"/coverage",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/coverage/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err140];
 }
@@ -2346,9 +2349,8 @@ vErrors.push(err140);
 }
 errors++;
 }
-}
-else {
-const err141 = {instancePath:instancePath+"/density/layers/" + i10+"/coverage",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/coverage/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data56 < 0 || isNaN(data56)){
+const err141 = {instancePath:instancePath+"/density/layers/" + i10+"/coverage",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/coverage/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err141];
 }
@@ -2358,11 +2360,8 @@ vErrors.push(err141);
 errors++;
 }
 }
-if(data44.precipitation !== undefined){
-let data56 = data44.precipitation;
-if((typeof data56 == "number") && (isFinite(data56))){
-if(data56 > 1 || isNaN(data56)){
-const err142 = {instancePath:instancePath+"/density/layers/" + i10+"/precipitation",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/precipitation/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+else {
+const err142 = {instancePath:instancePath+"/density/layers/" + i10+"/coverage",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/coverage/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err142];
 }
@@ -2371,8 +2370,12 @@ vErrors.push(err142);
 }
 errors++;
 }
-if(data56 < 0 || isNaN(data56)){
-const err143 = {instancePath:instancePath+"/density/layers/" + i10+"/precipitation",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/precipitation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data45.precipitation !== undefined){
+let data57 = data45.precipitation;
+if((typeof data57 == "number") && (isFinite(data57))){
+if(data57 > 1 || isNaN(data57)){
+const err143 = {instancePath:instancePath+"/density/layers/" + i10+"/precipitation",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/precipitation/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err143];
 }
@@ -2381,9 +2384,8 @@ vErrors.push(err143);
 }
 errors++;
 }
-}
-else {
-const err144 = {instancePath:instancePath+"/density/layers/" + i10+"/precipitation",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/precipitation/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data57 < 0 || isNaN(data57)){
+const err144 = {instancePath:instancePath+"/density/layers/" + i10+"/precipitation",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/precipitation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err144];
 }
@@ -2393,11 +2395,8 @@ vErrors.push(err144);
 errors++;
 }
 }
-if(data44.anvilBias !== undefined){
-let data57 = data44.anvilBias;
-if((typeof data57 == "number") && (isFinite(data57))){
-if(data57 > 1 || isNaN(data57)){
-const err145 = {instancePath:instancePath+"/density/layers/" + i10+"/anvilBias",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/anvilBias/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+else {
+const err145 = {instancePath:instancePath+"/density/layers/" + i10+"/precipitation",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/precipitation/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err145];
 }
@@ -2406,8 +2405,12 @@ vErrors.push(err145);
 }
 errors++;
 }
-if(data57 < 0 || isNaN(data57)){
-const err146 = {instancePath:instancePath+"/density/layers/" + i10+"/anvilBias",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/anvilBias/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data45.anvilBias !== undefined){
+let data58 = data45.anvilBias;
+if((typeof data58 == "number") && (isFinite(data58))){
+if(data58 > 1 || isNaN(data58)){
+const err146 = {instancePath:instancePath+"/density/layers/" + i10+"/anvilBias",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/anvilBias/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err146];
 }
@@ -2416,9 +2419,8 @@ vErrors.push(err146);
 }
 errors++;
 }
-}
-else {
-const err147 = {instancePath:instancePath+"/density/layers/" + i10+"/anvilBias",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/anvilBias/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data58 < 0 || isNaN(data58)){
+const err147 = {instancePath:instancePath+"/density/layers/" + i10+"/anvilBias",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/anvilBias/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err147];
 }
@@ -2428,11 +2430,8 @@ vErrors.push(err147);
 errors++;
 }
 }
-if(data44.densityScale !== undefined){
-let data58 = data44.densityScale;
-if((typeof data58 == "number") && (isFinite(data58))){
-if(data58 <= 0 || isNaN(data58)){
-const err148 = {instancePath:instancePath+"/density/layers/" + i10+"/densityScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/densityScale/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err148 = {instancePath:instancePath+"/density/layers/" + i10+"/anvilBias",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/anvilBias/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err148];
 }
@@ -2442,8 +2441,11 @@ vErrors.push(err148);
 errors++;
 }
 }
-else {
-const err149 = {instancePath:instancePath+"/density/layers/" + i10+"/densityScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/densityScale/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data45.densityScale !== undefined){
+let data59 = data45.densityScale;
+if((typeof data59 == "number") && (isFinite(data59))){
+if(data59 <= 0 || isNaN(data59)){
+const err149 = {instancePath:instancePath+"/density/layers/" + i10+"/densityScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/densityScale/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err149];
 }
@@ -2453,11 +2455,8 @@ vErrors.push(err149);
 errors++;
 }
 }
-if(data44.shapeScale !== undefined){
-let data59 = data44.shapeScale;
-if((typeof data59 == "number") && (isFinite(data59))){
-if(data59 <= 0 || isNaN(data59)){
-const err150 = {instancePath:instancePath+"/density/layers/" + i10+"/shapeScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/shapeScale/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err150 = {instancePath:instancePath+"/density/layers/" + i10+"/densityScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/densityScale/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err150];
 }
@@ -2467,8 +2466,11 @@ vErrors.push(err150);
 errors++;
 }
 }
-else {
-const err151 = {instancePath:instancePath+"/density/layers/" + i10+"/shapeScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/shapeScale/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data45.shapeScale !== undefined){
+let data60 = data45.shapeScale;
+if((typeof data60 == "number") && (isFinite(data60))){
+if(data60 <= 0 || isNaN(data60)){
+const err151 = {instancePath:instancePath+"/density/layers/" + i10+"/shapeScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/shapeScale/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err151];
 }
@@ -2478,11 +2480,8 @@ vErrors.push(err151);
 errors++;
 }
 }
-if(data44.detailScale !== undefined){
-let data60 = data44.detailScale;
-if((typeof data60 == "number") && (isFinite(data60))){
-if(data60 <= 0 || isNaN(data60)){
-const err152 = {instancePath:instancePath+"/density/layers/" + i10+"/detailScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/detailScale/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err152 = {instancePath:instancePath+"/density/layers/" + i10+"/shapeScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/shapeScale/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err152];
 }
@@ -2492,8 +2491,11 @@ vErrors.push(err152);
 errors++;
 }
 }
-else {
-const err153 = {instancePath:instancePath+"/density/layers/" + i10+"/detailScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/detailScale/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data45.detailScale !== undefined){
+let data61 = data45.detailScale;
+if((typeof data61 == "number") && (isFinite(data61))){
+if(data61 <= 0 || isNaN(data61)){
+const err153 = {instancePath:instancePath+"/density/layers/" + i10+"/detailScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/detailScale/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err153];
 }
@@ -2503,11 +2505,8 @@ vErrors.push(err153);
 errors++;
 }
 }
-if(data44.erosion !== undefined){
-let data61 = data44.erosion;
-if((typeof data61 == "number") && (isFinite(data61))){
-if(data61 > 1 || isNaN(data61)){
-const err154 = {instancePath:instancePath+"/density/layers/" + i10+"/erosion",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/erosion/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+else {
+const err154 = {instancePath:instancePath+"/density/layers/" + i10+"/detailScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/detailScale/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err154];
 }
@@ -2516,8 +2515,12 @@ vErrors.push(err154);
 }
 errors++;
 }
-if(data61 < 0 || isNaN(data61)){
-const err155 = {instancePath:instancePath+"/density/layers/" + i10+"/erosion",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/erosion/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data45.erosion !== undefined){
+let data62 = data45.erosion;
+if((typeof data62 == "number") && (isFinite(data62))){
+if(data62 > 1 || isNaN(data62)){
+const err155 = {instancePath:instancePath+"/density/layers/" + i10+"/erosion",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/erosion/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err155];
 }
@@ -2526,9 +2529,8 @@ vErrors.push(err155);
 }
 errors++;
 }
-}
-else {
-const err156 = {instancePath:instancePath+"/density/layers/" + i10+"/erosion",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/erosion/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data62 < 0 || isNaN(data62)){
+const err156 = {instancePath:instancePath+"/density/layers/" + i10+"/erosion",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/erosion/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err156];
 }
@@ -2538,12 +2540,8 @@ vErrors.push(err156);
 errors++;
 }
 }
-if(data44.motion !== undefined){
-let data62 = data44.motion;
-if(data62 && typeof data62 == "object" && !Array.isArray(data62)){
-for(const key10 in data62){
-if(!((((key10 === "weather") || (key10 === "shape")) || (key10 === "detail")) || (key10 === "turbulence"))){
-const err157 = {instancePath:instancePath+"/density/layers/" + i10+"/motion",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
+else {
+const err157 = {instancePath:instancePath+"/density/layers/" + i10+"/erosion",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/erosion/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err157];
 }
@@ -2553,11 +2551,12 @@ vErrors.push(err157);
 errors++;
 }
 }
-if(data62.weather !== undefined){
-let data63 = data62.weather;
-if(Array.isArray(data63)){
-if(data63.length > 2){
-const err158 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/weather",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/weather/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+if(data45.motion !== undefined){
+let data63 = data45.motion;
+if(data63 && typeof data63 == "object" && !Array.isArray(data63)){
+for(const key10 in data63){
+if(!((((key10 === "weather") || (key10 === "shape")) || (key10 === "detail")) || (key10 === "turbulence"))){
+const err158 = {instancePath:instancePath+"/density/layers/" + i10+"/motion",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err158];
 }
@@ -2566,8 +2565,12 @@ vErrors.push(err158);
 }
 errors++;
 }
-if(data63.length < 2){
-const err159 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/weather",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/weather/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+}
+if(data63.weather !== undefined){
+let data64 = data63.weather;
+if(Array.isArray(data64)){
+if(data64.length > 2){
+const err159 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/weather",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/weather/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err159];
 }
@@ -2576,11 +2579,8 @@ vErrors.push(err159);
 }
 errors++;
 }
-const len11 = data63.length;
-for(let i11=0; i11<len11; i11++){
-let data64 = data63[i11];
-if(!((typeof data64 == "number") && (isFinite(data64)))){
-const err160 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/weather/" + i11,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/weather/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data64.length < 2){
+const err160 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/weather",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/weather/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err160];
 }
@@ -2589,10 +2589,11 @@ vErrors.push(err160);
 }
 errors++;
 }
-}
-}
-else {
-const err161 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/weather",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/weather/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len11 = data64.length;
+for(let i11=0; i11<len11; i11++){
+let data65 = data64[i11];
+if(!((typeof data65 == "number") && (isFinite(data65)))){
+const err161 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/weather/" + i11,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/weather/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err161];
 }
@@ -2602,11 +2603,9 @@ vErrors.push(err161);
 errors++;
 }
 }
-if(data62.shape !== undefined){
-let data65 = data62.shape;
-if(Array.isArray(data65)){
-if(data65.length > 3){
-const err162 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/shape",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/shape/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
+}
+else {
+const err162 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/weather",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/weather/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err162];
 }
@@ -2615,8 +2614,12 @@ vErrors.push(err162);
 }
 errors++;
 }
-if(data65.length < 3){
-const err163 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/shape",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/shape/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
+}
+if(data63.shape !== undefined){
+let data66 = data63.shape;
+if(Array.isArray(data66)){
+if(data66.length > 3){
+const err163 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/shape",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/shape/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
 if(vErrors === null){
 vErrors = [err163];
 }
@@ -2625,11 +2628,8 @@ vErrors.push(err163);
 }
 errors++;
 }
-const len12 = data65.length;
-for(let i12=0; i12<len12; i12++){
-let data66 = data65[i12];
-if(!((typeof data66 == "number") && (isFinite(data66)))){
-const err164 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/shape/" + i12,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/shape/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data66.length < 3){
+const err164 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/shape",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/shape/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
 if(vErrors === null){
 vErrors = [err164];
 }
@@ -2638,10 +2638,11 @@ vErrors.push(err164);
 }
 errors++;
 }
-}
-}
-else {
-const err165 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/shape",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/shape/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len12 = data66.length;
+for(let i12=0; i12<len12; i12++){
+let data67 = data66[i12];
+if(!((typeof data67 == "number") && (isFinite(data67)))){
+const err165 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/shape/" + i12,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/shape/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err165];
 }
@@ -2651,11 +2652,9 @@ vErrors.push(err165);
 errors++;
 }
 }
-if(data62.detail !== undefined){
-let data67 = data62.detail;
-if(Array.isArray(data67)){
-if(data67.length > 3){
-const err166 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/detail",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/detail/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
+}
+else {
+const err166 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/shape",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/shape/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err166];
 }
@@ -2664,8 +2663,12 @@ vErrors.push(err166);
 }
 errors++;
 }
-if(data67.length < 3){
-const err167 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/detail",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/detail/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
+}
+if(data63.detail !== undefined){
+let data68 = data63.detail;
+if(Array.isArray(data68)){
+if(data68.length > 3){
+const err167 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/detail",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/detail/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
 if(vErrors === null){
 vErrors = [err167];
 }
@@ -2674,11 +2677,8 @@ vErrors.push(err167);
 }
 errors++;
 }
-const len13 = data67.length;
-for(let i13=0; i13<len13; i13++){
-let data68 = data67[i13];
-if(!((typeof data68 == "number") && (isFinite(data68)))){
-const err168 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/detail/" + i13,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/detail/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data68.length < 3){
+const err168 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/detail",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/detail/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
 if(vErrors === null){
 vErrors = [err168];
 }
@@ -2687,10 +2687,11 @@ vErrors.push(err168);
 }
 errors++;
 }
-}
-}
-else {
-const err169 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/detail",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/detail/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len13 = data68.length;
+for(let i13=0; i13<len13; i13++){
+let data69 = data68[i13];
+if(!((typeof data69 == "number") && (isFinite(data69)))){
+const err169 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/detail/" + i13,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/detail/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err169];
 }
@@ -2700,11 +2701,9 @@ vErrors.push(err169);
 errors++;
 }
 }
-if(data62.turbulence !== undefined){
-let data69 = data62.turbulence;
-if(Array.isArray(data69)){
-if(data69.length > 3){
-const err170 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/turbulence",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/turbulence/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
+}
+else {
+const err170 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/detail",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/detail/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err170];
 }
@@ -2713,8 +2712,12 @@ vErrors.push(err170);
 }
 errors++;
 }
-if(data69.length < 3){
-const err171 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/turbulence",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/turbulence/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
+}
+if(data63.turbulence !== undefined){
+let data70 = data63.turbulence;
+if(Array.isArray(data70)){
+if(data70.length > 3){
+const err171 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/turbulence",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/turbulence/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
 if(vErrors === null){
 vErrors = [err171];
 }
@@ -2723,11 +2726,8 @@ vErrors.push(err171);
 }
 errors++;
 }
-const len14 = data69.length;
-for(let i14=0; i14<len14; i14++){
-let data70 = data69[i14];
-if(!((typeof data70 == "number") && (isFinite(data70)))){
-const err172 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/turbulence/" + i14,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/turbulence/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data70.length < 3){
+const err172 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/turbulence",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/turbulence/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
 if(vErrors === null){
 vErrors = [err172];
 }
@@ -2736,10 +2736,11 @@ vErrors.push(err172);
 }
 errors++;
 }
-}
-}
-else {
-const err173 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/turbulence",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/turbulence/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len14 = data70.length;
+for(let i14=0; i14<len14; i14++){
+let data71 = data70[i14];
+if(!((typeof data71 == "number") && (isFinite(data71)))){
+const err173 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/turbulence/" + i14,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/turbulence/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err173];
 }
@@ -2751,7 +2752,7 @@ errors++;
 }
 }
 else {
-const err174 = {instancePath:instancePath+"/density/layers/" + i10+"/motion",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err174 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/turbulence",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/turbulence/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err174];
 }
@@ -2761,12 +2762,9 @@ vErrors.push(err174);
 errors++;
 }
 }
-if(data44.turbulence !== undefined){
-let data71 = data44.turbulence;
-if(data71 && typeof data71 == "object" && !Array.isArray(data71)){
-for(const key11 in data71){
-if(!((key11 === "amplitude") || (key11 === "scale"))){
-const err175 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key11},message:"must NOT have additional properties"};
+}
+else {
+const err175 = {instancePath:instancePath+"/density/layers/" + i10+"/motion",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err175];
 }
@@ -2776,11 +2774,12 @@ vErrors.push(err175);
 errors++;
 }
 }
-if(data71.amplitude !== undefined){
-let data72 = data71.amplitude;
-if((typeof data72 == "number") && (isFinite(data72))){
-if(data72 < 0 || isNaN(data72)){
-const err176 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence/amplitude",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/properties/amplitude/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data45.turbulence !== undefined){
+let data72 = data45.turbulence;
+if(data72 && typeof data72 == "object" && !Array.isArray(data72)){
+for(const key11 in data72){
+if(!((key11 === "amplitude") || (key11 === "scale"))){
+const err176 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key11},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err176];
 }
@@ -2790,8 +2789,11 @@ vErrors.push(err176);
 errors++;
 }
 }
-else {
-const err177 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence/amplitude",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/properties/amplitude/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data72.amplitude !== undefined){
+let data73 = data72.amplitude;
+if((typeof data73 == "number") && (isFinite(data73))){
+if(data73 < 0 || isNaN(data73)){
+const err177 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence/amplitude",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/properties/amplitude/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err177];
 }
@@ -2801,11 +2803,8 @@ vErrors.push(err177);
 errors++;
 }
 }
-if(data71.scale !== undefined){
-let data73 = data71.scale;
-if((typeof data73 == "number") && (isFinite(data73))){
-if(data73 <= 0 || isNaN(data73)){
-const err178 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence/scale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/properties/scale/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err178 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence/amplitude",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/properties/amplitude/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err178];
 }
@@ -2815,8 +2814,11 @@ vErrors.push(err178);
 errors++;
 }
 }
-else {
-const err179 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence/scale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/properties/scale/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data72.scale !== undefined){
+let data74 = data72.scale;
+if((typeof data74 == "number") && (isFinite(data74))){
+if(data74 <= 0 || isNaN(data74)){
+const err179 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence/scale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/properties/scale/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err179];
 }
@@ -2826,9 +2828,8 @@ vErrors.push(err179);
 errors++;
 }
 }
-}
 else {
-const err180 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err180 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence/scale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/properties/scale/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err180];
 }
@@ -2840,7 +2841,7 @@ errors++;
 }
 }
 else {
-const err181 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err181 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err181];
 }
@@ -2852,7 +2853,7 @@ errors++;
 }
 }
 else {
-const err182 = {instancePath:instancePath+"/density/layers",schemaPath:"#/properties/density/oneOf/2/properties/layers/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err182 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err182];
 }
@@ -2862,11 +2863,9 @@ vErrors.push(err182);
 errors++;
 }
 }
-if(data0.advection !== undefined){
-let data74 = data0.advection;
-if(Array.isArray(data74)){
-if(data74.length > 3){
-const err183 = {instancePath:instancePath+"/density/advection",schemaPath:"#/properties/density/oneOf/2/properties/advection/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
+}
+else {
+const err183 = {instancePath:instancePath+"/density/layers",schemaPath:"#/properties/density/oneOf/2/properties/layers/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err183];
 }
@@ -2875,8 +2874,12 @@ vErrors.push(err183);
 }
 errors++;
 }
-if(data74.length < 3){
-const err184 = {instancePath:instancePath+"/density/advection",schemaPath:"#/properties/density/oneOf/2/properties/advection/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
+}
+if(data0.advection !== undefined){
+let data75 = data0.advection;
+if(Array.isArray(data75)){
+if(data75.length > 3){
+const err184 = {instancePath:instancePath+"/density/advection",schemaPath:"#/properties/density/oneOf/2/properties/advection/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
 if(vErrors === null){
 vErrors = [err184];
 }
@@ -2885,11 +2888,8 @@ vErrors.push(err184);
 }
 errors++;
 }
-const len15 = data74.length;
-for(let i15=0; i15<len15; i15++){
-let data75 = data74[i15];
-if(!((typeof data75 == "number") && (isFinite(data75)))){
-const err185 = {instancePath:instancePath+"/density/advection/" + i15,schemaPath:"#/properties/density/oneOf/2/properties/advection/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data75.length < 3){
+const err185 = {instancePath:instancePath+"/density/advection",schemaPath:"#/properties/density/oneOf/2/properties/advection/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
 if(vErrors === null){
 vErrors = [err185];
 }
@@ -2898,10 +2898,11 @@ vErrors.push(err185);
 }
 errors++;
 }
-}
-}
-else {
-const err186 = {instancePath:instancePath+"/density/advection",schemaPath:"#/properties/density/oneOf/2/properties/advection/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len15 = data75.length;
+for(let i15=0; i15<len15; i15++){
+let data76 = data75[i15];
+if(!((typeof data76 == "number") && (isFinite(data76)))){
+const err186 = {instancePath:instancePath+"/density/advection/" + i15,schemaPath:"#/properties/density/oneOf/2/properties/advection/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err186];
 }
@@ -2911,11 +2912,9 @@ vErrors.push(err186);
 errors++;
 }
 }
-if(data0.time !== undefined){
-let data76 = data0.time;
-if((typeof data76 == "number") && (isFinite(data76))){
-if(data76 < 0 || isNaN(data76)){
-const err187 = {instancePath:instancePath+"/density/time",schemaPath:"#/properties/density/oneOf/2/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err187 = {instancePath:instancePath+"/density/advection",schemaPath:"#/properties/density/oneOf/2/properties/advection/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err187];
 }
@@ -2925,8 +2924,11 @@ vErrors.push(err187);
 errors++;
 }
 }
-else {
-const err188 = {instancePath:instancePath+"/density/time",schemaPath:"#/properties/density/oneOf/2/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data0.time !== undefined){
+let data77 = data0.time;
+if((typeof data77 == "number") && (isFinite(data77))){
+if(data77 < 0 || isNaN(data77)){
+const err188 = {instancePath:instancePath+"/density/time",schemaPath:"#/properties/density/oneOf/2/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err188];
 }
@@ -2936,11 +2938,8 @@ vErrors.push(err188);
 errors++;
 }
 }
-if(data0.coverageScale !== undefined){
-let data77 = data0.coverageScale;
-if((typeof data77 == "number") && (isFinite(data77))){
-if(data77 > 10 || isNaN(data77)){
-const err189 = {instancePath:instancePath+"/density/coverageScale",schemaPath:"#/properties/density/oneOf/2/properties/coverageScale/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+else {
+const err189 = {instancePath:instancePath+"/density/time",schemaPath:"#/properties/density/oneOf/2/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err189];
 }
@@ -2949,8 +2948,12 @@ vErrors.push(err189);
 }
 errors++;
 }
-if(data77 < 0 || isNaN(data77)){
-const err190 = {instancePath:instancePath+"/density/coverageScale",schemaPath:"#/properties/density/oneOf/2/properties/coverageScale/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data0.coverageScale !== undefined){
+let data78 = data0.coverageScale;
+if((typeof data78 == "number") && (isFinite(data78))){
+if(data78 > 10 || isNaN(data78)){
+const err190 = {instancePath:instancePath+"/density/coverageScale",schemaPath:"#/properties/density/oneOf/2/properties/coverageScale/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err190];
 }
@@ -2959,9 +2962,8 @@ vErrors.push(err190);
 }
 errors++;
 }
-}
-else {
-const err191 = {instancePath:instancePath+"/density/coverageScale",schemaPath:"#/properties/density/oneOf/2/properties/coverageScale/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data78 < 0 || isNaN(data78)){
+const err191 = {instancePath:instancePath+"/density/coverageScale",schemaPath:"#/properties/density/oneOf/2/properties/coverageScale/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err191];
 }
@@ -2971,12 +2973,8 @@ vErrors.push(err191);
 errors++;
 }
 }
-if(data0.noise !== undefined){
-let data78 = data0.noise;
-if(data78 && typeof data78 == "object" && !Array.isArray(data78)){
-for(const key12 in data78){
-if(!((key12 === "shape") || (key12 === "detail"))){
-const err192 = {instancePath:instancePath+"/density/noise",schemaPath:"#/properties/density/oneOf/2/properties/noise/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key12},message:"must NOT have additional properties"};
+else {
+const err192 = {instancePath:instancePath+"/density/coverageScale",schemaPath:"#/properties/density/oneOf/2/properties/coverageScale/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err192];
 }
@@ -2986,12 +2984,12 @@ vErrors.push(err192);
 errors++;
 }
 }
-if(data78.shape !== undefined){
-let data79 = data78.shape;
+if(data0.noise !== undefined){
+let data79 = data0.noise;
 if(data79 && typeof data79 == "object" && !Array.isArray(data79)){
-for(const key13 in data79){
-if(!(((key13 === "size") || (key13 === "seed")) || (key13 === "octaves"))){
-const err193 = {instancePath:instancePath+"/density/noise/shape",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key13},message:"must NOT have additional properties"};
+for(const key12 in data79){
+if(!((key12 === "shape") || (key12 === "detail"))){
+const err193 = {instancePath:instancePath+"/density/noise",schemaPath:"#/properties/density/oneOf/2/properties/noise/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key12},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err193];
 }
@@ -3001,10 +2999,12 @@ vErrors.push(err193);
 errors++;
 }
 }
-if(data79.size !== undefined){
-let data80 = data79.size;
-if(!(((typeof data80 == "number") && (!(data80 % 1) && !isNaN(data80))) && (isFinite(data80)))){
-const err194 = {instancePath:instancePath+"/density/noise/shape/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/size/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data79.shape !== undefined){
+let data80 = data79.shape;
+if(data80 && typeof data80 == "object" && !Array.isArray(data80)){
+for(const key13 in data80){
+if(!(((key13 === "size") || (key13 === "seed")) || (key13 === "octaves"))){
+const err194 = {instancePath:instancePath+"/density/noise/shape",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key13},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err194];
 }
@@ -3013,9 +3013,11 @@ vErrors.push(err194);
 }
 errors++;
 }
-if((typeof data80 == "number") && (isFinite(data80))){
-if(data80 > 256 || isNaN(data80)){
-const err195 = {instancePath:instancePath+"/density/noise/shape/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/size/maximum",keyword:"maximum",params:{comparison: "<=", limit: 256},message:"must be <= 256"};
+}
+if(data80.size !== undefined){
+let data81 = data80.size;
+if(!(((typeof data81 == "number") && (!(data81 % 1) && !isNaN(data81))) && (isFinite(data81)))){
+const err195 = {instancePath:instancePath+"/density/noise/shape/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/size/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err195];
 }
@@ -3024,8 +3026,9 @@ vErrors.push(err195);
 }
 errors++;
 }
-if(data80 < 8 || isNaN(data80)){
-const err196 = {instancePath:instancePath+"/density/noise/shape/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/size/minimum",keyword:"minimum",params:{comparison: ">=", limit: 8},message:"must be >= 8"};
+if((typeof data81 == "number") && (isFinite(data81))){
+if(data81 > 256 || isNaN(data81)){
+const err196 = {instancePath:instancePath+"/density/noise/shape/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/size/maximum",keyword:"maximum",params:{comparison: "<=", limit: 256},message:"must be <= 256"};
 if(vErrors === null){
 vErrors = [err196];
 }
@@ -3034,12 +3037,8 @@ vErrors.push(err196);
 }
 errors++;
 }
-}
-}
-if(data79.seed !== undefined){
-let data81 = data79.seed;
-if(!(((typeof data81 == "number") && (!(data81 % 1) && !isNaN(data81))) && (isFinite(data81)))){
-const err197 = {instancePath:instancePath+"/density/noise/shape/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data81 < 8 || isNaN(data81)){
+const err197 = {instancePath:instancePath+"/density/noise/shape/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/size/minimum",keyword:"minimum",params:{comparison: ">=", limit: 8},message:"must be >= 8"};
 if(vErrors === null){
 vErrors = [err197];
 }
@@ -3048,9 +3047,12 @@ vErrors.push(err197);
 }
 errors++;
 }
-if((typeof data81 == "number") && (isFinite(data81))){
-if(data81 > 2147483647 || isNaN(data81)){
-const err198 = {instancePath:instancePath+"/density/noise/shape/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 2147483647},message:"must be <= 2147483647"};
+}
+}
+if(data80.seed !== undefined){
+let data82 = data80.seed;
+if(!(((typeof data82 == "number") && (!(data82 % 1) && !isNaN(data82))) && (isFinite(data82)))){
+const err198 = {instancePath:instancePath+"/density/noise/shape/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err198];
 }
@@ -3059,8 +3061,9 @@ vErrors.push(err198);
 }
 errors++;
 }
-if(data81 < 0 || isNaN(data81)){
-const err199 = {instancePath:instancePath+"/density/noise/shape/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data82 == "number") && (isFinite(data82))){
+if(data82 > 2147483647 || isNaN(data82)){
+const err199 = {instancePath:instancePath+"/density/noise/shape/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 2147483647},message:"must be <= 2147483647"};
 if(vErrors === null){
 vErrors = [err199];
 }
@@ -3069,12 +3072,8 @@ vErrors.push(err199);
 }
 errors++;
 }
-}
-}
-if(data79.octaves !== undefined){
-let data82 = data79.octaves;
-if(!(((typeof data82 == "number") && (!(data82 % 1) && !isNaN(data82))) && (isFinite(data82)))){
-const err200 = {instancePath:instancePath+"/density/noise/shape/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/octaves/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data82 < 0 || isNaN(data82)){
+const err200 = {instancePath:instancePath+"/density/noise/shape/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err200];
 }
@@ -3083,9 +3082,12 @@ vErrors.push(err200);
 }
 errors++;
 }
-if((typeof data82 == "number") && (isFinite(data82))){
-if(data82 > 6 || isNaN(data82)){
-const err201 = {instancePath:instancePath+"/density/noise/shape/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/octaves/maximum",keyword:"maximum",params:{comparison: "<=", limit: 6},message:"must be <= 6"};
+}
+}
+if(data80.octaves !== undefined){
+let data83 = data80.octaves;
+if(!(((typeof data83 == "number") && (!(data83 % 1) && !isNaN(data83))) && (isFinite(data83)))){
+const err201 = {instancePath:instancePath+"/density/noise/shape/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/octaves/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err201];
 }
@@ -3094,8 +3096,9 @@ vErrors.push(err201);
 }
 errors++;
 }
-if(data82 < 1 || isNaN(data82)){
-const err202 = {instancePath:instancePath+"/density/noise/shape/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/octaves/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data83 == "number") && (isFinite(data83))){
+if(data83 > 6 || isNaN(data83)){
+const err202 = {instancePath:instancePath+"/density/noise/shape/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/octaves/maximum",keyword:"maximum",params:{comparison: "<=", limit: 6},message:"must be <= 6"};
 if(vErrors === null){
 vErrors = [err202];
 }
@@ -3104,11 +3107,8 @@ vErrors.push(err202);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err203 = {instancePath:instancePath+"/density/noise/shape",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data83 < 1 || isNaN(data83)){
+const err203 = {instancePath:instancePath+"/density/noise/shape/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/octaves/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err203];
 }
@@ -3118,12 +3118,10 @@ vErrors.push(err203);
 errors++;
 }
 }
-if(data78.detail !== undefined){
-let data83 = data78.detail;
-if(data83 && typeof data83 == "object" && !Array.isArray(data83)){
-for(const key14 in data83){
-if(!(((key14 === "size") || (key14 === "seed")) || (key14 === "octaves"))){
-const err204 = {instancePath:instancePath+"/density/noise/detail",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key14},message:"must NOT have additional properties"};
+}
+}
+else {
+const err204 = {instancePath:instancePath+"/density/noise/shape",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err204];
 }
@@ -3133,10 +3131,12 @@ vErrors.push(err204);
 errors++;
 }
 }
-if(data83.size !== undefined){
-let data84 = data83.size;
-if(!(((typeof data84 == "number") && (!(data84 % 1) && !isNaN(data84))) && (isFinite(data84)))){
-const err205 = {instancePath:instancePath+"/density/noise/detail/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/size/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data79.detail !== undefined){
+let data84 = data79.detail;
+if(data84 && typeof data84 == "object" && !Array.isArray(data84)){
+for(const key14 in data84){
+if(!(((key14 === "size") || (key14 === "seed")) || (key14 === "octaves"))){
+const err205 = {instancePath:instancePath+"/density/noise/detail",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key14},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err205];
 }
@@ -3145,9 +3145,11 @@ vErrors.push(err205);
 }
 errors++;
 }
-if((typeof data84 == "number") && (isFinite(data84))){
-if(data84 > 256 || isNaN(data84)){
-const err206 = {instancePath:instancePath+"/density/noise/detail/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/size/maximum",keyword:"maximum",params:{comparison: "<=", limit: 256},message:"must be <= 256"};
+}
+if(data84.size !== undefined){
+let data85 = data84.size;
+if(!(((typeof data85 == "number") && (!(data85 % 1) && !isNaN(data85))) && (isFinite(data85)))){
+const err206 = {instancePath:instancePath+"/density/noise/detail/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/size/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err206];
 }
@@ -3156,8 +3158,9 @@ vErrors.push(err206);
 }
 errors++;
 }
-if(data84 < 8 || isNaN(data84)){
-const err207 = {instancePath:instancePath+"/density/noise/detail/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/size/minimum",keyword:"minimum",params:{comparison: ">=", limit: 8},message:"must be >= 8"};
+if((typeof data85 == "number") && (isFinite(data85))){
+if(data85 > 256 || isNaN(data85)){
+const err207 = {instancePath:instancePath+"/density/noise/detail/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/size/maximum",keyword:"maximum",params:{comparison: "<=", limit: 256},message:"must be <= 256"};
 if(vErrors === null){
 vErrors = [err207];
 }
@@ -3166,12 +3169,8 @@ vErrors.push(err207);
 }
 errors++;
 }
-}
-}
-if(data83.seed !== undefined){
-let data85 = data83.seed;
-if(!(((typeof data85 == "number") && (!(data85 % 1) && !isNaN(data85))) && (isFinite(data85)))){
-const err208 = {instancePath:instancePath+"/density/noise/detail/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data85 < 8 || isNaN(data85)){
+const err208 = {instancePath:instancePath+"/density/noise/detail/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/size/minimum",keyword:"minimum",params:{comparison: ">=", limit: 8},message:"must be >= 8"};
 if(vErrors === null){
 vErrors = [err208];
 }
@@ -3180,9 +3179,12 @@ vErrors.push(err208);
 }
 errors++;
 }
-if((typeof data85 == "number") && (isFinite(data85))){
-if(data85 > 2147483647 || isNaN(data85)){
-const err209 = {instancePath:instancePath+"/density/noise/detail/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 2147483647},message:"must be <= 2147483647"};
+}
+}
+if(data84.seed !== undefined){
+let data86 = data84.seed;
+if(!(((typeof data86 == "number") && (!(data86 % 1) && !isNaN(data86))) && (isFinite(data86)))){
+const err209 = {instancePath:instancePath+"/density/noise/detail/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err209];
 }
@@ -3191,8 +3193,9 @@ vErrors.push(err209);
 }
 errors++;
 }
-if(data85 < 0 || isNaN(data85)){
-const err210 = {instancePath:instancePath+"/density/noise/detail/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data86 == "number") && (isFinite(data86))){
+if(data86 > 2147483647 || isNaN(data86)){
+const err210 = {instancePath:instancePath+"/density/noise/detail/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 2147483647},message:"must be <= 2147483647"};
 if(vErrors === null){
 vErrors = [err210];
 }
@@ -3201,12 +3204,8 @@ vErrors.push(err210);
 }
 errors++;
 }
-}
-}
-if(data83.octaves !== undefined){
-let data86 = data83.octaves;
-if(!(((typeof data86 == "number") && (!(data86 % 1) && !isNaN(data86))) && (isFinite(data86)))){
-const err211 = {instancePath:instancePath+"/density/noise/detail/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/octaves/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data86 < 0 || isNaN(data86)){
+const err211 = {instancePath:instancePath+"/density/noise/detail/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err211];
 }
@@ -3215,9 +3214,12 @@ vErrors.push(err211);
 }
 errors++;
 }
-if((typeof data86 == "number") && (isFinite(data86))){
-if(data86 > 6 || isNaN(data86)){
-const err212 = {instancePath:instancePath+"/density/noise/detail/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/octaves/maximum",keyword:"maximum",params:{comparison: "<=", limit: 6},message:"must be <= 6"};
+}
+}
+if(data84.octaves !== undefined){
+let data87 = data84.octaves;
+if(!(((typeof data87 == "number") && (!(data87 % 1) && !isNaN(data87))) && (isFinite(data87)))){
+const err212 = {instancePath:instancePath+"/density/noise/detail/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/octaves/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err212];
 }
@@ -3226,8 +3228,9 @@ vErrors.push(err212);
 }
 errors++;
 }
-if(data86 < 1 || isNaN(data86)){
-const err213 = {instancePath:instancePath+"/density/noise/detail/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/octaves/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data87 == "number") && (isFinite(data87))){
+if(data87 > 6 || isNaN(data87)){
+const err213 = {instancePath:instancePath+"/density/noise/detail/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/octaves/maximum",keyword:"maximum",params:{comparison: "<=", limit: 6},message:"must be <= 6"};
 if(vErrors === null){
 vErrors = [err213];
 }
@@ -3236,11 +3239,8 @@ vErrors.push(err213);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err214 = {instancePath:instancePath+"/density/noise/detail",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data87 < 1 || isNaN(data87)){
+const err214 = {instancePath:instancePath+"/density/noise/detail/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/octaves/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err214];
 }
@@ -3251,8 +3251,9 @@ errors++;
 }
 }
 }
+}
 else {
-const err215 = {instancePath:instancePath+"/density/noise",schemaPath:"#/properties/density/oneOf/2/properties/noise/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err215 = {instancePath:instancePath+"/density/noise/detail",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err215];
 }
@@ -3262,15 +3263,9 @@ vErrors.push(err215);
 errors++;
 }
 }
-if(data0.bands !== undefined){
-let data87 = data0.bands;
-if(Array.isArray(data87)){
-const len16 = data87.length;
-for(let i16=0; i16<len16; i16++){
-let data88 = data87[i16];
-if(Array.isArray(data88)){
-if(data88.length > 2){
-const err216 = {instancePath:instancePath+"/density/bands/" + i16,schemaPath:"#/properties/density/oneOf/2/properties/bands/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+}
+else {
+const err216 = {instancePath:instancePath+"/density/noise",schemaPath:"#/properties/density/oneOf/2/properties/noise/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err216];
 }
@@ -3279,8 +3274,16 @@ vErrors.push(err216);
 }
 errors++;
 }
-if(data88.length < 2){
-const err217 = {instancePath:instancePath+"/density/bands/" + i16,schemaPath:"#/properties/density/oneOf/2/properties/bands/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+}
+if(data0.bands !== undefined){
+let data88 = data0.bands;
+if(Array.isArray(data88)){
+const len16 = data88.length;
+for(let i16=0; i16<len16; i16++){
+let data89 = data88[i16];
+if(Array.isArray(data89)){
+if(data89.length > 2){
+const err217 = {instancePath:instancePath+"/density/bands/" + i16,schemaPath:"#/properties/density/oneOf/2/properties/bands/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err217];
 }
@@ -3289,11 +3292,8 @@ vErrors.push(err217);
 }
 errors++;
 }
-const len17 = data88.length;
-for(let i17=0; i17<len17; i17++){
-let data89 = data88[i17];
-if(!((typeof data89 == "number") && (isFinite(data89)))){
-const err218 = {instancePath:instancePath+"/density/bands/" + i16+"/" + i17,schemaPath:"#/properties/density/oneOf/2/properties/bands/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data89.length < 2){
+const err218 = {instancePath:instancePath+"/density/bands/" + i16,schemaPath:"#/properties/density/oneOf/2/properties/bands/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err218];
 }
@@ -3302,10 +3302,11 @@ vErrors.push(err218);
 }
 errors++;
 }
-}
-}
-else {
-const err219 = {instancePath:instancePath+"/density/bands/" + i16,schemaPath:"#/properties/density/oneOf/2/properties/bands/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len17 = data89.length;
+for(let i17=0; i17<len17; i17++){
+let data90 = data89[i17];
+if(!((typeof data90 == "number") && (isFinite(data90)))){
+const err219 = {instancePath:instancePath+"/density/bands/" + i16+"/" + i17,schemaPath:"#/properties/density/oneOf/2/properties/bands/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err219];
 }
@@ -3317,7 +3318,7 @@ errors++;
 }
 }
 else {
-const err220 = {instancePath:instancePath+"/density/bands",schemaPath:"#/properties/density/oneOf/2/properties/bands/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err220 = {instancePath:instancePath+"/density/bands/" + i16,schemaPath:"#/properties/density/oneOf/2/properties/bands/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err220];
 }
@@ -3329,7 +3330,7 @@ errors++;
 }
 }
 else {
-const err221 = {instancePath:instancePath+"/density",schemaPath:"#/properties/density/oneOf/2/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err221 = {instancePath:instancePath+"/density/bands",schemaPath:"#/properties/density/oneOf/2/properties/bands/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err221];
 }
@@ -3338,12 +3339,10 @@ vErrors.push(err221);
 }
 errors++;
 }
-if(props0 !== true){
-props0 = true;
 }
 }
 else {
-const err222 = {instancePath:instancePath+"/density",schemaPath:"#/properties/density/discriminator",keyword:"discriminator",params:{error: "mapping", tag: "kind", tagValue: tag0},message:"value of tag \"kind\" must be in oneOf"};
+const err222 = {instancePath:instancePath+"/density",schemaPath:"#/properties/density/oneOf/2/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err222];
 }
@@ -3352,9 +3351,12 @@ vErrors.push(err222);
 }
 errors++;
 }
+if(props0 !== true){
+props0 = true;
+}
 }
 else {
-const err223 = {instancePath:instancePath+"/density",schemaPath:"#/properties/density/discriminator",keyword:"discriminator",params:{error: "tag", tag: "kind", tagValue: tag0},message:"tag \"kind\" must be string"};
+const err223 = {instancePath:instancePath+"/density",schemaPath:"#/properties/density/discriminator",keyword:"discriminator",params:{error: "mapping", tag: "kind", tagValue: tag0},message:"value of tag \"kind\" must be in oneOf"};
 if(vErrors === null){
 vErrors = [err223];
 }
@@ -3365,7 +3367,7 @@ errors++;
 }
 }
 else {
-const err224 = {instancePath:instancePath+"/density",schemaPath:"#/properties/density/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err224 = {instancePath:instancePath+"/density",schemaPath:"#/properties/density/discriminator",keyword:"discriminator",params:{error: "tag", tag: "kind", tagValue: tag0},message:"tag \"kind\" must be string"};
 if(vErrors === null){
 vErrors = [err224];
 }
@@ -3375,10 +3377,8 @@ vErrors.push(err224);
 errors++;
 }
 }
-if(data.betaS !== undefined){
-let data90 = data.betaS;
-if((!((typeof data90 == "number") && (isFinite(data90)))) && (!(Array.isArray(data90)))){
-const err225 = {instancePath:instancePath+"/betaS",schemaPath:"#/properties/betaS/type",keyword:"type",params:{type: schema22.properties.betaS.type},message:"must be number,array"};
+else {
+const err225 = {instancePath:instancePath+"/density",schemaPath:"#/properties/density/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err225];
 }
@@ -3387,9 +3387,11 @@ vErrors.push(err225);
 }
 errors++;
 }
-if((typeof data90 == "number") && (isFinite(data90))){
-if(data90 < 0 || isNaN(data90)){
-const err226 = {instancePath:instancePath+"/betaS",schemaPath:"#/properties/betaS/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data.betaS !== undefined){
+let data91 = data.betaS;
+if((!((typeof data91 == "number") && (isFinite(data91)))) && (!(Array.isArray(data91)))){
+const err226 = {instancePath:instancePath+"/betaS",schemaPath:"#/properties/betaS/type",keyword:"type",params:{type: schema22.properties.betaS.type},message:"must be number,array"};
 if(vErrors === null){
 vErrors = [err226];
 }
@@ -3398,10 +3400,9 @@ vErrors.push(err226);
 }
 errors++;
 }
-}
-if(Array.isArray(data90)){
-if(data90.length > 3){
-const err227 = {instancePath:instancePath+"/betaS",schemaPath:"#/properties/betaS/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
+if((typeof data91 == "number") && (isFinite(data91))){
+if(data91 < 0 || isNaN(data91)){
+const err227 = {instancePath:instancePath+"/betaS",schemaPath:"#/properties/betaS/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err227];
 }
@@ -3410,8 +3411,10 @@ vErrors.push(err227);
 }
 errors++;
 }
-if(data90.length < 3){
-const err228 = {instancePath:instancePath+"/betaS",schemaPath:"#/properties/betaS/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
+}
+if(Array.isArray(data91)){
+if(data91.length > 3){
+const err228 = {instancePath:instancePath+"/betaS",schemaPath:"#/properties/betaS/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
 if(vErrors === null){
 vErrors = [err228];
 }
@@ -3420,12 +3423,8 @@ vErrors.push(err228);
 }
 errors++;
 }
-const len18 = data90.length;
-for(let i18=0; i18<len18; i18++){
-let data91 = data90[i18];
-if((typeof data91 == "number") && (isFinite(data91))){
-if(data91 < 0 || isNaN(data91)){
-const err229 = {instancePath:instancePath+"/betaS/" + i18,schemaPath:"#/properties/betaS/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data91.length < 3){
+const err229 = {instancePath:instancePath+"/betaS",schemaPath:"#/properties/betaS/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
 if(vErrors === null){
 vErrors = [err229];
 }
@@ -3434,9 +3433,12 @@ vErrors.push(err229);
 }
 errors++;
 }
-}
-else {
-const err230 = {instancePath:instancePath+"/betaS/" + i18,schemaPath:"#/properties/betaS/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const len18 = data91.length;
+for(let i18=0; i18<len18; i18++){
+let data92 = data91[i18];
+if((typeof data92 == "number") && (isFinite(data92))){
+if(data92 < 0 || isNaN(data92)){
+const err230 = {instancePath:instancePath+"/betaS/" + i18,schemaPath:"#/properties/betaS/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err230];
 }
@@ -3446,12 +3448,8 @@ vErrors.push(err230);
 errors++;
 }
 }
-}
-}
-if(data.betaA !== undefined){
-let data92 = data.betaA;
-if((!((typeof data92 == "number") && (isFinite(data92)))) && (!(Array.isArray(data92)))){
-const err231 = {instancePath:instancePath+"/betaA",schemaPath:"#/properties/betaA/type",keyword:"type",params:{type: schema22.properties.betaA.type},message:"must be number,array"};
+else {
+const err231 = {instancePath:instancePath+"/betaS/" + i18,schemaPath:"#/properties/betaS/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err231];
 }
@@ -3460,9 +3458,13 @@ vErrors.push(err231);
 }
 errors++;
 }
-if((typeof data92 == "number") && (isFinite(data92))){
-if(data92 < 0 || isNaN(data92)){
-const err232 = {instancePath:instancePath+"/betaA",schemaPath:"#/properties/betaA/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+}
+if(data.betaA !== undefined){
+let data93 = data.betaA;
+if((!((typeof data93 == "number") && (isFinite(data93)))) && (!(Array.isArray(data93)))){
+const err232 = {instancePath:instancePath+"/betaA",schemaPath:"#/properties/betaA/type",keyword:"type",params:{type: schema22.properties.betaA.type},message:"must be number,array"};
 if(vErrors === null){
 vErrors = [err232];
 }
@@ -3471,10 +3473,9 @@ vErrors.push(err232);
 }
 errors++;
 }
-}
-if(Array.isArray(data92)){
-if(data92.length > 3){
-const err233 = {instancePath:instancePath+"/betaA",schemaPath:"#/properties/betaA/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
+if((typeof data93 == "number") && (isFinite(data93))){
+if(data93 < 0 || isNaN(data93)){
+const err233 = {instancePath:instancePath+"/betaA",schemaPath:"#/properties/betaA/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err233];
 }
@@ -3483,8 +3484,10 @@ vErrors.push(err233);
 }
 errors++;
 }
-if(data92.length < 3){
-const err234 = {instancePath:instancePath+"/betaA",schemaPath:"#/properties/betaA/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
+}
+if(Array.isArray(data93)){
+if(data93.length > 3){
+const err234 = {instancePath:instancePath+"/betaA",schemaPath:"#/properties/betaA/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
 if(vErrors === null){
 vErrors = [err234];
 }
@@ -3493,12 +3496,8 @@ vErrors.push(err234);
 }
 errors++;
 }
-const len19 = data92.length;
-for(let i19=0; i19<len19; i19++){
-let data93 = data92[i19];
-if((typeof data93 == "number") && (isFinite(data93))){
-if(data93 < 0 || isNaN(data93)){
-const err235 = {instancePath:instancePath+"/betaA/" + i19,schemaPath:"#/properties/betaA/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data93.length < 3){
+const err235 = {instancePath:instancePath+"/betaA",schemaPath:"#/properties/betaA/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
 if(vErrors === null){
 vErrors = [err235];
 }
@@ -3507,9 +3506,12 @@ vErrors.push(err235);
 }
 errors++;
 }
-}
-else {
-const err236 = {instancePath:instancePath+"/betaA/" + i19,schemaPath:"#/properties/betaA/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const len19 = data93.length;
+for(let i19=0; i19<len19; i19++){
+let data94 = data93[i19];
+if((typeof data94 == "number") && (isFinite(data94))){
+if(data94 < 0 || isNaN(data94)){
+const err236 = {instancePath:instancePath+"/betaA/" + i19,schemaPath:"#/properties/betaA/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err236];
 }
@@ -3519,13 +3521,8 @@ vErrors.push(err236);
 errors++;
 }
 }
-}
-}
-if(data.phase !== undefined){
-let data94 = data.phase;
-if(data94 && typeof data94 == "object" && !Array.isArray(data94)){
-if(data94.kind === undefined){
-const err237 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
+else {
+const err237 = {instancePath:instancePath+"/betaA/" + i19,schemaPath:"#/properties/betaA/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err237];
 }
@@ -3534,9 +3531,14 @@ vErrors.push(err237);
 }
 errors++;
 }
-if(data94.kind !== undefined){
-if(typeof data94.kind !== "string"){
-const err238 = {instancePath:instancePath+"/phase/kind",schemaPath:"#/properties/phase/properties/kind/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+}
+}
+if(data.phase !== undefined){
+let data95 = data.phase;
+if(data95 && typeof data95 == "object" && !Array.isArray(data95)){
+if(data95.kind === undefined){
+const err238 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
 if(vErrors === null){
 vErrors = [err238];
 }
@@ -3545,13 +3547,9 @@ vErrors.push(err238);
 }
 errors++;
 }
-}
-const tag2 = data94.kind;
-if(typeof tag2 == "string"){
-if(tag2 === "hg"){
-if(data94 && typeof data94 == "object" && !Array.isArray(data94)){
-if(data94.kind === undefined){
-const err239 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/0/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
+if(data95.kind !== undefined){
+if(typeof data95.kind !== "string"){
+const err239 = {instancePath:instancePath+"/phase/kind",schemaPath:"#/properties/phase/properties/kind/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err239];
 }
@@ -3560,8 +3558,13 @@ vErrors.push(err239);
 }
 errors++;
 }
-if(data94.g === undefined){
-const err240 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/0/required",keyword:"required",params:{missingProperty: "g"},message:"must have required property '"+"g"+"'"};
+}
+const tag2 = data95.kind;
+if(typeof tag2 == "string"){
+if(tag2 === "hg"){
+if(data95 && typeof data95 == "object" && !Array.isArray(data95)){
+if(data95.kind === undefined){
+const err240 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/0/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
 if(vErrors === null){
 vErrors = [err240];
 }
@@ -3570,9 +3573,8 @@ vErrors.push(err240);
 }
 errors++;
 }
-for(const key15 in data94){
-if(!((key15 === "kind") || (key15 === "g"))){
-const err241 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/0/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key15},message:"must NOT have additional properties"};
+if(data95.g === undefined){
+const err241 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/0/required",keyword:"required",params:{missingProperty: "g"},message:"must have required property '"+"g"+"'"};
 if(vErrors === null){
 vErrors = [err241];
 }
@@ -3581,10 +3583,9 @@ vErrors.push(err241);
 }
 errors++;
 }
-}
-if(data94.kind !== undefined){
-if("hg" !== data94.kind){
-const err242 = {instancePath:instancePath+"/phase/kind",schemaPath:"#/properties/phase/oneOf/0/properties/kind/const",keyword:"const",params:{allowedValue: "hg"},message:"must be equal to constant"};
+for(const key15 in data95){
+if(!((key15 === "kind") || (key15 === "g"))){
+const err242 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/0/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key15},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err242];
 }
@@ -3594,11 +3595,9 @@ vErrors.push(err242);
 errors++;
 }
 }
-if(data94.g !== undefined){
-let data97 = data94.g;
-if((typeof data97 == "number") && (isFinite(data97))){
-if(data97 >= 1 || isNaN(data97)){
-const err243 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/0/properties/g/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 1},message:"must be < 1"};
+if(data95.kind !== undefined){
+if("hg" !== data95.kind){
+const err243 = {instancePath:instancePath+"/phase/kind",schemaPath:"#/properties/phase/oneOf/0/properties/kind/const",keyword:"const",params:{allowedValue: "hg"},message:"must be equal to constant"};
 if(vErrors === null){
 vErrors = [err243];
 }
@@ -3607,8 +3606,12 @@ vErrors.push(err243);
 }
 errors++;
 }
-if(data97 <= -1 || isNaN(data97)){
-const err244 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/0/properties/g/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: -1},message:"must be > -1"};
+}
+if(data95.g !== undefined){
+let data98 = data95.g;
+if((typeof data98 == "number") && (isFinite(data98))){
+if(data98 >= 1 || isNaN(data98)){
+const err244 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/0/properties/g/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 1},message:"must be < 1"};
 if(vErrors === null){
 vErrors = [err244];
 }
@@ -3617,9 +3620,8 @@ vErrors.push(err244);
 }
 errors++;
 }
-}
-else {
-const err245 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/0/properties/g/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data98 <= -1 || isNaN(data98)){
+const err245 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/0/properties/g/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: -1},message:"must be > -1"};
 if(vErrors === null){
 vErrors = [err245];
 }
@@ -3629,9 +3631,8 @@ vErrors.push(err245);
 errors++;
 }
 }
-}
 else {
-const err246 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/0/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err246 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/0/properties/g/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err246];
 }
@@ -3640,12 +3641,10 @@ vErrors.push(err246);
 }
 errors++;
 }
-var props2 = true;
 }
-else if(tag2 === "isotropic"){
-if(data94 && typeof data94 == "object" && !Array.isArray(data94)){
-if(data94.kind === undefined){
-const err247 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/1/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
+}
+else {
+const err247 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/0/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err247];
 }
@@ -3654,9 +3653,12 @@ vErrors.push(err247);
 }
 errors++;
 }
-for(const key16 in data94){
-if(!(key16 === "kind")){
-const err248 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key16},message:"must NOT have additional properties"};
+var props2 = true;
+}
+else if(tag2 === "isotropic"){
+if(data95 && typeof data95 == "object" && !Array.isArray(data95)){
+if(data95.kind === undefined){
+const err248 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/1/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
 if(vErrors === null){
 vErrors = [err248];
 }
@@ -3665,10 +3667,9 @@ vErrors.push(err248);
 }
 errors++;
 }
-}
-if(data94.kind !== undefined){
-if("isotropic" !== data94.kind){
-const err249 = {instancePath:instancePath+"/phase/kind",schemaPath:"#/properties/phase/oneOf/1/properties/kind/const",keyword:"const",params:{allowedValue: "isotropic"},message:"must be equal to constant"};
+for(const key16 in data95){
+if(!(key16 === "kind")){
+const err249 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key16},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err249];
 }
@@ -3678,9 +3679,9 @@ vErrors.push(err249);
 errors++;
 }
 }
-}
-else {
-const err250 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data95.kind !== undefined){
+if("isotropic" !== data95.kind){
+const err250 = {instancePath:instancePath+"/phase/kind",schemaPath:"#/properties/phase/oneOf/1/properties/kind/const",keyword:"const",params:{allowedValue: "isotropic"},message:"must be equal to constant"};
 if(vErrors === null){
 vErrors = [err250];
 }
@@ -3689,14 +3690,10 @@ vErrors.push(err250);
 }
 errors++;
 }
-if(props2 !== true){
-props2 = true;
 }
 }
-else if(tag2 === "dualLobe"){
-if(data94 && typeof data94 == "object" && !Array.isArray(data94)){
-if(data94.kind === undefined){
-const err251 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
+else {
+const err251 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err251];
 }
@@ -3705,8 +3702,14 @@ vErrors.push(err251);
 }
 errors++;
 }
-if(data94.g1 === undefined){
-const err252 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/required",keyword:"required",params:{missingProperty: "g1"},message:"must have required property '"+"g1"+"'"};
+if(props2 !== true){
+props2 = true;
+}
+}
+else if(tag2 === "dualLobe"){
+if(data95 && typeof data95 == "object" && !Array.isArray(data95)){
+if(data95.kind === undefined){
+const err252 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
 if(vErrors === null){
 vErrors = [err252];
 }
@@ -3715,8 +3718,8 @@ vErrors.push(err252);
 }
 errors++;
 }
-if(data94.g2 === undefined){
-const err253 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/required",keyword:"required",params:{missingProperty: "g2"},message:"must have required property '"+"g2"+"'"};
+if(data95.g1 === undefined){
+const err253 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/required",keyword:"required",params:{missingProperty: "g1"},message:"must have required property '"+"g1"+"'"};
 if(vErrors === null){
 vErrors = [err253];
 }
@@ -3725,8 +3728,8 @@ vErrors.push(err253);
 }
 errors++;
 }
-if(data94.w1 === undefined){
-const err254 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/required",keyword:"required",params:{missingProperty: "w1"},message:"must have required property '"+"w1"+"'"};
+if(data95.g2 === undefined){
+const err254 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/required",keyword:"required",params:{missingProperty: "g2"},message:"must have required property '"+"g2"+"'"};
 if(vErrors === null){
 vErrors = [err254];
 }
@@ -3735,8 +3738,8 @@ vErrors.push(err254);
 }
 errors++;
 }
-if(data94.w2 === undefined){
-const err255 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/required",keyword:"required",params:{missingProperty: "w2"},message:"must have required property '"+"w2"+"'"};
+if(data95.w1 === undefined){
+const err255 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/required",keyword:"required",params:{missingProperty: "w1"},message:"must have required property '"+"w1"+"'"};
 if(vErrors === null){
 vErrors = [err255];
 }
@@ -3745,9 +3748,8 @@ vErrors.push(err255);
 }
 errors++;
 }
-for(const key17 in data94){
-if(!(((((key17 === "kind") || (key17 === "g1")) || (key17 === "g2")) || (key17 === "w1")) || (key17 === "w2"))){
-const err256 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key17},message:"must NOT have additional properties"};
+if(data95.w2 === undefined){
+const err256 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/required",keyword:"required",params:{missingProperty: "w2"},message:"must have required property '"+"w2"+"'"};
 if(vErrors === null){
 vErrors = [err256];
 }
@@ -3756,10 +3758,9 @@ vErrors.push(err256);
 }
 errors++;
 }
-}
-if(data94.kind !== undefined){
-if("dualLobe" !== data94.kind){
-const err257 = {instancePath:instancePath+"/phase/kind",schemaPath:"#/properties/phase/oneOf/2/properties/kind/const",keyword:"const",params:{allowedValue: "dualLobe"},message:"must be equal to constant"};
+for(const key17 in data95){
+if(!(((((key17 === "kind") || (key17 === "g1")) || (key17 === "g2")) || (key17 === "w1")) || (key17 === "w2"))){
+const err257 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key17},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err257];
 }
@@ -3769,11 +3770,9 @@ vErrors.push(err257);
 errors++;
 }
 }
-if(data94.g1 !== undefined){
-let data100 = data94.g1;
-if((typeof data100 == "number") && (isFinite(data100))){
-if(data100 >= 1 || isNaN(data100)){
-const err258 = {instancePath:instancePath+"/phase/g1",schemaPath:"#/properties/phase/oneOf/2/properties/g1/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 1},message:"must be < 1"};
+if(data95.kind !== undefined){
+if("dualLobe" !== data95.kind){
+const err258 = {instancePath:instancePath+"/phase/kind",schemaPath:"#/properties/phase/oneOf/2/properties/kind/const",keyword:"const",params:{allowedValue: "dualLobe"},message:"must be equal to constant"};
 if(vErrors === null){
 vErrors = [err258];
 }
@@ -3782,8 +3781,12 @@ vErrors.push(err258);
 }
 errors++;
 }
-if(data100 <= 0 || isNaN(data100)){
-const err259 = {instancePath:instancePath+"/phase/g1",schemaPath:"#/properties/phase/oneOf/2/properties/g1/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data95.g1 !== undefined){
+let data101 = data95.g1;
+if((typeof data101 == "number") && (isFinite(data101))){
+if(data101 >= 1 || isNaN(data101)){
+const err259 = {instancePath:instancePath+"/phase/g1",schemaPath:"#/properties/phase/oneOf/2/properties/g1/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 1},message:"must be < 1"};
 if(vErrors === null){
 vErrors = [err259];
 }
@@ -3792,9 +3795,8 @@ vErrors.push(err259);
 }
 errors++;
 }
-}
-else {
-const err260 = {instancePath:instancePath+"/phase/g1",schemaPath:"#/properties/phase/oneOf/2/properties/g1/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data101 <= 0 || isNaN(data101)){
+const err260 = {instancePath:instancePath+"/phase/g1",schemaPath:"#/properties/phase/oneOf/2/properties/g1/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err260];
 }
@@ -3804,11 +3806,8 @@ vErrors.push(err260);
 errors++;
 }
 }
-if(data94.g2 !== undefined){
-let data101 = data94.g2;
-if((typeof data101 == "number") && (isFinite(data101))){
-if(data101 >= 0 || isNaN(data101)){
-const err261 = {instancePath:instancePath+"/phase/g2",schemaPath:"#/properties/phase/oneOf/2/properties/g2/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 0},message:"must be < 0"};
+else {
+const err261 = {instancePath:instancePath+"/phase/g1",schemaPath:"#/properties/phase/oneOf/2/properties/g1/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err261];
 }
@@ -3817,8 +3816,12 @@ vErrors.push(err261);
 }
 errors++;
 }
-if(data101 <= -1 || isNaN(data101)){
-const err262 = {instancePath:instancePath+"/phase/g2",schemaPath:"#/properties/phase/oneOf/2/properties/g2/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: -1},message:"must be > -1"};
+}
+if(data95.g2 !== undefined){
+let data102 = data95.g2;
+if((typeof data102 == "number") && (isFinite(data102))){
+if(data102 >= 0 || isNaN(data102)){
+const err262 = {instancePath:instancePath+"/phase/g2",schemaPath:"#/properties/phase/oneOf/2/properties/g2/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 0},message:"must be < 0"};
 if(vErrors === null){
 vErrors = [err262];
 }
@@ -3827,9 +3830,8 @@ vErrors.push(err262);
 }
 errors++;
 }
-}
-else {
-const err263 = {instancePath:instancePath+"/phase/g2",schemaPath:"#/properties/phase/oneOf/2/properties/g2/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data102 <= -1 || isNaN(data102)){
+const err263 = {instancePath:instancePath+"/phase/g2",schemaPath:"#/properties/phase/oneOf/2/properties/g2/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: -1},message:"must be > -1"};
 if(vErrors === null){
 vErrors = [err263];
 }
@@ -3839,11 +3841,8 @@ vErrors.push(err263);
 errors++;
 }
 }
-if(data94.w1 !== undefined){
-let data102 = data94.w1;
-if((typeof data102 == "number") && (isFinite(data102))){
-if(data102 < 0 || isNaN(data102)){
-const err264 = {instancePath:instancePath+"/phase/w1",schemaPath:"#/properties/phase/oneOf/2/properties/w1/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err264 = {instancePath:instancePath+"/phase/g2",schemaPath:"#/properties/phase/oneOf/2/properties/g2/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err264];
 }
@@ -3853,8 +3852,11 @@ vErrors.push(err264);
 errors++;
 }
 }
-else {
-const err265 = {instancePath:instancePath+"/phase/w1",schemaPath:"#/properties/phase/oneOf/2/properties/w1/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data95.w1 !== undefined){
+let data103 = data95.w1;
+if((typeof data103 == "number") && (isFinite(data103))){
+if(data103 < 0 || isNaN(data103)){
+const err265 = {instancePath:instancePath+"/phase/w1",schemaPath:"#/properties/phase/oneOf/2/properties/w1/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err265];
 }
@@ -3864,11 +3866,8 @@ vErrors.push(err265);
 errors++;
 }
 }
-if(data94.w2 !== undefined){
-let data103 = data94.w2;
-if((typeof data103 == "number") && (isFinite(data103))){
-if(data103 < 0 || isNaN(data103)){
-const err266 = {instancePath:instancePath+"/phase/w2",schemaPath:"#/properties/phase/oneOf/2/properties/w2/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err266 = {instancePath:instancePath+"/phase/w1",schemaPath:"#/properties/phase/oneOf/2/properties/w1/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err266];
 }
@@ -3878,8 +3877,11 @@ vErrors.push(err266);
 errors++;
 }
 }
-else {
-const err267 = {instancePath:instancePath+"/phase/w2",schemaPath:"#/properties/phase/oneOf/2/properties/w2/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data95.w2 !== undefined){
+let data104 = data95.w2;
+if((typeof data104 == "number") && (isFinite(data104))){
+if(data104 < 0 || isNaN(data104)){
+const err267 = {instancePath:instancePath+"/phase/w2",schemaPath:"#/properties/phase/oneOf/2/properties/w2/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err267];
 }
@@ -3889,9 +3891,8 @@ vErrors.push(err267);
 errors++;
 }
 }
-}
 else {
-const err268 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err268 = {instancePath:instancePath+"/phase/w2",schemaPath:"#/properties/phase/oneOf/2/properties/w2/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err268];
 }
@@ -3900,14 +3901,10 @@ vErrors.push(err268);
 }
 errors++;
 }
-if(props2 !== true){
-props2 = true;
 }
 }
-else if(tag2 === "cornetteShanks"){
-if(data94 && typeof data94 == "object" && !Array.isArray(data94)){
-if(data94.kind === undefined){
-const err269 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/3/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
+else {
+const err269 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err269];
 }
@@ -3916,8 +3913,14 @@ vErrors.push(err269);
 }
 errors++;
 }
-if(data94.g === undefined){
-const err270 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/3/required",keyword:"required",params:{missingProperty: "g"},message:"must have required property '"+"g"+"'"};
+if(props2 !== true){
+props2 = true;
+}
+}
+else if(tag2 === "cornetteShanks"){
+if(data95 && typeof data95 == "object" && !Array.isArray(data95)){
+if(data95.kind === undefined){
+const err270 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/3/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
 if(vErrors === null){
 vErrors = [err270];
 }
@@ -3926,9 +3929,8 @@ vErrors.push(err270);
 }
 errors++;
 }
-for(const key18 in data94){
-if(!((key18 === "kind") || (key18 === "g"))){
-const err271 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/3/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key18},message:"must NOT have additional properties"};
+if(data95.g === undefined){
+const err271 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/3/required",keyword:"required",params:{missingProperty: "g"},message:"must have required property '"+"g"+"'"};
 if(vErrors === null){
 vErrors = [err271];
 }
@@ -3937,10 +3939,9 @@ vErrors.push(err271);
 }
 errors++;
 }
-}
-if(data94.kind !== undefined){
-if("cornetteShanks" !== data94.kind){
-const err272 = {instancePath:instancePath+"/phase/kind",schemaPath:"#/properties/phase/oneOf/3/properties/kind/const",keyword:"const",params:{allowedValue: "cornetteShanks"},message:"must be equal to constant"};
+for(const key18 in data95){
+if(!((key18 === "kind") || (key18 === "g"))){
+const err272 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/3/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key18},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err272];
 }
@@ -3950,11 +3951,9 @@ vErrors.push(err272);
 errors++;
 }
 }
-if(data94.g !== undefined){
-let data105 = data94.g;
-if((typeof data105 == "number") && (isFinite(data105))){
-if(data105 >= 1 || isNaN(data105)){
-const err273 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/3/properties/g/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 1},message:"must be < 1"};
+if(data95.kind !== undefined){
+if("cornetteShanks" !== data95.kind){
+const err273 = {instancePath:instancePath+"/phase/kind",schemaPath:"#/properties/phase/oneOf/3/properties/kind/const",keyword:"const",params:{allowedValue: "cornetteShanks"},message:"must be equal to constant"};
 if(vErrors === null){
 vErrors = [err273];
 }
@@ -3963,8 +3962,12 @@ vErrors.push(err273);
 }
 errors++;
 }
-if(data105 <= -1 || isNaN(data105)){
-const err274 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/3/properties/g/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: -1},message:"must be > -1"};
+}
+if(data95.g !== undefined){
+let data106 = data95.g;
+if((typeof data106 == "number") && (isFinite(data106))){
+if(data106 >= 1 || isNaN(data106)){
+const err274 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/3/properties/g/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 1},message:"must be < 1"};
 if(vErrors === null){
 vErrors = [err274];
 }
@@ -3973,9 +3976,8 @@ vErrors.push(err274);
 }
 errors++;
 }
-}
-else {
-const err275 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/3/properties/g/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data106 <= -1 || isNaN(data106)){
+const err275 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/3/properties/g/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: -1},message:"must be > -1"};
 if(vErrors === null){
 vErrors = [err275];
 }
@@ -3985,9 +3987,8 @@ vErrors.push(err275);
 errors++;
 }
 }
-}
 else {
-const err276 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/3/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err276 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/3/properties/g/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err276];
 }
@@ -3996,12 +3997,10 @@ vErrors.push(err276);
 }
 errors++;
 }
-if(props2 !== true){
-props2 = true;
 }
 }
 else {
-const err277 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/discriminator",keyword:"discriminator",params:{error: "mapping", tag: "kind", tagValue: tag2},message:"value of tag \"kind\" must be in oneOf"};
+const err277 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/3/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err277];
 }
@@ -4010,9 +4009,12 @@ vErrors.push(err277);
 }
 errors++;
 }
+if(props2 !== true){
+props2 = true;
+}
 }
 else {
-const err278 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/discriminator",keyword:"discriminator",params:{error: "tag", tag: "kind", tagValue: tag2},message:"tag \"kind\" must be string"};
+const err278 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/discriminator",keyword:"discriminator",params:{error: "mapping", tag: "kind", tagValue: tag2},message:"value of tag \"kind\" must be in oneOf"};
 if(vErrors === null){
 vErrors = [err278];
 }
@@ -4023,7 +4025,7 @@ errors++;
 }
 }
 else {
-const err279 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err279 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/discriminator",keyword:"discriminator",params:{error: "tag", tag: "kind", tagValue: tag2},message:"tag \"kind\" must be string"};
 if(vErrors === null){
 vErrors = [err279];
 }
@@ -4033,14 +4035,25 @@ vErrors.push(err279);
 errors++;
 }
 }
-}
 else {
-const err280 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err280 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err280];
 }
 else {
 vErrors.push(err280);
+}
+errors++;
+}
+}
+}
+else {
+const err281 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err281];
+}
+else {
+vErrors.push(err281);
 }
 errors++;
 }

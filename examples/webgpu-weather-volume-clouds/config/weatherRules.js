@@ -75,7 +75,7 @@ function mergeBands(sorted) {
   return bands;
 }
 
-function weatherMap(R, wm, P, options) {
+function weatherMap(R, wm, P, options, mode) {
   const sources = ['file', 'procedural', 'data', 'texture'].filter((k) => wm[k] !== undefined);
   if (sources.length !== 1) {
     R.error(sources.length ? `${P}.${sources[1]}` : `${P}.file`, sources.length ? 'conflict' : 'required',
@@ -83,6 +83,10 @@ function weatherMap(R, wm, P, options) {
     return null;
   }
   const out = {};
+  if (wm.file !== undefined && mode === 'params') {
+    R.error(`${P}.file`, 'unsupported', 'clouds() takes the map as procedural, data (a Float32Array) or texture; files are read by the render CLI');
+    return null;
+  }
   if (wm.file !== undefined) { out.file = filePath(R, wm.file, `${P}.file`, options.baseDir); if (out.file === null) return null; }
   if (wm.procedural !== undefined) out.procedural = { seed: 1, octaves: 4, cellsPerTile: 4, coverage: [0.45, 0.35, 0, 0], ...clone(wm.procedural) };
   if (wm.data !== undefined) {
@@ -103,9 +107,12 @@ export function weatherDensity(R, d, P, options, mode) {
   if (shellOk) {
     shell = d.shell ?? { kind: 'slab', up: mode === 'params' ? 'y' : 'z' };
     if (shell.kind === 'slab') shell = { kind: 'slab', up: shell.up ?? 'z' };
-    else shell = { kind: 'sphere', planetRadius: shell.planetRadius, planetCenter: [...(shell.planetCenter ?? [0, 0, -shell.planetRadius])] };
+    else {
+      const up = shell.up ?? (mode === 'params' ? 'y' : 'z'), R = shell.planetRadius;
+      shell = { kind: 'sphere', planetRadius: R, planetCenter: [...(shell.planetCenter ?? (up === 'y' ? [0, -R, 0] : [0, 0, -R]))], up };
+    }
   }
-  const map = R.ok(`${P}.weatherMap`) ? weatherMap(R, d.weatherMap, `${P}.weatherMap`, options) : null;
+  const map = R.ok(`${P}.weatherMap`) ? weatherMap(R, d.weatherMap, `${P}.weatherMap`, options, mode) : null;
   const list = R.okHere(`${P}.layers`) && Array.isArray(d.layers) ? layers(R, d.layers, `${P}.layers`, shellOk ? shell : null) : null;
   const advection = R.ok(`${P}.advection`) ? [...(d.advection ?? [0, 0, 0])] : [0, 0, 0];
   let ok = shellOk && map !== null && list !== null && R.ok(`${P}.advection`) && R.ok(`${P}.time`) && R.ok(`${P}.noise`) && R.ok(`${P}.coverageScale`);

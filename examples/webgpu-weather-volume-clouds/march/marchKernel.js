@@ -67,11 +67,11 @@ export function buildMarchKernel({ params, state, field, textures, depthTexture,
         const step = scatteringStep(ctx, ray);
         // Early exit: the rest of the ray can add at most T·(1 − e^{−βt ρmax ℓrest})·sourceBound radiance
         // and remove at most T·(1 − e^{−βt ρmax ℓrest}) transmittance; stop when both are within budget.
-        const sourceBound = ray.phases.reduce((acc, ph, i) => acc.add(ph.mul(ctx.octaves[i][1])), float(0)).mul(u.betaSMax.mul(u.irradianceMax)).div(u.betaT);
+        const sourceBound = ray.phases.reduce((acc, ph, i) => acc.add(ph.mul(ctx.octaves[i][1])), float(0)).mul(u.betaSMax.mul(max(u.irradiance.x, max(u.irradiance.y, u.irradiance.z)))).div(u.betaT);
         const done = float(0).toVar(), remaining = float(0).toVar();
         const exitCheck = (lRest) => {
           if (!march.earlyExit) return;
-          const bT = ray.T.mul(float(1).sub(exp(u.betaT.mul(field.ceiling).mul(lRest).negate())));
+          const bT = ray.T.mul(float(1).sub(exp(u.betaT.mul(field.globalMajorant).mul(lRest).negate())));
           const lum = ray.L.x.add(ray.L.y).add(ray.L.z).div(3);
           If(bT.lessThanEqual(u.radianceBudget).and(bT.mul(sourceBound).lessThanEqual(u.radianceBudget.mul(lum))), () => { done.assign(1); });
         };

@@ -147,6 +147,11 @@ export class NoiseVolumeCache {
 
   _drop(e) { e.texture.dispose(); e.kernel.dispose(); }
 
+  /** Free the volumes no node uses (the cache keeps them for the next node with the same recipe until then). */
+  trim() {
+    for (const [k, e] of this.entries) if (e.users === 0) { this._drop(e); this.entries.delete(k); }
+  }
+
   /** Dispose every volume no node uses; used ones are regenerated on their next prepare(). */
   reset() {
     for (const [k, e] of this.entries) { if (e.users === 0) { this._drop(e); this.entries.delete(k); } else e.renderers = new WeakSet(); }

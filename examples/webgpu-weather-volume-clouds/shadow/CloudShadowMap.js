@@ -31,8 +31,26 @@ export class CloudShadowMap {
       builtAt: null, kernel: null,
     }));
     for (const [i, c] of this.cascades.entries()) c.kernel = this._buildKernel(i, field);
+    this.layoutKey = CloudShadowMap.layoutKey(params);
     this.updates = 0; this.frame = 0;
   }
+
+  /** What the product's textures and per-cascade uniforms depend on: equal keys can share them. */
+  static layoutKey(params) {
+    const d = params.medium.density;
+    return JSON.stringify({ g: shadowGeometry(params), shell: d.shell });
+  }
+
+  /** New kernels for new params and density (same layout): textures and uniforms stay, so receivers keep working. */
+  rebuild(params, field) {
+    this.params = params; this.settings = params.shadow;
+    for (const [i, c] of this.cascades.entries()) { c.kernel.dispose(); c.kernel = this._buildKernel(i, field); }
+    this.refreshAll();
+    return this;
+  }
+
+  /** The next update refreshes every cascade (after a change of coefficients or density). */
+  refreshAll() { this.updates = 0; }
 
   /** Refresh cascades per the cadence (re-centred on the camera, current sun and time); returns the indices refreshed. */
   update(renderer) {

@@ -15,8 +15,8 @@ import { shellAxes } from '../majorant/axes.js';
 const GOLDEN = 0.6180339887498949;
 const fract = (v) => v - Math.floor(v);
 
-/** Dimensionless upper bound of ρ for a weather density (shape ≤ 1, erosion only lowers it). */
-export const weatherDensityCeiling = (density) => Math.max(...density.layers.map((l) => l.densityScale * (1 + l.precipitation)));
+/** The global majorant of a weather density: no sample exceeds densityScale·(1 + precipitation) (shape ≤ 1, erosion only lowers ρ). */
+export const weatherGlobalMajorant = (density) => Math.max(...density.layers.map((l) => l.densityScale * (1 + l.precipitation)));
 
 export class CloudState {
   /** @param {object} params normalized cloud params (config.js without camera) */
@@ -32,7 +32,7 @@ export class CloudState {
       size: uniform(new Vector2(1, 1)), depthSize: uniform(new Vector2(1, 1)),
       cameraPosition: uniform(new Vector3()),          // float32 copy, only to turn world receivers into camera-relative
       // Sun: unit direction towards it and collimated irradiance E (W m⁻² normal to the beam).
-      directionToSun: uniform(new Vector3(0, 0, 1)), irradiance: uniform(new Vector3(1, 1, 1)), irradianceMax: uniform(1),
+      directionToSun: uniform(new Vector3(0, 0, 1)), irradiance: uniform(new Vector3(1, 1, 1)),
       // Medium at ρ = 1 (m⁻¹) and the phase lobes (w1·HG(g1) + w2·HG(g2), or Cornette–Shanks g in g1).
       betaS: uniform(new Vector3()), betaT: uniform(0), betaSMax: uniform(0), boxValue: uniform(1),
       g1: uniform(0), g2: uniform(0), w1: uniform(1), w2: uniform(0),
@@ -52,9 +52,10 @@ export class CloudState {
   /** (Re)create the structure-dependent uniforms (shell edges, per-layer phases) for new params; shared uniforms stay. */
   setStructure(params) {
     const density = params.medium.density;
-    /** Shell geometry relative to the camera (see medium/shellNode.js). */
-    this.geometry = { cameraAltitude: uniform(0), centreToCamera: uniform(new Vector3()), k0: uniform(0),
+    /** Shell geometry relative to the camera (see medium/shellNode.js); the uniforms outlive rebuilds (receivers hold them). */
+    this.geometry ??= { cameraAltitude: uniform(0), centreToCamera: uniform(new Vector3()), k0: uniform(0),
       edgeC: [], boxMin: uniform(new Vector3()), boxMax: uniform(new Vector3()) };
+    this.geometry.edgeC = [];
     this.sphereEdges = [];
     if (density.kind === 'weather' && density.shell.kind === 'sphere') {
       // One c-term per distinct band edge radius (the outermost top serves sun exits too).
@@ -66,7 +67,7 @@ export class CloudState {
       weather: uniform(new Vector2()), shape: uniform(new Vector3()), detail: uniform(new Vector3()), turbulence: uniform(new Vector3()),
     })) : [];
     /** The camera's position in the weather tile (uv, no time): where macrocell cells sit. */
-    this.tilePhase = uniform(new Vector2());
+    this.tilePhase ??= uniform(new Vector2());
     this.setParams(params);
     this.updatePhases();
     return this;
@@ -93,7 +94,6 @@ export class CloudState {
   setSun(directionToSun, irradiance) {
     this.uniforms.directionToSun.value.fromArray(directionToSun);
     this.uniforms.irradiance.value.fromArray(irradiance);
-    this.uniforms.irradianceMax.value = Math.max(...irradiance);
   }
 
   /** Blue-noise offset of frame k: fract(k·φ⁻¹), in float64 so large frame ids stay exact. */
