@@ -32,7 +32,10 @@ describe('npm package', () => {
       const files = packed.files.map((f) => f.path);
       for (const f of ['README.md', 'SKILL.md', 'LICENSE', 'examples/webgpu-weather-volume-clouds/index.js', 'examples/webgpu-weather-volume-clouds/config/cloud-config.schema.json',
         'references/render-config.md']) expect(files).toContain(f);
-      for (const bad of ['validation/', 'lessons/', 'test/', 'site/', 'node_modules/']) expect(files.filter((f) => f.startsWith(bad))).toEqual([]);
+      for (const bad of ['validation/', 'test/', 'site/', 'node_modules/']) expect(files.filter((f) => f.startsWith(bad))).toEqual([]);
+      // lessons ship their text only (the README links to it); their examples need the repo's harness
+      expect(files.filter((f) => f.startsWith('lessons/') && !/^lessons\/[^/]+\/README\.md$/.test(f))).toEqual([]);
+      expect(files).toContain('lessons/01-beer-lambert/README.md');
       const app = join(tmp, 'app');
       mkdirSync(app);
       writeFileSync(join(app, 'package.json'), JSON.stringify({ name: 'app', private: true, type: 'module' }));

@@ -1,5 +1,5 @@
 // Lesson 01 live example: a homogeneous cloud slab over a ground plane with a tower that pokes
-// through it, marched by the library's BeerLambertMarchNode and composited by its RenderPipeline.
+// through it, marched by the library's clouds() node inside the CLI's app (validation/gpu/CloudFrame.js).
 // The page checks itself: the GPU readback against the CPU float64 reference, including the
 // opaque-depth clip at the tower, and a homogeneous layer against its closed form.
 import { Scene, Color, Mesh, BoxGeometry, PlaneGeometry, MeshBasicMaterial, LinearSRGBColorSpace } from 'three/webgpu';

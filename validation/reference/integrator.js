@@ -129,7 +129,7 @@ export const greyExtinction = (medium) => medium.betaS[0] + medium.betaA[0];
 
 /**
  * Build the per-render constants from a normalized config.
- * @param {object} config normalized config (see config.js)
+ * @param {object} config normalized config (examples/webgpu-weather-volume-clouds/config/index.js)
  * @param {Float32Array|{weatherMap: Float32Array, shape: Float32Array, detail: Float32Array}|null} data
  *   grid values, or the weather map and noise volumes read back from the GPU
  * @param {{primarySteps:number, lightSteps:number}} steps

@@ -106,7 +106,7 @@ export function weatherDensity(R, d, P, options, mode) {
   let shell = null;
   if (shellOk) {
     shell = d.shell ?? { kind: 'slab', up: mode === 'params' ? 'y' : 'z' };
-    if (shell.kind === 'slab') shell = { kind: 'slab', up: shell.up ?? 'z' };
+    if (shell.kind === 'slab') shell = { kind: 'slab', up: shell.up ?? (mode === 'params' ? 'y' : 'z') };
     else {
       const up = shell.up ?? (mode === 'params' ? 'y' : 'z'), R = shell.planetRadius;
       shell = { kind: 'sphere', planetRadius: R, planetCenter: [...(shell.planetCenter ?? (up === 'y' ? [0, -R, 0] : [0, 0, -R]))], up };

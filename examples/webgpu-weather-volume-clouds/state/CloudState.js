@@ -19,7 +19,7 @@ const fract = (v) => v - Math.floor(v);
 export const weatherGlobalMajorant = (density) => Math.max(...density.layers.map((l) => l.densityScale * (1 + l.precipitation)));
 
 export class CloudState {
-  /** @param {object} params normalized cloud params (config.js without camera) */
+  /** @param {object} params normalized cloud params (config/index.js#validateCloudParams) */
   constructor(params) {
     const density = params.medium.density;
     this.params = params;
