@@ -119,6 +119,7 @@ describe('clouds(): inputs, uniforms and rebuilds', () => {
     const key = structureKey(p);
     const alt = structuredClone(p);
     alt.sun.directionToSun = [0, 1, 0]; alt.medium.betaS = [1, 1, 1]; alt.medium.density.time = 5; alt.medium.density.coverageScale = 2; alt.march.primarySteps = 3;
+    alt.medium.density.advection = [30, 0, -5]; alt.medium.density.layers[0].motion.weather = [4, 4];   // wind is a uniform too
     expect(structureKey(alt)).toBe(key);
     alt.march.adaptive = !alt.march.adaptive;
     expect(structureKey(alt)).not.toBe(key);

@@ -47,6 +47,9 @@ export function structureKey(p) {
   delete s.medium.betaS; delete s.medium.betaA;
   s.medium.phase = { kind: s.medium.phase.kind === 'cornetteShanks' ? 'cornetteShanks' : 'lobes' };
   delete s.medium.density.time; delete s.medium.density.coverageScale; delete s.medium.density.value;
+  // Wind enters only the CPU-side phases and the majorant window: a change is a uniform update.
+  delete s.medium.density.advection;
+  for (const L of s.medium.density.layers ?? []) delete L.motion;
   for (const k of ['primarySteps', 'lightSteps', 'subpixel', 'radianceBudget', 'emptyDensity', 'maxStepStretch', 'frameIndex', 'maxDistance']) delete s.march[k];
   return canonicalJSON(s);
 }
@@ -98,7 +101,7 @@ export class CloudsNode extends TempNode {
     if (!r.ok) throw new CloudParamsError(r.errors);
     const before = this.params;
     this.rawParams = params; this.params = r.normalized; this.sunLight = r.sunLight;
-    if (structureKey(this.params) === this._builtKey) this.state.setParams(this.params);
+    if (structureKey(this.params) === this._builtKey) { this.state.setParams(this.params); this._parts.macro?.setDensity(this.params.medium.density); }
     else this._build();
     const d0 = before.medium.density, d1 = this.params.medium.density, u = this.state.uniforms;
     if (d1.kind === 'weather' && d0.kind === 'weather') {

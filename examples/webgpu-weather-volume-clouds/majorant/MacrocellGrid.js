@@ -24,11 +24,19 @@ export class MacrocellGrid {
     this.texture = createResource('macrocellGrid', this.layout.cells);
     this.density = density; this.weatherMap = weatherMap; this.state = state;
     /** Window length (s): the fastest weather travels `march.macrocells.windowTexels` texels in it. */
-    this.windowLength = majorantWindow(density, march.macrocells.windowTexels ?? 2);
+    this.windowTexels = march.macrocells.windowTexels ?? 2;
+    this.windowLength = majorantWindow(density, this.windowTexels);
     // Per layer, the window's weather shift range in texels (u and v): [min, max].
     this.shift = density.layers.map(() => ({ lo: uniform(new Vector2()), hi: uniform(new Vector2()) }));
     this.kernel = this._buildKernel();
     this.window = null; this.key = null; this.builds = 0;
+  }
+
+  /** New wind (advection, per-layer motion) for the same structure: a new window, rebuilt next update. */
+  setDensity(density) {
+    this.density = density;
+    this.windowLength = majorantWindow(density, this.windowTexels);
+    this.key = null;
   }
 
   /** Rebuild when time leaves the window or the weather, coverage scale or map data changed. */
