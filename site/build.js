@@ -32,6 +32,8 @@ const EVIDENCE_DIR = 'validation/evidence';
 const THREE_JSM_DIRS = ['exporters', 'tsl', 'capabilities', 'math', 'utils'];
 const THREE_BUILD_FILES = ['three.webgpu.js', 'three.tsl.js', 'three.core.js'];
 const LESSON_DIR_RE = /^(\d+)-[\w.-]+$/;
+const EXAMPLE_PAGES = ['quickstart', 'lab'];
+const EXAMPLE_TITLES = { quickstart: 'Quickstart: clouds in an ordinary three.js scene', lab: 'Cloud lab: every stage, every debug view' };
 const SKIP_DIRS = new Set(['node_modules', '.git', 'dist']);
 
 // ---------------------------------------------------------------- utilities
@@ -220,6 +222,7 @@ class SiteBuilder {
 				if (!m || !isDir(dirAbs)) continue;
 				const hasReadme = isFile(path.join(dirAbs, 'README.md'));
 				const hasExample = isFile(path.join(dirAbs, 'example.js'));
+				const hasViewer = isFile(path.join(dirAbs, 'viewer.js'));
 				if (!hasReadme && !hasExample) continue;
 				let meta = {};
 				const metaPath = path.join(dirAbs, 'lesson.json');
@@ -231,6 +234,7 @@ class SiteBuilder {
 					lessonDir: name,
 					hasReadme,
 					hasExample,
+					hasViewer,
 					meta,
 					order: Number.isFinite(Number(meta.order)) && meta.order !== null && meta.order !== '' ? Number(meta.order) : Number(m[1]),
 					fallbackTitle: name.replace(/^\d+-/, '').replace(/-/g, ' '),
@@ -239,6 +243,12 @@ class SiteBuilder {
 			}
 		}
 		this.lessons.sort((a, b) => (a.order - b.order) || a.lessonDir.localeCompare(b.lessonDir));
+		// HTML example pages (examples/<name>/index.html): served with the site's import map.
+		this.examplePages = [];
+		for (const name of EXAMPLE_PAGES) {
+			const rel = `examples/${name}/index.html`;
+			if (this.exists(rel)) this.examplePages.push({ srcRel: rel, distRel: rel, kind: 'example', name, title: EXAMPLE_TITLES[name] ?? name });
+		}
 		// Titles are needed for navigation before rendering.
 		for (const page of this.pages.values()) page.title = this.peekTitle(page);
 	}
@@ -330,7 +340,7 @@ class SiteBuilder {
 		return content.split('\n').map((l) => l.trim()).filter(Boolean).map((spec) => {
 			const [file, name] = spec.split('#');
 			const { code, line } = extractRegion(this.root, file, name, from);
-			this.listings.push({ page: from, file, region: name });
+			this.listings.push({ page: from, dist: distRel, file, region: name });
 			if (!this.written.has(file) && this.exists(file)) this.copyToDist(this.abs(file), file);
 			const href = escapeHtml(encodeURI(relUrl(distRel, file)));
 			return `<figure class="listing"><figcaption><a href="${href}"><code>${escapeHtml(file)}</code></a> · <code>#region ${escapeHtml(name)}</code> (line ${line})</figcaption>` +
@@ -349,12 +359,26 @@ class SiteBuilder {
 		return nav;
 	}
 
+	/** A thumbnail written by the viewer gates (validation/evidence/thumbs/<id>.png), copied next to the index; '' when there is none. */
+	thumbHtml(fromDist, id, alt) {
+		const src = `${EVIDENCE_DIR}/thumbs/${id}.png`;
+		if (!this.exists(src)) return '';
+		this.copyToDist(this.abs(src), `thumbs/${id}.png`, { scan: false });
+		return `<img class="thumb" src="${escapeHtml(relUrl(fromDist, `thumbs/${id}.png`))}" alt="${escapeHtml(alt)}" width="171" height="96" loading="lazy">`;
+	}
+
 	contentsHtml(fromDist) {
 		const link = (p) => `<a href="${escapeHtml(relUrl(fromDist, p.distRel))}">${escapeHtml(p.title)}</a>`;
 		let html = '<section class="site-contents">\n';
 		if (this.lessons.length) {
 			html += '<h2 id="site-lessons">Lessons</h2>\n<ol class="lesson-list">\n' +
-				this.lessons.map((p) => `<li>${link(p)} <span class="muted">(<code>lessons/${escapeHtml(p.lessonDir)}</code>)</span></li>`).join('\n') + '\n</ol>\n';
+				this.lessons.map((p) => `<li><a class="thumb-link" href="${escapeHtml(relUrl(fromDist, p.distRel))}">${this.thumbHtml(fromDist, p.lessonDir, `viewer of ${p.title}`)}</a>` +
+					`<span>${link(p)} <span class="muted">(<code>lessons/${escapeHtml(p.lessonDir)}</code>)</span></span></li>`).join('\n') + '\n</ol>\n';
+		}
+		if (this.examplePages?.length) {
+			html += '<h2 id="site-examples">Examples</h2>\n<ul class="lesson-list">\n' +
+				this.examplePages.map((e) => `<li><a class="thumb-link" href="${escapeHtml(relUrl(fromDist, e.distRel))}">${this.thumbHtml(fromDist, e.name, e.title)}</a>` +
+					`<span><a href="${escapeHtml(relUrl(fromDist, e.distRel))}">${escapeHtml(e.title)}</a> <span class="muted">(<code>examples/${escapeHtml(e.name)}</code>)</span></span></li>`).join('\n') + '\n</ul>\n';
 		}
 		if (this.references.length) {
 			html += '<h2 id="site-references">References</h2>\n<ul>\n' + this.references.map((p) => `<li>${link(p)}</li>`).join('\n') + '\n</ul>\n';
@@ -421,11 +445,21 @@ function renderGates(gates) {
   table.appendChild(tbody);
   gatesOut.replaceChildren(table);
 }
-window.__lessonExample = import('./example.js')
+// The viewer first (what a reader came for), then the self-checks once it has presented a few frames.
+const viewerEl = document.getElementById('viewer');
+window.__lessonViewer = viewerEl ? import('./viewer.js').then((m) => m.default(viewerEl)).catch((e) => {
+  viewerEl.textContent = 'The viewer could not run: ' + String((e && e.message) || e);
+  return { error: String((e && e.message) || e) };
+}) : Promise.resolve(null);
+// While the self-checks run, the viewer holds its last frame (they share the GPU), then goes on.
+const holdViewer = async (v) => { if (v && v.waitFrames) { await v.waitFrames(5); v.renderer.setAnimationLoop(null); } return v; };
+const resumeViewer = (r) => { window.__lessonViewer.then((v) => v && v.resume && v.resume()); return r; };
+window.__lessonExample = window.__lessonViewer.then(holdViewer).then(() => import('./example.js'))
   .then((m) => {
     if (typeof m.default !== 'function') throw new Error('example.js must export default async function run(container)');
     return m.default(container);
   })
+  .then(resumeViewer, (e) => { resumeViewer(); throw e; })
   .then((r) => {
     const result = r && typeof r === 'object' ? r : {};
     const gates = Array.isArray(result.gates) ? result.gates : [];
@@ -502,10 +536,16 @@ window.__lessonExample = import('./example.js')
 		const rel = (p) => escapeHtml(relUrl(page.distRel, p.distRel));
 		let body = `<article class="lesson">\n<p class="lesson-kicker">Lesson ${idx + 1} of ${this.lessons.length} · <code>lessons/${escapeHtml(page.lessonDir)}</code></p>\n`;
 		body += `<h1 id="title">${escapeHtml(title)}</h1>\n`;
+		if (page.hasViewer) {
+			body += '<section class="live-viewer">\n<h2 id="live-viewer">Live viewer</h2>\n' +
+				`<p class="muted">The page opens on the lesson's clouds, drifting with the wind: drag to orbit, scroll to zoom; the panel changes the lesson's parameters. The code it adds is in the listings below. ` +
+				`<a href="viewer.js"><code>viewer.js</code></a> is ordinary three.js code around <code>clouds()</code>.</p>\n` +
+				'<div id="viewer"></div>\n</section>\n';
+		}
 		body += `<div class="lesson-text">\n${page.hasReadme ? r.html : '<p class="muted">This lesson has no README.md yet.</p>'}\n</div>\n`;
-		body += '<section class="live-example">\n<h2 id="live-example">Live example</h2>\n';
+		body += '<section class="live-example">\n<h2 id="live-example">Self-check</h2>\n';
 		if (page.hasExample) {
-			body += `<p class="muted">Runs <a href="example.js"><code>example.js</code></a> in this page with three.js r185 WebGPU.</p>\n`;
+			body += `<p class="muted">Runs <a href="example.js"><code>example.js</code></a> in this page with three.js r185 WebGPU: readbacks of a small target against the CPU reference.</p>\n`;
 			body += '<div id="example"></div>\n<p id="example-status" class="example-status">Running the live example…</p>\n<div id="example-gates"></div>\n';
 		} else {
 			body += '<div id="example"></div>\n<p id="example-status" class="example-status">This lesson has no <code>example.js</code> yet.</p>\n';
@@ -520,6 +560,16 @@ window.__lessonExample = import('./example.js')
 			title, distPath: page.distRel, body, kind: 'lesson', hasMath: r.hasMath, mathCount: r.mathCount,
 			nav: this.navFor(), head: this.importMapHtml(page.distRel), tail,
 		}));
+	}
+
+	/** An HTML example page: its own markup and scripts, with the site's import map in place of its own. */
+	renderExamplePage(ex) {
+		const html = readText(this.abs(ex.srcRel));
+		const map = this.importMapHtml(ex.distRel).trim();
+		if (!/<script type="importmap">[\s\S]*?<\/script>/.test(html)) throw new Error(`build-site: ${ex.srcRel}: no import map to replace`);
+		this.writeDist(ex.distRel, html.replace(/<script type="importmap">[\s\S]*?<\/script>/, map));
+		const dir = posix.dirname(ex.srcRel);
+		for (const f of listFiles(this.abs(dir), (r) => /\.(m?js|json|css)$/i.test(r))) this.copyToDist(this.abs(`${dir}/${f}`), `${dir}/${f}`);
 	}
 
 	// ------------------------------------------------------------- assets
@@ -611,13 +661,15 @@ window.__lessonExample = import('./example.js')
 			if (page.kind === 'lesson') this.renderLessonPage(page);
 			else this.renderGenericPage(page);
 		}
+		for (const ex of this.examplePages) this.renderExamplePage(ex);
 		this.closeImports();
-		const pages = [...this.pages.values()].map((p) => p.distRel);
+		const pages = [...this.pages.values()].map((p) => p.distRel).concat(this.examplePages.map((e) => e.distRel));
 		const manifest = {
+			examples: this.examplePages.map((e) => ({ path: e.distRel, name: e.name, title: e.title })),
 			pages: [...this.pages.values()].map((p) => ({
 				path: p.distRel, source: p.srcRel, title: p.title, kind: p.kind,
 				hasMath: !!p.hasMath, mathCount: p.mathCount || 0,
-				...(p.kind === 'lesson' ? { lesson: p.lessonDir, hasExample: !!p.hasExample } : {}),
+				...(p.kind === 'lesson' ? { lesson: p.lessonDir, hasExample: !!p.hasExample, hasViewer: !!p.hasViewer } : {}),
 			})),
 			listings: this.listings,
 			warnings: this.warnings,

@@ -271,7 +271,7 @@ describe('site builder: code listings from #region markers', () => {
 		write(root, 'lessons/01-one/README.md', '# One\n\nThe step:\n\n```listing\nexamples/webgpu-weather-volume-clouds/march/step.js#lesson-01-step\n```\n');
 		const dist = path.join(tmp('site-listing-dist-'), 'dist');
 		const r = buildSite({ root, outDir: dist });
-		expect(r.listings).toEqual([{ page: 'lessons/01-one/README.md', file: 'examples/webgpu-weather-volume-clouds/march/step.js', region: 'lesson-01-step' }]);
+		expect(r.listings).toEqual([{ page: 'lessons/01-one/README.md', dist: 'lessons/01-one/index.html', file: 'examples/webgpu-weather-volume-clouds/march/step.js', region: 'lesson-01-step' }]);
 		const html = fs.readFileSync(path.join(dist, 'lessons/01-one/index.html'), 'utf8');
 		expect(html).toMatch(/<figure class="listing">/);
 		expect(html).toMatch(/<span class="hljs-keyword">const<\/span> tau/);

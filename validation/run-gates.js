@@ -1,6 +1,6 @@
 // `npm run test:gates`: one Chromium, reused across every gate; writes the evidence the site shows.
 // Closing line "N passed, M failed"; exit 1 on any failure or when Chromium is missing.
-import { mkdirSync, writeFileSync, existsSync } from 'node:fs';
+import { mkdirSync, writeFileSync, existsSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { openLab, launchChromium, findChromium, ChromiumMissingError, REPO_ROOT } from './harness.js';
 import { writePng } from './png.js';
@@ -11,9 +11,10 @@ import * as lesson04 from './gates/lesson-04.js';
 import * as lesson05 from './gates/lesson-05.js';
 import * as lesson06 from './gates/lesson-06.js';
 import * as cloudsNode from './gates/clouds-node.js';
+import * as debugViews from './gates/debug-views.js';
 import * as quickstart from './gates/quickstart.js';
 
-const LESSONS = [quickstart, cloudsNode, lesson01, lesson02, lesson03, lesson04, lesson05, lesson06];
+const LESSONS = [quickstart, cloudsNode, debugViews, lesson01, lesson02, lesson03, lesson04, lesson05, lesson06];
 const EVIDENCE = join(REPO_ROOT, 'validation', 'evidence');
 const log = (s) => console.log(s);
 
@@ -22,7 +23,8 @@ async function main() {
     if (e instanceof ChromiumMissingError) { console.error(e.message); return 1; }
     throw e;
   }
-  const only = process.argv.slice(2);
+  const args = process.argv.slice(2), skipViewers = args.includes('--no-viewers');
+  const only = args.filter((a) => !a.startsWith('--'));
   const t0 = Date.now();
   const browser = await launchChromium();
   let passed = 0, failed = 0;
@@ -52,20 +54,42 @@ async function main() {
     await lab.close();
 
     // The docs site, built from the evidence just written, opened page by page in the same browser.
-    if (!only.length && existsSync(join(REPO_ROOT, 'site', 'build.js'))) {
+    if ((!only.length || only.includes('site')) && existsSync(join(REPO_ROOT, 'site', 'build.js'))) {
       log('site');
       const { buildSite } = await import('../site/build.js');
       const { checkSite } = await import('./site-check.js');
       const { startStaticServer } = await import('./harness.js');
       const outDir = join(REPO_ROOT, 'site', 'dist');
-      const { pages } = await buildSite({ root: REPO_ROOT, outDir });
+      const { pages, listings } = await buildSite({ root: REPO_ROOT, outDir });
       const srv = await startStaticServer(outDir);
-      const res = await checkSite({ browser, baseUrl: srv.baseUrl, pages, timeoutMs: 120000 });
+      // The live viewers (phone width): frames, screenshot = readback, drag, the panel, memory; their screenshots are the thumbnails.
+      if (!skipViewers) {
+        log('viewers');
+        const { checkViewers } = await import('./viewer-check.js');
+        const manifest = JSON.parse(readFileSync(join(outDir, 'site-manifest.json'), 'utf8'));
+        const viewerPages = manifest.pages.filter((p) => p.hasViewer).map((p) => ({ path: p.path, id: p.lesson, handle: '__lessonViewer' }));
+        for (const e of manifest.examples) viewerPages.push({ path: e.path, id: e.name, handle: e.name === 'quickstart' ? '__qsViewer' : '__viewer', quickstart: e.name === 'quickstart' });
+        // --viewer=<id> checks one viewer (while developing); the evidence file is then left as it was.
+        const oneViewer = args.find((a) => a.startsWith('--viewer='))?.slice(9);
+        if (oneViewer) viewerPages.splice(0, viewerPages.length, ...viewerPages.filter((p) => p.id === oneViewer));
+        mkdirSync(join(EVIDENCE, 'thumbs'), { recursive: true }); mkdirSync(join(outDir, 'thumbs'), { recursive: true });
+        const onThumb = (id, png) => { writeFileSync(join(EVIDENCE, 'thumbs', `${id}.png`), png); writeFileSync(join(outDir, 'thumbs', `${id}.png`), png); };
+        const t = Date.now();
+        const v = await checkViewers({ browser, baseUrl: srv.baseUrl, pages: viewerPages, log, onThumb });
+        for (const g of v.gates) {
+          const val = Number.isInteger(g.value) ? g.value : g.value.toExponential(3);
+          log(`  ${g.pass ? 'PASS' : 'FAIL'}  ${g.id}  ${g.metric} = ${val} (threshold ${g.threshold})${g.note ? '  — ' + g.note : ''}`);
+          if (g.pass) passed++; else failed++;
+        }
+        if (!oneViewer) writeFileSync(join(EVIDENCE, 'viewers.json'), JSON.stringify({ lesson: 'viewers', generatedAt: new Date().toISOString(), command: 'npm run test:gates',
+          durationS: +((Date.now() - t) / 1000).toFixed(1), gates: v.gates, tables: v.tables }, null, 1) + '\n');
+      }
+      const res = await checkSite({ browser, baseUrl: srv.baseUrl, pages, listings, timeoutMs: 120000 });
       await srv.close();
       for (const p of res.pages) {
         const detail = [p.consoleErrors?.length ? `console errors: ${p.consoleErrors.join(' | ')}` : '',
           p.example ? `example gates ${p.example.gates?.filter((g) => g.pass).length}/${p.example.gates?.length}${p.example.error ? ' error: ' + p.example.error : ''}` : '',
-          p.mathCount ? `math ${p.mathCount}` : ''].filter(Boolean).join('; ');
+          p.mathCount ? `math ${p.mathCount}` : '', p.listings ? `listings ${p.listings}` : '', p.images ? `images ${p.images}` : ''].filter(Boolean).join('; ');
         log(`  ${p.ok ? 'PASS' : 'FAIL'}  site ${p.path}${detail ? '  — ' + detail : ''}`);
         if (p.ok) passed++; else failed++;
       }

@@ -31,7 +31,7 @@ async function loadManifestPages(browser, baseUrl, timeoutMs) {
 	}
 }
 
-async function checkPage(context, baseUrl, pagePath, timeoutMs) {
+async function checkPage(context, baseUrl, pagePath, timeoutMs, expectedListings) {
 	const url = joinUrl(baseUrl, pagePath);
 	const consoleErrors = [];
 	const problems = [];
@@ -71,6 +71,22 @@ async function checkPage(context, baseUrl, pagePath, timeoutMs) {
 		if (info.expectsMath && info.mathCount === 0) problems.push('page markdown has math but no .katex elements rendered');
 		if (info.katexErrors > 0) problems.push(`${info.katexErrors} .katex-error element(s)`);
 		if (info.mathCount > 0 && !info.styleLoaded) problems.push('KaTeX stylesheet not loaded');
+		const dupIds = await page.evaluate(() => { const seen = new Set(), dup = new Set(); for (const e of document.querySelectorAll('[id]')) (seen.has(e.id) ? dup : seen).add(e.id); return [...dup]; });
+		if (dupIds.length) problems.push(`duplicate element ids: ${dupIds.join(', ')}`);
+		// Every image (the lesson thumbnails) decodes, lazy ones included.
+		const images = await page.evaluate(async () => {
+			const imgs = [...document.images];
+			for (const i of imgs) i.loading = 'eager';
+			const bad = await Promise.all(imgs.map((i) => i.decode().then(() => (i.naturalWidth > 0 ? null : i.src), () => i.src)));
+			return { count: imgs.length, bad: bad.filter(Boolean) };
+		});
+		result.images = images.count;
+		if (images.bad.length) problems.push(`images that do not decode: ${images.bad.join(', ')}`);
+		// Every listing the build pulled from a #region is on the page, highlighted.
+		const listings = await page.evaluate(() => [...document.querySelectorAll('figure.listing')].map((f) => !!f.querySelector('pre code.hljs span[class^="hljs-"]')));
+		result.listings = listings.length;
+		if (expectedListings !== undefined && listings.length !== expectedListings) problems.push(`${listings.length} code listings on the page, the build made ${expectedListings}`);
+		if (listings.some((ok) => !ok)) problems.push('a code listing is not highlighted');
 
 		const isLesson = info.kind === 'lesson' || (info.kind === null && info.hasExampleDiv);
 		if (isLesson) {
@@ -124,19 +140,21 @@ async function checkPage(context, baseUrl, pagePath, timeoutMs) {
  * @param {import('playwright-core').Browser} o.browser  already launched
  * @param {string} o.baseUrl   where site/dist is served, e.g. http://127.0.0.1:5173/
  * @param {(string|{path:string})[]} [o.pages]  dist-relative page paths (default: site-manifest.json)
+ * @param {{ dist: string }[]} [o.listings]  the build's code listings (page dist path each): the count each page must show
  * @param {number} [o.timeoutMs=60000]  per page (navigation + live example)
  * @returns {Promise<{ ok: boolean, pages: object[] }>}
  */
-export async function checkSite({ browser, baseUrl, pages, timeoutMs = 60000 } = {}) {
+export async function checkSite({ browser, baseUrl, pages, listings, timeoutMs = 60000 } = {}) {
 	if (!browser) throw new Error('checkSite: pass an already-launched playwright Browser');
 	if (!baseUrl) throw new Error('checkSite: pass baseUrl');
 	const list = (pages ?? await loadManifestPages(browser, baseUrl, timeoutMs))
 		.map((p) => (typeof p === 'string' ? p : p && p.path))
 		.filter(Boolean);
+	const listingCount = (p) => (listings ? listings.filter((l) => l.dist === p).length : undefined);
 	const context = await browser.newContext({ viewport: { width: 1100, height: 900 } });
 	const results = [];
 	try {
-		for (const p of list) results.push(await checkPage(context, baseUrl, p, timeoutMs));
+		for (const p of list) results.push(await checkPage(context, baseUrl, p, timeoutMs, listingCount(p)));
 	} finally {
 		await context.close().catch(() => {});
 	}

@@ -17,3 +17,4 @@ export { CloudCapabilityError, assertWebGPUBackend, createCloudRenderer } from '
 export { proceduralWeatherMap, makeWeatherMap } from './noise/weatherMap.js';
 export { RESOURCES } from './resources.js';
 export { noiseVolumes } from './noise/noiseVolumes.js';
+export { debugView, DEBUG_VIEWS } from './debug/debugViews.js';

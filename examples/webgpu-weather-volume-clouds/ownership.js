@@ -24,7 +24,7 @@ export const OWNERSHIP = Object.freeze(Object.entries(RESOURCES).map(([resource,
 
 /** Resources every ownership table must describe. */
 export const REQUIRED_RESOURCES = Object.freeze(['toneMapping', 'outputColorTransform', 'cloudRadiance', 'cloudCounters', 'history',
-  'shadowCascade', 'sceneDepth', 'shapeNoise', 'detailNoise', 'macrocellGrid', 'weatherMap', 'blueNoise', 'densityGrid']);
+  'shadowCascade', 'sceneDepth', 'shapeNoise', 'detailNoise', 'macrocellGrid', 'weatherMap', 'blueNoise', 'densityGrid', 'debugSlice']);
 
 /**
  * Check live resources (a component's `resources()`) against the registry: every texture was made by

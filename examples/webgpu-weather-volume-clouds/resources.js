@@ -38,6 +38,8 @@ export const RESOURCES = Object.freeze({
     note: 'Conservative majorant per cell over a time window; rebuilt on the GPU when the window, weather or coverage changes.' },
   shadowCascade: { owner: 'CloudShadowMap', module: 'shadow/CloudShadowMap.js', kind: 'storage3d', format: 'r32float', filter: 'linear', wrap: 'clamp',
     note: 'Sun-space cumulative cloud optical depth per cascade (no atmosphere), re-centred on the camera on shadow.update cadence.' },
+  debugSlice: { owner: 'debugView', module: 'debug/debugViews.js', kind: 'storage2d', format: 'r32float', filter: 'nearest', wrap: 'clamp',
+    note: 'A debug view\'s horizontal slice (density, majorant or shadow transmittance), allocated only while the view is shown.' },
   sceneDepth: { owner: 'host pass (the app)', module: null, kind: 'host',
     note: 'The app\'s depth texture node (e.g. pass(scene, camera).getTextureNode("depth")); the clouds only read it.' },
   toneMapping: { owner: 'host RenderPipeline (the app)', module: null, kind: 'stage',

@@ -5,6 +5,7 @@ import { Scene, Color, Mesh, BoxGeometry, MeshBasicMaterial, RenderTarget, Float
 import { CloudFrame, createConfigCamera } from './CloudFrame.js';
 import { readTexture, readVolume } from './readback.js';
 import { noiseVolumes } from '../../examples/webgpu-weather-volume-clouds/noise/noiseVolumes.js';
+import { debugView } from '../../examples/webgpu-weather-volume-clouds/debug/debugViews.js';
 
 const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
 
@@ -102,6 +103,26 @@ export const SCENARIOS = {
     await b.step();
     const marched = await b.read(); b.close();
     return { beforeChange, mapLit, marched, refreshed };
+  },
+
+  /**
+   * The lab's slice views after a frame: each view's slice kernel (as the pipeline runs it) read back,
+   * plus the noise volumes for the CPU oracle and the camera the slice is centred on.
+   */
+  async debugSlices(renderer, { config, data, views, altitude, extent, size }) {
+    const a = open(renderer, config, data);
+    await a.step();
+    const slices = {};
+    for (const kind of views) {
+      const view = debugView(a.frame.sky, kind, { altitude, extent, size });
+      renderer.compute(view.kernel);
+      slices[kind] = await readTexture(renderer, view.slice, size, size);
+      view.dispose();
+    }
+    const d = config.medium.density.noise;
+    const shape = await readVolume(renderer, a.frame.sky.textures.shape, d.shape.size), detail = await readVolume(renderer, a.frame.sky.textures.detail, d.detail.size);
+    a.close();
+    return { slices, shape, detail };
   },
 
   /** A box in the depth buffer, moved between two frames: the clouds behind it must follow it in the same frame. */

@@ -63,7 +63,7 @@ export function validateCloudParams(params = {}) {
     sunLight = params.sun;
     input = { ...params, sun: lightAsSun(sunLight) };      // checked as the node will read it, every frame
   }
-  return { ...run(input, {}, 'params'), sunLight };
+  return { ...run(input, { sunIsLight: !!sunLight }, 'params'), sunLight };
 }
 
 /**
@@ -96,7 +96,7 @@ function run(raw, options, mode) {
     const march = quality && rules.march(R, section('march'), quality, maxDistance);
     const shadow = rules.shadow(R, section('shadow'));
     const debug = { counters: false, occupiedSkipCheck: false, ...section('debug') };
-    rules.crossRules(R, { medium, march, shadow, sun, lighting, quality });
+    rules.crossRules(R, { medium, march, shadow, sun, lighting, quality, sunIsLight: !!options.sunIsLight });
     errors.push(...R.errors); warnings.push(...R.warnings);
     let normalized = null;
     if (errors.length === 0 && sun && medium && lighting && shadow && quality && march && (mode === 'params' || camera)) {

@@ -188,7 +188,7 @@ export function shadow(R, sh = {}) {
 }
 
 /** Rules between sections, after each section normalized. */
-export function crossRules(R, { medium: med, march: mar, shadow: sh, sun: s, lighting: lit, quality }) {
+export function crossRules(R, { medium: med, march: mar, shadow: sh, sun: s, lighting: lit, quality, sunIsLight = false }) {
   const slabWeather = med && med.density.kind === 'weather' && med.density.shell.kind === 'slab';
   if (med && mar && mar.emptySpaceSkipping === 'macrocells' && !slabWeather) {
     R.error('march.emptySpaceSkipping', 'unsupported', '"macrocells" needs a weather density in a slab shell (the grid is built over the weather map and altitude bands)');
@@ -196,7 +196,9 @@ export function crossRules(R, { medium: med, march: mar, shadow: sh, sun: s, lig
   if (sh && sh.mode === 'map' && quality === 'reference') {
     R.error('shadow.mode', 'approximation-in-reference', '"map" must not be used in reference quality: the shadow product is a discretization of the sun ray (reference marches the sun)');
   }
-  if (med && s && sh && sh.mode === 'map' && slabWeather && Array.isArray(s.directionToSun)) {
+  // A static sun too low for the product is refused; a light that moves there at run time is handled
+  // by the product itself (it stops refreshing and the march takes the sun over).
+  if (med && s && sh && sh.mode === 'map' && slabWeather && Array.isArray(s.directionToSun) && !sunIsLight) {
     const up = med.density.shell.up === 'y' ? 1 : 2;
     if (s.directionToSun[up] < 0.05) {
       R.error('sun.directionToSun', 'out-of-range', `the sun must be at least 0.05 above the slab's horizon (up component ${s.directionToSun[up].toFixed(3)}) for shadow.mode "map": its columns shear by 1/up`);

@@ -68,6 +68,7 @@ export class MacrocellGrid {
       d.layers.forEach((L, k) => {
         If(a1.greaterThanEqual(L.base).and(a0.lessThanEqual(L.top)), () => {
           const hn0 = a0.sub(L.base).div(L.top - L.base).clamp(0, 1), hn1 = a1.sub(L.base).div(L.top - L.base).clamp(0, 1);
+          // #region lesson-05-majorant-build
           // Texels whose bilinear support touches the cell at any shift of the window, dilated by one.
           const range = (cell, cells, n, lo, hi) => [
             int(floor(float(cell).mul(n / cells).sub(hi).sub(0.5))).sub(1), int(floor(float(cell).add(1).mul(n / cells).sub(lo).sub(0.5))).add(2)];
@@ -81,6 +82,7 @@ export class MacrocellGrid {
           });
           const c = coverageAt(L, scaledCoverage(L, w, scale), hn1);
           majorant.assign(max(majorant, c.mul(profileMajorant(L, hn0, hn1)).mul(massCeiling(L))));
+          // #endregion
         });
       });
       textureStore(this.texture, uvec3(i, j, l), vec4(majorant, 0, 0, 1)).toWriteOnly();

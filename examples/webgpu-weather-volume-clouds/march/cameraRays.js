@@ -25,8 +25,10 @@ export function pixelRay(state, px, py) {
 export function opaqueViewDepth(state, depthTexture, x, y) {
   const u = state.uniforms;
   if (!depthTexture) return u.maxDistance;
+  // #region lesson-01-depth
   const dx = floor(float(x).add(0.5).mul(u.depthSize.x).div(u.size.x)), dy = floor(float(y).add(0.5).mul(u.depthSize.y).div(u.size.y));
   const d = textureLoad(depthTexture, ivec2(int(dx), int(dy))).x;
   const z = u.near.mul(u.cameraFar).div(u.cameraFar.sub(d.mul(u.cameraFar.sub(u.near))));   // −viewZ for WebGPU [0,1] depth
   return select(d.greaterThanEqual(1), u.maxDistance, min(z, u.maxDistance));
+  // #endregion
 }

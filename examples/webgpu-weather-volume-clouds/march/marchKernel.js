@@ -48,10 +48,12 @@ export function buildMarchKernel({ params, state, field, textures, depthTexture,
     const counters = { fetches: float(0).toVar(), probes: float(0).toVar(), occupiedSkipped: float(0).toVar(), skipped: float(0).toVar() };
     if (counting) ctx.count = (name, n) => counters[name].addAssign(n);
     const viewDepth = opaqueViewDepth(state, depthTexture, x, y).toVar();
+    // #region lesson-04-offset
     // First-sample offset ξ: ½ (midpoints), or per-pixel blue noise advanced by the golden ratio per frame.
     const xi = blueNoise
       ? fract(textureLoad(blueNoise, ivec2(int(x.mod(blueNoise.image.width)), int(y.mod(blueNoise.image.height)))).r.add(u.frameOffset)).toVar()
       : float(0.5);
+    // #endregion
     const Lsum = vec3(0).toVar(), Tsum = float(0).toVar();
     const n = u.subpixel, nf = float(n);
     Loop({ start: int(0), end: n.mul(n), type: 'int' }, ({ i: k }) => {
@@ -65,6 +67,7 @@ export function buildMarchKernel({ params, state, field, textures, depthTexture,
         const delta = total.div(float(u.primarySteps));
         ray.phases = octavePhases(ctx, dot(dir, u.directionToSun));
         const step = scatteringStep(ctx, ray);
+        // #region lesson-04-early-exit
         // Early exit: the rest of the ray can add at most T·(1 − e^{−βt ρmax ℓrest})·sourceBound radiance
         // and remove at most T·(1 − e^{−βt ρmax ℓrest}) transmittance; stop when both are within budget.
         const sourceBound = ray.phases.reduce((acc, ph, i) => acc.add(ph.mul(ctx.octaves[i][1])), float(0)).mul(u.betaSMax.mul(max(u.irradiance.x, max(u.irradiance.y, u.irradiance.z)))).div(u.betaT);
@@ -75,6 +78,7 @@ export function buildMarchKernel({ params, state, field, textures, depthTexture,
           const lum = ray.L.x.add(ray.L.y).add(ray.L.z).div(3);
           If(bT.lessThanEqual(u.radianceBudget).and(bT.mul(sourceBound).lessThanEqual(u.radianceBudget.mul(lum))), () => { done.assign(1); });
         };
+        // #endregion
         segments.forEach((s, idx) => {
           remaining.assign(lens.slice(idx + 1).reduce((a, b) => a.add(b), float(0)));
           If(lens[idx].greaterThan(0).and(done.equal(0)), () => {

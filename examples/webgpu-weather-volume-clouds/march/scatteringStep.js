@@ -29,6 +29,7 @@ export function octavePhases(ctx, cosTheta) {
 export function scatteringStep(ctx, ray) {
   const { state, field, sun, count, octaves, powder } = ctx, u = state.uniforms;
   const opticalDepthToSun = sunOpticalDepth(ctx);
+  // #region lesson-01-step
   return (x, h) => {
     const rho = float(field.sample(x)).toVar();
     count('fetches', 1);
@@ -46,4 +47,5 @@ export function scatteringStep(ctx, ray) {
     });
     return rho;
   };
+  // #endregion
 }

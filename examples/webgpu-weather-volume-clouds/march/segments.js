@@ -33,12 +33,14 @@ export function primarySegments(density, state, d, tMin, tMax) {
     }
     return out;
   }
+  // #region lesson-03-segments
   const up = axisNames(shell).up, du = d[up], alt = g.cameraAltitude;
   const dSafe = select(abs(du).lessThan(1e-12), float(1e-12), du);   // parallel rays: huge ± t, inside or empty
   for (const [lo, top] of density.bands) {
     const ta = float(lo).sub(alt).div(dSafe), tb = float(top).sub(alt).div(dSafe);
     out.push(clip(min(ta, tb), max(ta, tb)));
   }
+  // #endregion
   return out;
 }
 

@@ -25,6 +25,7 @@ export function fixedWalker(w) {
  * jumps to the first lattice sample past the cell's exit; the image is unchanged by construction.
  * @param {Walk} w @param {object} ctx march context (macro lookup, counters, debug check)
  */
+// #region lesson-05-dda
 export function macrocellWalker(w, ctx) {
   const { macro, count, field } = ctx;
   const n = int(w.count), idx = int(0).toVar();
@@ -53,6 +54,7 @@ export function macrocellWalker(w, ctx) {
     If(w.done.equal(1), () => { Break(); });
   });
 }
+// #endregion
 
 /**
  * Lesson 04: steps double (to ≤ maxStepStretch·h0, and never beyond one weather texel, so the
@@ -60,6 +62,7 @@ export function macrocellWalker(w, ctx) {
  * is ≤ emptyDensity; a stretched step whose sample sees a larger majorant is thrown away and retaken at h0.
  * @param {Walk} w @param {object} ctx march context
  */
+// #region lesson-04-adaptive
 export function adaptiveWalker(w, ctx) {
   const { count, field, state, maxGrownStep } = ctx, u = state.uniforms;
   const t = w.t0.toVar(), stretch = float(1).toVar();
@@ -85,3 +88,4 @@ export function adaptiveWalker(w, ctx) {
     });
   });
 }
+// #endregion

@@ -13,6 +13,7 @@ export function marchedBands(density, march) {
 }
 
 /** Octaves of the multiple-scattering approximation (Wrenninge 2013): [extinction, scattering, phase-g] scales. */
+// #region lesson-02-octaves
 export function scatteringOctaves(lighting) {
   const ms = lighting?.multipleScattering;
   if (!ms?.enabled) return [[1, 1, 1]];
@@ -21,3 +22,4 @@ export function scatteringOctaves(lighting) {
 
 /** Powder blend weight in [0, 1] (0 = off): source ×= mix(1, 1 − e^{−2τ☉}, weight). An approximation. */
 export const powderWeight = (lighting) => (lighting?.powder?.enabled ? lighting.powder.strength : 0);   // validated to [0, 1]
+// #endregion

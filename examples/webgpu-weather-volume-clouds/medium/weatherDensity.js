@@ -47,6 +47,7 @@ export function weatherDensity(density, textures, state) {
     return x.add(vec3(...comp).mul(L.turbulence.amplitude));
   };
 
+  // #region lesson-03-density
   const sample = (x) => inLayer(x, (L, k, hn) => {
     const c = coverage(L, k, x, hn), q = turbulent(L, k, x);
     const S = texture3D(textures.shape, q.div(L.shapeScale).add(state.layers[k].shape)).level(0).r;
@@ -55,6 +56,7 @@ export function weatherDensity(density, textures, state) {
     const e = float(1).sub(hn.mul(0.7)).mul(L.erosion);
     return max(M.sub(e.mul(detailAt(L, k, q)).mul(float(1).sub(saturate(M)))), 0).mul(L.densityScale);
   });
+  // #endregion
 
   const majorant = (x) => inLayer(x, (L, k, hn) => coverage(L, k, x, hn).mul(profile(L, hn)).mul(massCeiling(L)));
   return { altitude, sample, majorant };

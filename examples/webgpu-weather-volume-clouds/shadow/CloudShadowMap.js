@@ -89,6 +89,7 @@ export class CloudShadowMap {
       top[ax.h[0]] = c.centreRel.x.sub(hw).add(float(a).add(0.5).mul((2 * hw) / res));
       top[ax.h[1]] = c.centreRel.y.sub(hw).add(float(b).add(0.5).mul((2 * hw) / res));
       top[ax.up] = float(G.top).sub(alt);
+      // #region lesson-06-shadow-kernel
       const origin = vec3(top.x, top.y, top.z).toVar();
       const tau = float(0).toVar();
       textureStore(c.texture, uvec3(a, b, uint(0)), vec4(0, 0, 0, 1)).toWriteOnly();
@@ -99,6 +100,7 @@ export class CloudShadowMap {
         });
         textureStore(c.texture, uvec3(a, b, uint(k)), vec4(tau, 0, 0, 1)).toWriteOnly();
       });
+      // #endregion
     })().compute(res * res, [64]);
   }
 
@@ -114,6 +116,7 @@ export class CloudShadowMap {
     let tau = float(-1);
     // Coarsest first, so finer cascades that also hold the point take precedence. Pure expressions
     // (select, no control flow), so receivers' materials can use it outside a compute Fn.
+    // #region lesson-06-lookup
     for (let i = this.cascades.length - 1; i >= 0; i--) {
       const c = this.cascades[i], hw = c.halfWidth, margin = (2 * hw) / G.res;    // one texel inside the edge
       const along = float(G.top).sub(h).div(c.sunUp);
@@ -122,6 +125,7 @@ export class CloudShadowMap {
       const inside = abs(x0.sub(c.centreRel.x)).lessThan(hw - margin).and(abs(x1.sub(c.centreRel.y)).lessThan(hw - margin)).and(c.valid.greaterThan(0));
       tau = select(inside, texture3D(c.texture, vec3(u, v, zTex)).level(0).r, tau);
     }
+    // #endregion
     return tau;
   }
 
