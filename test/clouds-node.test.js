@@ -23,7 +23,7 @@ describe('validateCloudParams: what an app gets by default', () => {
     const p = r.normalized;
     expect(p.quality).toBe('default');
     expect(p.medium.density.shell).toEqual({ kind: 'slab', up: 'y' });
-    expect(p.medium.density.weatherMap.procedural).toEqual({ seed: 1, octaves: 4, cellsPerTile: 4, coverage: [0.45, 0.35, 0, 0] });
+    expect(p.medium.density.weatherMap.procedural).toEqual({ seed: 1, octaves: 4, cellsPerTile: 4, coverage: [0.45, 0.35, 0, 0], algorithm: 'pw-v2' });
     expect(p.medium.density.weatherMap.file).toBeUndefined();
     expect(p.medium.density.layers).toHaveLength(1);
     expect(p.medium.density.layers[0]).toMatchObject({ base: LAYER_PRESETS.cumulus.base, top: LAYER_PRESETS.cumulus.top, cloudType: LAYER_PRESETS.cumulus.cloudType });

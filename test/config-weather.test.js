@@ -1,5 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import { validateCloudConfig, canonicalJSON, QUALITY_PRESETS, PHASE_KINDS, DENSITY_KINDS } from '../examples/webgpu-weather-volume-clouds/config/index.js';
+import { MULTIPLE_SCATTERING_FIT, SKY_LIGHT_FIT } from '../examples/webgpu-weather-volume-clouds/config/presets.js';
 
 /** A valid two-layer slab weather config (fresh copy each call). Layers given out of altitude order. */
 function weatherBaseline() {
@@ -197,12 +198,14 @@ describe('weather density: good configs', () => {
     const r = validateCloudConfig(c);
     expect(r.errors).toEqual([]);
     const n = r.normalized;
-    expect(Object.keys(n)).toEqual(['camera', 'sun', 'medium', 'lighting', 'shadow', 'quality', 'march', 'output', 'background', 'debug']);
+    expect(Object.keys(n)).toEqual(['camera', 'sun', 'sky', 'medium', 'lighting', 'shadow', 'quality', 'march', 'output', 'background', 'debug']);
     expect(n.medium.phase).toEqual({ kind: 'cornetteShanks', g: 0.8 });
     expect(n.lighting).toEqual({
-      multipleScattering: { enabled: true, octaves: 4, a: 0.5, b: 0.6, c: 0.5 },
+      multipleScattering: { ...MULTIPLE_SCATTERING_FIT, enabled: true, octaves: 4 },
       powder: { enabled: true, strength: 0.7 },
+      skyLight: { ...SKY_LIGHT_FIT, enabled: true },
     });
+    expect(n.sky).toEqual({ radiance: [0, 0, 0], groundAlbedo: 0 });
     expect(n.march).toEqual({
       primarySteps: 96,
       lightSteps: 6,
@@ -226,8 +229,9 @@ describe('weather density: good configs', () => {
     const c = weatherBaseline();
     c.quality = 'default';
     const m = validateCloudConfig(c).normalized.march;
-    const { approximations, ...preset } = QUALITY_PRESETS.default;
-    expect(approximations).toEqual(QUALITY_PRESETS.reference.approximations);
+    const { lighting, ...preset } = QUALITY_PRESETS.default;
+    expect(lighting.multipleScattering.enabled).toBe(true);
+    expect(validateCloudConfig(c).normalized.lighting).toEqual(lighting);   // the tier lights with its preset
     expect(m).toEqual({ ...preset, frameIndex: 0, maxDistance: c.camera.far, macrocells: { texelsPerCell: 1, altitudeSlices: 8, windowTexels: 2 } });
     expect(m.primarySteps).toBe(64);
   });
@@ -301,7 +305,14 @@ describe('weather density: bad inputs give exact path + code', () => {
     ['a > b', (c) => ((c.quality = 'high'), (c.lighting = { multipleScattering: { enabled: true, a: 0.7, b: 0.6 } })), 'lighting.multipleScattering.a', 'energy'],
     ['a > b (defaults b)', (c) => (c.lighting = { multipleScattering: { a: 0.9 } }), 'lighting.multipleScattering.a', 'energy'],
     ['ms octaves 9', (c) => (c.lighting = { multipleScattering: { octaves: 9 } }), 'lighting.multipleScattering.octaves', 'out-of-range'],
-    ['ms c 0', (c) => (c.lighting = { multipleScattering: { c: 0 } }), 'lighting.multipleScattering.c', 'out-of-range'],
+    ['ms c 1.5', (c) => (c.lighting = { multipleScattering: { c: 1.5 } }), 'lighting.multipleScattering.c', 'out-of-range'],
+    ['sky light steps 0', (c) => (c.lighting = { skyLight: { steps: 0 } }), 'lighting.skyLight.steps', 'out-of-range'],
+    ['sky light diffusion 0', (c) => (c.lighting = { skyLight: { diffusion: 0 } }), 'lighting.skyLight.diffusion', 'not-positive'],
+    ['sky light in reference', (c) => { c.quality = 'reference'; c.march = { subpixel: 4 }; c.lighting = { skyLight: { enabled: true } }; }, 'lighting.skyLight.enabled', 'approximation-in-reference'],
+    ['sky radiance negative', (c) => (c.sky = { radiance: [0.1, -1, 0.1] }), 'sky.radiance[1]', 'negative'],
+    ['sky ground albedo 2', (c) => (c.sky = { groundAlbedo: 2 }), 'sky.groundAlbedo', 'out-of-range'],
+    ['sky ground albedo and radiance', (c) => (c.sky = { groundAlbedo: 0.2, groundRadiance: 0.1 }), 'sky.groundRadiance', 'conflict'],
+    ['sky unknown key', (c) => (c.sky = { radiance: 0.1, colour: 1 }), 'sky.colour', 'unknown-key'],
     ['ms enabled "yes"', (c) => (c.lighting = { multipleScattering: { enabled: 'yes' } }), 'lighting.multipleScattering.enabled', 'not-boolean'],
     ['powder strength -1', (c) => (c.lighting = { powder: { strength: -1 } }), 'lighting.powder.strength', 'out-of-range'],
     ['powder strength 3 (a blend weight)', (c) => (c.lighting = { powder: { strength: 3 } }), 'lighting.powder.strength', 'out-of-range'],

@@ -1,4 +1,5 @@
 import { describe, it, expect } from 'vitest';
+import { MULTIPLE_SCATTERING_FIT, SKY_LIGHT_FIT } from '../examples/webgpu-weather-volume-clouds/config/presets.js';
 import {
   validateCloudConfig,
   QUALITY_PRESETS,
@@ -55,7 +56,7 @@ describe('validateCloudConfig: baseline', () => {
     expect(r.warnings).toEqual([]);
     expect(r.ok).toBe(true);
     const n = r.normalized;
-    expect(Object.keys(n)).toEqual(['camera', 'sun', 'medium', 'lighting', 'shadow', 'quality', 'march', 'output', 'background', 'debug']);
+    expect(Object.keys(n)).toEqual(['camera', 'sun', 'sky', 'medium', 'lighting', 'shadow', 'quality', 'march', 'output', 'background', 'debug']);
     expect(n.camera.up).toEqual([0, 0, 1]);
     expect(n.camera.fovXDeg).toBe(40);
     const expectedY = (2 * Math.atan(Math.tan((20 * Math.PI) / 180) * 0.5) * 180) / Math.PI;
@@ -70,9 +71,11 @@ describe('validateCloudConfig: baseline', () => {
     expect(n.quality).toBe('reference');
     expect(n.march).toEqual(REFERENCE_MARCH);
     expect(n.lighting).toEqual({
-      multipleScattering: { enabled: false, octaves: 3, a: 0.5, b: 0.6, c: 0.5 },
+      multipleScattering: { enabled: false, ...MULTIPLE_SCATTERING_FIT },
       powder: { enabled: false, strength: 1 },
+      skyLight: { enabled: false, ...SKY_LIGHT_FIT },
     });
+    expect(n.sky).toEqual({ radiance: [0, 0, 0], groundAlbedo: 0 });
     expect(n.output).toEqual({ toneMapping: 'agx', exposure: 1 });
     expect(n.background).toEqual([0, 0, 0]);
   });
@@ -140,8 +143,11 @@ describe('validateCloudConfig: baseline', () => {
     expect(frameIndex).toBe(0);
     expect(QUALITY_PRESETS.reference).toEqual({
       ...presetMarch,
-      approximations: { multipleScattering: false, powder: false, ambient: false },
+      lighting: {
+        multipleScattering: { enabled: false, ...MULTIPLE_SCATTERING_FIT }, powder: { enabled: false, strength: 1 }, skyLight: { enabled: false, ...SKY_LIGHT_FIT },
+      },
     });
+    const fitted = { ...QUALITY_PRESETS.reference.lighting, multipleScattering: { ...MULTIPLE_SCATTERING_FIT, enabled: true }, skyLight: { ...SKY_LIGHT_FIT, enabled: true } };
     expect(QUALITY_PRESETS.high).toEqual({
       ...QUALITY_PRESETS.reference,
       subpixel: 1,
@@ -150,6 +156,7 @@ describe('validateCloudConfig: baseline', () => {
       offset: 'blueNoise',
       adaptive: true,
       earlyExit: true,
+      lighting: fitted,
     });
     expect(QUALITY_PRESETS.default).toEqual({
       ...QUALITY_PRESETS.reference,
@@ -159,6 +166,7 @@ describe('validateCloudConfig: baseline', () => {
       offset: 'blueNoise',
       adaptive: true,
       earlyExit: true,
+      lighting: { ...fitted, skyLight: { ...fitted.skyLight, steps: 2 } },
     });
     expect(Object.isFrozen(QUALITY_PRESETS.high)).toBe(true);
     expect(CLOUD_CONFIG_DEFAULTS.quality).toBe('reference');

@@ -12,7 +12,7 @@
 // (`info.builds`). The node never touches tone mapping, exposure or the output colour space.
 import { TempNode, NodeUpdateType, Vector2, Vector3 } from 'three/webgpu';
 import { texture, screenUV } from 'three/tsl';
-import { validateCloudParams, CloudParamsError, canonicalJSON } from './config/index.js';
+import { validateCloudParams, CloudParamsError, canonicalJSON, lightAsSky } from './config/index.js';
 import { irradianceBound } from './config/rules.js';
 import { CloudState } from './state/CloudState.js';
 import { CloudCapabilityError } from './capability.js';
@@ -43,7 +43,8 @@ export function structureKey(p) {
     return v;
   };
   const s = strip(p);
-  delete s.sun;
+  delete s.sun; delete s.sky;                                   // uniforms (the sky's radiances, the ground's follow the sun)
+  if (s.lighting?.skyLight) { delete s.lighting.skyLight.diffusion; delete s.lighting.skyLight.anisotropy; }
   delete s.medium.betaS; delete s.medium.betaA;
   s.medium.phase = { kind: s.medium.phase.kind === 'cornetteShanks' ? 'cornetteShanks' : 'lobes' };
   delete s.medium.density.time; delete s.medium.density.coverageScale; delete s.medium.density.value;
@@ -75,7 +76,7 @@ export class CloudsNode extends TempNode {
     this.updateBeforeType = NodeUpdateType.FRAME;
     const r = validateCloudParams(params);
     if (!r.ok) throw new CloudParamsError(r.errors);
-    this.rawParams = params; this.params = r.normalized; this.sunLight = r.sunLight;
+    this.rawParams = params; this.params = r.normalized; this.sunLight = r.sunLight; this.skyLight = r.skyLight;
     this.state = new CloudState(this.params);
     const u = this.state.uniforms;
     /** Public uniforms: change `.value` at run time, no rebuild. */
@@ -100,7 +101,7 @@ export class CloudsNode extends TempNode {
     const r = validateCloudParams(params);
     if (!r.ok) throw new CloudParamsError(r.errors);
     const before = this.params;
-    this.rawParams = params; this.params = r.normalized; this.sunLight = r.sunLight;
+    this.rawParams = params; this.params = r.normalized; this.sunLight = r.sunLight; this.skyLight = r.skyLight;
     if (structureKey(this.params) === this._builtKey) { this.state.setParams(this.params); this._parts.macro?.setDensity(this.params.medium.density); }
     else this._build();
     const d0 = before.medium.density, d1 = this.params.medium.density, u = this.state.uniforms;
@@ -176,6 +177,9 @@ export class CloudsNode extends TempNode {
       const dir = light.getWorldPosition(_a).sub(light.target.getWorldPosition(_b));
       if (dir.lengthSq() > 0) this.state.setSun(dir.normalize().toArray(), light.color.toArray().map((c) => c * light.intensity));
     } else if (u.directionToSun.value.lengthSq() > 0) u.directionToSun.value.normalize();
+    // The sky: a HemisphereLight read every frame, or the params' sky; a ground given by albedo follows the sun.
+    if (this.skyLight) this.state.sky = lightAsSky(this.skyLight);
+    this.state.updateSky();
     const E = u.irradiance.value.toArray();
     if (irradianceBound(this.params.medium.phase, this.params.lighting, E) > 60000) {
       const field = light ? 'sun.intensity' : 'sunIrradiance';

@@ -10,7 +10,7 @@
 // powder, procedural coverage, the shadow product's tails.
 export { clouds, CloudsNode, structureKey } from './CloudsNode.js';
 export {
-  validateCloudConfig, validateCloudParams, CloudParamsError, QUALITY_PRESETS, LAYER_PRESETS, LAYER_DEFAULTS, NODE_DEFAULTS,
+  validateCloudConfig, validateCloudParams, CloudParamsError, QUALITY_PRESETS, LAYER_PRESETS, CLOUD_PRESETS, LAYER_DEFAULTS, NODE_DEFAULTS,
   SHADOW_DEFAULTS, MACROCELL_DEFAULTS, CONFIG_SCHEMA, PARAMS_SCHEMA, canonicalJSON,
 } from './config/index.js';
 export { CloudCapabilityError, assertWebGPUBackend, createCloudRenderer } from './capability.js';

@@ -7,7 +7,8 @@
 import { cameraBasis, rayDirection, stratifiedOffsets } from '../../examples/webgpu-weather-volume-clouds/camera-model.js';
 import { evaluatePhase } from '../../examples/webgpu-weather-volume-clouds/medium/phase.js';
 import { weatherDensitySampler } from './weather.js';
-import { shellSegments, sunExitDistance, stepCounts } from './intervals.js';
+import { shellSegments, sunExitDistance, stepCounts, skyColumnWeather } from './intervals.js';
+import { hemisphereUp, diffuseTransmission, phaseMeanCosine, groundRadiance } from '../../examples/webgpu-weather-volume-clouds/medium/skyLight.js';
 import { marchedBands, scatteringOctaves, powderWeight } from '../../examples/webgpu-weather-volume-clouds/medium/shell.js';
 
 /**
@@ -82,8 +83,9 @@ export function integrateRay(model, o, d, tMin, tMax, xi = 0.5) {
   const cosTheta = d[0] * sunDir[0] + d[1] * sunDir[1] + d[2] * sunDir[2];
   // Octave i (multiple-scattering approximation; one octave = single scattering): scattering ×b^i,
   // sun optical depth ×a^i, phase g ×c^i. Powder: source ×= mix(1, 1 − e^{−2τ☉}, weight).
-  const octaves = model.octaves ?? [[1, 1, 1]], powder = model.powder ?? 0;
+  const octaves = model.octaves ?? [[1, 1, 1]], powder = model.powder ?? 0, sky = model.sky;
   const ph = octaves.map(([, , c]) => evaluatePhase(scalePhase(phase, c), cosTheta));
+  const skyL = [0, 0, 0];
   const x = [0, 0, 0], y = [0, 0, 0];
   segments.forEach(([t0, t1], k) => {
     const n = counts[k], ds = (t1 - t0) / n;
@@ -108,13 +110,51 @@ export function integrateRay(model, o, d, tMin, tMax, xi = 0.5) {
         for (let o = 0; o < octaves.length; o++) source += ph[o] * octaves[o][1] * Math.exp(-octaves[o][0] * tauSun);
         if (powder) source *= 1 - powder + powder * -Math.expm1(-2 * tauSun);
       }
+      if (sky) skyInScatter(model, x, d, skyL);
       const sigmaT = r * betaT;
       const w = T * ds * oneMinusExpOverX(sigmaT * ds);
-      for (let c = 0; c < 3; c++) L[c] += w * r * betaS[c] * E[c] * source;
+      for (let c = 0; c < 3; c++) L[c] += w * r * betaS[c] * (E[c] * source + skyL[c]);
       T *= Math.exp(-sigmaT * ds);
     }
   });
   return { L, T, fetches };
+}
+
+/**
+ * Sky and ground light at x for a ray along d (medium/skyLight.js): L_sky·H·t(τ↑) + L_gnd·(1 − H)·t(τ↓),
+ * τ↑/τ↓ from `steps` midpoint samples straight up / down to the medium's bounds. Writes into out.
+ */
+function skyInScatter(model, x, d, out) {
+  const { rho, betaT, sky } = model, col = model.skyColumn(x), y = [0, 0, 0];
+  const tau = (dir, len) => {
+    if (!(len > 0)) return 0;
+    const dl = len / sky.steps;
+    let s = 0;
+    for (let j = 0; j < sky.steps; j++) {
+      const t = dir * (j + 0.5) * dl;
+      y[0] = x[0] + col.up[0] * t; y[1] = x[1] + col.up[1] * t; y[2] = x[2] + col.up[2] * t;
+      s += rho(y);
+    }
+    return s * dl * betaT;
+  };
+  const H = hemisphereUp(-(d[0] * col.up[0] + d[1] * col.up[1] + d[2] * col.up[2]), sky.gEff);
+  const up = diffuseTransmission(sky.diffusion, tau(1, col.lUp)), down = diffuseTransmission(sky.diffusion, tau(-1, col.lDown));
+  for (let c = 0; c < 3; c++) out[c] = sky.radiance[c] * H * up + sky.ground[c] * (1 - H) * down;
+}
+
+/**
+ * The sky term's constants from a normalized config, or null when it adds nothing (off, or a black
+ * sky and ground): radiances, steps, k and γ·ḡ. The ground's radiance from its albedo uses the sun's
+ * up-component at `upAtCamera` (the GPU's uniform does the same).
+ */
+export function skyModel(config, upAtCamera) {
+  const sl = config.lighting?.skyLight, s = config.sky;
+  if (!sl?.enabled || !s) return null;
+  const E = config.sun.irradiance, sd = config.sun.directionToSun;
+  const mu = sd[0] * upAtCamera[0] + sd[1] * upAtCamera[1] + sd[2] * upAtCamera[2];
+  const ground = s.groundRadiance ?? groundRadiance(s.groundAlbedo, E, mu, s.radiance);
+  if (s.radiance.every((v) => v === 0) && ground.every((v) => v === 0)) return null;
+  return { radiance: s.radiance, ground, steps: sl.steps, diffusion: sl.diffusion, gEff: sl.anisotropy * phaseMeanCosine(config.medium.phase) };
 }
 
 /** The phase config with its asymmetry scaled by c (octave i of the multiple-scattering approximation). */
@@ -141,12 +181,18 @@ export function opticalModel(config, data, steps) {
     octaves: scatteringOctaves(config.lighting), powder: powderWeight(config.lighting) };
   if (dens.kind === 'weather') {
     const cap = config.march?.maxLightDistance ?? 20000, bands = marchedBands(dens, config.march ?? {});
+    const cam = config.camera?.position ?? [0, 0, 0];
     return { ...base, rho: weatherDensitySampler(dens, data),
       segments: (o, d, a, b) => shellSegments(dens.shell, bands, o, d, a, b),
-      sunExit: (x) => sunExitDistance(dens.shell, bands, x, sunDir, cap) };
+      sunExit: (x) => sunExitDistance(dens.shell, bands, x, sunDir, cap),
+      skyColumn: (x) => skyColumnWeather(dens.shell, dens.bands, x),
+      sky: skyModel(config, skyColumnWeather(dens.shell, dens.bands, cam).up) };
   }
   const bmin = dens.boundsMin, bmax = dens.boundsMax;
   return { ...base, rho: densitySampler(dens, data),
+    // Grids and boxes: the sky term's up is +z, its column the box's.
+    skyColumn: (x) => ({ up: [0, 0, 1], lUp: Math.max(bmax[2] - x[2], 0), lDown: Math.max(x[2] - bmin[2], 0) }),
+    sky: skyModel(config, [0, 0, 1]),
     segments: (o, d, a, b) => {
       const [t0, t1] = rayBox(o, d, bmin, bmax), s = Math.max(t0, a), e = Math.min(t1, b);
       return e > s ? [[s, e]] : [];

@@ -68,3 +68,19 @@ export function stepCounts(segments, N) {
   const delta = total / N;
   return segments.map(([a, b]) => Math.max(1, Math.ceil((b - a) / delta - 1e-6)));
 }
+
+/**
+ * The vertical through x for the sky-light term: the local up (slab axis, or radial for a sphere)
+ * and the distances along it to the top of the highest band and down to the base of the lowest.
+ * @returns {{ up: number[], lUp: number, lDown: number }}
+ */
+export function skyColumnWeather(shell, bands, x) {
+  const top = bands[bands.length - 1][1], bottom = bands[0][0];
+  if (shell.kind === 'sphere') {
+    const c = shell.planetCenter, v = [x[0] - c[0], x[1] - c[1], x[2] - c[2]], r = Math.hypot(...v), alt = r - shell.planetRadius;
+    return { up: v.map((a) => a / r), lUp: Math.max(top - alt, 0), lDown: Math.max(alt - bottom, 0) };
+  }
+  const k = shell.up === 'y' ? 1 : 2, up = [0, 0, 0];
+  up[k] = 1;
+  return { up, lUp: Math.max(top - x[k], 0), lDown: Math.max(x[k] - bottom, 0) };
+}

@@ -16,7 +16,7 @@ import * as rules from './rules.js';
 import { deepFreeze, QUALITY_PRESETS, NODE_DEFAULTS } from './presets.js';
 import { CONFIG_SCHEMA, PARAMS_SCHEMA, LIMITS, TONE_MAPPINGS, DENSITY_KINDS, PHASE_KINDS, SHELL_KINDS, WEATHER_CHANNELS } from './schema.js';
 
-export { QUALITY_PRESETS, LAYER_PRESETS, LAYER_DEFAULTS, SHADOW_DEFAULTS, MACROCELL_DEFAULTS, NODE_DEFAULTS, WEATHER_MAP_RECIPE_DEFAULTS } from './presets.js';
+export { QUALITY_PRESETS, LAYER_PRESETS, CLOUD_PRESETS, LAYER_DEFAULTS, SHADOW_DEFAULTS, MACROCELL_DEFAULTS, NODE_DEFAULTS, WEATHER_MAP_RECIPE_DEFAULTS } from './presets.js';
 export { CONFIG_SCHEMA, PARAMS_SCHEMA, LIMITS, TONE_MAPPINGS, DENSITY_KINDS, PHASE_KINDS, SHELL_KINDS, WEATHER_CHANNELS };
 export { resolveRelativePath } from './rules.js';
 export { didYouMean } from './structure.js';
@@ -58,12 +58,26 @@ export function validateCloudConfig(config, options = {}) {
  * @returns {CloudConfigResult & { sunLight: any }}
  */
 export function validateCloudParams(params = {}) {
-  let sunLight = null, input = params;
+  let sunLight = null, skyLight = null, input = params;
   if (isObject(params) && params.sun && /** @type {any} */ (params.sun).isDirectionalLight === true) {
     sunLight = params.sun;
-    input = { ...params, sun: lightAsSun(sunLight) };      // checked as the node will read it, every frame
+    input = { ...input, sun: lightAsSun(sunLight) };      // checked as the node will read it, every frame
   }
-  return { ...run(input, { sunIsLight: !!sunLight }, 'params'), sunLight };
+  if (isObject(params) && params.sky && /** @type {any} */ (params.sky).isHemisphereLight === true) {
+    skyLight = params.sky;
+    input = { ...input, sky: lightAsSky(skyLight) };
+  }
+  return { ...run(input, { sunIsLight: !!sunLight }, 'params'), sunLight, skyLight };
+}
+
+/**
+ * A HemisphereLight as the sky: three's hemisphere light gives irradiance colour × intensity on a
+ * surface facing it, which an isotropic hemisphere of radiance L gives as πL; so L = colour × intensity / π
+ * (sky colour above, ground colour below).
+ * @param {any} light
+ */
+export function lightAsSky(light) {
+  return { radiance: light.color.toArray().map((c) => (c * light.intensity) / Math.PI), groundRadiance: light.groundColor.toArray().map((c) => (c * light.intensity) / Math.PI) };
 }
 
 /**
@@ -87,10 +101,11 @@ function run(raw, options, mode) {
     if (!isObject(data)) return { ok: false, errors, warnings, normalized: null };
     const R = new rules.Rules(structural);
     const quality = R.ok('quality') ? data.quality ?? CLOUD_CONFIG_DEFAULTS.quality : null;
+    const section = (k) => (isObject(data[k]) ? data[k] : {});
     const camera = mode === 'config' && isObject(data.camera) ? rules.camera(R, data.camera) : null;
     const sun = isObject(data.sun) ? rules.sun(R, data.sun) : null;
+    const sky = rules.sky(R, section('sky'));
     const medium = isObject(data.medium) ? rules.medium(R, data.medium, options, mode) : null;
-    const section = (k) => (isObject(data[k]) ? data[k] : {});
     const lighting = quality && rules.lighting(R, section('lighting'), quality);
     const maxDistance = mode === 'config' ? (camera ? camera.far : 1) : NODE_DEFAULTS.march.maxDistance;
     const march = quality && rules.march(R, section('march'), quality, maxDistance);
@@ -99,13 +114,13 @@ function run(raw, options, mode) {
     rules.crossRules(R, { medium, march, shadow, sun, lighting, quality, sunIsLight: !!options.sunIsLight });
     errors.push(...R.errors); warnings.push(...R.warnings);
     let normalized = null;
-    if (errors.length === 0 && sun && medium && lighting && shadow && quality && march && (mode === 'params' || camera)) {
+    if (errors.length === 0 && sun && sky && medium && lighting && shadow && quality && march && (mode === 'params' || camera)) {
       normalized = mode === 'config'
-        ? { camera, sun, medium, lighting, shadow, quality, march,
+        ? { camera, sun, sky, medium, lighting, shadow, quality, march,
           output: { ...CLOUD_CONFIG_DEFAULTS.output, ...section('output') },
           background: data.background === undefined ? [...CLOUD_CONFIG_DEFAULTS.background] : (typeof data.background === 'number' ? [data.background, data.background, data.background] : [...data.background]),
           debug }
-        : { sun, medium, lighting, shadow, quality, march, debug };
+        : { sun, sky, medium, lighting, shadow, quality, march, debug };
     }
     return { ok: errors.length === 0 && normalized !== null, errors, warnings, normalized };
   } catch (err) {

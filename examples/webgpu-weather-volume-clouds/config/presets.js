@@ -10,6 +10,27 @@ export function deepFreeze(value) {
   return value;
 }
 
+/**
+ * The multiple-scattering octaves and the sky-light constants fitted to Mitsuba 3's full multiple
+ * scattering on the reference scenes (`node validation/mitsuba/fit.js`, validation/evidence/ms-fit.json;
+ * a unit test keeps these equal to the fit). Approximations: the real-time tiers turn them on.
+ */
+export const MULTIPLE_SCATTERING_FIT = deepFreeze({ octaves: 3, a: 0.5, b: 0.6, c: 0.5 });
+export const SKY_LIGHT_FIT = deepFreeze({ steps: 3, diffusion: 0.3, anisotropy: 0.5 });
+
+/** Declared lighting approximations, all off: the reference tier's lighting. */
+const SINGLE_SCATTERING = {
+  multipleScattering: { enabled: false, ...MULTIPLE_SCATTERING_FIT },
+  powder: { enabled: false, strength: 1 },
+  skyLight: { enabled: false, ...SKY_LIGHT_FIT },
+};
+/** What the real-time tiers light with: the fitted octaves and sky light (their error is lesson 07's table). */
+const FITTED_LIGHTING = {
+  ...SINGLE_SCATTERING,
+  multipleScattering: { ...SINGLE_SCATTERING.multipleScattering, enabled: true }, // single scattering misses most of the light of a thick cloud
+  skyLight: { ...SINGLE_SCATTERING.skyLight, enabled: true }, // cloud bases are lit by the sky and the ground, not black
+};
+
 /** The reference tier: brute force, no approximations. Other tiers spread it. */
 const REFERENCE_PRESET = {
   primarySteps: 128,
@@ -23,13 +44,13 @@ const REFERENCE_PRESET = {
   radianceBudget: 1e-4,
   emptySpaceSkipping: 'altitudeIntervals',
   maxLightDistance: 20000,
-  approximations: { multipleScattering: false, powder: false, ambient: false },
+  lighting: SINGLE_SCATTERING,
 };
 
 /**
  * Quality presets (the march settings a tier starts from; a config's `march` overrides them field by
  * field). Adding a tier is one entry, e.g.
- * `fast: { ...REFERENCE_PRESET, primarySteps: 64, approximations: { ...REFERENCE_PRESET.approximations, powder: true } }`.
+ * `fast: { ...REFERENCE_PRESET, primarySteps: 64, lighting: { ...FITTED_LIGHTING, powder: { enabled: true, strength: 0.5 } } }`.
  */
 export const QUALITY_PRESETS = deepFreeze({
   reference: { ...REFERENCE_PRESET },
@@ -41,6 +62,7 @@ export const QUALITY_PRESETS = deepFreeze({
     offset: 'blueNoise', // jittered first sample turns step banding into unstructured, filterable noise
     adaptive: true, // grow steps while density stays below emptyDensity
     earlyExit: true, // stop once the remaining contribution is below radianceBudget
+    lighting: FITTED_LIGHTING, // the fitted multiple-scattering and sky-light approximations (lesson 07)
   },
   default: {
     ...REFERENCE_PRESET,
@@ -50,6 +72,7 @@ export const QUALITY_PRESETS = deepFreeze({
     offset: 'blueNoise', // hides the coarser step banding as noise
     adaptive: true, // spend steps inside clouds, not in empty air
     earlyExit: true, // opaque cores end the ray early
+    lighting: { ...FITTED_LIGHTING, skyLight: { ...FITTED_LIGHTING.skyLight, steps: 2 } }, // two sky samples each way: the diffuse term is smooth
   },
 });
 
@@ -69,12 +92,61 @@ export const LAYER_DEFAULTS = deepFreeze({
   turbulence: { amplitude: 0, scale: 500 },
 });
 
+/** ∫₀¹ P(ĥ)(1 + precipitation·(1 − ĥ)) dĥ of a layer: its fully covered, unit-shape column per metre of thickness (Simpson, 2000 panels). */
+export function profileColumn(L) {
+  const sm = (e0, e1, x) => { const t = Math.min(1, Math.max(0, (x - e0) / (e1 - e0))); return t * t * (3 - 2 * t); };
+  const up = Math.max(L.profile.rampUp, 1e-4), down = Math.max(L.profile.rampDown, 1e-4);
+  const f = (h) => sm(0, up, h) * (1 - sm(1 - down, 1, h)) * (1 + (L.precipitation ?? 0) * (1 - h));
+  const n = 2000;
+  let s = f(0) + f(1);
+  for (let i = 1; i < n; i++) s += (i % 2 ? 4 : 2) * f(i / n);
+  return s / (3 * n);
+}
+
+/** The extinction (m⁻¹ at ρ = 1) the layer presets' optical depths are declared for: NODE_DEFAULTS' βs + βa. */
+export const PRESET_EXTINCTION = 0.04;
+
 /**
- * Named layers a user recognises; a layer may name one (`{ preset: 'cumulus', coverage: 0.6 }`) and
- * override any field. Altitudes do not overlap, so both can be used together.
+ * A preset layer with the densityScale that gives column optical depth τ (fully covered, shape 1) at
+ * PRESET_EXTINCTION; another βt scales τ in proportion, as a denser medium should.
  */
+const withOpticalDepth = (tau, L) => ({ ...L, densityScale: tau / (PRESET_EXTINCTION * (L.top - L.base) * profileColumn(L)) });
+
+/**
+ * Named layers a user recognises, one per cloud type (after the Nubis talks' type × height gradient:
+ * a profile, a cloud type, an erosion and a declared column optical depth each). A layer may name one
+ * (`{ preset: 'cumulus', coverage: 0.6 }`) and override any field. Each declares its column optical depth
+ * βt·∫ρ dh (fully covered, shape 1) at PRESET_EXTINCTION (LAYER_PRESET_OPTICAL_DEPTH; a unit test integrates it).
+ */
+export const LAYER_PRESET_OPTICAL_DEPTH = deepFreeze({
+  stratus: 12, // a grey sheet that still lets some sun through
+  stratocumulus: 10, // rolls bright on top and grey below
+  cumulus: 40, // optically thick heaps: dark bases, bright sides
+  toweringCumulus: 150, // a storm cell hardly lets the sun through
+  cirrus: 0.8, // translucent: the sun shines through
+});
+
 export const LAYER_PRESETS = deepFreeze({
-  cumulus: {
+  stratus: withOpticalDepth(LAYER_PRESET_OPTICAL_DEPTH.stratus, {
+    ...LAYER_DEFAULTS,
+    channel: 'r',
+    base: 400, top: 900, // low, shallow and flat
+    profile: { rampUp: 0.25, rampDown: 0.35 }, // a soft base and top, no towers
+    cloudType: 0.1, // stratiform: coverage thins the sheet, it does not cut it into heaps
+    shapeScale: 9000, detailScale: 1200, // broad, smooth undulations
+    erosion: 0.25, // a sheet keeps its mass
+    turbulence: { amplitude: 30, scale: 1200 },
+  }),
+  stratocumulus: withOpticalDepth(LAYER_PRESET_OPTICAL_DEPTH.stratocumulus, {
+    ...LAYER_DEFAULTS,
+    channel: 'g',
+    base: 2600, top: 3100, // a thin sheet above the cumulus layer
+    profile: { rampUp: 0.3, rampDown: 0.35 }, // rounded top and base of a shallow sheet
+    cloudType: 0.35, // stratiform: coverage thins the sheet rather than cutting it into heaps
+    shapeScale: 7000, detailScale: 900, // broad rolls
+    erosion: 0.35, // a sheet keeps most of its mass
+  }),
+  cumulus: withOpticalDepth(LAYER_PRESET_OPTICAL_DEPTH.cumulus, {
     ...LAYER_DEFAULTS,
     channel: 'r',
     base: 1000, top: 2400, // fair-weather cumulus: base near the lifted condensation level, ~1.4 km deep
@@ -83,16 +155,46 @@ export const LAYER_PRESETS = deepFreeze({
     shapeScale: 5000, detailScale: 700, // heaps of a few hundred metres to a kilometre
     erosion: 0.55, // wispy bases (erosion is strongest at the base)
     turbulence: { amplitude: 60, scale: 900 }, // ragged edges without moving the heaps
-  },
-  stratocumulus: {
+  }),
+  toweringCumulus: withOpticalDepth(LAYER_PRESET_OPTICAL_DEPTH.toweringCumulus, {
     ...LAYER_DEFAULTS,
-    channel: 'g',
-    base: 2600, top: 3100, // a thin sheet above the cumulus layer
-    profile: { rampUp: 0.3, rampDown: 0.35 }, // rounded top and base of a shallow sheet
-    cloudType: 0.35, // stratiform: coverage thins the sheet rather than cutting it into heaps
-    shapeScale: 7000, detailScale: 900, // broad rolls
-    erosion: 0.35, // a sheet keeps most of its mass
-  },
+    channel: 'r',
+    base: 900, top: 7000, // deep convection reaching the mid troposphere
+    profile: { rampUp: 0.04, rampDown: 0.2 }, // a flat dark base and a broad top
+    cloudType: 1, // towers, not sheets
+    anvilBias: 0.8, // coverage widens with height: the anvil
+    precipitation: 0.3, // appearance-only: denser low down where rain would form
+    shapeScale: 9000, detailScale: 900,
+    erosion: 0.45,
+    turbulence: { amplitude: 120, scale: 1500 }, // boiling edges
+  }),
+  cirrus: withOpticalDepth(LAYER_PRESET_OPTICAL_DEPTH.cirrus, {
+    ...LAYER_DEFAULTS,
+    channel: 'b',
+    base: 8500, top: 9300, // high and thin (an ice-cloud look; still the same droplet phase function)
+    profile: { rampUp: 0.3, rampDown: 0.3 },
+    cloudType: 0.15, // streaks and sheets
+    shapeScale: 16000, detailScale: 2500, // long, broad filaments
+    erosion: 0.8, // mostly wisps
+    turbulence: { amplitude: 300, scale: 3000 }, // sheared, fibrous edges
+  }),
+});
+
+/**
+ * Whole skies a user recognises: a `medium.density` for clouds() (spread it, or pass
+ * `{ medium: { density: CLOUD_PRESETS.storm } }`). Y-up slab, a 24 km procedural weather tile.
+ */
+const sky = (coverage, layers, extra = {}) => ({
+  kind: 'weather', shell: { kind: 'slab', up: 'y' },
+  weatherMap: { procedural: { seed: 1, octaves: 4, cellsPerTile: 4, coverage, ...extra }, size: [128, 128], extent: [24000, 24000] },
+  layers, advection: [10, 0, 4],
+});
+export const CLOUD_PRESETS = deepFreeze({
+  cumulus: sky([0.4, 0, 0, 0], [{ preset: 'cumulus', typeChannel: 'a' }], { typeChannel: 'a' }), // fair weather: separate heaps, some flatter than others
+  stratocumulus: sky([0.8, 0, 0, 0], [{ preset: 'stratocumulus', channel: 'r', base: 1400, top: 2000 }]), // a broken sheet of rolls
+  overcast: sky([1, 0.7, 0, 0], [{ preset: 'stratus', base: 500, top: 1300, opticalDepth: 30 }, { preset: 'stratocumulus', channel: 'g' }]), // a closed grey deck under a second layer
+  cirrus: sky([0.15, 0, 0.55, 0], [{ preset: 'cumulus', coverage: 0.7 }, { preset: 'cirrus' }]), // high wisps over a few small heaps
+  storm: sky([0.5, 0.9, 0, 0], [{ preset: 'toweringCumulus' }, { preset: 'stratus', channel: 'g', base: 200, top: 800, precipitation: 0.6 }]), // towers with anvils over a low ragged deck
 });
 
 /** Defaults of the macrocell grid (march.macrocells). */
@@ -108,7 +210,7 @@ export const SHADOW_DEFAULTS = deepFreeze({
 });
 
 /** The procedural weather map's default recipe (noise/weatherMap.js). */
-export const WEATHER_MAP_RECIPE_DEFAULTS = deepFreeze({ seed: 1, octaves: 4, cellsPerTile: 4, coverage: [0.45, 0.35, 0, 0] });
+export const WEATHER_MAP_RECIPE_DEFAULTS = deepFreeze({ seed: 1, octaves: 4, cellsPerTile: 4, coverage: [0.45, 0.35, 0, 0], algorithm: 'pw-v2' });
 
 /**
  * What `clouds(depth, camera)` renders when the app gives nothing: three's Y-up world, one cumulus

@@ -95,9 +95,9 @@ function boxBounds(R, d, P) {
   return ok;
 }
 
-export function density(R, d, options, mode) {
+export function density(R, d, options, mode, betaT) {
   const P = 'medium.density';
-  if (d.kind === 'weather') return weatherDensity(R, d, P, options, mode);
+  if (d.kind === 'weather') return weatherDensity(R, d, P, options, mode, betaT);
   if (!R.ok(P)) return null;
   if (!boxBounds(R, d, P)) return null;
   if (d.kind === 'grid') {
@@ -127,8 +127,9 @@ export function phase(R, ph) {
 }
 
 export function medium(R, m, options, mode) {
-  const dens = R.ok('medium.density') || (m.density?.kind === 'weather' && R.okHere('medium.density') && R.okHere('medium.density.kind')) ? density(R, m.density, options, mode) : null;
   const betaS = R.ok('medium.betaS') ? rgb(m.betaS) : null, betaA = R.ok('medium.betaA') ? rgb(m.betaA) : null;
+  const betaT = betaS && betaA ? betaS[0] + betaA[0] : NaN;   // a layer's opticalDepth derives its densityScale from it
+  const dens = R.ok('medium.density') || (m.density?.kind === 'weather' && R.okHere('medium.density') && R.okHere('medium.density.kind')) ? density(R, m.density, options, mode, betaT) : null;
   let ok = !!(dens && betaS && betaA);
   // The kernels carry one transmittance per ray (the target's alpha), so extinction must be grey;
   // colour lives in the scattering albedo (chromatic betaS with betaA compensating).
@@ -144,21 +145,31 @@ export function medium(R, m, options, mode) {
 }
 
 export function lighting(R, l = {}, quality) {
-  const reference = quality === 'reference';
-  const ms = { enabled: false, octaves: 3, a: 0.5, b: 0.6, c: 0.5, ...(l.multipleScattering ?? {}) };
-  const pw = { enabled: false, strength: 1, ...(l.powder ?? {}) };
+  const reference = quality === 'reference', tier = QUALITY_PRESETS[quality].lighting;
+  const ms = { ...tier.multipleScattering, ...(l.multipleScattering ?? {}) };
+  const pw = { ...tier.powder, ...(l.powder ?? {}) };
+  const sky = { ...tier.skyLight, ...(l.skyLight ?? {}) };
   let ok = R.ok('lighting');
-  for (const [path, on] of [['lighting.multipleScattering.enabled', ms.enabled], ['lighting.powder.enabled', pw.enabled]]) {
+  for (const [path, on] of [['lighting.multipleScattering.enabled', ms.enabled], ['lighting.powder.enabled', pw.enabled], ['lighting.skyLight.enabled', sky.enabled]]) {
     if (on === true && reference) { R.error(path, 'approximation-in-reference', 'must be false in reference quality: reference mode is single scattering only'); ok = false; }
   }
   if (R.ok('lighting.multipleScattering') && !(ms.a <= ms.b)) {
     R.error('lighting.multipleScattering.a', 'energy', `must be <= lighting.multipleScattering.b (${ms.b}): octave i scatters b^i but attenuates only a^i, so a > b would add energy; got ${ms.a}`); ok = false;
   }
-  return ok ? { multipleScattering: ms, powder: pw } : null;
+  return ok ? { multipleScattering: ms, powder: pw, skyLight: sky } : null;
+}
+
+/** The sky: radiance over the upper hemisphere and either the ground's albedo or its radiance. */
+export function sky(R, s = {}) {
+  if (!R.ok('sky')) return null;
+  if (s.groundAlbedo !== undefined && s.groundRadiance !== undefined) { R.error('sky.groundRadiance', 'conflict', 'give sky.groundAlbedo or sky.groundRadiance, not both'); return null; }
+  const out = { radiance: s.radiance === undefined ? [0, 0, 0] : rgb(s.radiance), groundAlbedo: s.groundAlbedo ?? 0 };
+  if (s.groundRadiance !== undefined) out.groundRadiance = rgb(s.groundRadiance);
+  return out;
 }
 
 export function march(R, m = {}, quality, maxDistanceDefault) {
-  const { approximations, ...preset } = QUALITY_PRESETS[quality];
+  const { lighting: _lighting, ...preset } = QUALITY_PRESETS[quality];
   const out = { ...preset, frameIndex: 0, maxDistance: maxDistanceDefault, ...m, macrocells: { ...MACROCELL_DEFAULTS, ...(m.macrocells ?? {}) } };
   const keys = ['primarySteps', 'lightSteps', 'subpixel', 'offset', 'frameIndex', 'adaptive', 'maxStepStretch', 'emptyDensity', 'earlyExit',
     'radianceBudget', 'emptySpaceSkipping', 'maxLightDistance', 'maxDistance', 'macrocells'];

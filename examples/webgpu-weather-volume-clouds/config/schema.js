@@ -6,7 +6,7 @@
 //
 // Annotations: `x-kind` says which typed error code a failure maps to (structure.js), `x-why` is the
 // parenthetical the message adds. Units: metres, m⁻¹, W m⁻², degrees, seconds.
-import { QUALITY_PRESETS, LAYER_PRESETS, LAYER_DEFAULTS, SHADOW_DEFAULTS, MACROCELL_DEFAULTS, WEATHER_MAP_RECIPE_DEFAULTS } from './presets.js';
+import { QUALITY_PRESETS, LAYER_PRESETS, LAYER_DEFAULTS, SHADOW_DEFAULTS, MACROCELL_DEFAULTS, WEATHER_MAP_RECIPE_DEFAULTS, MULTIPLE_SCATTERING_FIT, SKY_LIGHT_FIT } from './presets.js';
 
 export const LIMITS = Object.freeze({
   maxImageSize: 4096, maxGridDim: 1024, primarySteps: [1, 4096], lightSteps: [1, 1024], subpixel: [1, 16],
@@ -57,6 +57,12 @@ const sun = object({
   irradiance: rgb('Collimated solar irradiance E normal to the beam (W m⁻²).'),
 }, ['directionToSun', 'irradiance']);
 
+const sky = object({
+  radiance: rgb('Isotropic sky radiance over the upper hemisphere (W m⁻² sr⁻¹).', { default: 0 }),
+  groundAlbedo: closed(0, 1, ' (Lambertian ground under the clouds, lit by the unshadowed sun and sky)', { default: 0 }),
+  groundRadiance: rgb('Instead of groundAlbedo: the lower hemisphere\'s radiance (W m⁻² sr⁻¹).'),
+}, [], { description: 'Sky and ground light, read by lighting.skyLight (clouds() also takes a THREE.HemisphereLight: radiance = colour × intensity / π).' });
+
 const bounds = { boundsMin: finiteVec(3), boundsMax: finiteVec(3) };
 const file = (description) => ({ type: 'string', 'x-kind': 'path', description });
 
@@ -73,10 +79,12 @@ const layerProperties = {
   profile: object({ rampUp: closed(0, 1, ' (fraction of the layer thickness)', { default: LAYER_DEFAULTS.profile.rampUp }),
     rampDown: closed(0, 1, ' (fraction of the layer thickness)', { default: LAYER_DEFAULTS.profile.rampDown }) }),
   cloudType: closed(0, 1, ' (0 stratiform ... 1 cumuliform)', { default: LAYER_DEFAULTS.cloudType }),
+  typeChannel: oneOfValues(WEATHER_CHANNELS, { 'x-why': ' (a weather-map channel holding the cloud type per texel, instead of cloudType)' }),
   coverage: closed(0, 1, ' (multiplier of the weather channel)', { default: LAYER_DEFAULTS.coverage }),
   precipitation: closed(0, 1, '', { default: 0, description: 'Appearance-only density bias towards the base (no physical emission).' }),
   anvilBias: closed(0, 1, '', { default: 0 }),
   densityScale: positive('', { default: 1, description: 'ρ multiplier of the layer.' }),
+  opticalDepth: positive(' (column optical depth at unit coverage and shape)', { description: 'Instead of densityScale: the vertical optical depth βt·∫ρ dh of a fully covered column (shape 1); densityScale is derived from it and the medium.' }),
   shapeScale: positiveLength(' (m, period of the shape noise)'), detailScale: positiveLength(' (m, period of the detail noise)'),
   erosion: closed(0, 1, ' (how much detail noise erodes the shape)', { default: LAYER_DEFAULTS.erosion }),
   motion,
@@ -95,8 +103,10 @@ const weatherMap = object({
   file: file('Little-endian float32 RGBA map (nx·ny·4 floats, x fastest), relative to the config file.'),
   procedural: object({ seed: integer(0, LIMITS.maxSeed, { default: WEATHER_MAP_RECIPE_DEFAULTS.seed }),
     octaves: integer(1, 6, { default: WEATHER_MAP_RECIPE_DEFAULTS.octaves }), cellsPerTile: integer(1, 64, { default: WEATHER_MAP_RECIPE_DEFAULTS.cellsPerTile }),
-    coverage: vec(4, closed(0, 1), 'an array of 4 fractions in [0, 1] (covered share of the map per channel)', { default: [...WEATHER_MAP_RECIPE_DEFAULTS.coverage] }) },
-  [], { description: 'Generate the map in the library (noise/weatherMap.js): tileable fBm coverage per channel.' }),
+    coverage: vec(4, closed(0, 1), 'an array of 4 fractions in [0, 1] (covered share of the map per channel)', { default: [...WEATHER_MAP_RECIPE_DEFAULTS.coverage] }),
+    typeChannel: oneOfValues(WEATHER_CHANNELS, { 'x-why': ' (the channel generated as a cloud-type field instead of coverage)' }),
+    algorithm: oneOfValues(['pw-v2', 'fbm-v1'], { default: 'pw-v2', description: 'pw-v2: Perlin–Worley coverage; fbm-v1: value-noise fBm (older fixtures).' }) },
+  [], { description: 'Generate the map in the library (noise/weatherMap.js): tileable Perlin–Worley coverage per channel, optionally a cloud-type channel.' }),
   data: { type: 'object', 'x-kind': 'runtime', description: 'clouds() only: a Float32Array of nx·ny·4 coverages in [0, 1].' },
   texture: { type: 'object', 'x-kind': 'runtime', description: 'clouds() only: an rgba float THREE.Texture the app owns.' },
   size: vec(2, positiveInteger(LIMITS.maxWeatherMapSize), `an array of 2 positive integers <= ${LIMITS.maxWeatherMapSize} ([nx, ny] texels)`),
@@ -120,7 +130,8 @@ const density = union([
     advection: velocity(3, { default: [0, 0, 0], description: 'Common macro advection of every layer (m/s, |v| <= 200).' }),
     time: nonNegative(' (s)', { default: 0 }),
     coverageScale: closed(0, LIMITS.maxCoverageScale, ' (multiplier of every layer\'s coverage)', { default: 1 }),
-    noise: object({ shape: noiseOctave({ size: 64, seed: 17, octaves: 3 }), detail: noiseOctave({ size: 32, seed: 29, octaves: 3 }) }),
+    noise: object({ shape: noiseOctave({ size: 64, seed: 17, octaves: 3 }), detail: noiseOctave({ size: 32, seed: 29, octaves: 3 }) },
+      [], { description: 'Generated Perlin–Worley shape and Worley detail volumes. Shape size default 64 (render CLI), 128 for clouds().' }),
     bands: { type: 'array', items: finiteVec(2), 'x-kind': 'vector', 'x-what': 'an array of [base, top] pairs', description: 'Derived (recomputed); accepted so normalized output re-validates.' },
   }, ['weatherMap', 'layers']),
 ], 'Density ρ (dimensionless): σs = ρ·βs, σa = ρ·βa.');
@@ -134,11 +145,15 @@ const medium = object({ density, betaS: rgb('Scattering coefficient at ρ = 1 (m
 
 const lighting = object({
   multipleScattering: object({ enabled: bool(false, 'Octave multiple-scattering approximation (refused in reference quality).'),
-    octaves: integer(1, 8, { default: 3 }), a: halfOpen(' (extinction factor per octave)', { default: 0.5 }),
-    b: halfOpen(' (scattering factor per octave)', { default: 0.6 }), c: halfOpen(' (phase asymmetry factor per octave)', { default: 0.5 }) }),
+    octaves: integer(1, 8, { default: MULTIPLE_SCATTERING_FIT.octaves }), a: halfOpen(' (extinction factor per octave)', { default: MULTIPLE_SCATTERING_FIT.a }),
+    b: halfOpen(' (scattering factor per octave)', { default: MULTIPLE_SCATTERING_FIT.b }), c: closed(0, 1, ' (phase asymmetry factor per octave)', { default: MULTIPLE_SCATTERING_FIT.c }) }),
   powder: object({ enabled: bool(false, 'Powder darkening approximation (refused in reference quality).'),
     strength: closed(0, 1, ' (blend weight of the powder term)', { default: 1 }) }),
-}, [], { description: 'Declared lighting approximations; off by default, refused in reference quality.' });
+  skyLight: object({ enabled: bool(false, 'Sky and ground light approximation (refused in reference quality).'),
+    steps: integer(1, 16, { default: SKY_LIGHT_FIT.steps, description: 'Samples of the optical depth straight up and straight down.' }),
+    diffusion: positive(' (k of the diffuse transmission 1/(1 + kτ))', { default: SKY_LIGHT_FIT.diffusion }),
+    anisotropy: closed(0, 1, ' (share of the phase asymmetry the hemispheric light keeps)', { default: SKY_LIGHT_FIT.anisotropy }) }),
+}, [], { description: 'Declared lighting approximations, refused in reference quality; the real-time tiers turn on the fitted ones (lesson 07).' });
 
 const shadow = object({
   mode: oneOfValues(['march', 'map'], { default: SHADOW_DEFAULTS.mode, description: '"march": sun rays marched per sample; "map": the cloud shadow product.' }),
@@ -166,9 +181,9 @@ const output = object({ toneMapping: oneOfValues(TONE_MAPPINGS, { default: 'agx'
 const debug = object({ counters: bool(false, 'Compile the per-pixel cost counters (cloudCounters).'),
   occupiedSkipCheck: bool(false, 'Count occupied samples a macrocell skip jumped over (needs counters; must stay 0).') });
 
-const SECTIONS = { camera, sun, medium, lighting, shadow, march, output, debug };
+const SECTIONS = { camera, sun, sky, medium, lighting, shadow, march, output, debug };
 const CLI_ONLY = ['camera', 'output', 'background'];
-const rootProperties = (section) => ({ $schema: { type: 'string' }, $comment: { type: 'string' }, camera: section('camera'), sun: section('sun'), medium: section('medium'),
+const rootProperties = (section) => ({ $schema: { type: 'string' }, $comment: { type: 'string' }, camera: section('camera'), sun: section('sun'), sky: section('sky'), medium: section('medium'),
   lighting: section('lighting'), shadow: section('shadow'), quality: oneOfValues(Object.keys(QUALITY_PRESETS)), march: section('march'),
   output: section('output'), background: rgb('Render CLI only: linear radiance behind the clouds.'), debug: section('debug') });
 const paramsOnly = (props) => Object.fromEntries(Object.entries(props).filter(([k]) => !CLI_ONLY.includes(k)));

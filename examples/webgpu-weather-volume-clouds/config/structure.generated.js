@@ -2,7 +2,7 @@
 /* eslint-disable */
 "use strict";
 export const validateConfig = validate52;
-const schema19 = {"$id":"config","type":"object","additionalProperties":false,"properties":{"$schema":{"type":"string"},"$comment":{"type":"string"},"camera":{"$ref":"cloud-camera"},"sun":{"$ref":"cloud-sun"},"medium":{"$ref":"cloud-medium"},"lighting":{"$ref":"cloud-lighting"},"shadow":{"$ref":"cloud-shadow"},"quality":{"enum":["reference","high","default"],"x-kind":"enum"},"march":{"$ref":"cloud-march"},"output":{"$ref":"cloud-output"},"background":{"type":["number","array"],"minimum":0,"items":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"minItems":3,"maxItems":3,"x-kind":"rgb","x-what":"a finite number >= 0 or an [r, g, b] array of them"},"debug":{"$ref":"cloud-debug"}},"required":["camera","sun","medium"]};
+const schema19 = {"$id":"config","type":"object","additionalProperties":false,"properties":{"$schema":{"type":"string"},"$comment":{"type":"string"},"camera":{"$ref":"cloud-camera"},"sun":{"$ref":"cloud-sun"},"sky":{"$ref":"cloud-sky"},"medium":{"$ref":"cloud-medium"},"lighting":{"$ref":"cloud-lighting"},"shadow":{"$ref":"cloud-shadow"},"quality":{"enum":["reference","high","default"],"x-kind":"enum"},"march":{"$ref":"cloud-march"},"output":{"$ref":"cloud-output"},"background":{"type":["number","array"],"minimum":0,"items":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"minItems":3,"maxItems":3,"x-kind":"rgb","x-what":"a finite number >= 0 or an [r, g, b] array of them"},"debug":{"$ref":"cloud-debug"}},"required":["camera","sun","medium"]};
 const func1 = Object.prototype.hasOwnProperty;
 const schema20 = {"$id":"cloud-camera","type":"object","additionalProperties":false,"properties":{"position":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"},"target":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"},"up":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers","default":[0,0,1]},"fovXDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (horizontal field of view in degrees)"},"fovYDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (vertical field of view in degrees)"},"width":{"type":"integer","minimum":1,"maximum":4096,"x-kind":"positiveInteger"},"height":{"type":"integer","minimum":1,"maximum":4096,"x-kind":"positiveInteger"},"near":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""},"far":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""}},"required":["position","target","width","height","near","far"]};
 
@@ -627,13 +627,236 @@ return errors === 0;
 }
 validate55.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
-const schema22 = {"$id":"cloud-medium","type":"object","additionalProperties":false,"properties":{"density":{"type":"object","properties":{"kind":{"type":"string","x-kind":"enum"}},"required":["kind"],"discriminator":{"propertyName":"kind"},"oneOf":[{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"grid"},"file":{"type":"string","x-kind":"path"},"data":{"type":"object","x-kind":"runtime"},"dims":{"type":"array","items":{"type":"integer","minimum":1,"maximum":1024,"x-kind":"positiveInteger"},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 positive integers <= 1024"},"boundsMin":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"},"boundsMax":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"}},"required":["kind","dims","boundsMin","boundsMax"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"box"},"value":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":"","default":1},"boundsMin":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"},"boundsMax":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"}},"required":["kind","boundsMin","boundsMax"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"weather"},"shell":{"type":"object","properties":{"kind":{"type":"string","x-kind":"enum"}},"required":["kind"],"discriminator":{"propertyName":"kind"},"oneOf":[{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"slab"},"up":{"enum":["z","y"],"x-kind":"enum","default":"z"}},"required":["kind"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"sphere"},"planetRadius":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)"},"planetCenter":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"},"up":{"enum":["z","y"],"x-kind":"enum","default":"z"}},"required":["kind","planetRadius"]}]},"weatherMap":{"type":"object","additionalProperties":false,"properties":{"file":{"type":"string","x-kind":"path"},"procedural":{"type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":2147483647,"x-kind":"integer","default":1},"octaves":{"type":"integer","minimum":1,"maximum":6,"x-kind":"integer","default":4},"cellsPerTile":{"type":"integer","minimum":1,"maximum":64,"x-kind":"integer","default":4},"coverage":{"type":"array","items":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":""},"minItems":4,"maxItems":4,"x-kind":"vector","x-what":"an array of 4 fractions in [0, 1] (covered share of the map per channel)","default":[0.45,0.35,0,0]}},"required":[]},"data":{"type":"object","x-kind":"runtime"},"texture":{"type":"object","x-kind":"runtime"},"size":{"type":"array","items":{"type":"integer","minimum":1,"maximum":4096,"x-kind":"positiveInteger"},"minItems":2,"maxItems":2,"x-kind":"vector","x-what":"an array of 2 positive integers <= 4096 ([nx, ny] texels)"},"format":{"enum":["rgba32float"],"x-kind":"enum","default":"rgba32float","x-why":" (only rgba32float is supported: four little-endian float32 channels per texel)"},"origin":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":2,"maxItems":2,"x-kind":"vector","x-what":"an array of 2 finite numbers (m, world position of texel (0, 0)'s corner)","default":[0,0]},"extent":{"type":"array","items":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""},"minItems":2,"maxItems":2,"x-kind":"vector","x-what":"an array of 2 finite numbers > 0 (m per tile; the map repeats)"}},"required":["size","extent"]},"layers":{"type":"array","items":{"type":"object","additionalProperties":false,"properties":{"preset":{"enum":["cumulus","stratocumulus"],"x-kind":"enum"},"index":{"type":"integer","minimum":0,"x-kind":"integer"},"channel":{"enum":["r","g","b","a"],"x-kind":"enum","x-why":" (the weather-map channel holding this layer's coverage)"},"base":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (m, altitude of the layer base)"},"top":{"type":"number","x-kind":"finite","x-why":" (m, altitude of the layer top)"},"profile":{"type":"object","additionalProperties":false,"properties":{"rampUp":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (fraction of the layer thickness)","default":0.15},"rampDown":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (fraction of the layer thickness)","default":0.35}},"required":[]},"cloudType":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (0 stratiform ... 1 cumuliform)","default":0.5},"coverage":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (multiplier of the weather channel)","default":1},"precipitation":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":"","default":0},"anvilBias":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":"","default":0},"densityScale":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":"","default":1},"shapeScale":{"type":"number","exclusiveMinimum":0,"x-kind":"positiveLength","x-why":" (m, period of the shape noise)"},"detailScale":{"type":"number","exclusiveMinimum":0,"x-kind":"positiveLength","x-why":" (m, period of the detail noise)"},"erosion":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (how much detail noise erodes the shape)","default":0.5},"motion":{"type":"object","additionalProperties":false,"properties":{"weather":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":" (m/s)"},"minItems":2,"maxItems":2,"x-kind":"vector","x-what":"an array of 2 finite numbers (m/s)","default":[0,0]},"shape":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":" (m/s)"},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers (m/s)","default":[0,0,0]},"detail":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":" (m/s)"},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers (m/s)","default":[0,0,0]},"turbulence":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":" (m/s)"},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers (m/s)","default":[0,0,0]}},"required":[]},"turbulence":{"type":"object","additionalProperties":false,"properties":{"amplitude":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (m)","default":0},"scale":{"type":"number","exclusiveMinimum":0,"x-kind":"positiveLength","x-why":" (m, period of the turbulence field)","default":500}},"required":[]}},"required":[],"if":{"properties":{"preset":false}},"then":{"required":["channel","base","top","shapeScale","detailScale"]}},"minItems":1,"maxItems":4,"x-kind":"layers"},"advection":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":" (m/s)"},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers (m/s)","default":[0,0,0]},"time":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (s)","default":0},"coverageScale":{"type":"number","minimum":0,"maximum":10,"x-kind":"interval","x-why":" (multiplier of every layer's coverage)","default":1},"noise":{"type":"object","additionalProperties":false,"properties":{"shape":{"type":"object","additionalProperties":false,"properties":{"size":{"type":"integer","minimum":8,"maximum":256,"x-kind":"integer","default":64},"seed":{"type":"integer","minimum":0,"maximum":2147483647,"x-kind":"integer","default":17},"octaves":{"type":"integer","minimum":1,"maximum":6,"x-kind":"integer","default":3}},"required":[]},"detail":{"type":"object","additionalProperties":false,"properties":{"size":{"type":"integer","minimum":8,"maximum":256,"x-kind":"integer","default":32},"seed":{"type":"integer","minimum":0,"maximum":2147483647,"x-kind":"integer","default":29},"octaves":{"type":"integer","minimum":1,"maximum":6,"x-kind":"integer","default":3}},"required":[]}},"required":[]},"bands":{"type":"array","items":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":2,"maxItems":2,"x-kind":"vector","x-what":"an array of 2 finite numbers"},"x-kind":"vector","x-what":"an array of [base, top] pairs"}},"required":["kind","weatherMap","layers"]}]},"betaS":{"type":["number","array"],"minimum":0,"items":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"minItems":3,"maxItems":3,"x-kind":"rgb","x-what":"a finite number >= 0 or an [r, g, b] array of them"},"betaA":{"type":["number","array"],"minimum":0,"items":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"minItems":3,"maxItems":3,"x-kind":"rgb","x-what":"a finite number >= 0 or an [r, g, b] array of them"},"phase":{"type":"object","properties":{"kind":{"type":"string","x-kind":"enum"}},"required":["kind"],"discriminator":{"propertyName":"kind"},"oneOf":[{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"hg"},"g":{"type":"number","exclusiveMinimum":-1,"exclusiveMaximum":1,"x-kind":"interval","x-why":" (Henyey-Greenstein asymmetry)"}},"required":["kind","g"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"isotropic"}},"required":["kind"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"dualLobe"},"g1":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":1,"x-kind":"interval","x-why":" (forward lobe)"},"g2":{"type":"number","exclusiveMinimum":-1,"exclusiveMaximum":0,"x-kind":"interval","x-why":" (backward lobe)"},"w1":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"w2":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""}},"required":["kind","g1","g2","w1","w2"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"cornetteShanks"},"g":{"type":"number","exclusiveMinimum":-1,"exclusiveMaximum":1,"x-kind":"interval","x-why":" (Cornette-Shanks asymmetry)"}},"required":["kind","g"]}]}},"required":["density","betaS","betaA"]};
+const schema22 = {"$id":"cloud-sky","type":"object","additionalProperties":false,"properties":{"radiance":{"type":["number","array"],"minimum":0,"items":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"minItems":3,"maxItems":3,"x-kind":"rgb","x-what":"a finite number >= 0 or an [r, g, b] array of them","default":0},"groundAlbedo":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (Lambertian ground under the clouds, lit by the unshadowed sun and sky)","default":0},"groundRadiance":{"type":["number","array"],"minimum":0,"items":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"minItems":3,"maxItems":3,"x-kind":"rgb","x-what":"a finite number >= 0 or an [r, g, b] array of them"}},"required":[]};
 
 function validate57(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
-/*# sourceURL="cloud-medium" */;
+/*# sourceURL="cloud-sky" */;
 let vErrors = null;
 let errors = 0;
 const evaluated0 = validate57.evaluated;
+if(evaluated0.dynamicProps){
+evaluated0.props = undefined;
+}
+if(evaluated0.dynamicItems){
+evaluated0.items = undefined;
+}
+if(data && typeof data == "object" && !Array.isArray(data)){
+for(const key0 in data){
+if(!(((key0 === "radiance") || (key0 === "groundAlbedo")) || (key0 === "groundRadiance"))){
+const err0 = {instancePath,schemaPath:"#/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key0},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err0];
+}
+else {
+vErrors.push(err0);
+}
+errors++;
+}
+}
+if(data.radiance !== undefined){
+let data0 = data.radiance;
+if((!((typeof data0 == "number") && (isFinite(data0)))) && (!(Array.isArray(data0)))){
+const err1 = {instancePath:instancePath+"/radiance",schemaPath:"#/properties/radiance/type",keyword:"type",params:{type: schema22.properties.radiance.type},message:"must be number,array"};
+if(vErrors === null){
+vErrors = [err1];
+}
+else {
+vErrors.push(err1);
+}
+errors++;
+}
+if((typeof data0 == "number") && (isFinite(data0))){
+if(data0 < 0 || isNaN(data0)){
+const err2 = {instancePath:instancePath+"/radiance",schemaPath:"#/properties/radiance/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err2];
+}
+else {
+vErrors.push(err2);
+}
+errors++;
+}
+}
+if(Array.isArray(data0)){
+if(data0.length > 3){
+const err3 = {instancePath:instancePath+"/radiance",schemaPath:"#/properties/radiance/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
+if(vErrors === null){
+vErrors = [err3];
+}
+else {
+vErrors.push(err3);
+}
+errors++;
+}
+if(data0.length < 3){
+const err4 = {instancePath:instancePath+"/radiance",schemaPath:"#/properties/radiance/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
+if(vErrors === null){
+vErrors = [err4];
+}
+else {
+vErrors.push(err4);
+}
+errors++;
+}
+const len0 = data0.length;
+for(let i0=0; i0<len0; i0++){
+let data1 = data0[i0];
+if((typeof data1 == "number") && (isFinite(data1))){
+if(data1 < 0 || isNaN(data1)){
+const err5 = {instancePath:instancePath+"/radiance/" + i0,schemaPath:"#/properties/radiance/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err5];
+}
+else {
+vErrors.push(err5);
+}
+errors++;
+}
+}
+else {
+const err6 = {instancePath:instancePath+"/radiance/" + i0,schemaPath:"#/properties/radiance/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err6];
+}
+else {
+vErrors.push(err6);
+}
+errors++;
+}
+}
+}
+}
+if(data.groundAlbedo !== undefined){
+let data2 = data.groundAlbedo;
+if((typeof data2 == "number") && (isFinite(data2))){
+if(data2 > 1 || isNaN(data2)){
+const err7 = {instancePath:instancePath+"/groundAlbedo",schemaPath:"#/properties/groundAlbedo/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(vErrors === null){
+vErrors = [err7];
+}
+else {
+vErrors.push(err7);
+}
+errors++;
+}
+if(data2 < 0 || isNaN(data2)){
+const err8 = {instancePath:instancePath+"/groundAlbedo",schemaPath:"#/properties/groundAlbedo/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err8];
+}
+else {
+vErrors.push(err8);
+}
+errors++;
+}
+}
+else {
+const err9 = {instancePath:instancePath+"/groundAlbedo",schemaPath:"#/properties/groundAlbedo/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err9];
+}
+else {
+vErrors.push(err9);
+}
+errors++;
+}
+}
+if(data.groundRadiance !== undefined){
+let data3 = data.groundRadiance;
+if((!((typeof data3 == "number") && (isFinite(data3)))) && (!(Array.isArray(data3)))){
+const err10 = {instancePath:instancePath+"/groundRadiance",schemaPath:"#/properties/groundRadiance/type",keyword:"type",params:{type: schema22.properties.groundRadiance.type},message:"must be number,array"};
+if(vErrors === null){
+vErrors = [err10];
+}
+else {
+vErrors.push(err10);
+}
+errors++;
+}
+if((typeof data3 == "number") && (isFinite(data3))){
+if(data3 < 0 || isNaN(data3)){
+const err11 = {instancePath:instancePath+"/groundRadiance",schemaPath:"#/properties/groundRadiance/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err11];
+}
+else {
+vErrors.push(err11);
+}
+errors++;
+}
+}
+if(Array.isArray(data3)){
+if(data3.length > 3){
+const err12 = {instancePath:instancePath+"/groundRadiance",schemaPath:"#/properties/groundRadiance/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
+if(vErrors === null){
+vErrors = [err12];
+}
+else {
+vErrors.push(err12);
+}
+errors++;
+}
+if(data3.length < 3){
+const err13 = {instancePath:instancePath+"/groundRadiance",schemaPath:"#/properties/groundRadiance/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
+if(vErrors === null){
+vErrors = [err13];
+}
+else {
+vErrors.push(err13);
+}
+errors++;
+}
+const len1 = data3.length;
+for(let i1=0; i1<len1; i1++){
+let data4 = data3[i1];
+if((typeof data4 == "number") && (isFinite(data4))){
+if(data4 < 0 || isNaN(data4)){
+const err14 = {instancePath:instancePath+"/groundRadiance/" + i1,schemaPath:"#/properties/groundRadiance/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err14];
+}
+else {
+vErrors.push(err14);
+}
+errors++;
+}
+}
+else {
+const err15 = {instancePath:instancePath+"/groundRadiance/" + i1,schemaPath:"#/properties/groundRadiance/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err15];
+}
+else {
+vErrors.push(err15);
+}
+errors++;
+}
+}
+}
+}
+}
+else {
+const err16 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err16];
+}
+else {
+vErrors.push(err16);
+}
+errors++;
+}
+validate57.errors = vErrors;
+return errors === 0;
+}
+validate57.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
+
+const schema23 = {"$id":"cloud-medium","type":"object","additionalProperties":false,"properties":{"density":{"type":"object","properties":{"kind":{"type":"string","x-kind":"enum"}},"required":["kind"],"discriminator":{"propertyName":"kind"},"oneOf":[{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"grid"},"file":{"type":"string","x-kind":"path"},"data":{"type":"object","x-kind":"runtime"},"dims":{"type":"array","items":{"type":"integer","minimum":1,"maximum":1024,"x-kind":"positiveInteger"},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 positive integers <= 1024"},"boundsMin":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"},"boundsMax":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"}},"required":["kind","dims","boundsMin","boundsMax"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"box"},"value":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":"","default":1},"boundsMin":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"},"boundsMax":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"}},"required":["kind","boundsMin","boundsMax"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"weather"},"shell":{"type":"object","properties":{"kind":{"type":"string","x-kind":"enum"}},"required":["kind"],"discriminator":{"propertyName":"kind"},"oneOf":[{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"slab"},"up":{"enum":["z","y"],"x-kind":"enum","default":"z"}},"required":["kind"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"sphere"},"planetRadius":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)"},"planetCenter":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"},"up":{"enum":["z","y"],"x-kind":"enum","default":"z"}},"required":["kind","planetRadius"]}]},"weatherMap":{"type":"object","additionalProperties":false,"properties":{"file":{"type":"string","x-kind":"path"},"procedural":{"type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":2147483647,"x-kind":"integer","default":1},"octaves":{"type":"integer","minimum":1,"maximum":6,"x-kind":"integer","default":4},"cellsPerTile":{"type":"integer","minimum":1,"maximum":64,"x-kind":"integer","default":4},"coverage":{"type":"array","items":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":""},"minItems":4,"maxItems":4,"x-kind":"vector","x-what":"an array of 4 fractions in [0, 1] (covered share of the map per channel)","default":[0.45,0.35,0,0]},"typeChannel":{"enum":["r","g","b","a"],"x-kind":"enum","x-why":" (the channel generated as a cloud-type field instead of coverage)"},"algorithm":{"enum":["pw-v2","fbm-v1"],"x-kind":"enum","default":"pw-v2"}},"required":[]},"data":{"type":"object","x-kind":"runtime"},"texture":{"type":"object","x-kind":"runtime"},"size":{"type":"array","items":{"type":"integer","minimum":1,"maximum":4096,"x-kind":"positiveInteger"},"minItems":2,"maxItems":2,"x-kind":"vector","x-what":"an array of 2 positive integers <= 4096 ([nx, ny] texels)"},"format":{"enum":["rgba32float"],"x-kind":"enum","default":"rgba32float","x-why":" (only rgba32float is supported: four little-endian float32 channels per texel)"},"origin":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":2,"maxItems":2,"x-kind":"vector","x-what":"an array of 2 finite numbers (m, world position of texel (0, 0)'s corner)","default":[0,0]},"extent":{"type":"array","items":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""},"minItems":2,"maxItems":2,"x-kind":"vector","x-what":"an array of 2 finite numbers > 0 (m per tile; the map repeats)"}},"required":["size","extent"]},"layers":{"type":"array","items":{"type":"object","additionalProperties":false,"properties":{"preset":{"enum":["stratus","stratocumulus","cumulus","toweringCumulus","cirrus"],"x-kind":"enum"},"index":{"type":"integer","minimum":0,"x-kind":"integer"},"channel":{"enum":["r","g","b","a"],"x-kind":"enum","x-why":" (the weather-map channel holding this layer's coverage)"},"base":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (m, altitude of the layer base)"},"top":{"type":"number","x-kind":"finite","x-why":" (m, altitude of the layer top)"},"profile":{"type":"object","additionalProperties":false,"properties":{"rampUp":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (fraction of the layer thickness)","default":0.15},"rampDown":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (fraction of the layer thickness)","default":0.35}},"required":[]},"cloudType":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (0 stratiform ... 1 cumuliform)","default":0.5},"typeChannel":{"enum":["r","g","b","a"],"x-kind":"enum","x-why":" (a weather-map channel holding the cloud type per texel, instead of cloudType)"},"coverage":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (multiplier of the weather channel)","default":1},"precipitation":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":"","default":0},"anvilBias":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":"","default":0},"densityScale":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":"","default":1},"opticalDepth":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (column optical depth at unit coverage and shape)"},"shapeScale":{"type":"number","exclusiveMinimum":0,"x-kind":"positiveLength","x-why":" (m, period of the shape noise)"},"detailScale":{"type":"number","exclusiveMinimum":0,"x-kind":"positiveLength","x-why":" (m, period of the detail noise)"},"erosion":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (how much detail noise erodes the shape)","default":0.5},"motion":{"type":"object","additionalProperties":false,"properties":{"weather":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":" (m/s)"},"minItems":2,"maxItems":2,"x-kind":"vector","x-what":"an array of 2 finite numbers (m/s)","default":[0,0]},"shape":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":" (m/s)"},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers (m/s)","default":[0,0,0]},"detail":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":" (m/s)"},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers (m/s)","default":[0,0,0]},"turbulence":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":" (m/s)"},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers (m/s)","default":[0,0,0]}},"required":[]},"turbulence":{"type":"object","additionalProperties":false,"properties":{"amplitude":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (m)","default":0},"scale":{"type":"number","exclusiveMinimum":0,"x-kind":"positiveLength","x-why":" (m, period of the turbulence field)","default":500}},"required":[]}},"required":[],"if":{"properties":{"preset":false}},"then":{"required":["channel","base","top","shapeScale","detailScale"]}},"minItems":1,"maxItems":4,"x-kind":"layers"},"advection":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":" (m/s)"},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers (m/s)","default":[0,0,0]},"time":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (s)","default":0},"coverageScale":{"type":"number","minimum":0,"maximum":10,"x-kind":"interval","x-why":" (multiplier of every layer's coverage)","default":1},"noise":{"type":"object","additionalProperties":false,"properties":{"shape":{"type":"object","additionalProperties":false,"properties":{"size":{"type":"integer","minimum":8,"maximum":256,"x-kind":"integer","default":64},"seed":{"type":"integer","minimum":0,"maximum":2147483647,"x-kind":"integer","default":17},"octaves":{"type":"integer","minimum":1,"maximum":6,"x-kind":"integer","default":3}},"required":[]},"detail":{"type":"object","additionalProperties":false,"properties":{"size":{"type":"integer","minimum":8,"maximum":256,"x-kind":"integer","default":32},"seed":{"type":"integer","minimum":0,"maximum":2147483647,"x-kind":"integer","default":29},"octaves":{"type":"integer","minimum":1,"maximum":6,"x-kind":"integer","default":3}},"required":[]}},"required":[]},"bands":{"type":"array","items":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":2,"maxItems":2,"x-kind":"vector","x-what":"an array of 2 finite numbers"},"x-kind":"vector","x-what":"an array of [base, top] pairs"}},"required":["kind","weatherMap","layers"]}]},"betaS":{"type":["number","array"],"minimum":0,"items":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"minItems":3,"maxItems":3,"x-kind":"rgb","x-what":"a finite number >= 0 or an [r, g, b] array of them"},"betaA":{"type":["number","array"],"minimum":0,"items":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"minItems":3,"maxItems":3,"x-kind":"rgb","x-what":"a finite number >= 0 or an [r, g, b] array of them"},"phase":{"type":"object","properties":{"kind":{"type":"string","x-kind":"enum"}},"required":["kind"],"discriminator":{"propertyName":"kind"},"oneOf":[{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"hg"},"g":{"type":"number","exclusiveMinimum":-1,"exclusiveMaximum":1,"x-kind":"interval","x-why":" (Henyey-Greenstein asymmetry)"}},"required":["kind","g"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"isotropic"}},"required":["kind"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"dualLobe"},"g1":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":1,"x-kind":"interval","x-why":" (forward lobe)"},"g2":{"type":"number","exclusiveMinimum":-1,"exclusiveMaximum":0,"x-kind":"interval","x-why":" (backward lobe)"},"w1":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"w2":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""}},"required":["kind","g1","g2","w1","w2"]},{"type":"object","additionalProperties":false,"properties":{"kind":{"const":"cornetteShanks"},"g":{"type":"number","exclusiveMinimum":-1,"exclusiveMaximum":1,"x-kind":"interval","x-why":" (Cornette-Shanks asymmetry)"}},"required":["kind","g"]}]}},"required":["density","betaS","betaA"]};
+
+function validate59(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
+/*# sourceURL="cloud-medium" */;
+let vErrors = null;
+let errors = 0;
+const evaluated0 = validate59.evaluated;
 if(evaluated0.dynamicProps){
 evaluated0.props = undefined;
 }
@@ -1210,7 +1433,7 @@ vErrors.push(err47);
 errors++;
 }
 for(const key3 in data0){
-if(!(func1.call(schema22.properties.density.oneOf[2].properties, key3))){
+if(!(func1.call(schema23.properties.density.oneOf[2].properties, key3))){
 const err48 = {instancePath:instancePath+"/density",schemaPath:"#/properties/density/oneOf/2/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err48];
@@ -1299,7 +1522,7 @@ errors++;
 if(data18.up !== undefined){
 let data21 = data18.up;
 if(!((data21 === "z") || (data21 === "y"))){
-const err55 = {instancePath:instancePath+"/density/shell/up",schemaPath:"#/properties/density/oneOf/2/properties/shell/oneOf/0/properties/up/enum",keyword:"enum",params:{allowedValues: schema22.properties.density.oneOf[2].properties.shell.oneOf[0].properties.up.enum},message:"must be equal to one of the allowed values"};
+const err55 = {instancePath:instancePath+"/density/shell/up",schemaPath:"#/properties/density/oneOf/2/properties/shell/oneOf/0/properties/up/enum",keyword:"enum",params:{allowedValues: schema23.properties.density.oneOf[2].properties.shell.oneOf[0].properties.up.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err55];
 }
@@ -1445,7 +1668,7 @@ errors++;
 if(data18.up !== undefined){
 let data26 = data18.up;
 if(!((data26 === "z") || (data26 === "y"))){
-const err67 = {instancePath:instancePath+"/density/shell/up",schemaPath:"#/properties/density/oneOf/2/properties/shell/oneOf/1/properties/up/enum",keyword:"enum",params:{allowedValues: schema22.properties.density.oneOf[2].properties.shell.oneOf[1].properties.up.enum},message:"must be equal to one of the allowed values"};
+const err67 = {instancePath:instancePath+"/density/shell/up",schemaPath:"#/properties/density/oneOf/2/properties/shell/oneOf/1/properties/up/enum",keyword:"enum",params:{allowedValues: schema23.properties.density.oneOf[2].properties.shell.oneOf[1].properties.up.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err67];
 }
@@ -1554,7 +1777,7 @@ if(data27.procedural !== undefined){
 let data29 = data27.procedural;
 if(data29 && typeof data29 == "object" && !Array.isArray(data29)){
 for(const key7 in data29){
-if(!((((key7 === "seed") || (key7 === "octaves")) || (key7 === "cellsPerTile")) || (key7 === "coverage"))){
+if(!((((((key7 === "seed") || (key7 === "octaves")) || (key7 === "cellsPerTile")) || (key7 === "coverage")) || (key7 === "typeChannel")) || (key7 === "algorithm"))){
 const err76 = {instancePath:instancePath+"/density/weatherMap/procedural",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key7},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err76];
@@ -1741,9 +1964,10 @@ vErrors.push(err91);
 errors++;
 }
 }
-}
-else {
-const err92 = {instancePath:instancePath+"/density/weatherMap/procedural",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data29.typeChannel !== undefined){
+let data35 = data29.typeChannel;
+if(!((((data35 === "r") || (data35 === "g")) || (data35 === "b")) || (data35 === "a"))){
+const err92 = {instancePath:instancePath+"/density/weatherMap/procedural/typeChannel",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/typeChannel/enum",keyword:"enum",params:{allowedValues: schema23.properties.density.oneOf[2].properties.weatherMap.properties.procedural.properties.typeChannel.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err92];
 }
@@ -1753,10 +1977,10 @@ vErrors.push(err92);
 errors++;
 }
 }
-if(data27.data !== undefined){
-let data35 = data27.data;
-if(!(data35 && typeof data35 == "object" && !Array.isArray(data35))){
-const err93 = {instancePath:instancePath+"/density/weatherMap/data",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/data/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data29.algorithm !== undefined){
+let data36 = data29.algorithm;
+if(!((data36 === "pw-v2") || (data36 === "fbm-v1"))){
+const err93 = {instancePath:instancePath+"/density/weatherMap/procedural/algorithm",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/properties/algorithm/enum",keyword:"enum",params:{allowedValues: schema23.properties.density.oneOf[2].properties.weatherMap.properties.procedural.properties.algorithm.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err93];
 }
@@ -1766,10 +1990,9 @@ vErrors.push(err93);
 errors++;
 }
 }
-if(data27.texture !== undefined){
-let data36 = data27.texture;
-if(!(data36 && typeof data36 == "object" && !Array.isArray(data36))){
-const err94 = {instancePath:instancePath+"/density/weatherMap/texture",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/texture/type",keyword:"type",params:{type: "object"},message:"must be object"};
+}
+else {
+const err94 = {instancePath:instancePath+"/density/weatherMap/procedural",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/procedural/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err94];
 }
@@ -1779,11 +2002,10 @@ vErrors.push(err94);
 errors++;
 }
 }
-if(data27.size !== undefined){
-let data37 = data27.size;
-if(Array.isArray(data37)){
-if(data37.length > 2){
-const err95 = {instancePath:instancePath+"/density/weatherMap/size",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+if(data27.data !== undefined){
+let data37 = data27.data;
+if(!(data37 && typeof data37 == "object" && !Array.isArray(data37))){
+const err95 = {instancePath:instancePath+"/density/weatherMap/data",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/data/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err95];
 }
@@ -1792,8 +2014,11 @@ vErrors.push(err95);
 }
 errors++;
 }
-if(data37.length < 2){
-const err96 = {instancePath:instancePath+"/density/weatherMap/size",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+}
+if(data27.texture !== undefined){
+let data38 = data27.texture;
+if(!(data38 && typeof data38 == "object" && !Array.isArray(data38))){
+const err96 = {instancePath:instancePath+"/density/weatherMap/texture",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/texture/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err96];
 }
@@ -1802,11 +2027,12 @@ vErrors.push(err96);
 }
 errors++;
 }
-const len7 = data37.length;
-for(let i7=0; i7<len7; i7++){
-let data38 = data37[i7];
-if(!(((typeof data38 == "number") && (!(data38 % 1) && !isNaN(data38))) && (isFinite(data38)))){
-const err97 = {instancePath:instancePath+"/density/weatherMap/size/" + i7,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data27.size !== undefined){
+let data39 = data27.size;
+if(Array.isArray(data39)){
+if(data39.length > 2){
+const err97 = {instancePath:instancePath+"/density/weatherMap/size",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err97];
 }
@@ -1815,9 +2041,8 @@ vErrors.push(err97);
 }
 errors++;
 }
-if((typeof data38 == "number") && (isFinite(data38))){
-if(data38 > 4096 || isNaN(data38)){
-const err98 = {instancePath:instancePath+"/density/weatherMap/size/" + i7,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4096},message:"must be <= 4096"};
+if(data39.length < 2){
+const err98 = {instancePath:instancePath+"/density/weatherMap/size",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err98];
 }
@@ -1826,8 +2051,11 @@ vErrors.push(err98);
 }
 errors++;
 }
-if(data38 < 1 || isNaN(data38)){
-const err99 = {instancePath:instancePath+"/density/weatherMap/size/" + i7,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+const len7 = data39.length;
+for(let i7=0; i7<len7; i7++){
+let data40 = data39[i7];
+if(!(((typeof data40 == "number") && (!(data40 % 1) && !isNaN(data40))) && (isFinite(data40)))){
+const err99 = {instancePath:instancePath+"/density/weatherMap/size/" + i7,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err99];
 }
@@ -1836,11 +2064,9 @@ vErrors.push(err99);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err100 = {instancePath:instancePath+"/density/weatherMap/size",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if((typeof data40 == "number") && (isFinite(data40))){
+if(data40 > 4096 || isNaN(data40)){
+const err100 = {instancePath:instancePath+"/density/weatherMap/size/" + i7,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4096},message:"must be <= 4096"};
 if(vErrors === null){
 vErrors = [err100];
 }
@@ -1849,10 +2075,8 @@ vErrors.push(err100);
 }
 errors++;
 }
-}
-if(data27.format !== undefined){
-if(!(data27.format === "rgba32float")){
-const err101 = {instancePath:instancePath+"/density/weatherMap/format",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/format/enum",keyword:"enum",params:{allowedValues: schema22.properties.density.oneOf[2].properties.weatherMap.properties.format.enum},message:"must be equal to one of the allowed values"};
+if(data40 < 1 || isNaN(data40)){
+const err101 = {instancePath:instancePath+"/density/weatherMap/size/" + i7,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err101];
 }
@@ -1862,11 +2086,10 @@ vErrors.push(err101);
 errors++;
 }
 }
-if(data27.origin !== undefined){
-let data40 = data27.origin;
-if(Array.isArray(data40)){
-if(data40.length > 2){
-const err102 = {instancePath:instancePath+"/density/weatherMap/origin",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/origin/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+}
+}
+else {
+const err102 = {instancePath:instancePath+"/density/weatherMap/size",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/size/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err102];
 }
@@ -1875,8 +2098,10 @@ vErrors.push(err102);
 }
 errors++;
 }
-if(data40.length < 2){
-const err103 = {instancePath:instancePath+"/density/weatherMap/origin",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/origin/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+}
+if(data27.format !== undefined){
+if(!(data27.format === "rgba32float")){
+const err103 = {instancePath:instancePath+"/density/weatherMap/format",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/format/enum",keyword:"enum",params:{allowedValues: schema23.properties.density.oneOf[2].properties.weatherMap.properties.format.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err103];
 }
@@ -1885,11 +2110,12 @@ vErrors.push(err103);
 }
 errors++;
 }
-const len8 = data40.length;
-for(let i8=0; i8<len8; i8++){
-let data41 = data40[i8];
-if(!((typeof data41 == "number") && (isFinite(data41)))){
-const err104 = {instancePath:instancePath+"/density/weatherMap/origin/" + i8,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/origin/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data27.origin !== undefined){
+let data42 = data27.origin;
+if(Array.isArray(data42)){
+if(data42.length > 2){
+const err104 = {instancePath:instancePath+"/density/weatherMap/origin",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/origin/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err104];
 }
@@ -1898,10 +2124,8 @@ vErrors.push(err104);
 }
 errors++;
 }
-}
-}
-else {
-const err105 = {instancePath:instancePath+"/density/weatherMap/origin",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/origin/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data42.length < 2){
+const err105 = {instancePath:instancePath+"/density/weatherMap/origin",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/origin/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err105];
 }
@@ -1910,12 +2134,11 @@ vErrors.push(err105);
 }
 errors++;
 }
-}
-if(data27.extent !== undefined){
-let data42 = data27.extent;
-if(Array.isArray(data42)){
-if(data42.length > 2){
-const err106 = {instancePath:instancePath+"/density/weatherMap/extent",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/extent/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+const len8 = data42.length;
+for(let i8=0; i8<len8; i8++){
+let data43 = data42[i8];
+if(!((typeof data43 == "number") && (isFinite(data43)))){
+const err106 = {instancePath:instancePath+"/density/weatherMap/origin/" + i8,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/origin/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err106];
 }
@@ -1924,8 +2147,10 @@ vErrors.push(err106);
 }
 errors++;
 }
-if(data42.length < 2){
-const err107 = {instancePath:instancePath+"/density/weatherMap/extent",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/extent/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+}
+}
+else {
+const err107 = {instancePath:instancePath+"/density/weatherMap/origin",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/origin/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err107];
 }
@@ -1934,12 +2159,12 @@ vErrors.push(err107);
 }
 errors++;
 }
-const len9 = data42.length;
-for(let i9=0; i9<len9; i9++){
-let data43 = data42[i9];
-if((typeof data43 == "number") && (isFinite(data43))){
-if(data43 <= 0 || isNaN(data43)){
-const err108 = {instancePath:instancePath+"/density/weatherMap/extent/" + i9,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/extent/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data27.extent !== undefined){
+let data44 = data27.extent;
+if(Array.isArray(data44)){
+if(data44.length > 2){
+const err108 = {instancePath:instancePath+"/density/weatherMap/extent",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/extent/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err108];
 }
@@ -1948,9 +2173,8 @@ vErrors.push(err108);
 }
 errors++;
 }
-}
-else {
-const err109 = {instancePath:instancePath+"/density/weatherMap/extent/" + i9,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/extent/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data44.length < 2){
+const err109 = {instancePath:instancePath+"/density/weatherMap/extent",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/extent/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err109];
 }
@@ -1959,10 +2183,12 @@ vErrors.push(err109);
 }
 errors++;
 }
-}
-}
-else {
-const err110 = {instancePath:instancePath+"/density/weatherMap/extent",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/extent/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len9 = data44.length;
+for(let i9=0; i9<len9; i9++){
+let data45 = data44[i9];
+if((typeof data45 == "number") && (isFinite(data45))){
+if(data45 <= 0 || isNaN(data45)){
+const err110 = {instancePath:instancePath+"/density/weatherMap/extent/" + i9,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/extent/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err110];
 }
@@ -1972,9 +2198,8 @@ vErrors.push(err110);
 errors++;
 }
 }
-}
 else {
-const err111 = {instancePath:instancePath+"/density/weatherMap",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err111 = {instancePath:instancePath+"/density/weatherMap/extent/" + i9,schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/extent/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err111];
 }
@@ -1984,11 +2209,9 @@ vErrors.push(err111);
 errors++;
 }
 }
-if(data0.layers !== undefined){
-let data44 = data0.layers;
-if(Array.isArray(data44)){
-if(data44.length > 4){
-const err112 = {instancePath:instancePath+"/density/layers",schemaPath:"#/properties/density/oneOf/2/properties/layers/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+}
+else {
+const err112 = {instancePath:instancePath+"/density/weatherMap/extent",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/properties/extent/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err112];
 }
@@ -1997,8 +2220,10 @@ vErrors.push(err112);
 }
 errors++;
 }
-if(data44.length < 1){
-const err113 = {instancePath:instancePath+"/density/layers",schemaPath:"#/properties/density/oneOf/2/properties/layers/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+}
+else {
+const err113 = {instancePath:instancePath+"/density/weatherMap",schemaPath:"#/properties/density/oneOf/2/properties/weatherMap/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err113];
 }
@@ -2007,15 +2232,12 @@ vErrors.push(err113);
 }
 errors++;
 }
-const len10 = data44.length;
-for(let i10=0; i10<len10; i10++){
-let data45 = data44[i10];
-const _errs162 = errors;
-let valid39 = true;
-const _errs163 = errors;
-if(data45 && typeof data45 == "object" && !Array.isArray(data45)){
-if(data45.preset !== undefined){
-const err114 = {};
+}
+if(data0.layers !== undefined){
+let data46 = data0.layers;
+if(Array.isArray(data46)){
+if(data46.length > 4){
+const err114 = {instancePath:instancePath+"/density/layers",schemaPath:"#/properties/density/oneOf/2/properties/layers/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
 if(vErrors === null){
 vErrors = [err114];
 }
@@ -2024,22 +2246,8 @@ vErrors.push(err114);
 }
 errors++;
 }
-}
-var _valid0 = _errs163 === errors;
-errors = _errs162;
-if(vErrors !== null){
-if(_errs162){
-vErrors.length = _errs162;
-}
-else {
-vErrors = null;
-}
-}
-if(_valid0){
-const _errs164 = errors;
-if(data45 && typeof data45 == "object" && !Array.isArray(data45)){
-if(data45.channel === undefined){
-const err115 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/then/required",keyword:"required",params:{missingProperty: "channel"},message:"must have required property '"+"channel"+"'"};
+if(data46.length < 1){
+const err115 = {instancePath:instancePath+"/density/layers",schemaPath:"#/properties/density/oneOf/2/properties/layers/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err115];
 }
@@ -2048,8 +2256,15 @@ vErrors.push(err115);
 }
 errors++;
 }
-if(data45.base === undefined){
-const err116 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/then/required",keyword:"required",params:{missingProperty: "base"},message:"must have required property '"+"base"+"'"};
+const len10 = data46.length;
+for(let i10=0; i10<len10; i10++){
+let data47 = data46[i10];
+const _errs167 = errors;
+let valid39 = true;
+const _errs168 = errors;
+if(data47 && typeof data47 == "object" && !Array.isArray(data47)){
+if(data47.preset !== undefined){
+const err116 = {};
 if(vErrors === null){
 vErrors = [err116];
 }
@@ -2058,8 +2273,22 @@ vErrors.push(err116);
 }
 errors++;
 }
-if(data45.top === undefined){
-const err117 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/then/required",keyword:"required",params:{missingProperty: "top"},message:"must have required property '"+"top"+"'"};
+}
+var _valid0 = _errs168 === errors;
+errors = _errs167;
+if(vErrors !== null){
+if(_errs167){
+vErrors.length = _errs167;
+}
+else {
+vErrors = null;
+}
+}
+if(_valid0){
+const _errs169 = errors;
+if(data47 && typeof data47 == "object" && !Array.isArray(data47)){
+if(data47.channel === undefined){
+const err117 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/then/required",keyword:"required",params:{missingProperty: "channel"},message:"must have required property '"+"channel"+"'"};
 if(vErrors === null){
 vErrors = [err117];
 }
@@ -2068,8 +2297,8 @@ vErrors.push(err117);
 }
 errors++;
 }
-if(data45.shapeScale === undefined){
-const err118 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/then/required",keyword:"required",params:{missingProperty: "shapeScale"},message:"must have required property '"+"shapeScale"+"'"};
+if(data47.base === undefined){
+const err118 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/then/required",keyword:"required",params:{missingProperty: "base"},message:"must have required property '"+"base"+"'"};
 if(vErrors === null){
 vErrors = [err118];
 }
@@ -2078,8 +2307,8 @@ vErrors.push(err118);
 }
 errors++;
 }
-if(data45.detailScale === undefined){
-const err119 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/then/required",keyword:"required",params:{missingProperty: "detailScale"},message:"must have required property '"+"detailScale"+"'"};
+if(data47.top === undefined){
+const err119 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/then/required",keyword:"required",params:{missingProperty: "top"},message:"must have required property '"+"top"+"'"};
 if(vErrors === null){
 vErrors = [err119];
 }
@@ -2088,12 +2317,8 @@ vErrors.push(err119);
 }
 errors++;
 }
-}
-var _valid0 = _errs164 === errors;
-valid39 = _valid0;
-}
-if(!valid39){
-const err120 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/if",keyword:"if",params:{failingKeyword: "then"},message:"must match \"then\" schema"};
+if(data47.shapeScale === undefined){
+const err120 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/then/required",keyword:"required",params:{missingProperty: "shapeScale"},message:"must have required property '"+"shapeScale"+"'"};
 if(vErrors === null){
 vErrors = [err120];
 }
@@ -2102,10 +2327,8 @@ vErrors.push(err120);
 }
 errors++;
 }
-if(data45 && typeof data45 == "object" && !Array.isArray(data45)){
-for(const key8 in data45){
-if(!(func1.call(schema22.properties.density.oneOf[2].properties.layers.items.properties, key8))){
-const err121 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
+if(data47.detailScale === undefined){
+const err121 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/then/required",keyword:"required",params:{missingProperty: "detailScale"},message:"must have required property '"+"detailScale"+"'"};
 if(vErrors === null){
 vErrors = [err121];
 }
@@ -2115,10 +2338,11 @@ vErrors.push(err121);
 errors++;
 }
 }
-if(data45.preset !== undefined){
-let data47 = data45.preset;
-if(!((data47 === "cumulus") || (data47 === "stratocumulus"))){
-const err122 = {instancePath:instancePath+"/density/layers/" + i10+"/preset",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/preset/enum",keyword:"enum",params:{allowedValues: schema22.properties.density.oneOf[2].properties.layers.items.properties.preset.enum},message:"must be equal to one of the allowed values"};
+var _valid0 = _errs169 === errors;
+valid39 = _valid0;
+}
+if(!valid39){
+const err122 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/if",keyword:"if",params:{failingKeyword: "then"},message:"must match \"then\" schema"};
 if(vErrors === null){
 vErrors = [err122];
 }
@@ -2127,11 +2351,10 @@ vErrors.push(err122);
 }
 errors++;
 }
-}
-if(data45.index !== undefined){
-let data48 = data45.index;
-if(!(((typeof data48 == "number") && (!(data48 % 1) && !isNaN(data48))) && (isFinite(data48)))){
-const err123 = {instancePath:instancePath+"/density/layers/" + i10+"/index",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/index/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data47 && typeof data47 == "object" && !Array.isArray(data47)){
+for(const key8 in data47){
+if(!(func1.call(schema23.properties.density.oneOf[2].properties.layers.items.properties, key8))){
+const err123 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err123];
 }
@@ -2140,9 +2363,11 @@ vErrors.push(err123);
 }
 errors++;
 }
-if((typeof data48 == "number") && (isFinite(data48))){
-if(data48 < 0 || isNaN(data48)){
-const err124 = {instancePath:instancePath+"/density/layers/" + i10+"/index",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/index/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data47.preset !== undefined){
+let data49 = data47.preset;
+if(!(((((data49 === "stratus") || (data49 === "stratocumulus")) || (data49 === "cumulus")) || (data49 === "toweringCumulus")) || (data49 === "cirrus"))){
+const err124 = {instancePath:instancePath+"/density/layers/" + i10+"/preset",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/preset/enum",keyword:"enum",params:{allowedValues: schema23.properties.density.oneOf[2].properties.layers.items.properties.preset.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err124];
 }
@@ -2152,11 +2377,10 @@ vErrors.push(err124);
 errors++;
 }
 }
-}
-if(data45.channel !== undefined){
-let data49 = data45.channel;
-if(!((((data49 === "r") || (data49 === "g")) || (data49 === "b")) || (data49 === "a"))){
-const err125 = {instancePath:instancePath+"/density/layers/" + i10+"/channel",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/channel/enum",keyword:"enum",params:{allowedValues: schema22.properties.density.oneOf[2].properties.layers.items.properties.channel.enum},message:"must be equal to one of the allowed values"};
+if(data47.index !== undefined){
+let data50 = data47.index;
+if(!(((typeof data50 == "number") && (!(data50 % 1) && !isNaN(data50))) && (isFinite(data50)))){
+const err125 = {instancePath:instancePath+"/density/layers/" + i10+"/index",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/index/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err125];
 }
@@ -2165,12 +2389,9 @@ vErrors.push(err125);
 }
 errors++;
 }
-}
-if(data45.base !== undefined){
-let data50 = data45.base;
 if((typeof data50 == "number") && (isFinite(data50))){
 if(data50 < 0 || isNaN(data50)){
-const err126 = {instancePath:instancePath+"/density/layers/" + i10+"/base",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/base/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err126 = {instancePath:instancePath+"/density/layers/" + i10+"/index",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/index/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err126];
 }
@@ -2180,8 +2401,11 @@ vErrors.push(err126);
 errors++;
 }
 }
-else {
-const err127 = {instancePath:instancePath+"/density/layers/" + i10+"/base",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/base/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data47.channel !== undefined){
+let data51 = data47.channel;
+if(!((((data51 === "r") || (data51 === "g")) || (data51 === "b")) || (data51 === "a"))){
+const err127 = {instancePath:instancePath+"/density/layers/" + i10+"/channel",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/channel/enum",keyword:"enum",params:{allowedValues: schema23.properties.density.oneOf[2].properties.layers.items.properties.channel.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err127];
 }
@@ -2191,10 +2415,11 @@ vErrors.push(err127);
 errors++;
 }
 }
-if(data45.top !== undefined){
-let data51 = data45.top;
-if(!((typeof data51 == "number") && (isFinite(data51)))){
-const err128 = {instancePath:instancePath+"/density/layers/" + i10+"/top",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/top/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data47.base !== undefined){
+let data52 = data47.base;
+if((typeof data52 == "number") && (isFinite(data52))){
+if(data52 < 0 || isNaN(data52)){
+const err128 = {instancePath:instancePath+"/density/layers/" + i10+"/base",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/base/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err128];
 }
@@ -2204,12 +2429,8 @@ vErrors.push(err128);
 errors++;
 }
 }
-if(data45.profile !== undefined){
-let data52 = data45.profile;
-if(data52 && typeof data52 == "object" && !Array.isArray(data52)){
-for(const key9 in data52){
-if(!((key9 === "rampUp") || (key9 === "rampDown"))){
-const err129 = {instancePath:instancePath+"/density/layers/" + i10+"/profile",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
+else {
+const err129 = {instancePath:instancePath+"/density/layers/" + i10+"/base",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/base/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err129];
 }
@@ -2219,11 +2440,10 @@ vErrors.push(err129);
 errors++;
 }
 }
-if(data52.rampUp !== undefined){
-let data53 = data52.rampUp;
-if((typeof data53 == "number") && (isFinite(data53))){
-if(data53 > 1 || isNaN(data53)){
-const err130 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampUp",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampUp/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data47.top !== undefined){
+let data53 = data47.top;
+if(!((typeof data53 == "number") && (isFinite(data53)))){
+const err130 = {instancePath:instancePath+"/density/layers/" + i10+"/top",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/top/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err130];
 }
@@ -2232,8 +2452,13 @@ vErrors.push(err130);
 }
 errors++;
 }
-if(data53 < 0 || isNaN(data53)){
-const err131 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampUp",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampUp/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data47.profile !== undefined){
+let data54 = data47.profile;
+if(data54 && typeof data54 == "object" && !Array.isArray(data54)){
+for(const key9 in data54){
+if(!((key9 === "rampUp") || (key9 === "rampDown"))){
+const err131 = {instancePath:instancePath+"/density/layers/" + i10+"/profile",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err131];
 }
@@ -2243,8 +2468,11 @@ vErrors.push(err131);
 errors++;
 }
 }
-else {
-const err132 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampUp",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampUp/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data54.rampUp !== undefined){
+let data55 = data54.rampUp;
+if((typeof data55 == "number") && (isFinite(data55))){
+if(data55 > 1 || isNaN(data55)){
+const err132 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampUp",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampUp/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err132];
 }
@@ -2253,12 +2481,8 @@ vErrors.push(err132);
 }
 errors++;
 }
-}
-if(data52.rampDown !== undefined){
-let data54 = data52.rampDown;
-if((typeof data54 == "number") && (isFinite(data54))){
-if(data54 > 1 || isNaN(data54)){
-const err133 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampDown",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampDown/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data55 < 0 || isNaN(data55)){
+const err133 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampUp",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampUp/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err133];
 }
@@ -2267,8 +2491,9 @@ vErrors.push(err133);
 }
 errors++;
 }
-if(data54 < 0 || isNaN(data54)){
-const err134 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampDown",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampDown/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err134 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampUp",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampUp/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err134];
 }
@@ -2278,8 +2503,11 @@ vErrors.push(err134);
 errors++;
 }
 }
-else {
-const err135 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampDown",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampDown/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data54.rampDown !== undefined){
+let data56 = data54.rampDown;
+if((typeof data56 == "number") && (isFinite(data56))){
+if(data56 > 1 || isNaN(data56)){
+const err135 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampDown",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampDown/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err135];
 }
@@ -2288,10 +2516,8 @@ vErrors.push(err135);
 }
 errors++;
 }
-}
-}
-else {
-const err136 = {instancePath:instancePath+"/density/layers/" + i10+"/profile",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data56 < 0 || isNaN(data56)){
+const err136 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampDown",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampDown/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err136];
 }
@@ -2301,11 +2527,8 @@ vErrors.push(err136);
 errors++;
 }
 }
-if(data45.cloudType !== undefined){
-let data55 = data45.cloudType;
-if((typeof data55 == "number") && (isFinite(data55))){
-if(data55 > 1 || isNaN(data55)){
-const err137 = {instancePath:instancePath+"/density/layers/" + i10+"/cloudType",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/cloudType/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+else {
+const err137 = {instancePath:instancePath+"/density/layers/" + i10+"/profile/rampDown",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/properties/rampDown/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err137];
 }
@@ -2314,8 +2537,10 @@ vErrors.push(err137);
 }
 errors++;
 }
-if(data55 < 0 || isNaN(data55)){
-const err138 = {instancePath:instancePath+"/density/layers/" + i10+"/cloudType",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/cloudType/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err138 = {instancePath:instancePath+"/density/layers/" + i10+"/profile",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/profile/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err138];
 }
@@ -2325,8 +2550,11 @@ vErrors.push(err138);
 errors++;
 }
 }
-else {
-const err139 = {instancePath:instancePath+"/density/layers/" + i10+"/cloudType",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/cloudType/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data47.cloudType !== undefined){
+let data57 = data47.cloudType;
+if((typeof data57 == "number") && (isFinite(data57))){
+if(data57 > 1 || isNaN(data57)){
+const err139 = {instancePath:instancePath+"/density/layers/" + i10+"/cloudType",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/cloudType/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err139];
 }
@@ -2335,12 +2563,8 @@ vErrors.push(err139);
 }
 errors++;
 }
-}
-if(data45.coverage !== undefined){
-let data56 = data45.coverage;
-if((typeof data56 == "number") && (isFinite(data56))){
-if(data56 > 1 || isNaN(data56)){
-const err140 = {instancePath:instancePath+"/density/layers/" + i10+"/coverage",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/coverage/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data57 < 0 || isNaN(data57)){
+const err140 = {instancePath:instancePath+"/density/layers/" + i10+"/cloudType",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/cloudType/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err140];
 }
@@ -2349,8 +2573,9 @@ vErrors.push(err140);
 }
 errors++;
 }
-if(data56 < 0 || isNaN(data56)){
-const err141 = {instancePath:instancePath+"/density/layers/" + i10+"/coverage",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/coverage/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err141 = {instancePath:instancePath+"/density/layers/" + i10+"/cloudType",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/cloudType/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err141];
 }
@@ -2360,8 +2585,10 @@ vErrors.push(err141);
 errors++;
 }
 }
-else {
-const err142 = {instancePath:instancePath+"/density/layers/" + i10+"/coverage",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/coverage/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data47.typeChannel !== undefined){
+let data58 = data47.typeChannel;
+if(!((((data58 === "r") || (data58 === "g")) || (data58 === "b")) || (data58 === "a"))){
+const err142 = {instancePath:instancePath+"/density/layers/" + i10+"/typeChannel",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/typeChannel/enum",keyword:"enum",params:{allowedValues: schema23.properties.density.oneOf[2].properties.layers.items.properties.typeChannel.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err142];
 }
@@ -2371,11 +2598,11 @@ vErrors.push(err142);
 errors++;
 }
 }
-if(data45.precipitation !== undefined){
-let data57 = data45.precipitation;
-if((typeof data57 == "number") && (isFinite(data57))){
-if(data57 > 1 || isNaN(data57)){
-const err143 = {instancePath:instancePath+"/density/layers/" + i10+"/precipitation",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/precipitation/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data47.coverage !== undefined){
+let data59 = data47.coverage;
+if((typeof data59 == "number") && (isFinite(data59))){
+if(data59 > 1 || isNaN(data59)){
+const err143 = {instancePath:instancePath+"/density/layers/" + i10+"/coverage",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/coverage/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err143];
 }
@@ -2384,8 +2611,8 @@ vErrors.push(err143);
 }
 errors++;
 }
-if(data57 < 0 || isNaN(data57)){
-const err144 = {instancePath:instancePath+"/density/layers/" + i10+"/precipitation",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/precipitation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data59 < 0 || isNaN(data59)){
+const err144 = {instancePath:instancePath+"/density/layers/" + i10+"/coverage",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/coverage/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err144];
 }
@@ -2396,7 +2623,7 @@ errors++;
 }
 }
 else {
-const err145 = {instancePath:instancePath+"/density/layers/" + i10+"/precipitation",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/precipitation/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err145 = {instancePath:instancePath+"/density/layers/" + i10+"/coverage",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/coverage/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err145];
 }
@@ -2406,11 +2633,11 @@ vErrors.push(err145);
 errors++;
 }
 }
-if(data45.anvilBias !== undefined){
-let data58 = data45.anvilBias;
-if((typeof data58 == "number") && (isFinite(data58))){
-if(data58 > 1 || isNaN(data58)){
-const err146 = {instancePath:instancePath+"/density/layers/" + i10+"/anvilBias",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/anvilBias/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data47.precipitation !== undefined){
+let data60 = data47.precipitation;
+if((typeof data60 == "number") && (isFinite(data60))){
+if(data60 > 1 || isNaN(data60)){
+const err146 = {instancePath:instancePath+"/density/layers/" + i10+"/precipitation",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/precipitation/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err146];
 }
@@ -2419,8 +2646,8 @@ vErrors.push(err146);
 }
 errors++;
 }
-if(data58 < 0 || isNaN(data58)){
-const err147 = {instancePath:instancePath+"/density/layers/" + i10+"/anvilBias",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/anvilBias/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data60 < 0 || isNaN(data60)){
+const err147 = {instancePath:instancePath+"/density/layers/" + i10+"/precipitation",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/precipitation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err147];
 }
@@ -2431,7 +2658,7 @@ errors++;
 }
 }
 else {
-const err148 = {instancePath:instancePath+"/density/layers/" + i10+"/anvilBias",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/anvilBias/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err148 = {instancePath:instancePath+"/density/layers/" + i10+"/precipitation",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/precipitation/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err148];
 }
@@ -2441,11 +2668,11 @@ vErrors.push(err148);
 errors++;
 }
 }
-if(data45.densityScale !== undefined){
-let data59 = data45.densityScale;
-if((typeof data59 == "number") && (isFinite(data59))){
-if(data59 <= 0 || isNaN(data59)){
-const err149 = {instancePath:instancePath+"/density/layers/" + i10+"/densityScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/densityScale/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data47.anvilBias !== undefined){
+let data61 = data47.anvilBias;
+if((typeof data61 == "number") && (isFinite(data61))){
+if(data61 > 1 || isNaN(data61)){
+const err149 = {instancePath:instancePath+"/density/layers/" + i10+"/anvilBias",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/anvilBias/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err149];
 }
@@ -2454,9 +2681,8 @@ vErrors.push(err149);
 }
 errors++;
 }
-}
-else {
-const err150 = {instancePath:instancePath+"/density/layers/" + i10+"/densityScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/densityScale/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data61 < 0 || isNaN(data61)){
+const err150 = {instancePath:instancePath+"/density/layers/" + i10+"/anvilBias",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/anvilBias/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err150];
 }
@@ -2466,11 +2692,8 @@ vErrors.push(err150);
 errors++;
 }
 }
-if(data45.shapeScale !== undefined){
-let data60 = data45.shapeScale;
-if((typeof data60 == "number") && (isFinite(data60))){
-if(data60 <= 0 || isNaN(data60)){
-const err151 = {instancePath:instancePath+"/density/layers/" + i10+"/shapeScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/shapeScale/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err151 = {instancePath:instancePath+"/density/layers/" + i10+"/anvilBias",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/anvilBias/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err151];
 }
@@ -2480,8 +2703,11 @@ vErrors.push(err151);
 errors++;
 }
 }
-else {
-const err152 = {instancePath:instancePath+"/density/layers/" + i10+"/shapeScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/shapeScale/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data47.densityScale !== undefined){
+let data62 = data47.densityScale;
+if((typeof data62 == "number") && (isFinite(data62))){
+if(data62 <= 0 || isNaN(data62)){
+const err152 = {instancePath:instancePath+"/density/layers/" + i10+"/densityScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/densityScale/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err152];
 }
@@ -2491,11 +2717,8 @@ vErrors.push(err152);
 errors++;
 }
 }
-if(data45.detailScale !== undefined){
-let data61 = data45.detailScale;
-if((typeof data61 == "number") && (isFinite(data61))){
-if(data61 <= 0 || isNaN(data61)){
-const err153 = {instancePath:instancePath+"/density/layers/" + i10+"/detailScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/detailScale/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err153 = {instancePath:instancePath+"/density/layers/" + i10+"/densityScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/densityScale/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err153];
 }
@@ -2505,8 +2728,11 @@ vErrors.push(err153);
 errors++;
 }
 }
-else {
-const err154 = {instancePath:instancePath+"/density/layers/" + i10+"/detailScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/detailScale/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data47.opticalDepth !== undefined){
+let data63 = data47.opticalDepth;
+if((typeof data63 == "number") && (isFinite(data63))){
+if(data63 <= 0 || isNaN(data63)){
+const err154 = {instancePath:instancePath+"/density/layers/" + i10+"/opticalDepth",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/opticalDepth/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err154];
 }
@@ -2516,11 +2742,8 @@ vErrors.push(err154);
 errors++;
 }
 }
-if(data45.erosion !== undefined){
-let data62 = data45.erosion;
-if((typeof data62 == "number") && (isFinite(data62))){
-if(data62 > 1 || isNaN(data62)){
-const err155 = {instancePath:instancePath+"/density/layers/" + i10+"/erosion",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/erosion/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+else {
+const err155 = {instancePath:instancePath+"/density/layers/" + i10+"/opticalDepth",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/opticalDepth/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err155];
 }
@@ -2529,8 +2752,12 @@ vErrors.push(err155);
 }
 errors++;
 }
-if(data62 < 0 || isNaN(data62)){
-const err156 = {instancePath:instancePath+"/density/layers/" + i10+"/erosion",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/erosion/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data47.shapeScale !== undefined){
+let data64 = data47.shapeScale;
+if((typeof data64 == "number") && (isFinite(data64))){
+if(data64 <= 0 || isNaN(data64)){
+const err156 = {instancePath:instancePath+"/density/layers/" + i10+"/shapeScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/shapeScale/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err156];
 }
@@ -2541,7 +2768,7 @@ errors++;
 }
 }
 else {
-const err157 = {instancePath:instancePath+"/density/layers/" + i10+"/erosion",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/erosion/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err157 = {instancePath:instancePath+"/density/layers/" + i10+"/shapeScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/shapeScale/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err157];
 }
@@ -2551,12 +2778,11 @@ vErrors.push(err157);
 errors++;
 }
 }
-if(data45.motion !== undefined){
-let data63 = data45.motion;
-if(data63 && typeof data63 == "object" && !Array.isArray(data63)){
-for(const key10 in data63){
-if(!((((key10 === "weather") || (key10 === "shape")) || (key10 === "detail")) || (key10 === "turbulence"))){
-const err158 = {instancePath:instancePath+"/density/layers/" + i10+"/motion",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
+if(data47.detailScale !== undefined){
+let data65 = data47.detailScale;
+if((typeof data65 == "number") && (isFinite(data65))){
+if(data65 <= 0 || isNaN(data65)){
+const err158 = {instancePath:instancePath+"/density/layers/" + i10+"/detailScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/detailScale/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err158];
 }
@@ -2566,11 +2792,8 @@ vErrors.push(err158);
 errors++;
 }
 }
-if(data63.weather !== undefined){
-let data64 = data63.weather;
-if(Array.isArray(data64)){
-if(data64.length > 2){
-const err159 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/weather",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/weather/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+else {
+const err159 = {instancePath:instancePath+"/density/layers/" + i10+"/detailScale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/detailScale/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err159];
 }
@@ -2579,8 +2802,12 @@ vErrors.push(err159);
 }
 errors++;
 }
-if(data64.length < 2){
-const err160 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/weather",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/weather/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+}
+if(data47.erosion !== undefined){
+let data66 = data47.erosion;
+if((typeof data66 == "number") && (isFinite(data66))){
+if(data66 > 1 || isNaN(data66)){
+const err160 = {instancePath:instancePath+"/density/layers/" + i10+"/erosion",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/erosion/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err160];
 }
@@ -2589,11 +2816,8 @@ vErrors.push(err160);
 }
 errors++;
 }
-const len11 = data64.length;
-for(let i11=0; i11<len11; i11++){
-let data65 = data64[i11];
-if(!((typeof data65 == "number") && (isFinite(data65)))){
-const err161 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/weather/" + i11,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/weather/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data66 < 0 || isNaN(data66)){
+const err161 = {instancePath:instancePath+"/density/layers/" + i10+"/erosion",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/erosion/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err161];
 }
@@ -2603,9 +2827,8 @@ vErrors.push(err161);
 errors++;
 }
 }
-}
 else {
-const err162 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/weather",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/weather/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err162 = {instancePath:instancePath+"/density/layers/" + i10+"/erosion",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/erosion/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err162];
 }
@@ -2615,11 +2838,12 @@ vErrors.push(err162);
 errors++;
 }
 }
-if(data63.shape !== undefined){
-let data66 = data63.shape;
-if(Array.isArray(data66)){
-if(data66.length > 3){
-const err163 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/shape",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/shape/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
+if(data47.motion !== undefined){
+let data67 = data47.motion;
+if(data67 && typeof data67 == "object" && !Array.isArray(data67)){
+for(const key10 in data67){
+if(!((((key10 === "weather") || (key10 === "shape")) || (key10 === "detail")) || (key10 === "turbulence"))){
+const err163 = {instancePath:instancePath+"/density/layers/" + i10+"/motion",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err163];
 }
@@ -2628,8 +2852,12 @@ vErrors.push(err163);
 }
 errors++;
 }
-if(data66.length < 3){
-const err164 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/shape",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/shape/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
+}
+if(data67.weather !== undefined){
+let data68 = data67.weather;
+if(Array.isArray(data68)){
+if(data68.length > 2){
+const err164 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/weather",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/weather/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err164];
 }
@@ -2638,11 +2866,8 @@ vErrors.push(err164);
 }
 errors++;
 }
-const len12 = data66.length;
-for(let i12=0; i12<len12; i12++){
-let data67 = data66[i12];
-if(!((typeof data67 == "number") && (isFinite(data67)))){
-const err165 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/shape/" + i12,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/shape/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data68.length < 2){
+const err165 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/weather",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/weather/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err165];
 }
@@ -2651,10 +2876,11 @@ vErrors.push(err165);
 }
 errors++;
 }
-}
-}
-else {
-const err166 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/shape",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/shape/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len11 = data68.length;
+for(let i11=0; i11<len11; i11++){
+let data69 = data68[i11];
+if(!((typeof data69 == "number") && (isFinite(data69)))){
+const err166 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/weather/" + i11,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/weather/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err166];
 }
@@ -2664,11 +2890,9 @@ vErrors.push(err166);
 errors++;
 }
 }
-if(data63.detail !== undefined){
-let data68 = data63.detail;
-if(Array.isArray(data68)){
-if(data68.length > 3){
-const err167 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/detail",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/detail/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
+}
+else {
+const err167 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/weather",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/weather/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err167];
 }
@@ -2677,8 +2901,12 @@ vErrors.push(err167);
 }
 errors++;
 }
-if(data68.length < 3){
-const err168 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/detail",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/detail/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
+}
+if(data67.shape !== undefined){
+let data70 = data67.shape;
+if(Array.isArray(data70)){
+if(data70.length > 3){
+const err168 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/shape",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/shape/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
 if(vErrors === null){
 vErrors = [err168];
 }
@@ -2687,11 +2915,8 @@ vErrors.push(err168);
 }
 errors++;
 }
-const len13 = data68.length;
-for(let i13=0; i13<len13; i13++){
-let data69 = data68[i13];
-if(!((typeof data69 == "number") && (isFinite(data69)))){
-const err169 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/detail/" + i13,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/detail/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data70.length < 3){
+const err169 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/shape",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/shape/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
 if(vErrors === null){
 vErrors = [err169];
 }
@@ -2700,10 +2925,11 @@ vErrors.push(err169);
 }
 errors++;
 }
-}
-}
-else {
-const err170 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/detail",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/detail/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len12 = data70.length;
+for(let i12=0; i12<len12; i12++){
+let data71 = data70[i12];
+if(!((typeof data71 == "number") && (isFinite(data71)))){
+const err170 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/shape/" + i12,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/shape/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err170];
 }
@@ -2713,11 +2939,9 @@ vErrors.push(err170);
 errors++;
 }
 }
-if(data63.turbulence !== undefined){
-let data70 = data63.turbulence;
-if(Array.isArray(data70)){
-if(data70.length > 3){
-const err171 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/turbulence",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/turbulence/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
+}
+else {
+const err171 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/shape",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/shape/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err171];
 }
@@ -2726,8 +2950,12 @@ vErrors.push(err171);
 }
 errors++;
 }
-if(data70.length < 3){
-const err172 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/turbulence",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/turbulence/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
+}
+if(data67.detail !== undefined){
+let data72 = data67.detail;
+if(Array.isArray(data72)){
+if(data72.length > 3){
+const err172 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/detail",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/detail/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
 if(vErrors === null){
 vErrors = [err172];
 }
@@ -2736,11 +2964,8 @@ vErrors.push(err172);
 }
 errors++;
 }
-const len14 = data70.length;
-for(let i14=0; i14<len14; i14++){
-let data71 = data70[i14];
-if(!((typeof data71 == "number") && (isFinite(data71)))){
-const err173 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/turbulence/" + i14,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/turbulence/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data72.length < 3){
+const err173 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/detail",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/detail/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
 if(vErrors === null){
 vErrors = [err173];
 }
@@ -2749,10 +2974,11 @@ vErrors.push(err173);
 }
 errors++;
 }
-}
-}
-else {
-const err174 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/turbulence",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/turbulence/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len13 = data72.length;
+for(let i13=0; i13<len13; i13++){
+let data73 = data72[i13];
+if(!((typeof data73 == "number") && (isFinite(data73)))){
+const err174 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/detail/" + i13,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/detail/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err174];
 }
@@ -2764,7 +2990,7 @@ errors++;
 }
 }
 else {
-const err175 = {instancePath:instancePath+"/density/layers/" + i10+"/motion",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err175 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/detail",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/detail/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err175];
 }
@@ -2774,12 +3000,11 @@ vErrors.push(err175);
 errors++;
 }
 }
-if(data45.turbulence !== undefined){
-let data72 = data45.turbulence;
-if(data72 && typeof data72 == "object" && !Array.isArray(data72)){
-for(const key11 in data72){
-if(!((key11 === "amplitude") || (key11 === "scale"))){
-const err176 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key11},message:"must NOT have additional properties"};
+if(data67.turbulence !== undefined){
+let data74 = data67.turbulence;
+if(Array.isArray(data74)){
+if(data74.length > 3){
+const err176 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/turbulence",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/turbulence/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
 if(vErrors === null){
 vErrors = [err176];
 }
@@ -2788,12 +3013,8 @@ vErrors.push(err176);
 }
 errors++;
 }
-}
-if(data72.amplitude !== undefined){
-let data73 = data72.amplitude;
-if((typeof data73 == "number") && (isFinite(data73))){
-if(data73 < 0 || isNaN(data73)){
-const err177 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence/amplitude",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/properties/amplitude/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data74.length < 3){
+const err177 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/turbulence",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/turbulence/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
 if(vErrors === null){
 vErrors = [err177];
 }
@@ -2802,9 +3023,11 @@ vErrors.push(err177);
 }
 errors++;
 }
-}
-else {
-const err178 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence/amplitude",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/properties/amplitude/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const len14 = data74.length;
+for(let i14=0; i14<len14; i14++){
+let data75 = data74[i14];
+if(!((typeof data75 == "number") && (isFinite(data75)))){
+const err178 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/turbulence/" + i14,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/turbulence/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err178];
 }
@@ -2814,11 +3037,9 @@ vErrors.push(err178);
 errors++;
 }
 }
-if(data72.scale !== undefined){
-let data74 = data72.scale;
-if((typeof data74 == "number") && (isFinite(data74))){
-if(data74 <= 0 || isNaN(data74)){
-const err179 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence/scale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/properties/scale/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+else {
+const err179 = {instancePath:instancePath+"/density/layers/" + i10+"/motion/turbulence",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/properties/turbulence/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err179];
 }
@@ -2828,8 +3049,9 @@ vErrors.push(err179);
 errors++;
 }
 }
+}
 else {
-const err180 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence/scale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/properties/scale/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err180 = {instancePath:instancePath+"/density/layers/" + i10+"/motion",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/motion/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err180];
 }
@@ -2839,9 +3061,12 @@ vErrors.push(err180);
 errors++;
 }
 }
-}
-else {
-const err181 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data47.turbulence !== undefined){
+let data76 = data47.turbulence;
+if(data76 && typeof data76 == "object" && !Array.isArray(data76)){
+for(const key11 in data76){
+if(!((key11 === "amplitude") || (key11 === "scale"))){
+const err181 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key11},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err181];
 }
@@ -2851,9 +3076,11 @@ vErrors.push(err181);
 errors++;
 }
 }
-}
-else {
-const err182 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data76.amplitude !== undefined){
+let data77 = data76.amplitude;
+if((typeof data77 == "number") && (isFinite(data77))){
+if(data77 < 0 || isNaN(data77)){
+const err182 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence/amplitude",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/properties/amplitude/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err182];
 }
@@ -2863,9 +3090,8 @@ vErrors.push(err182);
 errors++;
 }
 }
-}
 else {
-const err183 = {instancePath:instancePath+"/density/layers",schemaPath:"#/properties/density/oneOf/2/properties/layers/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err183 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence/amplitude",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/properties/amplitude/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err183];
 }
@@ -2875,11 +3101,11 @@ vErrors.push(err183);
 errors++;
 }
 }
-if(data0.advection !== undefined){
-let data75 = data0.advection;
-if(Array.isArray(data75)){
-if(data75.length > 3){
-const err184 = {instancePath:instancePath+"/density/advection",schemaPath:"#/properties/density/oneOf/2/properties/advection/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
+if(data76.scale !== undefined){
+let data78 = data76.scale;
+if((typeof data78 == "number") && (isFinite(data78))){
+if(data78 <= 0 || isNaN(data78)){
+const err184 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence/scale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/properties/scale/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err184];
 }
@@ -2888,8 +3114,9 @@ vErrors.push(err184);
 }
 errors++;
 }
-if(data75.length < 3){
-const err185 = {instancePath:instancePath+"/density/advection",schemaPath:"#/properties/density/oneOf/2/properties/advection/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
+}
+else {
+const err185 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence/scale",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/properties/scale/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err185];
 }
@@ -2898,11 +3125,10 @@ vErrors.push(err185);
 }
 errors++;
 }
-const len15 = data75.length;
-for(let i15=0; i15<len15; i15++){
-let data76 = data75[i15];
-if(!((typeof data76 == "number") && (isFinite(data76)))){
-const err186 = {instancePath:instancePath+"/density/advection/" + i15,schemaPath:"#/properties/density/oneOf/2/properties/advection/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+}
+else {
+const err186 = {instancePath:instancePath+"/density/layers/" + i10+"/turbulence",schemaPath:"#/properties/density/oneOf/2/properties/layers/items/properties/turbulence/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err186];
 }
@@ -2914,7 +3140,7 @@ errors++;
 }
 }
 else {
-const err187 = {instancePath:instancePath+"/density/advection",schemaPath:"#/properties/density/oneOf/2/properties/advection/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err187 = {instancePath:instancePath+"/density/layers/" + i10,schemaPath:"#/properties/density/oneOf/2/properties/layers/items/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err187];
 }
@@ -2924,11 +3150,9 @@ vErrors.push(err187);
 errors++;
 }
 }
-if(data0.time !== undefined){
-let data77 = data0.time;
-if((typeof data77 == "number") && (isFinite(data77))){
-if(data77 < 0 || isNaN(data77)){
-const err188 = {instancePath:instancePath+"/density/time",schemaPath:"#/properties/density/oneOf/2/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err188 = {instancePath:instancePath+"/density/layers",schemaPath:"#/properties/density/oneOf/2/properties/layers/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err188];
 }
@@ -2938,8 +3162,11 @@ vErrors.push(err188);
 errors++;
 }
 }
-else {
-const err189 = {instancePath:instancePath+"/density/time",schemaPath:"#/properties/density/oneOf/2/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data0.advection !== undefined){
+let data79 = data0.advection;
+if(Array.isArray(data79)){
+if(data79.length > 3){
+const err189 = {instancePath:instancePath+"/density/advection",schemaPath:"#/properties/density/oneOf/2/properties/advection/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
 if(vErrors === null){
 vErrors = [err189];
 }
@@ -2948,12 +3175,8 @@ vErrors.push(err189);
 }
 errors++;
 }
-}
-if(data0.coverageScale !== undefined){
-let data78 = data0.coverageScale;
-if((typeof data78 == "number") && (isFinite(data78))){
-if(data78 > 10 || isNaN(data78)){
-const err190 = {instancePath:instancePath+"/density/coverageScale",schemaPath:"#/properties/density/oneOf/2/properties/coverageScale/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(data79.length < 3){
+const err190 = {instancePath:instancePath+"/density/advection",schemaPath:"#/properties/density/oneOf/2/properties/advection/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
 if(vErrors === null){
 vErrors = [err190];
 }
@@ -2962,8 +3185,11 @@ vErrors.push(err190);
 }
 errors++;
 }
-if(data78 < 0 || isNaN(data78)){
-const err191 = {instancePath:instancePath+"/density/coverageScale",schemaPath:"#/properties/density/oneOf/2/properties/coverageScale/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const len15 = data79.length;
+for(let i15=0; i15<len15; i15++){
+let data80 = data79[i15];
+if(!((typeof data80 == "number") && (isFinite(data80)))){
+const err191 = {instancePath:instancePath+"/density/advection/" + i15,schemaPath:"#/properties/density/oneOf/2/properties/advection/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err191];
 }
@@ -2973,8 +3199,9 @@ vErrors.push(err191);
 errors++;
 }
 }
+}
 else {
-const err192 = {instancePath:instancePath+"/density/coverageScale",schemaPath:"#/properties/density/oneOf/2/properties/coverageScale/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err192 = {instancePath:instancePath+"/density/advection",schemaPath:"#/properties/density/oneOf/2/properties/advection/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err192];
 }
@@ -2984,12 +3211,11 @@ vErrors.push(err192);
 errors++;
 }
 }
-if(data0.noise !== undefined){
-let data79 = data0.noise;
-if(data79 && typeof data79 == "object" && !Array.isArray(data79)){
-for(const key12 in data79){
-if(!((key12 === "shape") || (key12 === "detail"))){
-const err193 = {instancePath:instancePath+"/density/noise",schemaPath:"#/properties/density/oneOf/2/properties/noise/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key12},message:"must NOT have additional properties"};
+if(data0.time !== undefined){
+let data81 = data0.time;
+if((typeof data81 == "number") && (isFinite(data81))){
+if(data81 < 0 || isNaN(data81)){
+const err193 = {instancePath:instancePath+"/density/time",schemaPath:"#/properties/density/oneOf/2/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err193];
 }
@@ -2999,12 +3225,8 @@ vErrors.push(err193);
 errors++;
 }
 }
-if(data79.shape !== undefined){
-let data80 = data79.shape;
-if(data80 && typeof data80 == "object" && !Array.isArray(data80)){
-for(const key13 in data80){
-if(!(((key13 === "size") || (key13 === "seed")) || (key13 === "octaves"))){
-const err194 = {instancePath:instancePath+"/density/noise/shape",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key13},message:"must NOT have additional properties"};
+else {
+const err194 = {instancePath:instancePath+"/density/time",schemaPath:"#/properties/density/oneOf/2/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err194];
 }
@@ -3014,10 +3236,11 @@ vErrors.push(err194);
 errors++;
 }
 }
-if(data80.size !== undefined){
-let data81 = data80.size;
-if(!(((typeof data81 == "number") && (!(data81 % 1) && !isNaN(data81))) && (isFinite(data81)))){
-const err195 = {instancePath:instancePath+"/density/noise/shape/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/size/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data0.coverageScale !== undefined){
+let data82 = data0.coverageScale;
+if((typeof data82 == "number") && (isFinite(data82))){
+if(data82 > 10 || isNaN(data82)){
+const err195 = {instancePath:instancePath+"/density/coverageScale",schemaPath:"#/properties/density/oneOf/2/properties/coverageScale/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err195];
 }
@@ -3026,9 +3249,8 @@ vErrors.push(err195);
 }
 errors++;
 }
-if((typeof data81 == "number") && (isFinite(data81))){
-if(data81 > 256 || isNaN(data81)){
-const err196 = {instancePath:instancePath+"/density/noise/shape/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/size/maximum",keyword:"maximum",params:{comparison: "<=", limit: 256},message:"must be <= 256"};
+if(data82 < 0 || isNaN(data82)){
+const err196 = {instancePath:instancePath+"/density/coverageScale",schemaPath:"#/properties/density/oneOf/2/properties/coverageScale/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err196];
 }
@@ -3037,8 +3259,9 @@ vErrors.push(err196);
 }
 errors++;
 }
-if(data81 < 8 || isNaN(data81)){
-const err197 = {instancePath:instancePath+"/density/noise/shape/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/size/minimum",keyword:"minimum",params:{comparison: ">=", limit: 8},message:"must be >= 8"};
+}
+else {
+const err197 = {instancePath:instancePath+"/density/coverageScale",schemaPath:"#/properties/density/oneOf/2/properties/coverageScale/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err197];
 }
@@ -3048,11 +3271,12 @@ vErrors.push(err197);
 errors++;
 }
 }
-}
-if(data80.seed !== undefined){
-let data82 = data80.seed;
-if(!(((typeof data82 == "number") && (!(data82 % 1) && !isNaN(data82))) && (isFinite(data82)))){
-const err198 = {instancePath:instancePath+"/density/noise/shape/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data0.noise !== undefined){
+let data83 = data0.noise;
+if(data83 && typeof data83 == "object" && !Array.isArray(data83)){
+for(const key12 in data83){
+if(!((key12 === "shape") || (key12 === "detail"))){
+const err198 = {instancePath:instancePath+"/density/noise",schemaPath:"#/properties/density/oneOf/2/properties/noise/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key12},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err198];
 }
@@ -3061,9 +3285,13 @@ vErrors.push(err198);
 }
 errors++;
 }
-if((typeof data82 == "number") && (isFinite(data82))){
-if(data82 > 2147483647 || isNaN(data82)){
-const err199 = {instancePath:instancePath+"/density/noise/shape/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 2147483647},message:"must be <= 2147483647"};
+}
+if(data83.shape !== undefined){
+let data84 = data83.shape;
+if(data84 && typeof data84 == "object" && !Array.isArray(data84)){
+for(const key13 in data84){
+if(!(((key13 === "size") || (key13 === "seed")) || (key13 === "octaves"))){
+const err199 = {instancePath:instancePath+"/density/noise/shape",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key13},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err199];
 }
@@ -3072,8 +3300,11 @@ vErrors.push(err199);
 }
 errors++;
 }
-if(data82 < 0 || isNaN(data82)){
-const err200 = {instancePath:instancePath+"/density/noise/shape/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data84.size !== undefined){
+let data85 = data84.size;
+if(!(((typeof data85 == "number") && (!(data85 % 1) && !isNaN(data85))) && (isFinite(data85)))){
+const err200 = {instancePath:instancePath+"/density/noise/shape/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/size/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err200];
 }
@@ -3082,12 +3313,9 @@ vErrors.push(err200);
 }
 errors++;
 }
-}
-}
-if(data80.octaves !== undefined){
-let data83 = data80.octaves;
-if(!(((typeof data83 == "number") && (!(data83 % 1) && !isNaN(data83))) && (isFinite(data83)))){
-const err201 = {instancePath:instancePath+"/density/noise/shape/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/octaves/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data85 == "number") && (isFinite(data85))){
+if(data85 > 256 || isNaN(data85)){
+const err201 = {instancePath:instancePath+"/density/noise/shape/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/size/maximum",keyword:"maximum",params:{comparison: "<=", limit: 256},message:"must be <= 256"};
 if(vErrors === null){
 vErrors = [err201];
 }
@@ -3096,9 +3324,8 @@ vErrors.push(err201);
 }
 errors++;
 }
-if((typeof data83 == "number") && (isFinite(data83))){
-if(data83 > 6 || isNaN(data83)){
-const err202 = {instancePath:instancePath+"/density/noise/shape/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/octaves/maximum",keyword:"maximum",params:{comparison: "<=", limit: 6},message:"must be <= 6"};
+if(data85 < 8 || isNaN(data85)){
+const err202 = {instancePath:instancePath+"/density/noise/shape/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/size/minimum",keyword:"minimum",params:{comparison: ">=", limit: 8},message:"must be >= 8"};
 if(vErrors === null){
 vErrors = [err202];
 }
@@ -3107,8 +3334,12 @@ vErrors.push(err202);
 }
 errors++;
 }
-if(data83 < 1 || isNaN(data83)){
-const err203 = {instancePath:instancePath+"/density/noise/shape/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/octaves/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+if(data84.seed !== undefined){
+let data86 = data84.seed;
+if(!(((typeof data86 == "number") && (!(data86 % 1) && !isNaN(data86))) && (isFinite(data86)))){
+const err203 = {instancePath:instancePath+"/density/noise/shape/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err203];
 }
@@ -3117,11 +3348,9 @@ vErrors.push(err203);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err204 = {instancePath:instancePath+"/density/noise/shape",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data86 == "number") && (isFinite(data86))){
+if(data86 > 2147483647 || isNaN(data86)){
+const err204 = {instancePath:instancePath+"/density/noise/shape/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 2147483647},message:"must be <= 2147483647"};
 if(vErrors === null){
 vErrors = [err204];
 }
@@ -3130,13 +3359,8 @@ vErrors.push(err204);
 }
 errors++;
 }
-}
-if(data79.detail !== undefined){
-let data84 = data79.detail;
-if(data84 && typeof data84 == "object" && !Array.isArray(data84)){
-for(const key14 in data84){
-if(!(((key14 === "size") || (key14 === "seed")) || (key14 === "octaves"))){
-const err205 = {instancePath:instancePath+"/density/noise/detail",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key14},message:"must NOT have additional properties"};
+if(data86 < 0 || isNaN(data86)){
+const err205 = {instancePath:instancePath+"/density/noise/shape/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err205];
 }
@@ -3146,10 +3370,11 @@ vErrors.push(err205);
 errors++;
 }
 }
-if(data84.size !== undefined){
-let data85 = data84.size;
-if(!(((typeof data85 == "number") && (!(data85 % 1) && !isNaN(data85))) && (isFinite(data85)))){
-const err206 = {instancePath:instancePath+"/density/noise/detail/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/size/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data84.octaves !== undefined){
+let data87 = data84.octaves;
+if(!(((typeof data87 == "number") && (!(data87 % 1) && !isNaN(data87))) && (isFinite(data87)))){
+const err206 = {instancePath:instancePath+"/density/noise/shape/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/octaves/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err206];
 }
@@ -3158,9 +3383,9 @@ vErrors.push(err206);
 }
 errors++;
 }
-if((typeof data85 == "number") && (isFinite(data85))){
-if(data85 > 256 || isNaN(data85)){
-const err207 = {instancePath:instancePath+"/density/noise/detail/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/size/maximum",keyword:"maximum",params:{comparison: "<=", limit: 256},message:"must be <= 256"};
+if((typeof data87 == "number") && (isFinite(data87))){
+if(data87 > 6 || isNaN(data87)){
+const err207 = {instancePath:instancePath+"/density/noise/shape/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/octaves/maximum",keyword:"maximum",params:{comparison: "<=", limit: 6},message:"must be <= 6"};
 if(vErrors === null){
 vErrors = [err207];
 }
@@ -3169,8 +3394,8 @@ vErrors.push(err207);
 }
 errors++;
 }
-if(data85 < 8 || isNaN(data85)){
-const err208 = {instancePath:instancePath+"/density/noise/detail/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/size/minimum",keyword:"minimum",params:{comparison: ">=", limit: 8},message:"must be >= 8"};
+if(data87 < 1 || isNaN(data87)){
+const err208 = {instancePath:instancePath+"/density/noise/shape/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/properties/octaves/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err208];
 }
@@ -3181,10 +3406,9 @@ errors++;
 }
 }
 }
-if(data84.seed !== undefined){
-let data86 = data84.seed;
-if(!(((typeof data86 == "number") && (!(data86 % 1) && !isNaN(data86))) && (isFinite(data86)))){
-const err209 = {instancePath:instancePath+"/density/noise/detail/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err209 = {instancePath:instancePath+"/density/noise/shape",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/shape/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err209];
 }
@@ -3193,9 +3417,13 @@ vErrors.push(err209);
 }
 errors++;
 }
-if((typeof data86 == "number") && (isFinite(data86))){
-if(data86 > 2147483647 || isNaN(data86)){
-const err210 = {instancePath:instancePath+"/density/noise/detail/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 2147483647},message:"must be <= 2147483647"};
+}
+if(data83.detail !== undefined){
+let data88 = data83.detail;
+if(data88 && typeof data88 == "object" && !Array.isArray(data88)){
+for(const key14 in data88){
+if(!(((key14 === "size") || (key14 === "seed")) || (key14 === "octaves"))){
+const err210 = {instancePath:instancePath+"/density/noise/detail",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key14},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err210];
 }
@@ -3204,8 +3432,11 @@ vErrors.push(err210);
 }
 errors++;
 }
-if(data86 < 0 || isNaN(data86)){
-const err211 = {instancePath:instancePath+"/density/noise/detail/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data88.size !== undefined){
+let data89 = data88.size;
+if(!(((typeof data89 == "number") && (!(data89 % 1) && !isNaN(data89))) && (isFinite(data89)))){
+const err211 = {instancePath:instancePath+"/density/noise/detail/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/size/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err211];
 }
@@ -3214,12 +3445,9 @@ vErrors.push(err211);
 }
 errors++;
 }
-}
-}
-if(data84.octaves !== undefined){
-let data87 = data84.octaves;
-if(!(((typeof data87 == "number") && (!(data87 % 1) && !isNaN(data87))) && (isFinite(data87)))){
-const err212 = {instancePath:instancePath+"/density/noise/detail/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/octaves/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data89 == "number") && (isFinite(data89))){
+if(data89 > 256 || isNaN(data89)){
+const err212 = {instancePath:instancePath+"/density/noise/detail/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/size/maximum",keyword:"maximum",params:{comparison: "<=", limit: 256},message:"must be <= 256"};
 if(vErrors === null){
 vErrors = [err212];
 }
@@ -3228,9 +3456,8 @@ vErrors.push(err212);
 }
 errors++;
 }
-if((typeof data87 == "number") && (isFinite(data87))){
-if(data87 > 6 || isNaN(data87)){
-const err213 = {instancePath:instancePath+"/density/noise/detail/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/octaves/maximum",keyword:"maximum",params:{comparison: "<=", limit: 6},message:"must be <= 6"};
+if(data89 < 8 || isNaN(data89)){
+const err213 = {instancePath:instancePath+"/density/noise/detail/size",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/size/minimum",keyword:"minimum",params:{comparison: ">=", limit: 8},message:"must be >= 8"};
 if(vErrors === null){
 vErrors = [err213];
 }
@@ -3239,8 +3466,12 @@ vErrors.push(err213);
 }
 errors++;
 }
-if(data87 < 1 || isNaN(data87)){
-const err214 = {instancePath:instancePath+"/density/noise/detail/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/octaves/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+if(data88.seed !== undefined){
+let data90 = data88.seed;
+if(!(((typeof data90 == "number") && (!(data90 % 1) && !isNaN(data90))) && (isFinite(data90)))){
+const err214 = {instancePath:instancePath+"/density/noise/detail/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err214];
 }
@@ -3249,11 +3480,9 @@ vErrors.push(err214);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err215 = {instancePath:instancePath+"/density/noise/detail",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data90 == "number") && (isFinite(data90))){
+if(data90 > 2147483647 || isNaN(data90)){
+const err215 = {instancePath:instancePath+"/density/noise/detail/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 2147483647},message:"must be <= 2147483647"};
 if(vErrors === null){
 vErrors = [err215];
 }
@@ -3262,10 +3491,8 @@ vErrors.push(err215);
 }
 errors++;
 }
-}
-}
-else {
-const err216 = {instancePath:instancePath+"/density/noise",schemaPath:"#/properties/density/oneOf/2/properties/noise/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data90 < 0 || isNaN(data90)){
+const err216 = {instancePath:instancePath+"/density/noise/detail/seed",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err216];
 }
@@ -3275,15 +3502,11 @@ vErrors.push(err216);
 errors++;
 }
 }
-if(data0.bands !== undefined){
-let data88 = data0.bands;
-if(Array.isArray(data88)){
-const len16 = data88.length;
-for(let i16=0; i16<len16; i16++){
-let data89 = data88[i16];
-if(Array.isArray(data89)){
-if(data89.length > 2){
-const err217 = {instancePath:instancePath+"/density/bands/" + i16,schemaPath:"#/properties/density/oneOf/2/properties/bands/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+}
+if(data88.octaves !== undefined){
+let data91 = data88.octaves;
+if(!(((typeof data91 == "number") && (!(data91 % 1) && !isNaN(data91))) && (isFinite(data91)))){
+const err217 = {instancePath:instancePath+"/density/noise/detail/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/octaves/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err217];
 }
@@ -3292,8 +3515,9 @@ vErrors.push(err217);
 }
 errors++;
 }
-if(data89.length < 2){
-const err218 = {instancePath:instancePath+"/density/bands/" + i16,schemaPath:"#/properties/density/oneOf/2/properties/bands/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+if((typeof data91 == "number") && (isFinite(data91))){
+if(data91 > 6 || isNaN(data91)){
+const err218 = {instancePath:instancePath+"/density/noise/detail/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/octaves/maximum",keyword:"maximum",params:{comparison: "<=", limit: 6},message:"must be <= 6"};
 if(vErrors === null){
 vErrors = [err218];
 }
@@ -3302,11 +3526,8 @@ vErrors.push(err218);
 }
 errors++;
 }
-const len17 = data89.length;
-for(let i17=0; i17<len17; i17++){
-let data90 = data89[i17];
-if(!((typeof data90 == "number") && (isFinite(data90)))){
-const err219 = {instancePath:instancePath+"/density/bands/" + i16+"/" + i17,schemaPath:"#/properties/density/oneOf/2/properties/bands/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data91 < 1 || isNaN(data91)){
+const err219 = {instancePath:instancePath+"/density/noise/detail/octaves",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/properties/octaves/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err219];
 }
@@ -3317,8 +3538,9 @@ errors++;
 }
 }
 }
+}
 else {
-const err220 = {instancePath:instancePath+"/density/bands/" + i16,schemaPath:"#/properties/density/oneOf/2/properties/bands/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err220 = {instancePath:instancePath+"/density/noise/detail",schemaPath:"#/properties/density/oneOf/2/properties/noise/properties/detail/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err220];
 }
@@ -3330,7 +3552,7 @@ errors++;
 }
 }
 else {
-const err221 = {instancePath:instancePath+"/density/bands",schemaPath:"#/properties/density/oneOf/2/properties/bands/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err221 = {instancePath:instancePath+"/density/noise",schemaPath:"#/properties/density/oneOf/2/properties/noise/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err221];
 }
@@ -3340,9 +3562,15 @@ vErrors.push(err221);
 errors++;
 }
 }
-}
-else {
-const err222 = {instancePath:instancePath+"/density",schemaPath:"#/properties/density/oneOf/2/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data0.bands !== undefined){
+let data92 = data0.bands;
+if(Array.isArray(data92)){
+const len16 = data92.length;
+for(let i16=0; i16<len16; i16++){
+let data93 = data92[i16];
+if(Array.isArray(data93)){
+if(data93.length > 2){
+const err222 = {instancePath:instancePath+"/density/bands/" + i16,schemaPath:"#/properties/density/oneOf/2/properties/bands/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err222];
 }
@@ -3351,12 +3579,8 @@ vErrors.push(err222);
 }
 errors++;
 }
-if(props0 !== true){
-props0 = true;
-}
-}
-else {
-const err223 = {instancePath:instancePath+"/density",schemaPath:"#/properties/density/discriminator",keyword:"discriminator",params:{error: "mapping", tag: "kind", tagValue: tag0},message:"value of tag \"kind\" must be in oneOf"};
+if(data93.length < 2){
+const err223 = {instancePath:instancePath+"/density/bands/" + i16,schemaPath:"#/properties/density/oneOf/2/properties/bands/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err223];
 }
@@ -3365,9 +3589,11 @@ vErrors.push(err223);
 }
 errors++;
 }
-}
-else {
-const err224 = {instancePath:instancePath+"/density",schemaPath:"#/properties/density/discriminator",keyword:"discriminator",params:{error: "tag", tag: "kind", tagValue: tag0},message:"tag \"kind\" must be string"};
+const len17 = data93.length;
+for(let i17=0; i17<len17; i17++){
+let data94 = data93[i17];
+if(!((typeof data94 == "number") && (isFinite(data94)))){
+const err224 = {instancePath:instancePath+"/density/bands/" + i16+"/" + i17,schemaPath:"#/properties/density/oneOf/2/properties/bands/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err224];
 }
@@ -3377,8 +3603,9 @@ vErrors.push(err224);
 errors++;
 }
 }
+}
 else {
-const err225 = {instancePath:instancePath+"/density",schemaPath:"#/properties/density/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err225 = {instancePath:instancePath+"/density/bands/" + i16,schemaPath:"#/properties/density/oneOf/2/properties/bands/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err225];
 }
@@ -3388,10 +3615,9 @@ vErrors.push(err225);
 errors++;
 }
 }
-if(data.betaS !== undefined){
-let data91 = data.betaS;
-if((!((typeof data91 == "number") && (isFinite(data91)))) && (!(Array.isArray(data91)))){
-const err226 = {instancePath:instancePath+"/betaS",schemaPath:"#/properties/betaS/type",keyword:"type",params:{type: schema22.properties.betaS.type},message:"must be number,array"};
+}
+else {
+const err226 = {instancePath:instancePath+"/density/bands",schemaPath:"#/properties/density/oneOf/2/properties/bands/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err226];
 }
@@ -3400,9 +3626,10 @@ vErrors.push(err226);
 }
 errors++;
 }
-if((typeof data91 == "number") && (isFinite(data91))){
-if(data91 < 0 || isNaN(data91)){
-const err227 = {instancePath:instancePath+"/betaS",schemaPath:"#/properties/betaS/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err227 = {instancePath:instancePath+"/density",schemaPath:"#/properties/density/oneOf/2/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err227];
 }
@@ -3411,10 +3638,12 @@ vErrors.push(err227);
 }
 errors++;
 }
+if(props0 !== true){
+props0 = true;
 }
-if(Array.isArray(data91)){
-if(data91.length > 3){
-const err228 = {instancePath:instancePath+"/betaS",schemaPath:"#/properties/betaS/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
+}
+else {
+const err228 = {instancePath:instancePath+"/density",schemaPath:"#/properties/density/discriminator",keyword:"discriminator",params:{error: "mapping", tag: "kind", tagValue: tag0},message:"value of tag \"kind\" must be in oneOf"};
 if(vErrors === null){
 vErrors = [err228];
 }
@@ -3423,8 +3652,9 @@ vErrors.push(err228);
 }
 errors++;
 }
-if(data91.length < 3){
-const err229 = {instancePath:instancePath+"/betaS",schemaPath:"#/properties/betaS/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
+}
+else {
+const err229 = {instancePath:instancePath+"/density",schemaPath:"#/properties/density/discriminator",keyword:"discriminator",params:{error: "tag", tag: "kind", tagValue: tag0},message:"tag \"kind\" must be string"};
 if(vErrors === null){
 vErrors = [err229];
 }
@@ -3433,12 +3663,9 @@ vErrors.push(err229);
 }
 errors++;
 }
-const len18 = data91.length;
-for(let i18=0; i18<len18; i18++){
-let data92 = data91[i18];
-if((typeof data92 == "number") && (isFinite(data92))){
-if(data92 < 0 || isNaN(data92)){
-const err230 = {instancePath:instancePath+"/betaS/" + i18,schemaPath:"#/properties/betaS/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err230 = {instancePath:instancePath+"/density",schemaPath:"#/properties/density/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err230];
 }
@@ -3448,8 +3675,10 @@ vErrors.push(err230);
 errors++;
 }
 }
-else {
-const err231 = {instancePath:instancePath+"/betaS/" + i18,schemaPath:"#/properties/betaS/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.betaS !== undefined){
+let data95 = data.betaS;
+if((!((typeof data95 == "number") && (isFinite(data95)))) && (!(Array.isArray(data95)))){
+const err231 = {instancePath:instancePath+"/betaS",schemaPath:"#/properties/betaS/type",keyword:"type",params:{type: schema23.properties.betaS.type},message:"must be number,array"};
 if(vErrors === null){
 vErrors = [err231];
 }
@@ -3458,13 +3687,9 @@ vErrors.push(err231);
 }
 errors++;
 }
-}
-}
-}
-if(data.betaA !== undefined){
-let data93 = data.betaA;
-if((!((typeof data93 == "number") && (isFinite(data93)))) && (!(Array.isArray(data93)))){
-const err232 = {instancePath:instancePath+"/betaA",schemaPath:"#/properties/betaA/type",keyword:"type",params:{type: schema22.properties.betaA.type},message:"must be number,array"};
+if((typeof data95 == "number") && (isFinite(data95))){
+if(data95 < 0 || isNaN(data95)){
+const err232 = {instancePath:instancePath+"/betaS",schemaPath:"#/properties/betaS/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err232];
 }
@@ -3473,9 +3698,10 @@ vErrors.push(err232);
 }
 errors++;
 }
-if((typeof data93 == "number") && (isFinite(data93))){
-if(data93 < 0 || isNaN(data93)){
-const err233 = {instancePath:instancePath+"/betaA",schemaPath:"#/properties/betaA/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(Array.isArray(data95)){
+if(data95.length > 3){
+const err233 = {instancePath:instancePath+"/betaS",schemaPath:"#/properties/betaS/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
 if(vErrors === null){
 vErrors = [err233];
 }
@@ -3484,10 +3710,8 @@ vErrors.push(err233);
 }
 errors++;
 }
-}
-if(Array.isArray(data93)){
-if(data93.length > 3){
-const err234 = {instancePath:instancePath+"/betaA",schemaPath:"#/properties/betaA/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
+if(data95.length < 3){
+const err234 = {instancePath:instancePath+"/betaS",schemaPath:"#/properties/betaS/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
 if(vErrors === null){
 vErrors = [err234];
 }
@@ -3496,8 +3720,12 @@ vErrors.push(err234);
 }
 errors++;
 }
-if(data93.length < 3){
-const err235 = {instancePath:instancePath+"/betaA",schemaPath:"#/properties/betaA/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
+const len18 = data95.length;
+for(let i18=0; i18<len18; i18++){
+let data96 = data95[i18];
+if((typeof data96 == "number") && (isFinite(data96))){
+if(data96 < 0 || isNaN(data96)){
+const err235 = {instancePath:instancePath+"/betaS/" + i18,schemaPath:"#/properties/betaS/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err235];
 }
@@ -3506,12 +3734,9 @@ vErrors.push(err235);
 }
 errors++;
 }
-const len19 = data93.length;
-for(let i19=0; i19<len19; i19++){
-let data94 = data93[i19];
-if((typeof data94 == "number") && (isFinite(data94))){
-if(data94 < 0 || isNaN(data94)){
-const err236 = {instancePath:instancePath+"/betaA/" + i19,schemaPath:"#/properties/betaA/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err236 = {instancePath:instancePath+"/betaS/" + i18,schemaPath:"#/properties/betaS/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err236];
 }
@@ -3521,8 +3746,12 @@ vErrors.push(err236);
 errors++;
 }
 }
-else {
-const err237 = {instancePath:instancePath+"/betaA/" + i19,schemaPath:"#/properties/betaA/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+}
+if(data.betaA !== undefined){
+let data97 = data.betaA;
+if((!((typeof data97 == "number") && (isFinite(data97)))) && (!(Array.isArray(data97)))){
+const err237 = {instancePath:instancePath+"/betaA",schemaPath:"#/properties/betaA/type",keyword:"type",params:{type: schema23.properties.betaA.type},message:"must be number,array"};
 if(vErrors === null){
 vErrors = [err237];
 }
@@ -3531,14 +3760,9 @@ vErrors.push(err237);
 }
 errors++;
 }
-}
-}
-}
-if(data.phase !== undefined){
-let data95 = data.phase;
-if(data95 && typeof data95 == "object" && !Array.isArray(data95)){
-if(data95.kind === undefined){
-const err238 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
+if((typeof data97 == "number") && (isFinite(data97))){
+if(data97 < 0 || isNaN(data97)){
+const err238 = {instancePath:instancePath+"/betaA",schemaPath:"#/properties/betaA/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err238];
 }
@@ -3547,9 +3771,10 @@ vErrors.push(err238);
 }
 errors++;
 }
-if(data95.kind !== undefined){
-if(typeof data95.kind !== "string"){
-const err239 = {instancePath:instancePath+"/phase/kind",schemaPath:"#/properties/phase/properties/kind/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+if(Array.isArray(data97)){
+if(data97.length > 3){
+const err239 = {instancePath:instancePath+"/betaA",schemaPath:"#/properties/betaA/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
 if(vErrors === null){
 vErrors = [err239];
 }
@@ -3558,13 +3783,8 @@ vErrors.push(err239);
 }
 errors++;
 }
-}
-const tag2 = data95.kind;
-if(typeof tag2 == "string"){
-if(tag2 === "hg"){
-if(data95 && typeof data95 == "object" && !Array.isArray(data95)){
-if(data95.kind === undefined){
-const err240 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/0/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
+if(data97.length < 3){
+const err240 = {instancePath:instancePath+"/betaA",schemaPath:"#/properties/betaA/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
 if(vErrors === null){
 vErrors = [err240];
 }
@@ -3573,8 +3793,12 @@ vErrors.push(err240);
 }
 errors++;
 }
-if(data95.g === undefined){
-const err241 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/0/required",keyword:"required",params:{missingProperty: "g"},message:"must have required property '"+"g"+"'"};
+const len19 = data97.length;
+for(let i19=0; i19<len19; i19++){
+let data98 = data97[i19];
+if((typeof data98 == "number") && (isFinite(data98))){
+if(data98 < 0 || isNaN(data98)){
+const err241 = {instancePath:instancePath+"/betaA/" + i19,schemaPath:"#/properties/betaA/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err241];
 }
@@ -3583,9 +3807,9 @@ vErrors.push(err241);
 }
 errors++;
 }
-for(const key15 in data95){
-if(!((key15 === "kind") || (key15 === "g"))){
-const err242 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/0/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key15},message:"must NOT have additional properties"};
+}
+else {
+const err242 = {instancePath:instancePath+"/betaA/" + i19,schemaPath:"#/properties/betaA/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err242];
 }
@@ -3595,9 +3819,13 @@ vErrors.push(err242);
 errors++;
 }
 }
-if(data95.kind !== undefined){
-if("hg" !== data95.kind){
-const err243 = {instancePath:instancePath+"/phase/kind",schemaPath:"#/properties/phase/oneOf/0/properties/kind/const",keyword:"const",params:{allowedValue: "hg"},message:"must be equal to constant"};
+}
+}
+if(data.phase !== undefined){
+let data99 = data.phase;
+if(data99 && typeof data99 == "object" && !Array.isArray(data99)){
+if(data99.kind === undefined){
+const err243 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
 if(vErrors === null){
 vErrors = [err243];
 }
@@ -3606,12 +3834,9 @@ vErrors.push(err243);
 }
 errors++;
 }
-}
-if(data95.g !== undefined){
-let data98 = data95.g;
-if((typeof data98 == "number") && (isFinite(data98))){
-if(data98 >= 1 || isNaN(data98)){
-const err244 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/0/properties/g/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 1},message:"must be < 1"};
+if(data99.kind !== undefined){
+if(typeof data99.kind !== "string"){
+const err244 = {instancePath:instancePath+"/phase/kind",schemaPath:"#/properties/phase/properties/kind/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err244];
 }
@@ -3620,8 +3845,13 @@ vErrors.push(err244);
 }
 errors++;
 }
-if(data98 <= -1 || isNaN(data98)){
-const err245 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/0/properties/g/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: -1},message:"must be > -1"};
+}
+const tag2 = data99.kind;
+if(typeof tag2 == "string"){
+if(tag2 === "hg"){
+if(data99 && typeof data99 == "object" && !Array.isArray(data99)){
+if(data99.kind === undefined){
+const err245 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/0/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
 if(vErrors === null){
 vErrors = [err245];
 }
@@ -3630,9 +3860,8 @@ vErrors.push(err245);
 }
 errors++;
 }
-}
-else {
-const err246 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/0/properties/g/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data99.g === undefined){
+const err246 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/0/required",keyword:"required",params:{missingProperty: "g"},message:"must have required property '"+"g"+"'"};
 if(vErrors === null){
 vErrors = [err246];
 }
@@ -3641,10 +3870,9 @@ vErrors.push(err246);
 }
 errors++;
 }
-}
-}
-else {
-const err247 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/0/type",keyword:"type",params:{type: "object"},message:"must be object"};
+for(const key15 in data99){
+if(!((key15 === "kind") || (key15 === "g"))){
+const err247 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/0/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key15},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err247];
 }
@@ -3653,12 +3881,10 @@ vErrors.push(err247);
 }
 errors++;
 }
-var props2 = true;
 }
-else if(tag2 === "isotropic"){
-if(data95 && typeof data95 == "object" && !Array.isArray(data95)){
-if(data95.kind === undefined){
-const err248 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/1/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
+if(data99.kind !== undefined){
+if("hg" !== data99.kind){
+const err248 = {instancePath:instancePath+"/phase/kind",schemaPath:"#/properties/phase/oneOf/0/properties/kind/const",keyword:"const",params:{allowedValue: "hg"},message:"must be equal to constant"};
 if(vErrors === null){
 vErrors = [err248];
 }
@@ -3667,9 +3893,12 @@ vErrors.push(err248);
 }
 errors++;
 }
-for(const key16 in data95){
-if(!(key16 === "kind")){
-const err249 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key16},message:"must NOT have additional properties"};
+}
+if(data99.g !== undefined){
+let data102 = data99.g;
+if((typeof data102 == "number") && (isFinite(data102))){
+if(data102 >= 1 || isNaN(data102)){
+const err249 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/0/properties/g/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 1},message:"must be < 1"};
 if(vErrors === null){
 vErrors = [err249];
 }
@@ -3678,10 +3907,8 @@ vErrors.push(err249);
 }
 errors++;
 }
-}
-if(data95.kind !== undefined){
-if("isotropic" !== data95.kind){
-const err250 = {instancePath:instancePath+"/phase/kind",schemaPath:"#/properties/phase/oneOf/1/properties/kind/const",keyword:"const",params:{allowedValue: "isotropic"},message:"must be equal to constant"};
+if(data102 <= -1 || isNaN(data102)){
+const err250 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/0/properties/g/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: -1},message:"must be > -1"};
 if(vErrors === null){
 vErrors = [err250];
 }
@@ -3691,9 +3918,8 @@ vErrors.push(err250);
 errors++;
 }
 }
-}
 else {
-const err251 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err251 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/0/properties/g/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err251];
 }
@@ -3702,14 +3928,10 @@ vErrors.push(err251);
 }
 errors++;
 }
-if(props2 !== true){
-props2 = true;
 }
 }
-else if(tag2 === "dualLobe"){
-if(data95 && typeof data95 == "object" && !Array.isArray(data95)){
-if(data95.kind === undefined){
-const err252 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
+else {
+const err252 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/0/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err252];
 }
@@ -3718,8 +3940,12 @@ vErrors.push(err252);
 }
 errors++;
 }
-if(data95.g1 === undefined){
-const err253 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/required",keyword:"required",params:{missingProperty: "g1"},message:"must have required property '"+"g1"+"'"};
+var props2 = true;
+}
+else if(tag2 === "isotropic"){
+if(data99 && typeof data99 == "object" && !Array.isArray(data99)){
+if(data99.kind === undefined){
+const err253 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/1/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
 if(vErrors === null){
 vErrors = [err253];
 }
@@ -3728,8 +3954,9 @@ vErrors.push(err253);
 }
 errors++;
 }
-if(data95.g2 === undefined){
-const err254 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/required",keyword:"required",params:{missingProperty: "g2"},message:"must have required property '"+"g2"+"'"};
+for(const key16 in data99){
+if(!(key16 === "kind")){
+const err254 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key16},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err254];
 }
@@ -3738,8 +3965,10 @@ vErrors.push(err254);
 }
 errors++;
 }
-if(data95.w1 === undefined){
-const err255 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/required",keyword:"required",params:{missingProperty: "w1"},message:"must have required property '"+"w1"+"'"};
+}
+if(data99.kind !== undefined){
+if("isotropic" !== data99.kind){
+const err255 = {instancePath:instancePath+"/phase/kind",schemaPath:"#/properties/phase/oneOf/1/properties/kind/const",keyword:"const",params:{allowedValue: "isotropic"},message:"must be equal to constant"};
 if(vErrors === null){
 vErrors = [err255];
 }
@@ -3748,8 +3977,10 @@ vErrors.push(err255);
 }
 errors++;
 }
-if(data95.w2 === undefined){
-const err256 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/required",keyword:"required",params:{missingProperty: "w2"},message:"must have required property '"+"w2"+"'"};
+}
+}
+else {
+const err256 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err256];
 }
@@ -3758,9 +3989,14 @@ vErrors.push(err256);
 }
 errors++;
 }
-for(const key17 in data95){
-if(!(((((key17 === "kind") || (key17 === "g1")) || (key17 === "g2")) || (key17 === "w1")) || (key17 === "w2"))){
-const err257 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key17},message:"must NOT have additional properties"};
+if(props2 !== true){
+props2 = true;
+}
+}
+else if(tag2 === "dualLobe"){
+if(data99 && typeof data99 == "object" && !Array.isArray(data99)){
+if(data99.kind === undefined){
+const err257 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
 if(vErrors === null){
 vErrors = [err257];
 }
@@ -3769,10 +4005,8 @@ vErrors.push(err257);
 }
 errors++;
 }
-}
-if(data95.kind !== undefined){
-if("dualLobe" !== data95.kind){
-const err258 = {instancePath:instancePath+"/phase/kind",schemaPath:"#/properties/phase/oneOf/2/properties/kind/const",keyword:"const",params:{allowedValue: "dualLobe"},message:"must be equal to constant"};
+if(data99.g1 === undefined){
+const err258 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/required",keyword:"required",params:{missingProperty: "g1"},message:"must have required property '"+"g1"+"'"};
 if(vErrors === null){
 vErrors = [err258];
 }
@@ -3781,12 +4015,8 @@ vErrors.push(err258);
 }
 errors++;
 }
-}
-if(data95.g1 !== undefined){
-let data101 = data95.g1;
-if((typeof data101 == "number") && (isFinite(data101))){
-if(data101 >= 1 || isNaN(data101)){
-const err259 = {instancePath:instancePath+"/phase/g1",schemaPath:"#/properties/phase/oneOf/2/properties/g1/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 1},message:"must be < 1"};
+if(data99.g2 === undefined){
+const err259 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/required",keyword:"required",params:{missingProperty: "g2"},message:"must have required property '"+"g2"+"'"};
 if(vErrors === null){
 vErrors = [err259];
 }
@@ -3795,8 +4025,8 @@ vErrors.push(err259);
 }
 errors++;
 }
-if(data101 <= 0 || isNaN(data101)){
-const err260 = {instancePath:instancePath+"/phase/g1",schemaPath:"#/properties/phase/oneOf/2/properties/g1/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data99.w1 === undefined){
+const err260 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/required",keyword:"required",params:{missingProperty: "w1"},message:"must have required property '"+"w1"+"'"};
 if(vErrors === null){
 vErrors = [err260];
 }
@@ -3805,9 +4035,8 @@ vErrors.push(err260);
 }
 errors++;
 }
-}
-else {
-const err261 = {instancePath:instancePath+"/phase/g1",schemaPath:"#/properties/phase/oneOf/2/properties/g1/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data99.w2 === undefined){
+const err261 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/required",keyword:"required",params:{missingProperty: "w2"},message:"must have required property '"+"w2"+"'"};
 if(vErrors === null){
 vErrors = [err261];
 }
@@ -3816,12 +4045,9 @@ vErrors.push(err261);
 }
 errors++;
 }
-}
-if(data95.g2 !== undefined){
-let data102 = data95.g2;
-if((typeof data102 == "number") && (isFinite(data102))){
-if(data102 >= 0 || isNaN(data102)){
-const err262 = {instancePath:instancePath+"/phase/g2",schemaPath:"#/properties/phase/oneOf/2/properties/g2/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 0},message:"must be < 0"};
+for(const key17 in data99){
+if(!(((((key17 === "kind") || (key17 === "g1")) || (key17 === "g2")) || (key17 === "w1")) || (key17 === "w2"))){
+const err262 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key17},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err262];
 }
@@ -3830,8 +4056,10 @@ vErrors.push(err262);
 }
 errors++;
 }
-if(data102 <= -1 || isNaN(data102)){
-const err263 = {instancePath:instancePath+"/phase/g2",schemaPath:"#/properties/phase/oneOf/2/properties/g2/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: -1},message:"must be > -1"};
+}
+if(data99.kind !== undefined){
+if("dualLobe" !== data99.kind){
+const err263 = {instancePath:instancePath+"/phase/kind",schemaPath:"#/properties/phase/oneOf/2/properties/kind/const",keyword:"const",params:{allowedValue: "dualLobe"},message:"must be equal to constant"};
 if(vErrors === null){
 vErrors = [err263];
 }
@@ -3841,8 +4069,11 @@ vErrors.push(err263);
 errors++;
 }
 }
-else {
-const err264 = {instancePath:instancePath+"/phase/g2",schemaPath:"#/properties/phase/oneOf/2/properties/g2/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data99.g1 !== undefined){
+let data105 = data99.g1;
+if((typeof data105 == "number") && (isFinite(data105))){
+if(data105 >= 1 || isNaN(data105)){
+const err264 = {instancePath:instancePath+"/phase/g1",schemaPath:"#/properties/phase/oneOf/2/properties/g1/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 1},message:"must be < 1"};
 if(vErrors === null){
 vErrors = [err264];
 }
@@ -3851,12 +4082,8 @@ vErrors.push(err264);
 }
 errors++;
 }
-}
-if(data95.w1 !== undefined){
-let data103 = data95.w1;
-if((typeof data103 == "number") && (isFinite(data103))){
-if(data103 < 0 || isNaN(data103)){
-const err265 = {instancePath:instancePath+"/phase/w1",schemaPath:"#/properties/phase/oneOf/2/properties/w1/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data105 <= 0 || isNaN(data105)){
+const err265 = {instancePath:instancePath+"/phase/g1",schemaPath:"#/properties/phase/oneOf/2/properties/g1/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err265];
 }
@@ -3867,7 +4094,7 @@ errors++;
 }
 }
 else {
-const err266 = {instancePath:instancePath+"/phase/w1",schemaPath:"#/properties/phase/oneOf/2/properties/w1/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err266 = {instancePath:instancePath+"/phase/g1",schemaPath:"#/properties/phase/oneOf/2/properties/g1/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err266];
 }
@@ -3877,11 +4104,11 @@ vErrors.push(err266);
 errors++;
 }
 }
-if(data95.w2 !== undefined){
-let data104 = data95.w2;
-if((typeof data104 == "number") && (isFinite(data104))){
-if(data104 < 0 || isNaN(data104)){
-const err267 = {instancePath:instancePath+"/phase/w2",schemaPath:"#/properties/phase/oneOf/2/properties/w2/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data99.g2 !== undefined){
+let data106 = data99.g2;
+if((typeof data106 == "number") && (isFinite(data106))){
+if(data106 >= 0 || isNaN(data106)){
+const err267 = {instancePath:instancePath+"/phase/g2",schemaPath:"#/properties/phase/oneOf/2/properties/g2/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 0},message:"must be < 0"};
 if(vErrors === null){
 vErrors = [err267];
 }
@@ -3890,9 +4117,8 @@ vErrors.push(err267);
 }
 errors++;
 }
-}
-else {
-const err268 = {instancePath:instancePath+"/phase/w2",schemaPath:"#/properties/phase/oneOf/2/properties/w2/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data106 <= -1 || isNaN(data106)){
+const err268 = {instancePath:instancePath+"/phase/g2",schemaPath:"#/properties/phase/oneOf/2/properties/g2/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: -1},message:"must be > -1"};
 if(vErrors === null){
 vErrors = [err268];
 }
@@ -3902,9 +4128,8 @@ vErrors.push(err268);
 errors++;
 }
 }
-}
 else {
-const err269 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err269 = {instancePath:instancePath+"/phase/g2",schemaPath:"#/properties/phase/oneOf/2/properties/g2/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err269];
 }
@@ -3913,14 +4138,12 @@ vErrors.push(err269);
 }
 errors++;
 }
-if(props2 !== true){
-props2 = true;
 }
-}
-else if(tag2 === "cornetteShanks"){
-if(data95 && typeof data95 == "object" && !Array.isArray(data95)){
-if(data95.kind === undefined){
-const err270 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/3/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
+if(data99.w1 !== undefined){
+let data107 = data99.w1;
+if((typeof data107 == "number") && (isFinite(data107))){
+if(data107 < 0 || isNaN(data107)){
+const err270 = {instancePath:instancePath+"/phase/w1",schemaPath:"#/properties/phase/oneOf/2/properties/w1/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err270];
 }
@@ -3929,8 +4152,9 @@ vErrors.push(err270);
 }
 errors++;
 }
-if(data95.g === undefined){
-const err271 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/3/required",keyword:"required",params:{missingProperty: "g"},message:"must have required property '"+"g"+"'"};
+}
+else {
+const err271 = {instancePath:instancePath+"/phase/w1",schemaPath:"#/properties/phase/oneOf/2/properties/w1/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err271];
 }
@@ -3939,9 +4163,12 @@ vErrors.push(err271);
 }
 errors++;
 }
-for(const key18 in data95){
-if(!((key18 === "kind") || (key18 === "g"))){
-const err272 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/3/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key18},message:"must NOT have additional properties"};
+}
+if(data99.w2 !== undefined){
+let data108 = data99.w2;
+if((typeof data108 == "number") && (isFinite(data108))){
+if(data108 < 0 || isNaN(data108)){
+const err272 = {instancePath:instancePath+"/phase/w2",schemaPath:"#/properties/phase/oneOf/2/properties/w2/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err272];
 }
@@ -3951,9 +4178,8 @@ vErrors.push(err272);
 errors++;
 }
 }
-if(data95.kind !== undefined){
-if("cornetteShanks" !== data95.kind){
-const err273 = {instancePath:instancePath+"/phase/kind",schemaPath:"#/properties/phase/oneOf/3/properties/kind/const",keyword:"const",params:{allowedValue: "cornetteShanks"},message:"must be equal to constant"};
+else {
+const err273 = {instancePath:instancePath+"/phase/w2",schemaPath:"#/properties/phase/oneOf/2/properties/w2/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err273];
 }
@@ -3963,11 +4189,9 @@ vErrors.push(err273);
 errors++;
 }
 }
-if(data95.g !== undefined){
-let data106 = data95.g;
-if((typeof data106 == "number") && (isFinite(data106))){
-if(data106 >= 1 || isNaN(data106)){
-const err274 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/3/properties/g/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 1},message:"must be < 1"};
+}
+else {
+const err274 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/2/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err274];
 }
@@ -3976,8 +4200,14 @@ vErrors.push(err274);
 }
 errors++;
 }
-if(data106 <= -1 || isNaN(data106)){
-const err275 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/3/properties/g/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: -1},message:"must be > -1"};
+if(props2 !== true){
+props2 = true;
+}
+}
+else if(tag2 === "cornetteShanks"){
+if(data99 && typeof data99 == "object" && !Array.isArray(data99)){
+if(data99.kind === undefined){
+const err275 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/3/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
 if(vErrors === null){
 vErrors = [err275];
 }
@@ -3986,9 +4216,8 @@ vErrors.push(err275);
 }
 errors++;
 }
-}
-else {
-const err276 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/3/properties/g/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data99.g === undefined){
+const err276 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/3/required",keyword:"required",params:{missingProperty: "g"},message:"must have required property '"+"g"+"'"};
 if(vErrors === null){
 vErrors = [err276];
 }
@@ -3997,10 +4226,9 @@ vErrors.push(err276);
 }
 errors++;
 }
-}
-}
-else {
-const err277 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/3/type",keyword:"type",params:{type: "object"},message:"must be object"};
+for(const key18 in data99){
+if(!((key18 === "kind") || (key18 === "g"))){
+const err277 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/3/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key18},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err277];
 }
@@ -4009,12 +4237,10 @@ vErrors.push(err277);
 }
 errors++;
 }
-if(props2 !== true){
-props2 = true;
 }
-}
-else {
-const err278 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/discriminator",keyword:"discriminator",params:{error: "mapping", tag: "kind", tagValue: tag2},message:"value of tag \"kind\" must be in oneOf"};
+if(data99.kind !== undefined){
+if("cornetteShanks" !== data99.kind){
+const err278 = {instancePath:instancePath+"/phase/kind",schemaPath:"#/properties/phase/oneOf/3/properties/kind/const",keyword:"const",params:{allowedValue: "cornetteShanks"},message:"must be equal to constant"};
 if(vErrors === null){
 vErrors = [err278];
 }
@@ -4024,8 +4250,11 @@ vErrors.push(err278);
 errors++;
 }
 }
-else {
-const err279 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/discriminator",keyword:"discriminator",params:{error: "tag", tag: "kind", tagValue: tag2},message:"tag \"kind\" must be string"};
+if(data99.g !== undefined){
+let data110 = data99.g;
+if((typeof data110 == "number") && (isFinite(data110))){
+if(data110 >= 1 || isNaN(data110)){
+const err279 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/3/properties/g/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 1},message:"must be < 1"};
 if(vErrors === null){
 vErrors = [err279];
 }
@@ -4034,9 +4263,8 @@ vErrors.push(err279);
 }
 errors++;
 }
-}
-else {
-const err280 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data110 <= -1 || isNaN(data110)){
+const err280 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/3/properties/g/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: -1},message:"must be > -1"};
 if(vErrors === null){
 vErrors = [err280];
 }
@@ -4046,9 +4274,8 @@ vErrors.push(err280);
 errors++;
 }
 }
-}
 else {
-const err281 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err281 = {instancePath:instancePath+"/phase/g",schemaPath:"#/properties/phase/oneOf/3/properties/g/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err281];
 }
@@ -4057,18 +4284,78 @@ vErrors.push(err281);
 }
 errors++;
 }
-validate57.errors = vErrors;
+}
+}
+else {
+const err282 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/oneOf/3/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err282];
+}
+else {
+vErrors.push(err282);
+}
+errors++;
+}
+if(props2 !== true){
+props2 = true;
+}
+}
+else {
+const err283 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/discriminator",keyword:"discriminator",params:{error: "mapping", tag: "kind", tagValue: tag2},message:"value of tag \"kind\" must be in oneOf"};
+if(vErrors === null){
+vErrors = [err283];
+}
+else {
+vErrors.push(err283);
+}
+errors++;
+}
+}
+else {
+const err284 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/discriminator",keyword:"discriminator",params:{error: "tag", tag: "kind", tagValue: tag2},message:"tag \"kind\" must be string"};
+if(vErrors === null){
+vErrors = [err284];
+}
+else {
+vErrors.push(err284);
+}
+errors++;
+}
+}
+else {
+const err285 = {instancePath:instancePath+"/phase",schemaPath:"#/properties/phase/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err285];
+}
+else {
+vErrors.push(err285);
+}
+errors++;
+}
+}
+}
+else {
+const err286 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err286];
+}
+else {
+vErrors.push(err286);
+}
+errors++;
+}
+validate59.errors = vErrors;
 return errors === 0;
 }
-validate57.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
+validate59.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
-const schema23 = {"$id":"cloud-lighting","type":"object","additionalProperties":false,"properties":{"multipleScattering":{"type":"object","additionalProperties":false,"properties":{"enabled":{"type":"boolean","default":false},"octaves":{"type":"integer","minimum":1,"maximum":8,"x-kind":"integer","default":3},"a":{"type":"number","exclusiveMinimum":0,"maximum":1,"x-kind":"interval","x-why":" (extinction factor per octave)","default":0.5},"b":{"type":"number","exclusiveMinimum":0,"maximum":1,"x-kind":"interval","x-why":" (scattering factor per octave)","default":0.6},"c":{"type":"number","exclusiveMinimum":0,"maximum":1,"x-kind":"interval","x-why":" (phase asymmetry factor per octave)","default":0.5}},"required":[]},"powder":{"type":"object","additionalProperties":false,"properties":{"enabled":{"type":"boolean","default":false},"strength":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (blend weight of the powder term)","default":1}},"required":[]}},"required":[]};
+const schema24 = {"$id":"cloud-lighting","type":"object","additionalProperties":false,"properties":{"multipleScattering":{"type":"object","additionalProperties":false,"properties":{"enabled":{"type":"boolean","default":false},"octaves":{"type":"integer","minimum":1,"maximum":8,"x-kind":"integer","default":3},"a":{"type":"number","exclusiveMinimum":0,"maximum":1,"x-kind":"interval","x-why":" (extinction factor per octave)","default":0.5},"b":{"type":"number","exclusiveMinimum":0,"maximum":1,"x-kind":"interval","x-why":" (scattering factor per octave)","default":0.6},"c":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (phase asymmetry factor per octave)","default":0.5}},"required":[]},"powder":{"type":"object","additionalProperties":false,"properties":{"enabled":{"type":"boolean","default":false},"strength":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (blend weight of the powder term)","default":1}},"required":[]},"skyLight":{"type":"object","additionalProperties":false,"properties":{"enabled":{"type":"boolean","default":false},"steps":{"type":"integer","minimum":1,"maximum":16,"x-kind":"integer","default":3},"diffusion":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (k of the diffuse transmission 1/(1 + kτ))","default":0.3},"anisotropy":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (share of the phase asymmetry the hemispheric light keeps)","default":0.5}},"required":[]}},"required":[]};
 
-function validate59(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
+function validate61(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
 /*# sourceURL="cloud-lighting" */;
 let vErrors = null;
 let errors = 0;
-const evaluated0 = validate59.evaluated;
+const evaluated0 = validate61.evaluated;
 if(evaluated0.dynamicProps){
 evaluated0.props = undefined;
 }
@@ -4077,7 +4364,7 @@ evaluated0.items = undefined;
 }
 if(data && typeof data == "object" && !Array.isArray(data)){
 for(const key0 in data){
-if(!((key0 === "multipleScattering") || (key0 === "powder"))){
+if(!(((key0 === "multipleScattering") || (key0 === "powder")) || (key0 === "skyLight"))){
 const err0 = {instancePath,schemaPath:"#/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key0},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err0];
@@ -4233,8 +4520,8 @@ vErrors.push(err12);
 }
 errors++;
 }
-if(data5 <= 0 || isNaN(data5)){
-const err13 = {instancePath:instancePath+"/multipleScattering/c",schemaPath:"#/properties/multipleScattering/properties/c/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data5 < 0 || isNaN(data5)){
+const err13 = {instancePath:instancePath+"/multipleScattering/c",schemaPath:"#/properties/multipleScattering/properties/c/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err13];
 }
@@ -4341,9 +4628,12 @@ vErrors.push(err21);
 errors++;
 }
 }
-}
-else {
-const err22 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data.skyLight !== undefined){
+let data9 = data.skyLight;
+if(data9 && typeof data9 == "object" && !Array.isArray(data9)){
+for(const key3 in data9){
+if(!((((key3 === "enabled") || (key3 === "steps")) || (key3 === "diffusion")) || (key3 === "anisotropy"))){
+const err22 = {instancePath:instancePath+"/skyLight",schemaPath:"#/properties/skyLight/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err22];
 }
@@ -4352,18 +4642,149 @@ vErrors.push(err22);
 }
 errors++;
 }
-validate59.errors = vErrors;
+}
+if(data9.enabled !== undefined){
+if(typeof data9.enabled !== "boolean"){
+const err23 = {instancePath:instancePath+"/skyLight/enabled",schemaPath:"#/properties/skyLight/properties/enabled/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(vErrors === null){
+vErrors = [err23];
+}
+else {
+vErrors.push(err23);
+}
+errors++;
+}
+}
+if(data9.steps !== undefined){
+let data11 = data9.steps;
+if(!(((typeof data11 == "number") && (!(data11 % 1) && !isNaN(data11))) && (isFinite(data11)))){
+const err24 = {instancePath:instancePath+"/skyLight/steps",schemaPath:"#/properties/skyLight/properties/steps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err24];
+}
+else {
+vErrors.push(err24);
+}
+errors++;
+}
+if((typeof data11 == "number") && (isFinite(data11))){
+if(data11 > 16 || isNaN(data11)){
+const err25 = {instancePath:instancePath+"/skyLight/steps",schemaPath:"#/properties/skyLight/properties/steps/maximum",keyword:"maximum",params:{comparison: "<=", limit: 16},message:"must be <= 16"};
+if(vErrors === null){
+vErrors = [err25];
+}
+else {
+vErrors.push(err25);
+}
+errors++;
+}
+if(data11 < 1 || isNaN(data11)){
+const err26 = {instancePath:instancePath+"/skyLight/steps",schemaPath:"#/properties/skyLight/properties/steps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(vErrors === null){
+vErrors = [err26];
+}
+else {
+vErrors.push(err26);
+}
+errors++;
+}
+}
+}
+if(data9.diffusion !== undefined){
+let data12 = data9.diffusion;
+if((typeof data12 == "number") && (isFinite(data12))){
+if(data12 <= 0 || isNaN(data12)){
+const err27 = {instancePath:instancePath+"/skyLight/diffusion",schemaPath:"#/properties/skyLight/properties/diffusion/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err27];
+}
+else {
+vErrors.push(err27);
+}
+errors++;
+}
+}
+else {
+const err28 = {instancePath:instancePath+"/skyLight/diffusion",schemaPath:"#/properties/skyLight/properties/diffusion/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err28];
+}
+else {
+vErrors.push(err28);
+}
+errors++;
+}
+}
+if(data9.anisotropy !== undefined){
+let data13 = data9.anisotropy;
+if((typeof data13 == "number") && (isFinite(data13))){
+if(data13 > 1 || isNaN(data13)){
+const err29 = {instancePath:instancePath+"/skyLight/anisotropy",schemaPath:"#/properties/skyLight/properties/anisotropy/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(vErrors === null){
+vErrors = [err29];
+}
+else {
+vErrors.push(err29);
+}
+errors++;
+}
+if(data13 < 0 || isNaN(data13)){
+const err30 = {instancePath:instancePath+"/skyLight/anisotropy",schemaPath:"#/properties/skyLight/properties/anisotropy/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err30];
+}
+else {
+vErrors.push(err30);
+}
+errors++;
+}
+}
+else {
+const err31 = {instancePath:instancePath+"/skyLight/anisotropy",schemaPath:"#/properties/skyLight/properties/anisotropy/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err31];
+}
+else {
+vErrors.push(err31);
+}
+errors++;
+}
+}
+}
+else {
+const err32 = {instancePath:instancePath+"/skyLight",schemaPath:"#/properties/skyLight/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err32];
+}
+else {
+vErrors.push(err32);
+}
+errors++;
+}
+}
+}
+else {
+const err33 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err33];
+}
+else {
+vErrors.push(err33);
+}
+errors++;
+}
+validate61.errors = vErrors;
 return errors === 0;
 }
-validate59.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
+validate61.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
-const schema24 = {"$id":"cloud-shadow","type":"object","additionalProperties":false,"properties":{"mode":{"enum":["march","map"],"x-kind":"enum","default":"march"},"cascades":{"type":"integer","minimum":1,"maximum":4,"x-kind":"integer","default":2},"resolution":{"type":"integer","minimum":8,"maximum":2048,"x-kind":"integer","default":128},"slices":{"type":"integer","minimum":2,"maximum":256,"x-kind":"integer","default":32},"extents":{"type":"array","items":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""},"x-kind":"vector","x-what":"an array of cascade half-widths in metres","default":[3000,12000]},"substeps":{"type":"integer","minimum":1,"maximum":16,"x-kind":"integer","default":4},"shortSteps":{"type":"integer","minimum":0,"maximum":8,"x-kind":"integer","default":4},"shortDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)","default":300},"update":{"enum":["all","roundRobin"],"x-kind":"enum","default":"roundRobin"}},"required":[]};
+const schema25 = {"$id":"cloud-shadow","type":"object","additionalProperties":false,"properties":{"mode":{"enum":["march","map"],"x-kind":"enum","default":"march"},"cascades":{"type":"integer","minimum":1,"maximum":4,"x-kind":"integer","default":2},"resolution":{"type":"integer","minimum":8,"maximum":2048,"x-kind":"integer","default":128},"slices":{"type":"integer","minimum":2,"maximum":256,"x-kind":"integer","default":32},"extents":{"type":"array","items":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""},"x-kind":"vector","x-what":"an array of cascade half-widths in metres","default":[3000,12000]},"substeps":{"type":"integer","minimum":1,"maximum":16,"x-kind":"integer","default":4},"shortSteps":{"type":"integer","minimum":0,"maximum":8,"x-kind":"integer","default":4},"shortDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)","default":300},"update":{"enum":["all","roundRobin"],"x-kind":"enum","default":"roundRobin"}},"required":[]};
 
-function validate61(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
+function validate63(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
 /*# sourceURL="cloud-shadow" */;
 let vErrors = null;
 let errors = 0;
-const evaluated0 = validate61.evaluated;
+const evaluated0 = validate63.evaluated;
 if(evaluated0.dynamicProps){
 evaluated0.props = undefined;
 }
@@ -4372,7 +4793,7 @@ evaluated0.items = undefined;
 }
 if(data && typeof data == "object" && !Array.isArray(data)){
 for(const key0 in data){
-if(!(func1.call(schema24.properties, key0))){
+if(!(func1.call(schema25.properties, key0))){
 const err0 = {instancePath,schemaPath:"#/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key0},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err0];
@@ -4386,7 +4807,7 @@ errors++;
 if(data.mode !== undefined){
 let data0 = data.mode;
 if(!((data0 === "march") || (data0 === "map"))){
-const err1 = {instancePath:instancePath+"/mode",schemaPath:"#/properties/mode/enum",keyword:"enum",params:{allowedValues: schema24.properties.mode.enum},message:"must be equal to one of the allowed values"};
+const err1 = {instancePath:instancePath+"/mode",schemaPath:"#/properties/mode/enum",keyword:"enum",params:{allowedValues: schema25.properties.mode.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err1];
 }
@@ -4640,7 +5061,7 @@ errors++;
 if(data.update !== undefined){
 let data9 = data.update;
 if(!((data9 === "all") || (data9 === "roundRobin"))){
-const err22 = {instancePath:instancePath+"/update",schemaPath:"#/properties/update/enum",keyword:"enum",params:{allowedValues: schema24.properties.update.enum},message:"must be equal to one of the allowed values"};
+const err22 = {instancePath:instancePath+"/update",schemaPath:"#/properties/update/enum",keyword:"enum",params:{allowedValues: schema25.properties.update.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err22];
 }
@@ -4661,18 +5082,18 @@ vErrors.push(err23);
 }
 errors++;
 }
-validate61.errors = vErrors;
+validate63.errors = vErrors;
 return errors === 0;
 }
-validate61.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
+validate63.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
-const schema25 = {"$id":"cloud-march","type":"object","additionalProperties":false,"properties":{"primarySteps":{"type":"integer","minimum":1,"maximum":4096,"x-kind":"positiveInteger"},"lightSteps":{"type":"integer","minimum":1,"maximum":1024,"x-kind":"positiveInteger"},"subpixel":{"type":"integer","minimum":1,"maximum":16,"x-kind":"positiveInteger"},"offset":{"enum":["fixed","blueNoise"],"x-kind":"enum"},"frameIndex":{"type":"integer","minimum":0,"maximum":9007199254740991,"x-kind":"integer","default":0},"adaptive":{"type":"boolean"},"maxStepStretch":{"type":"number","minimum":1,"maximum":16,"x-kind":"interval","x-why":" (largest step as a multiple of the base step)"},"emptyDensity":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"earlyExit":{"type":"boolean"},"radianceBudget":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""},"emptySpaceSkipping":{"enum":["altitudeIntervals","macrocells","none"],"x-kind":"enum"},"maxLightDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)"},"maxDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)"},"macrocells":{"type":"object","additionalProperties":false,"properties":{"texelsPerCell":{"type":"integer","minimum":1,"maximum":64,"x-kind":"integer","default":1},"altitudeSlices":{"type":"integer","minimum":1,"maximum":64,"x-kind":"integer","default":8},"windowTexels":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (weather-map texels the fastest layer may travel before the grid is rebuilt)","default":2}},"required":[]}},"required":[]};
+const schema26 = {"$id":"cloud-march","type":"object","additionalProperties":false,"properties":{"primarySteps":{"type":"integer","minimum":1,"maximum":4096,"x-kind":"positiveInteger"},"lightSteps":{"type":"integer","minimum":1,"maximum":1024,"x-kind":"positiveInteger"},"subpixel":{"type":"integer","minimum":1,"maximum":16,"x-kind":"positiveInteger"},"offset":{"enum":["fixed","blueNoise"],"x-kind":"enum"},"frameIndex":{"type":"integer","minimum":0,"maximum":9007199254740991,"x-kind":"integer","default":0},"adaptive":{"type":"boolean"},"maxStepStretch":{"type":"number","minimum":1,"maximum":16,"x-kind":"interval","x-why":" (largest step as a multiple of the base step)"},"emptyDensity":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"earlyExit":{"type":"boolean"},"radianceBudget":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""},"emptySpaceSkipping":{"enum":["altitudeIntervals","macrocells","none"],"x-kind":"enum"},"maxLightDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)"},"maxDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)"},"macrocells":{"type":"object","additionalProperties":false,"properties":{"texelsPerCell":{"type":"integer","minimum":1,"maximum":64,"x-kind":"integer","default":1},"altitudeSlices":{"type":"integer","minimum":1,"maximum":64,"x-kind":"integer","default":8},"windowTexels":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (weather-map texels the fastest layer may travel before the grid is rebuilt)","default":2}},"required":[]}},"required":[]};
 
-function validate63(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
+function validate65(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
 /*# sourceURL="cloud-march" */;
 let vErrors = null;
 let errors = 0;
-const evaluated0 = validate63.evaluated;
+const evaluated0 = validate65.evaluated;
 if(evaluated0.dynamicProps){
 evaluated0.props = undefined;
 }
@@ -4681,7 +5102,7 @@ evaluated0.items = undefined;
 }
 if(data && typeof data == "object" && !Array.isArray(data)){
 for(const key0 in data){
-if(!(func1.call(schema25.properties, key0))){
+if(!(func1.call(schema26.properties, key0))){
 const err0 = {instancePath,schemaPath:"#/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key0},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err0];
@@ -4800,7 +5221,7 @@ errors++;
 if(data.offset !== undefined){
 let data3 = data.offset;
 if(!((data3 === "fixed") || (data3 === "blueNoise"))){
-const err10 = {instancePath:instancePath+"/offset",schemaPath:"#/properties/offset/enum",keyword:"enum",params:{allowedValues: schema25.properties.offset.enum},message:"must be equal to one of the allowed values"};
+const err10 = {instancePath:instancePath+"/offset",schemaPath:"#/properties/offset/enum",keyword:"enum",params:{allowedValues: schema26.properties.offset.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err10];
 }
@@ -4957,7 +5378,7 @@ errors++;
 if(data.emptySpaceSkipping !== undefined){
 let data10 = data.emptySpaceSkipping;
 if(!(((data10 === "altitudeIntervals") || (data10 === "macrocells")) || (data10 === "none"))){
-const err23 = {instancePath:instancePath+"/emptySpaceSkipping",schemaPath:"#/properties/emptySpaceSkipping/enum",keyword:"enum",params:{allowedValues: schema25.properties.emptySpaceSkipping.enum},message:"must be equal to one of the allowed values"};
+const err23 = {instancePath:instancePath+"/emptySpaceSkipping",schemaPath:"#/properties/emptySpaceSkipping/enum",keyword:"enum",params:{allowedValues: schema26.properties.emptySpaceSkipping.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err23];
 }
@@ -5150,18 +5571,18 @@ vErrors.push(err38);
 }
 errors++;
 }
-validate63.errors = vErrors;
+validate65.errors = vErrors;
 return errors === 0;
 }
-validate63.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
+validate65.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
-const schema26 = {"$id":"cloud-output","type":"object","additionalProperties":false,"properties":{"toneMapping":{"enum":["agx","aces","neutral","none"],"x-kind":"enum","default":"agx"},"exposure":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":"","default":1}},"required":[]};
+const schema27 = {"$id":"cloud-output","type":"object","additionalProperties":false,"properties":{"toneMapping":{"enum":["agx","aces","neutral","none"],"x-kind":"enum","default":"agx"},"exposure":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":"","default":1}},"required":[]};
 
-function validate65(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
+function validate67(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
 /*# sourceURL="cloud-output" */;
 let vErrors = null;
 let errors = 0;
-const evaluated0 = validate65.evaluated;
+const evaluated0 = validate67.evaluated;
 if(evaluated0.dynamicProps){
 evaluated0.props = undefined;
 }
@@ -5184,7 +5605,7 @@ errors++;
 if(data.toneMapping !== undefined){
 let data0 = data.toneMapping;
 if(!((((data0 === "agx") || (data0 === "aces")) || (data0 === "neutral")) || (data0 === "none"))){
-const err1 = {instancePath:instancePath+"/toneMapping",schemaPath:"#/properties/toneMapping/enum",keyword:"enum",params:{allowedValues: schema26.properties.toneMapping.enum},message:"must be equal to one of the allowed values"};
+const err1 = {instancePath:instancePath+"/toneMapping",schemaPath:"#/properties/toneMapping/enum",keyword:"enum",params:{allowedValues: schema27.properties.toneMapping.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err1];
 }
@@ -5230,18 +5651,18 @@ vErrors.push(err4);
 }
 errors++;
 }
-validate65.errors = vErrors;
+validate67.errors = vErrors;
 return errors === 0;
 }
-validate65.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
+validate67.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
-const schema27 = {"$id":"cloud-debug","type":"object","additionalProperties":false,"properties":{"counters":{"type":"boolean","default":false},"occupiedSkipCheck":{"type":"boolean","default":false}},"required":[]};
+const schema28 = {"$id":"cloud-debug","type":"object","additionalProperties":false,"properties":{"counters":{"type":"boolean","default":false},"occupiedSkipCheck":{"type":"boolean","default":false}},"required":[]};
 
-function validate67(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
+function validate69(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
 /*# sourceURL="cloud-debug" */;
 let vErrors = null;
 let errors = 0;
-const evaluated0 = validate67.evaluated;
+const evaluated0 = validate69.evaluated;
 if(evaluated0.dynamicProps){
 evaluated0.props = undefined;
 }
@@ -5296,10 +5717,10 @@ vErrors.push(err3);
 }
 errors++;
 }
-validate67.errors = vErrors;
+validate69.errors = vErrors;
 return errors === 0;
 }
-validate67.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
+validate69.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
 
 function validate52(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
@@ -5392,27 +5813,33 @@ vErrors = vErrors === null ? validate55.errors : vErrors.concat(validate55.error
 errors = vErrors.length;
 }
 }
-if(data.medium !== undefined){
-if(!(validate57(data.medium, {instancePath:instancePath+"/medium",parentData:data,parentDataProperty:"medium",rootData,dynamicAnchors}))){
+if(data.sky !== undefined){
+if(!(validate57(data.sky, {instancePath:instancePath+"/sky",parentData:data,parentDataProperty:"sky",rootData,dynamicAnchors}))){
 vErrors = vErrors === null ? validate57.errors : vErrors.concat(validate57.errors);
 errors = vErrors.length;
 }
 }
-if(data.lighting !== undefined){
-if(!(validate59(data.lighting, {instancePath:instancePath+"/lighting",parentData:data,parentDataProperty:"lighting",rootData,dynamicAnchors}))){
+if(data.medium !== undefined){
+if(!(validate59(data.medium, {instancePath:instancePath+"/medium",parentData:data,parentDataProperty:"medium",rootData,dynamicAnchors}))){
 vErrors = vErrors === null ? validate59.errors : vErrors.concat(validate59.errors);
 errors = vErrors.length;
 }
 }
-if(data.shadow !== undefined){
-if(!(validate61(data.shadow, {instancePath:instancePath+"/shadow",parentData:data,parentDataProperty:"shadow",rootData,dynamicAnchors}))){
+if(data.lighting !== undefined){
+if(!(validate61(data.lighting, {instancePath:instancePath+"/lighting",parentData:data,parentDataProperty:"lighting",rootData,dynamicAnchors}))){
 vErrors = vErrors === null ? validate61.errors : vErrors.concat(validate61.errors);
 errors = vErrors.length;
 }
 }
+if(data.shadow !== undefined){
+if(!(validate63(data.shadow, {instancePath:instancePath+"/shadow",parentData:data,parentDataProperty:"shadow",rootData,dynamicAnchors}))){
+vErrors = vErrors === null ? validate63.errors : vErrors.concat(validate63.errors);
+errors = vErrors.length;
+}
+}
 if(data.quality !== undefined){
-let data7 = data.quality;
-if(!(((data7 === "reference") || (data7 === "high")) || (data7 === "default"))){
+let data8 = data.quality;
+if(!(((data8 === "reference") || (data8 === "high")) || (data8 === "default"))){
 const err6 = {instancePath:instancePath+"/quality",schemaPath:"#/properties/quality/enum",keyword:"enum",params:{allowedValues: schema19.properties.quality.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err6];
@@ -5424,20 +5851,20 @@ errors++;
 }
 }
 if(data.march !== undefined){
-if(!(validate63(data.march, {instancePath:instancePath+"/march",parentData:data,parentDataProperty:"march",rootData,dynamicAnchors}))){
-vErrors = vErrors === null ? validate63.errors : vErrors.concat(validate63.errors);
-errors = vErrors.length;
-}
-}
-if(data.output !== undefined){
-if(!(validate65(data.output, {instancePath:instancePath+"/output",parentData:data,parentDataProperty:"output",rootData,dynamicAnchors}))){
+if(!(validate65(data.march, {instancePath:instancePath+"/march",parentData:data,parentDataProperty:"march",rootData,dynamicAnchors}))){
 vErrors = vErrors === null ? validate65.errors : vErrors.concat(validate65.errors);
 errors = vErrors.length;
 }
 }
+if(data.output !== undefined){
+if(!(validate67(data.output, {instancePath:instancePath+"/output",parentData:data,parentDataProperty:"output",rootData,dynamicAnchors}))){
+vErrors = vErrors === null ? validate67.errors : vErrors.concat(validate67.errors);
+errors = vErrors.length;
+}
+}
 if(data.background !== undefined){
-let data10 = data.background;
-if((!((typeof data10 == "number") && (isFinite(data10)))) && (!(Array.isArray(data10)))){
+let data11 = data.background;
+if((!((typeof data11 == "number") && (isFinite(data11)))) && (!(Array.isArray(data11)))){
 const err7 = {instancePath:instancePath+"/background",schemaPath:"#/properties/background/type",keyword:"type",params:{type: schema19.properties.background.type},message:"must be number,array"};
 if(vErrors === null){
 vErrors = [err7];
@@ -5447,8 +5874,8 @@ vErrors.push(err7);
 }
 errors++;
 }
-if((typeof data10 == "number") && (isFinite(data10))){
-if(data10 < 0 || isNaN(data10)){
+if((typeof data11 == "number") && (isFinite(data11))){
+if(data11 < 0 || isNaN(data11)){
 const err8 = {instancePath:instancePath+"/background",schemaPath:"#/properties/background/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err8];
@@ -5459,8 +5886,8 @@ vErrors.push(err8);
 errors++;
 }
 }
-if(Array.isArray(data10)){
-if(data10.length > 3){
+if(Array.isArray(data11)){
+if(data11.length > 3){
 const err9 = {instancePath:instancePath+"/background",schemaPath:"#/properties/background/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
 if(vErrors === null){
 vErrors = [err9];
@@ -5470,7 +5897,7 @@ vErrors.push(err9);
 }
 errors++;
 }
-if(data10.length < 3){
+if(data11.length < 3){
 const err10 = {instancePath:instancePath+"/background",schemaPath:"#/properties/background/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
 if(vErrors === null){
 vErrors = [err10];
@@ -5480,11 +5907,11 @@ vErrors.push(err10);
 }
 errors++;
 }
-const len0 = data10.length;
+const len0 = data11.length;
 for(let i0=0; i0<len0; i0++){
-let data11 = data10[i0];
-if((typeof data11 == "number") && (isFinite(data11))){
-if(data11 < 0 || isNaN(data11)){
+let data12 = data11[i0];
+if((typeof data12 == "number") && (isFinite(data12))){
+if(data12 < 0 || isNaN(data12)){
 const err11 = {instancePath:instancePath+"/background/" + i0,schemaPath:"#/properties/background/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err11];
@@ -5509,8 +5936,8 @@ errors++;
 }
 }
 if(data.debug !== undefined){
-if(!(validate67(data.debug, {instancePath:instancePath+"/debug",parentData:data,parentDataProperty:"debug",rootData,dynamicAnchors}))){
-vErrors = vErrors === null ? validate67.errors : vErrors.concat(validate67.errors);
+if(!(validate69(data.debug, {instancePath:instancePath+"/debug",parentData:data,parentDataProperty:"debug",rootData,dynamicAnchors}))){
+vErrors = vErrors === null ? validate69.errors : vErrors.concat(validate69.errors);
 errors = vErrors.length;
 }
 }
@@ -5530,14 +5957,14 @@ return errors === 0;
 }
 validate52.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
-export const validateParams = validate69;
-const schema28 = {"$id":"params","type":"object","additionalProperties":false,"properties":{"$schema":{"type":"string"},"$comment":{"type":"string"},"sun":{"$ref":"cloud-sun"},"medium":{"$ref":"cloud-medium"},"lighting":{"$ref":"cloud-lighting"},"shadow":{"$ref":"cloud-shadow"},"quality":{"enum":["reference","high","default"],"x-kind":"enum"},"march":{"$ref":"cloud-march"},"debug":{"$ref":"cloud-debug"}},"required":[]};
+export const validateParams = validate71;
+const schema29 = {"$id":"params","type":"object","additionalProperties":false,"properties":{"$schema":{"type":"string"},"$comment":{"type":"string"},"sun":{"$ref":"cloud-sun"},"sky":{"$ref":"cloud-sky"},"medium":{"$ref":"cloud-medium"},"lighting":{"$ref":"cloud-lighting"},"shadow":{"$ref":"cloud-shadow"},"quality":{"enum":["reference","high","default"],"x-kind":"enum"},"march":{"$ref":"cloud-march"},"debug":{"$ref":"cloud-debug"}},"required":[]};
 
-function validate69(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
+function validate71(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
 /*# sourceURL="params" */;
 let vErrors = null;
 let errors = 0;
-const evaluated0 = validate69.evaluated;
+const evaluated0 = validate71.evaluated;
 if(evaluated0.dynamicProps){
 evaluated0.props = undefined;
 }
@@ -5546,7 +5973,7 @@ evaluated0.items = undefined;
 }
 if(data && typeof data == "object" && !Array.isArray(data)){
 for(const key0 in data){
-if(!(func1.call(schema28.properties, key0))){
+if(!(func1.call(schema29.properties, key0))){
 const err0 = {instancePath,schemaPath:"#/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key0},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err0];
@@ -5587,28 +6014,34 @@ vErrors = vErrors === null ? validate55.errors : vErrors.concat(validate55.error
 errors = vErrors.length;
 }
 }
-if(data.medium !== undefined){
-if(!(validate57(data.medium, {instancePath:instancePath+"/medium",parentData:data,parentDataProperty:"medium",rootData,dynamicAnchors}))){
+if(data.sky !== undefined){
+if(!(validate57(data.sky, {instancePath:instancePath+"/sky",parentData:data,parentDataProperty:"sky",rootData,dynamicAnchors}))){
 vErrors = vErrors === null ? validate57.errors : vErrors.concat(validate57.errors);
 errors = vErrors.length;
 }
 }
-if(data.lighting !== undefined){
-if(!(validate59(data.lighting, {instancePath:instancePath+"/lighting",parentData:data,parentDataProperty:"lighting",rootData,dynamicAnchors}))){
+if(data.medium !== undefined){
+if(!(validate59(data.medium, {instancePath:instancePath+"/medium",parentData:data,parentDataProperty:"medium",rootData,dynamicAnchors}))){
 vErrors = vErrors === null ? validate59.errors : vErrors.concat(validate59.errors);
 errors = vErrors.length;
 }
 }
-if(data.shadow !== undefined){
-if(!(validate61(data.shadow, {instancePath:instancePath+"/shadow",parentData:data,parentDataProperty:"shadow",rootData,dynamicAnchors}))){
+if(data.lighting !== undefined){
+if(!(validate61(data.lighting, {instancePath:instancePath+"/lighting",parentData:data,parentDataProperty:"lighting",rootData,dynamicAnchors}))){
 vErrors = vErrors === null ? validate61.errors : vErrors.concat(validate61.errors);
 errors = vErrors.length;
 }
 }
+if(data.shadow !== undefined){
+if(!(validate63(data.shadow, {instancePath:instancePath+"/shadow",parentData:data,parentDataProperty:"shadow",rootData,dynamicAnchors}))){
+vErrors = vErrors === null ? validate63.errors : vErrors.concat(validate63.errors);
+errors = vErrors.length;
+}
+}
 if(data.quality !== undefined){
-let data6 = data.quality;
-if(!(((data6 === "reference") || (data6 === "high")) || (data6 === "default"))){
-const err3 = {instancePath:instancePath+"/quality",schemaPath:"#/properties/quality/enum",keyword:"enum",params:{allowedValues: schema28.properties.quality.enum},message:"must be equal to one of the allowed values"};
+let data7 = data.quality;
+if(!(((data7 === "reference") || (data7 === "high")) || (data7 === "default"))){
+const err3 = {instancePath:instancePath+"/quality",schemaPath:"#/properties/quality/enum",keyword:"enum",params:{allowedValues: schema29.properties.quality.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err3];
 }
@@ -5619,14 +6052,14 @@ errors++;
 }
 }
 if(data.march !== undefined){
-if(!(validate63(data.march, {instancePath:instancePath+"/march",parentData:data,parentDataProperty:"march",rootData,dynamicAnchors}))){
-vErrors = vErrors === null ? validate63.errors : vErrors.concat(validate63.errors);
+if(!(validate65(data.march, {instancePath:instancePath+"/march",parentData:data,parentDataProperty:"march",rootData,dynamicAnchors}))){
+vErrors = vErrors === null ? validate65.errors : vErrors.concat(validate65.errors);
 errors = vErrors.length;
 }
 }
 if(data.debug !== undefined){
-if(!(validate67(data.debug, {instancePath:instancePath+"/debug",parentData:data,parentDataProperty:"debug",rootData,dynamicAnchors}))){
-vErrors = vErrors === null ? validate67.errors : vErrors.concat(validate67.errors);
+if(!(validate69(data.debug, {instancePath:instancePath+"/debug",parentData:data,parentDataProperty:"debug",rootData,dynamicAnchors}))){
+vErrors = vErrors === null ? validate69.errors : vErrors.concat(validate69.errors);
 errors = vErrors.length;
 }
 }
@@ -5641,8 +6074,8 @@ vErrors.push(err4);
 }
 errors++;
 }
-validate69.errors = vErrors;
+validate71.errors = vErrors;
 return errors === 0;
 }
-validate69.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
+validate71.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 

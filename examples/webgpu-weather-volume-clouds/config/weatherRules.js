@@ -1,7 +1,7 @@
 // Normalization and rules of a weather density (medium.density kind "weather"): layers with their
 // presets and defaults, disjoint altitudes, unique channels and indices, bounded motion, the merged
 // altitude bands, exactly one weather-map source, noise sizes. Called from rules.js#density.
-import { LAYER_DEFAULTS, LAYER_PRESETS } from './presets.js';
+import { LAYER_DEFAULTS, LAYER_PRESETS, profileColumn } from './presets.js';
 import { LIMITS } from './schema.js';
 import { describe } from './structure.js';
 import { filePath } from './paths.js';
@@ -15,13 +15,16 @@ function resolvedLayer(L) {
   for (const key of ['channel', 'base', 'top', 'cloudType', 'coverage', 'precipitation', 'anvilBias', 'densityScale', 'shapeScale', 'detailScale', 'erosion']) {
     out[key] = L[key] ?? base[key] ?? LAYER_DEFAULTS[key];
   }
+  const typeChannel = L.typeChannel ?? (L.cloudType === undefined ? base.typeChannel : undefined);
+  if (typeChannel !== undefined) out.typeChannel = typeChannel;
+  if (L.opticalDepth !== undefined) out.opticalDepth = L.opticalDepth;   // the layer's own: densityScale follows the medium's βt
   out.profile = { ...LAYER_DEFAULTS.profile, ...base.profile, ...L.profile };
   out.motion = Object.fromEntries(Object.keys(LAYER_DEFAULTS.motion).map((k) => [k, [...(L.motion?.[k] ?? base.motion?.[k] ?? LAYER_DEFAULTS.motion[k])]]));
   out.turbulence = { ...LAYER_DEFAULTS.turbulence, ...base.turbulence, ...L.turbulence };
   return out;
 }
 
-function layers(R, list, P, shell) {
+function layers(R, list, P, shell, betaT) {
   const n = list.length, out = [];
   let ok = true;
   list.forEach((raw, i) => {
@@ -40,6 +43,13 @@ function layers(R, list, P, shell) {
         R.error(`${Pi}.motion.${key}`, 'out-of-range', `must have magnitude <= ${LIMITS.maxRelativeMotion} m/s (bounded relative motion on top of the common advection), got |v| = ${describe(mag)}`);
         ok = false;
       }
+    }
+    if (raw.opticalDepth !== undefined && raw.densityScale !== undefined) { R.error(`${Pi}.opticalDepth`, 'conflict', 'give densityScale or opticalDepth, not both (opticalDepth derives densityScale)'); ok = false; }
+    if (raw.typeChannel !== undefined && raw.cloudType !== undefined) { R.error(`${Pi}.typeChannel`, 'conflict', 'give cloudType or typeChannel, not both (the channel supplies the cloud type per texel)'); ok = false; }
+    if (L.typeChannel !== undefined && L.typeChannel === L.channel) { R.error(`${Pi}.typeChannel`, 'duplicate', `is the layer's own coverage channel "${L.channel}"; the cloud type needs another channel`); ok = false; }
+    if (L.opticalDepth !== undefined && ok) {
+      if (!(betaT > 0)) { R.error(`${Pi}.opticalDepth`, 'needs-extinction', 'needs medium.betaS + medium.betaA > 0 to derive densityScale'); ok = false; }
+      else L.densityScale = L.opticalDepth / (betaT * (L.top - L.base) * profileColumn(L));
     }
     out.push({ index: raw.index ?? i, ...L });
   });
@@ -88,7 +98,7 @@ function weatherMap(R, wm, P, options, mode) {
     return null;
   }
   if (wm.file !== undefined) { out.file = filePath(R, wm.file, `${P}.file`, options.baseDir); if (out.file === null) return null; }
-  if (wm.procedural !== undefined) out.procedural = { seed: 1, octaves: 4, cellsPerTile: 4, coverage: [0.45, 0.35, 0, 0], ...clone(wm.procedural) };
+  if (wm.procedural !== undefined) out.procedural = { seed: 1, octaves: 4, cellsPerTile: 4, coverage: [0.45, 0.35, 0, 0], algorithm: 'pw-v2', ...clone(wm.procedural) };
   if (wm.data !== undefined) {
     const need = 4 * wm.size[0] * wm.size[1];
     if (!(wm.data instanceof Float32Array) || wm.data.length !== need) { R.error(`${P}.data`, 'bad-length', `must be a Float32Array of ${need} values (size ${wm.size.join('×')} × rgba), got ${describe(wm.data)}${wm.data?.length !== undefined ? ` of length ${wm.data.length}` : ''}`); return null; }
@@ -101,7 +111,7 @@ function weatherMap(R, wm, P, options, mode) {
   return { ...out, size: [...wm.size], format: wm.format ?? 'rgba32float', origin: [...(wm.origin ?? [0, 0])], extent: [...wm.extent] };
 }
 
-export function weatherDensity(R, d, P, options, mode) {
+export function weatherDensity(R, d, P, options, mode, betaT) {
   const shellOk = R.ok(`${P}.shell`);
   let shell = null;
   if (shellOk) {
@@ -113,20 +123,28 @@ export function weatherDensity(R, d, P, options, mode) {
     }
   }
   const map = R.ok(`${P}.weatherMap`) ? weatherMap(R, d.weatherMap, `${P}.weatherMap`, options, mode) : null;
-  const list = R.okHere(`${P}.layers`) && Array.isArray(d.layers) ? layers(R, d.layers, `${P}.layers`, shellOk ? shell : null) : null;
+  const list = R.okHere(`${P}.layers`) && Array.isArray(d.layers) ? layers(R, d.layers, `${P}.layers`, shellOk ? shell : null, betaT) : null;
   const advection = R.ok(`${P}.advection`) ? [...(d.advection ?? [0, 0, 0])] : [0, 0, 0];
   let ok = shellOk && map !== null && list !== null && R.ok(`${P}.advection`) && R.ok(`${P}.time`) && R.ok(`${P}.noise`) && R.ok(`${P}.coverageScale`);
   if (R.ok(`${P}.advection`) && !(Math.hypot(...advection) <= LIMITS.maxAdvection)) {
     R.error(`${P}.advection`, 'out-of-range', `must have magnitude <= ${LIMITS.maxAdvection} m/s (common macro advection of every layer), got |v| = ${describe(Math.hypot(...advection))}`); ok = false;
   }
   const noise = {};
-  for (const [key, dflt] of [['shape', { size: 64, seed: 17, octaves: 3 }], ['detail', { size: 32, seed: 29, octaves: 3 }]]) {
+  // clouds() gets a 128³ shape volume (8 MiB, measured in the memory table); the CLI and its fixtures keep 64³.
+  for (const [key, dflt] of [['shape', { size: mode === 'params' ? 128 : 64, seed: 17, octaves: 3 }], ['detail', { size: 32, seed: 29, octaves: 3 }]]) {
     noise[key] = { ...dflt, ...(R.ok(`${P}.noise`) ? d.noise?.[key] : {}) };
     const s = noise[key].size;
     if (R.ok(`${P}.noise.${key}.size`) && (s & (s - 1)) !== 0) {
       R.error(`${P}.noise.${key}.size`, 'not-power-of-two', `must be a power of two in ${LIMITS.noiseSize[0]}..${LIMITS.noiseSize[1]} (texels per edge of the tiling noise volume), got ${s}`); ok = false;
     }
   }
+  // A layer reading its type from a channel: the map must hold one there (a procedural map generates it).
+  if (ok && list) list.forEach((L, j) => {
+    if (L.typeChannel === undefined) return;
+    const proc = map.procedural;
+    if (proc && proc.typeChannel !== L.typeChannel) { R.error(`${idx(`${P}.layers`, j)}.typeChannel`, 'no-type-field', `the procedural map generates coverage in channel "${L.typeChannel}"; set ${P}.weatherMap.procedural.typeChannel to "${L.typeChannel}"`); ok = false; }
+    if (list.some((o) => o.channel === L.typeChannel)) { R.error(`${idx(`${P}.layers`, j)}.typeChannel`, 'duplicate', `channel "${L.typeChannel}" holds another layer's coverage`); ok = false; }
+  });
   if (!ok) return null;
   const sorted = [...list].sort((a, b) => a.base - b.base || a.index - b.index);
   return { kind: 'weather', shell, weatherMap: map, layers: sorted, advection, time: d.time ?? 0, coverageScale: d.coverageScale ?? 1, noise, bands: mergeBands(sorted) };

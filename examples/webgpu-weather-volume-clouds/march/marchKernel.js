@@ -34,6 +34,7 @@ export function buildMarchKernel({ params, state, field, textures, depthTexture,
     octaves: scatteringOctaves(params.lighting), powder: powderWeight(params.lighting),
     cornette: params.medium.phase.kind === 'cornetteShanks', lightCap: march.maxLightDistance,
     occupiedSkipCheck: counting && !!params.debug.occupiedSkipCheck,
+    sky: params.lighting.skyLight.enabled ? { steps: params.lighting.skyLight.steps } : null,
     maxGrownStep: float(d.kind === 'weather' ? Math.min(d.weatherMap.extent[0] / d.weatherMap.size[0], d.weatherMap.extent[1] / d.weatherMap.size[1]) : 1e30),
     count: () => {},
   };
@@ -62,7 +63,7 @@ export function buildMarchKernel({ params, state, field, textures, depthTexture,
       const segments = primarySegments(density, state, dir, u.near.div(cosF), viewDepth.div(cosF)).map((s) => ({ t0: s.t0.toVar(), t1: s.t1.toVar() }));
       const lens = segments.map((s) => max(s.t1.sub(s.t0), 0).toVar());
       const total = lens.reduce((a, b) => a.add(b), float(0)).toVar();
-      const ray = { L: vec3(0).toVar(), T: float(1).toVar(), phases: null };
+      const ray = { L: vec3(0).toVar(), T: float(1).toVar(), phases: null, dir };
       If(total.greaterThan(0), () => {
         const delta = total.div(float(u.primarySteps));
         ray.phases = octavePhases(ctx, dot(dir, u.directionToSun));
@@ -70,7 +71,9 @@ export function buildMarchKernel({ params, state, field, textures, depthTexture,
         // #region lesson-04-early-exit
         // Early exit: the rest of the ray can add at most T·(1 − e^{−βt ρmax ℓrest})·sourceBound radiance
         // and remove at most T·(1 − e^{−βt ρmax ℓrest}) transmittance; stop when both are within budget.
-        const sourceBound = ray.phases.reduce((acc, ph, i) => acc.add(ph.mul(ctx.octaves[i][1])), float(0)).mul(u.betaSMax.mul(max(u.irradiance.x, max(u.irradiance.y, u.irradiance.z)))).div(u.betaT);
+        // (sourceBound: the largest radiance per unit optical depth a sample can add — sun octaves, plus the sky when compiled.)
+        const sunBound = ray.phases.reduce((acc, ph, i) => acc.add(ph.mul(ctx.octaves[i][1])), float(0)).mul(max(u.irradiance.x, max(u.irradiance.y, u.irradiance.z)));
+        const sourceBound = (ctx.sky ? sunBound.add(u.skyMax) : sunBound).mul(u.betaSMax).div(u.betaT);
         const done = float(0).toVar(), remaining = float(0).toVar();
         const exitCheck = (lRest) => {
           if (!march.earlyExit) return;

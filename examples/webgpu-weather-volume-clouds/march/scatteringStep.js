@@ -2,12 +2,14 @@
 // scattering, exact when σt and the source are constant over the step:
 //   L += T · (j/σt) · (1 − e^{−σt h})     (→ j h as σt → 0),      T *= e^{−σt h}
 // with σs = ρβs, σt = ρβt (m⁻¹), j = σs · E · Σ_i b^i p_i(cosθ) e^{−a^i τ☉} (one octave: single
-// scattering, collimated sun of irradiance E), times the powder factor when enabled. The octaves
-// and powder are declared approximations (medium/shell.js); reference quality refuses both.
+// scattering, collimated sun of irradiance E), times the powder factor when enabled, plus σs times
+// the sky and ground light (march/skyLight.js). The octaves, powder and sky light are declared
+// approximations (medium/shell.js, medium/skyLight.js); reference quality refuses them.
 import { float, exp, select, If } from 'three/tsl';
 import { sunExitNode } from './segments.js';
 import { sunOpticalDepth } from './sunTransmittance.js';
 import { phaseDualLobeNode, phaseCornetteShanksNode } from '../medium/phaseNode.js';
+import { skyInScatter } from './skyLight.js';
 
 /** (1 − e^{−x})/x, by series below 1e-3 where float32 1 − e^{−x} loses its digits. */
 export const oneMinusExpOverX = (x) =>
@@ -23,12 +25,12 @@ export function octavePhases(ctx, cosTheta) {
 
 /**
  * @param {object} ctx march context
- * @param {{ L: Node, T: Node, phases: Node[] }} ray accumulators of this ray and its phase values
+ * @param {{ L: Node, T: Node, phases: Node[], dir: Node }} ray accumulators of this ray, its phase values and direction
  * @returns {(x: Node, h: Node) => Node} take a step of length h at camera-relative x; returns ρ(x)
  */
 export function scatteringStep(ctx, ray) {
   const { state, field, sun, count, octaves, powder } = ctx, u = state.uniforms;
-  const opticalDepthToSun = sunOpticalDepth(ctx);
+  const opticalDepthToSun = sunOpticalDepth(ctx), sky = skyInScatter(ctx);   // sky: null unless lighting.skyLight is compiled
   // #region lesson-01-step
   return (x, h) => {
     const rho = float(field.sample(x)).toVar();
@@ -42,7 +44,8 @@ export function scatteringStep(ctx, ray) {
       source = select(exitSun.lessThan(0), float(0), source);          // the planet blocks the sun
       const sigmaT = rho.mul(u.betaT);
       const weight = ray.T.mul(h).mul(oneMinusExpOverX(sigmaT.mul(h)));   // T (1 − e^{−σt h})/σt
-      ray.L.addAssign(u.betaS.mul(u.irradiance).mul(rho.mul(source).mul(weight)));
+      const lit = sky ? u.irradiance.mul(source).add(sky(x, ray.dir)) : u.irradiance.mul(source);   // sun (per unit σs) + sky and ground
+      ray.L.addAssign(u.betaS.mul(lit).mul(rho.mul(weight)));
       ray.T.mulAssign(exp(sigmaT.mul(h).negate()));
     });
     return rho;

@@ -4,7 +4,7 @@
 //   c  = coverageAt(scaledCoverage(W_k(uv advected)))         coverage, anvil widening
 //   q  = x + turbulence(x)                                    bounded distortion of the noise lookups only
 //   S  = shape noise at q (advected);  shaped = saturate((S − (1 − c))/c)
-//   M  = c·P·mix(S, shaped, cloudType)·(1 + precipitation·(1 − hn))          shaped mass
+//   M  = c·P·mix(S, shaped, t)·(1 + precipitation·(1 − hn))   shaped mass; t = cloudType or the map's typeChannel
 //   e  = erosion·(1 − 0.7·hn)   (erosion strongest at the base → wispy bases)
 //   ρk = densityScale·max(0, M − e·D(q)·(1 − saturate(M)))                 detail only erodes
 // The majorant (coverage × profile × mass ceiling) ignores shape, detail and turbulence: all three
@@ -26,10 +26,9 @@ export function weatherDensity(density, textures, state) {
   const altitude = altitudeNode(density.shell, state.geometry), horizontal = horizontalNode(density.shell);
   const ext = vec2(...density.weatherMap.extent), scale = state.uniforms.coverageScale;
 
-  const coverage = (L, k, x, hn) => {
-    const uv = horizontal(x).div(ext).add(state.layers[k].weather);
-    return coverageAt(L, scaledCoverage(L, texture(textures.weatherMap, uv).level(0)[L.channel], scale), hn);
-  };
+  /** The weather texel of layer k at x (its coverage channel, and its cloud-type channel when it has one). */
+  const texel = (k, x) => texture(textures.weatherMap, horizontal(x).div(ext).add(state.layers[k].weather)).level(0);
+  const coverage = (L, w, hn) => coverageAt(L, scaledCoverage(L, w[L.channel], scale), hn);
   /** Evaluate `perLayer(L, k, hn)` for the (single) layer holding x's altitude; 0 outside every layer. */
   const inLayer = (x, perLayer) => {
     const h = altitude(x), out = float(0).toVar();
@@ -49,15 +48,16 @@ export function weatherDensity(density, textures, state) {
 
   // #region lesson-03-density
   const sample = (x) => inLayer(x, (L, k, hn) => {
-    const c = coverage(L, k, x, hn), q = turbulent(L, k, x);
+    const w = texel(k, x), c = coverage(L, w, hn), q = turbulent(L, k, x);
     const S = texture3D(textures.shape, q.div(L.shapeScale).add(state.layers[k].shape)).level(0).r;
     const shaped = saturate(S.sub(float(1).sub(c)).div(max(c, 1e-4)));
-    const M = c.mul(profile(L, hn)).mul(mix(S, shaped, L.cloudType)).mul(float(1).add(float(1).sub(hn).mul(L.precipitation)));
+    const type = L.typeChannel ? w[L.typeChannel] : float(L.cloudType);   // mix(S, shaped, t) ≤ 1 for any t: the majorant holds
+    const M = c.mul(profile(L, hn)).mul(mix(S, shaped, type)).mul(float(1).add(float(1).sub(hn).mul(L.precipitation)));
     const e = float(1).sub(hn.mul(0.7)).mul(L.erosion);
     return max(M.sub(e.mul(detailAt(L, k, q)).mul(float(1).sub(saturate(M)))), 0).mul(L.densityScale);
   });
   // #endregion
 
-  const majorant = (x) => inLayer(x, (L, k, hn) => coverage(L, k, x, hn).mul(profile(L, hn)).mul(massCeiling(L)));
+  const majorant = (x) => inLayer(x, (L, k, hn) => coverage(L, texel(k, x), hn).mul(profile(L, hn)).mul(massCeiling(L)));
   return { altitude, sample, majorant };
 }

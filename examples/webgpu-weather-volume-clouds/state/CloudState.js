@@ -10,6 +10,7 @@
 import { Vector2, Vector3 } from 'three/webgpu';
 import { uniform } from 'three/tsl';
 import { phaseLobes } from '../medium/phase.js';
+import { phaseMeanCosine, groundRadiance } from '../medium/skyLight.js';
 import { shellAxes } from '../majorant/axes.js';
 
 const GOLDEN = 0.6180339887498949;
@@ -42,6 +43,8 @@ export class CloudState {
       frameOffset: uniform(0),
       // Clock (s) and the coverage multiplier of every layer.
       time: uniform(0), coverageScale: uniform(1),
+      // Sky light (medium/skyLight.js): radiances (W m⁻² sr⁻¹), k, γ·ḡ, whether any light comes, the largest radiance.
+      skyRadiance: uniform(new Vector3()), groundRadiance: uniform(new Vector3()), skyDiffusion: uniform(1), skyG: uniform(0), skyOn: uniform(0), skyMax: uniform(0),
     };
     this.cameraWorld = [0, 0, 0];
     this.setStructure(params);
@@ -87,7 +90,32 @@ export class CloudState {
     u.primarySteps.value = march.primarySteps; u.lightSteps.value = march.lightSteps; u.subpixel.value = march.subpixel;
     u.radianceBudget.value = march.radianceBudget; u.emptyDensity.value = march.emptyDensity; u.maxStepStretch.value = march.maxStepStretch;
     u.maxDistance.value = march.maxDistance;
+    const sl = params.lighting.skyLight;
+    u.skyDiffusion.value = sl.diffusion; u.skyG.value = sl.anisotropy * phaseMeanCosine(m.phase);
+    if (params.sky) this.setSky(params.sky);
     return this;
+  }
+
+  /** The sky: { radiance, groundAlbedo | groundRadiance } (normalized); the ground follows the sun each frame (updateSky). */
+  setSky(sky) { this.sky = sky; this.updateSky(); }
+
+  /**
+   * Sky uniforms for the current sun: a ground given by albedo is lit by the unshadowed sun at the
+   * camera's up (the slab axis; the radial direction on a planet; +z for boxes and grids) and the sky.
+   */
+  updateSky() {
+    const u = this.uniforms, sky = this.sky, sl = this.params.lighting.skyLight;
+    if (!sky || !sl.enabled) { u.skyOn.value = 0; u.skyMax.value = 0; return; }
+    const d = this.params.medium.density, s = u.directionToSun.value, E = u.irradiance.value.toArray();
+    let up = [0, 0, 1];
+    if (d.kind === 'weather') {
+      if (d.shell.kind === 'sphere') { const w = this.geometry.centreToCamera.value, n = w.length() || 1; up = [w.x / n, w.y / n, w.z / n]; }
+      else up = d.shell.up === 'y' ? [0, 1, 0] : [0, 0, 1];
+    }
+    const ground = sky.groundRadiance ?? groundRadiance(sky.groundAlbedo, E, s.x * up[0] + s.y * up[1] + s.z * up[2], sky.radiance);
+    u.skyRadiance.value.fromArray(sky.radiance); u.groundRadiance.value.fromArray(ground);
+    u.skyMax.value = Math.max(...sky.radiance, ...ground);
+    u.skyOn.value = u.skyMax.value > 0 ? 1 : 0;
   }
 
   /** @param {number[]} directionToSun unit vector @param {number[]} irradiance rgb, W m⁻² */

@@ -1,0 +1,104 @@
+// The energy bound of the lighting approximations: for a homogeneous plane-parallel slab of optical
+// depth τ and albedo ≤ 1 under a sun at cosine μ☉, the flux the model sends out of both faces,
+//   F_out = ∫_up L(ω) μ dω + ∫_down L(ω) |μ| dω,
+// must not exceed the flux that comes in, E μ☉ (the sky term is checked the same way against 2π L).
+// Octave i of the multiple-scattering approximation scatters b^i·p(μ; c^i g) with the sun attenuated
+// by a^i τ☉; nothing in the model forces Σ_i to conserve energy, so the validator evaluates F_out/F_in
+// over a grid of τ and μ☉ for the configured octaves and phase and refuses a ratio above 1.
+// Quadrature: Gauss–Legendre in exit cosine, uniform in azimuth, depth on a mesh graded towards both
+// faces. With P_κ (escape-weighted octaves) octave i is also weighted by P_κ(t)^i.
+import { evaluatePhase } from './phase.js';
+
+function gaussLegendre01(n) {
+  const x = [], w = [];
+  for (let i = 1; i <= n; i++) {
+    let z = Math.cos((Math.PI * (i - 0.25)) / (n + 0.5)), dp = 1;
+    for (let it = 0; it < 100; it++) {
+      let p1 = 1, p2 = 0;
+      for (let j = 1; j <= n; j++) { const p3 = p2; p2 = p1; p1 = ((2 * j - 1) * z * p2 - (j - 1) * p3) / j; }
+      dp = (n * (z * p1 - p2)) / (z * z - 1);
+      const dz = p1 / dp; z -= dz;
+      if (Math.abs(dz) < 1e-15) break;
+    }
+    x.push((1 - z) / 2); w.push(1 / ((1 - z * z) * dp * dp));
+  }
+  return { x, w };
+}
+const MU = gaussLegendre01(16), DEPTH = gaussLegendre01(12), AZIMUTHS = 32;
+
+const scaled = (phase, c) => (phase.kind === 'dualLobe' ? { ...phase, g1: phase.g1 * c, g2: phase.g2 * c } : phase.kind === 'isotropic' ? phase : { ...phase, g: phase.g * c });
+
+/**
+ * Depth nodes on [0, τ] graded geometrically towards both faces (Gauss–Legendre on each piece), so
+ * e^{−t/μ} is resolved near whichever face the light leaves by, for any τ. @returns {{ t: number[], w: number[] }}
+ */
+function depthNodes(tau) {
+  const half = tau / 2, cuts = [0];
+  for (let b = Math.min(half, 1e-3); ; b = Math.min(half, b * 4)) { cuts.push(b); if (b >= half) break; }
+  const t = [], w = [];
+  for (let k = 0; k < cuts.length - 1; k++) for (let d = 0; d < DEPTH.x.length; d++) {
+    const x = cuts[k] + DEPTH.x[d] * (cuts[k + 1] - cuts[k]), wx = DEPTH.w[d] * (cuts[k + 1] - cuts[k]);
+    t.push(x, tau - x); w.push(wx, wx);
+  }
+  return { t, w };
+}
+
+/** P_κ(t): chance that light scattered at depth t of a slab of depth τ meets the cloud again (medium/multipleScattering.js). */
+const rescatter = (kappa, t, tau) => (kappa === Infinity ? 1 : 1 - 0.5 * (Math.exp(-kappa * t) + Math.exp(-kappa * (tau - t))));
+
+/**
+ * F_out / (E μ☉) of the sun term for a slab (albedo 1, the worst case).
+ * @param {{ tau: number, muSun: number, phase: object, octaves: Array<[number, number, number]> }} o octave factors [a^i, b^i, c^i]
+ */
+export function sunFluxRatio({ tau, muSun, phase, octaves, kappa = Infinity }) {
+  const s = [Math.sqrt(Math.max(0, 1 - muSun * muSun)), 0, muSun], phases = octaves.map(([, , c]) => scaled(phase, c));
+  const nodes = depthNodes(tau);
+  // Per depth node and octave: b^i e^{−a^i t/μ☉} P^i (the angular part is a phase value per direction).
+  const src = octaves.map(([a, b], i) => nodes.t.map((t) => b * Math.exp((-a * t) / muSun) * rescatter(kappa, t, tau) ** i));
+  let out = 0;
+  for (const sign of [1, -1]) for (let m = 0; m < MU.x.length; m++) {
+    const mu = MU.x[m], st = Math.sqrt(1 - mu * mu);
+    const esc = nodes.t.map((t, k) => (Math.exp(-(sign > 0 ? t : tau - t) / mu) / mu) * nodes.w[k]);
+    const depth = src.map((row) => row.reduce((acc, v, k) => acc + v * esc[k], 0));
+    for (let k = 0; k < AZIMUTHS; k++) {
+      const phi = ((k + 0.5) / AZIMUTHS) * 2 * Math.PI;
+      const cosTheta = -(s[0] * st * Math.cos(phi) + s[2] * sign * mu);   // light travels along −s, leaves along ω
+      let L = 0;
+      for (let i = 0; i < octaves.length; i++) L += evaluatePhase(phases[i], cosTheta) * depth[i];
+      out += L * mu * MU.w[m] * ((2 * Math.PI) / AZIMUTHS);
+    }
+  }
+  return out / muSun;
+}
+
+/** The grid the validator checks (optical depths and sun cosines of clouds, thin to thick, low to high sun). */
+export const ENERGY_GRID = Object.freeze({ tau: [0.1, 0.3, 1, 3, 10, 30, 100, 1000], muSun: [0.1, 0.25, 0.5, 0.75, 1] });
+
+/** The largest F_out/F_in of the octaves over ENERGY_GRID, and where. */
+export function worstSunFluxRatio(phase, octaves, kappa = Infinity) {
+  let worst = { ratio: 0, tau: 0, muSun: 0 };
+  for (const tau of ENERGY_GRID.tau) for (const muSun of ENERGY_GRID.muSun) {
+    const ratio = sunFluxRatio({ tau, muSun, phase, octaves, kappa });
+    if (ratio > worst.ratio) worst = { ratio, tau, muSun };
+  }
+  return worst;
+}
+
+/**
+ * F_out / F_in of the sky term for a slab under unit sky radiance above and unit ground radiance
+ * below (F_in = 2π), with H = clamp(½ − ¾ gEff μ) and t(τ) = 1/(1 + kτ) (medium/skyLight.js).
+ */
+export function skyFluxRatio({ tau, gEff, diffusion }) {
+  const nodes = depthNodes(tau);
+  let out = 0;
+  for (const sign of [1, -1]) for (let m = 0; m < MU.x.length; m++) {
+    const mu = MU.x[m], H = Math.min(1, Math.max(0, 0.5 - 0.75 * gEff * sign * mu));
+    let L = 0;
+    nodes.t.forEach((t, k) => {
+      const j = H / (1 + diffusion * t) + (1 - H) / (1 + diffusion * (tau - t));
+      L += (j * Math.exp(-(sign > 0 ? t : tau - t) / mu) / mu) * nodes.w[k];
+    });
+    out += L * mu * MU.w[m] * 2 * Math.PI;
+  }
+  return out / (2 * Math.PI);
+}
