@@ -201,6 +201,7 @@ describe('weather density: good configs', () => {
     expect(Object.keys(n)).toEqual(['camera', 'sun', 'sky', 'medium', 'lighting', 'shadow', 'quality', 'march', 'output', 'background', 'debug']);
     expect(n.medium.phase).toEqual({ kind: 'cornetteShanks', g: 0.8 });
     expect(n.lighting).toEqual({
+      columnSteps: QUALITY_PRESETS.high.lighting.columnSteps,
       multipleScattering: { ...MULTIPLE_SCATTERING_FIT, enabled: true, octaves: 4 },
       powder: { enabled: true, strength: 0.7 },
       skyLight: { ...SKY_LIGHT_FIT, enabled: true },
@@ -302,11 +303,12 @@ describe('weather density: bad inputs give exact path + code', () => {
     ['dualLobe negative weight', (c) => (c.medium.phase = { kind: 'dualLobe', g1: 0.8, g2: -0.3, w1: 1.2, w2: -0.2 }), 'medium.phase.w2', 'negative'],
     ['multipleScattering in reference', (c) => (c.lighting = { multipleScattering: { enabled: true } }), 'lighting.multipleScattering.enabled', 'approximation-in-reference'],
     ['powder in reference', (c) => (c.lighting = { powder: { enabled: true } }), 'lighting.powder.enabled', 'approximation-in-reference'],
-    ['a > b', (c) => ((c.quality = 'high'), (c.lighting = { multipleScattering: { enabled: true, a: 0.7, b: 0.6 } })), 'lighting.multipleScattering.a', 'energy'],
-    ['a > b (defaults b)', (c) => (c.lighting = { multipleScattering: { a: 0.9 } }), 'lighting.multipleScattering.a', 'energy'],
+    ['octaves add energy (8, a 1, b 0.5)', (c) => ((c.quality = 'high'), (c.lighting = { multipleScattering: { enabled: true, octaves: 8, a: 1, b: 0.5, escapeWeighted: false } })), 'lighting.multipleScattering', 'energy'],
+    ['octaves add energy (tier defaults, classic, b 1)', (c) => ((c.quality = 'default'), (c.lighting = { multipleScattering: { b: 1, escapeWeighted: false } })), 'lighting.multipleScattering', 'energy'],
     ['ms octaves 9', (c) => (c.lighting = { multipleScattering: { octaves: 9 } }), 'lighting.multipleScattering.octaves', 'out-of-range'],
     ['ms c 1.5', (c) => (c.lighting = { multipleScattering: { c: 1.5 } }), 'lighting.multipleScattering.c', 'out-of-range'],
-    ['sky light steps 0', (c) => (c.lighting = { skyLight: { steps: 0 } }), 'lighting.skyLight.steps', 'out-of-range'],
+    ['column steps 0', (c) => (c.lighting = { columnSteps: 0 }), 'lighting.columnSteps', 'out-of-range'],
+    ['kappa 0', (c) => (c.lighting = { multipleScattering: { kappa: 0 } }), 'lighting.multipleScattering.kappa', 'not-positive'],
     ['sky light diffusion 0', (c) => (c.lighting = { skyLight: { diffusion: 0 } }), 'lighting.skyLight.diffusion', 'not-positive'],
     ['sky light in reference', (c) => { c.quality = 'reference'; c.march = { subpixel: 4 }; c.lighting = { skyLight: { enabled: true } }; }, 'lighting.skyLight.enabled', 'approximation-in-reference'],
     ['sky radiance negative', (c) => (c.sky = { radiance: [0.1, -1, 0.1] }), 'sky.radiance[1]', 'negative'],

@@ -167,7 +167,7 @@ const phaseArb = fc.oneof(
   num(-0.95, 0.95).map((g) => ({ kind: 'cornetteShanks', g })),
 );
 
-/** Multiple-scattering factors with a <= b (energy); given together or not at all. */
+/** Multiple-scattering factors with b ≤ a/4 (inside the energy bound for every phase: Σ (b/a)^i ≤ 4/3 of a single-scattered flux ≤ 0.6); given together or not at all. */
 const lightingArb = fc.record(
   {
     multipleScattering: fc
@@ -177,7 +177,7 @@ const lightingArb = fc.record(
         ab: optional(fc.tuple(num(1e-3, 1), num(1e-3, 1))),
         c: optional(num(1e-3, 1)),
       })
-      .map(({ ab, ...rest }) => compact({ ...rest, ...(ab ? { a: ab[0] * ab[1], b: ab[1] } : {}) })),
+      .map(({ ab, ...rest }) => compact({ ...rest, ...(ab ? { a: ab[1], b: 0.25 * ab[0] * ab[1] } : rest.octaves !== undefined ? { a: 0.5, b: 0.1 } : {}) })),
     powder: fc.record({ enabled: fc.boolean(), strength: num(0, 1) }, { requiredKeys: [] }),
   },
   { requiredKeys: [] },

@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { MULTIPLE_SCATTERING_FIT, SKY_LIGHT_FIT } from '../examples/webgpu-weather-volume-clouds/config/presets.js';
+import { MULTIPLE_SCATTERING_FIT, SKY_LIGHT_FIT, COLUMN_STEPS } from '../examples/webgpu-weather-volume-clouds/config/presets.js';
 import {
   validateCloudConfig,
   QUALITY_PRESETS,
@@ -71,6 +71,7 @@ describe('validateCloudConfig: baseline', () => {
     expect(n.quality).toBe('reference');
     expect(n.march).toEqual(REFERENCE_MARCH);
     expect(n.lighting).toEqual({
+      columnSteps: COLUMN_STEPS,
       multipleScattering: { enabled: false, ...MULTIPLE_SCATTERING_FIT },
       powder: { enabled: false, strength: 1 },
       skyLight: { enabled: false, ...SKY_LIGHT_FIT },
@@ -144,7 +145,7 @@ describe('validateCloudConfig: baseline', () => {
     expect(QUALITY_PRESETS.reference).toEqual({
       ...presetMarch,
       lighting: {
-        multipleScattering: { enabled: false, ...MULTIPLE_SCATTERING_FIT }, powder: { enabled: false, strength: 1 }, skyLight: { enabled: false, ...SKY_LIGHT_FIT },
+        columnSteps: COLUMN_STEPS, multipleScattering: { enabled: false, ...MULTIPLE_SCATTERING_FIT }, powder: { enabled: false, strength: 1 }, skyLight: { enabled: false, ...SKY_LIGHT_FIT },
       },
     });
     const fitted = { ...QUALITY_PRESETS.reference.lighting, multipleScattering: { ...MULTIPLE_SCATTERING_FIT, enabled: true }, skyLight: { ...SKY_LIGHT_FIT, enabled: true } };
@@ -166,7 +167,7 @@ describe('validateCloudConfig: baseline', () => {
       offset: 'blueNoise',
       adaptive: true,
       earlyExit: true,
-      lighting: { ...fitted, skyLight: { ...fitted.skyLight, steps: 2 } },
+      lighting: { ...fitted, columnSteps: 2 },
     });
     expect(Object.isFrozen(QUALITY_PRESETS.high)).toBe(true);
     expect(CLOUD_CONFIG_DEFAULTS.quality).toBe('reference');

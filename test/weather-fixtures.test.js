@@ -23,7 +23,7 @@ describe('weather map fixtures', () => {
   for (const [name, r] of Object.entries(WEATHER_MAPS)) {
     it(`${name} is byte-identical to makeWeatherMap(${r.size}, …)`, () => {
       const disk = readFileSync(join(FIXTURES, name));
-      const regen = Buffer.from(makeWeatherMap(r.size, r.channels).buffer);
+      const regen = Buffer.from(makeWeatherMap(r.size, r.channels, r.algorithm).buffer);
       expect(disk.byteLength).toBe(16 * r.size * r.size);
       expect(Buffer.compare(disk, regen)).toBe(0);
     });

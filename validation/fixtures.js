@@ -3,6 +3,7 @@ import { readFileSync } from 'node:fs';
 import { dirname, resolve, basename } from 'node:path';
 import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 import { REPO_ROOT } from './harness.js';
+import { proceduralWeatherMap } from '../examples/webgpu-weather-volume-clouds/noise/weatherMap.js';
 
 export class ConfigError extends Error {
   constructor(errors) { super(errors.map((e) => e.message).join('\n')); this.errors = errors; }
@@ -44,7 +45,12 @@ export function loadConfigObject(raw, baseDir, id) {
     }
   }
   let weatherMap = null;
-  if (config.medium.density.kind === 'weather') {
+  if (config.medium.density.kind === 'weather' && config.medium.density.weatherMap.procedural) {
+    // A procedural map is generated here exactly as clouds() generates it (noise/weatherMap.js).
+    const { procedural, size } = config.medium.density.weatherMap;
+    weatherMap = proceduralWeatherMap(procedural, size);
+    gridBytes = new Uint8Array(weatherMap.buffer.slice(0));
+  } else if (config.medium.density.kind === 'weather') {
     const { file, size } = config.medium.density.weatherMap;
     let bytes;
     try { bytes = new Uint8Array(readFileSync(file)); } catch {

@@ -23,6 +23,7 @@ export function imageDifference(png, rgba) {
 const EXPECT = {
   'transmittance-down': (lo, hi) => ({ ok: hi.meanT < lo.meanT - 0.01, what: `mean T ${lo.meanT.toFixed(3)} → ${hi.meanT.toFixed(3)} (must fall by > 0.01)`, value: lo.meanT - hi.meanT, threshold: 0.01 }),
   'centre-radiance-up': (lo, hi) => ({ ok: hi.centreL > lo.centreL * 1.5, what: `mean L of the central 20 % (toward the sun) ${lo.centreL.toExponential(3)} → ${hi.centreL.toExponential(3)} (must rise by > 50 %)`, value: hi.centreL / lo.centreL, threshold: 1.5 }),
+  'radiance-up': (lo, hi) => ({ ok: hi.meanL > lo.meanL * 1.2, what: `mean L ${lo.meanL.toExponential(3)} → ${hi.meanL.toExponential(3)} (must rise by > 20 %)`, value: hi.meanL / lo.meanL, threshold: 1.2 }),
   'fetches-down': (lo, hi) => ({ ok: hi.fetchesPerPixel < 0.9 * lo.fetchesPerPixel, what: `fetches / px ${lo.fetchesPerPixel.toFixed(1)} → ${hi.fetchesPerPixel.toFixed(1)} (must fall below 90 %)`, value: hi.fetchesPerPixel / lo.fetchesPerPixel, threshold: 0.9 }),
   'fetches-down-same-picture': (lo, hi) => ({ ok: hi.fetchesPerPixel < 0.9 * lo.fetchesPerPixel && Math.abs(hi.meanT - lo.meanT) < 1e-3,
     what: `fetches / px ${lo.fetchesPerPixel.toFixed(1)} → ${hi.fetchesPerPixel.toFixed(1)} (< 90 %), mean T ${lo.meanT.toFixed(4)} → ${hi.meanT.toFixed(4)} (|Δ| < 1e-3)`, value: hi.fetchesPerPixel / lo.fetchesPerPixel, threshold: 0.9 }),

@@ -2,32 +2,26 @@
 // the tier selector, and a debug view per stage (density slice, majorant / occupancy, steps per
 // pixel, shadow product), each compiled only while shown. Ordinary three.js app code around clouds().
 import { AgXToneMapping, NoToneMapping } from 'three/webgpu';
-import { debugView, DEBUG_VIEWS } from 'webgpu-volumetric-clouds';
+import { debugView, DEBUG_VIEWS, CLOUD_PRESETS } from 'webgpu-volumetric-clouds';
 import { createViewer } from '../viewer/viewer.js';
 
-const PRESETS = {
-  'cumulus': { layers: [{ preset: 'cumulus' }], coverage: [0.45, 0, 0, 0] },
-  'stratocumulus': { layers: [{ preset: 'stratocumulus', channel: 'r' }], coverage: [0.7, 0, 0, 0] },
-  'cumulus + stratocumulus': { layers: [{ preset: 'cumulus' }, { preset: 'stratocumulus' }], coverage: [0.45, 0.5, 0, 0] },
-  'sparse cumulus': { layers: [{ preset: 'cumulus' }], coverage: [0.15, 0, 0, 0] },
-};
-const weather = (name) => ({ medium: { density: { kind: 'weather',
-  weatherMap: { procedural: { seed: 3, coverage: PRESETS[name].coverage }, size: [128, 128], extent: [24000, 24000] }, layers: PRESETS[name].layers } } });
+// The weather presets are the library's CLOUD_PRESETS (cumulus, stratocumulus, overcast, cirrus, storm).
+const weather = (name) => ({ medium: { density: structuredClone(CLOUD_PRESETS[name]) } });
 
-const stages = { macrocells: true, adaptive: true, earlyExit: true, blueNoise: true, shadowProduct: true, octaves: false, powder: false };
+const stages = { macrocells: true, adaptive: true, earlyExit: true, blueNoise: true, shadowProduct: true, octaves: true, skyLight: true, powder: false };
 const stagePatch = () => ({
   march: { emptySpaceSkipping: stages.macrocells ? 'macrocells' : 'altitudeIntervals', adaptive: stages.adaptive, earlyExit: stages.earlyExit, offset: stages.blueNoise ? 'blueNoise' : 'fixed' },
   shadow: { mode: stages.shadowProduct ? 'map' : 'march' },
-  lighting: { multipleScattering: { enabled: stages.octaves }, powder: { enabled: stages.powder } },
+  lighting: { multipleScattering: { enabled: stages.octaves }, skyLight: { enabled: stages.skyLight }, powder: { enabled: stages.powder } },
 });
 
-const lab = { preset: 'cumulus + stratocumulus', hour: 10, view: 'none', altitude: 1700, extent: 20000, scale: 200 };
+const lab = { preset: 'cumulus', hour: 10, view: 'none', altitude: 1700, extent: 20000, scale: 200 };
 const viewer = await createViewer(document.getElementById('lab'), {
   title: 'Cloud lab',
   params: { quality: 'high', ...weather(lab.preset), ...stagePatch() },
   view: { position: [0, 150, 0], target: [3000, 1500, -4000] },
   controls(gui, v) {
-    gui.add(lab, 'preset', Object.keys(PRESETS)).name('weather').onChange((p) => { v.update(weather(p)); showView(); });
+    gui.add(lab, 'preset', Object.keys(CLOUD_PRESETS)).name('weather').onChange((p) => { v.update(weather(p)); showView(); });
     gui.add(lab, 'hour', 5, 19, 0.1).name('time of day (h)').onChange(() => timeOfDay(v));
     const st = gui.addFolder('Stages');
     for (const k of Object.keys(stages)) st.add(stages, k).onChange(() => { v.update(stagePatch()); showView(); });

@@ -3,12 +3,16 @@
 // DirectionalLight sun, OrbitControls, a RenderPipeline — plus clouds() exactly as the README adds
 // them, a lil-gui panel (animation, wind, sun, coverage, tier, and the lesson's own controls) and a
 // line of numbers (GPU ms, density fetches per pixel). Each lesson passes its params and controls.
+// Behind the clouds: three's SkyMesh (a Preetham-style analytic sky, not a full atmosphere), its sun
+// tied to the cloud sun and its painted 2-D clouds off; it writes no depth, so the clouds see the
+// far plane there. Its HemisphereLight is the clouds' sky and ground light (`sky` input).
 //
 // Dynamic resolution: on a slow device the render scale drops (down to 1/8) until a frame takes
 // < 60 ms, and rises again when there is headroom; `?scale=s` in the URL fixes it.
 import * as THREE from 'three/webgpu';
 import { pass } from 'three/tsl';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { SkyMesh } from 'three/addons/objects/SkyMesh.js';
 import GUI from 'three/addons/libs/lil-gui.module.min.js';
 import { clouds, createCloudRenderer, CloudCapabilityError, NODE_DEFAULTS } from 'webgpu-volumetric-clouds';
 import { createStats } from './stats.js';
@@ -65,15 +69,23 @@ export async function createViewer(container, o = {}) {
   controls.target.fromArray(v.target); controls.update(); controls.saveState();   // reset() returns to the lesson's view
   const ground = new THREE.Mesh(new THREE.PlaneGeometry(2e5, 2e5), new THREE.MeshStandardNodeMaterial({ color: new THREE.Color().setRGB(0.09, 0.11, 0.06, THREE.LinearSRGBColorSpace) }));
   ground.rotation.x = -Math.PI / 2;
-  scene.add(ground, new THREE.HemisphereLight(0x9ab8e8, 0x3a3020, 0.6));
+  const hemisphere = new THREE.HemisphereLight(0x9ab8e8, 0x3a3020, 0.6);
+  scene.add(ground, hemisphere);
   const sun = new THREE.DirectionalLight(0xffffff, o.sun?.intensity ?? 3);
   scene.add(sun, sun.target);
+  const skyMesh = new SkyMesh();
+  skyMesh.scale.setScalar(v.far);            // a unit box: its corners stay at 0.87·far, inside the frustum
+  skyMesh.cloudCoverage.value = 0;           // the volumetric clouds replace its painted ones
+  skyMesh.frustumCulled = false;
+  scene.add(skyMesh);
   o.scene?.(scene);
   viewer.sunAngles = { elevation: o.sun?.elevation ?? 35, azimuth: o.sun?.azimuth ?? 140 };
   const placeSun = () => {
     const e = viewer.sunAngles.elevation * DEG, a = viewer.sunAngles.azimuth * DEG;
+    const toSun = new THREE.Vector3(Math.cos(e) * Math.sin(a), Math.sin(e), Math.cos(e) * Math.cos(a));
     sun.target.position.copy(camera.position);
-    sun.position.set(Math.cos(e) * Math.sin(a), Math.sin(e), Math.cos(e) * Math.cos(a)).multiplyScalar(1000).add(camera.position);
+    sun.position.copy(toSun).multiplyScalar(1000).add(camera.position);
+    skyMesh.sunPosition.value.copy(toSun);   // the sky's sun is the cloud sun
   };
   placeSun();
 
@@ -86,17 +98,17 @@ export async function createViewer(container, o = {}) {
   if ((viewer.params.medium?.density?.kind ?? 'weather') === 'weather') viewer.params = mergeParams(viewer.params, windPatch());
   if (o.technique) viewer.params = mergeParams(viewer.params, o.technique.patch(o.technique.on ?? true));
   const scenePass = pass(scene, camera);
-  const sky = clouds(scenePass.getTextureNode('depth'), camera, { ...viewer.params, sun });
+  const sky = clouds(scenePass.getTextureNode('depth'), camera, { ...viewer.params, sun, sky: hemisphere });
   const pipeline = new THREE.RenderPipeline(renderer);
   pipeline.outputNode = sky.over(scenePass.getTextureNode());
-  Object.assign(viewer, { scene, camera, controls, sun, sky, scenePass, pipeline, placeSun });
+  Object.assign(viewer, { scene, camera, controls, sun, hemisphere, skyMesh, sky, scenePass, pipeline, placeSun });
   /**
    * Apply a params patch (merged); the node decides whether it is a uniform change or a rebuild.
    * Invalid params (e.g. layers moved into each other) are shown under the canvas and not applied.
    */
   viewer.update = (patch) => {
     const next = mergeParams(viewer.params, patch);
-    try { sky.setParams({ ...next, sun }); } catch (e) {
+    try { sky.setParams({ ...next, sun, sky: hemisphere }); } catch (e) {
       viewer.lastError = e.errors ? e.errors.map((x) => x.message).join('; ') : String(e.message ?? e);
       return false;
     }
@@ -147,6 +159,7 @@ export async function createViewer(container, o = {}) {
     if (!viewer.paused) viewer.simTime += dt * viewer.timeSpeed;
     sky.time.value = viewer.simTime;
     controls.update();
+    skyMesh.position.copy(camera.position);   // the sky box follows the camera (it is at infinity)
     pipeline.render();
     viewer.frames++;
     stats.tick(now);

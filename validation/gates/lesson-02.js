@@ -38,11 +38,12 @@ export async function runGates({ lab, log }) {
 
   // Declared approximations. 'high' tier with fixed offsets and no adaptivity so the comparison is like for like.
   log('  approximations');
-  const tier = (c) => { c.quality = 'high'; c.march = { primarySteps: 128, lightSteps: 32, subpixel: 2, offset: 'fixed', adaptive: false, earlyExit: false }; };
+  const OFF = { multipleScattering: { enabled: false }, skyLight: { enabled: false } };   // the high tier turns the fitted ones on
+  const tier = (c) => { c.lighting = OFF; c.quality = 'high'; c.march = { primarySteps: 128, lightSteps: 32, subpixel: 2, offset: 'fixed', adaptive: false, earlyExit: false }; };
   const plain = variant(blob.config, tier);
-  const ms = variant(blob.config, (c) => { tier(c); c.lighting = { multipleScattering: { enabled: true, octaves: 4, a: 0.5, b: 0.6, c: 0.5 } }; });
-  const pw = variant(blob.config, (c) => { tier(c); c.lighting = { powder: { enabled: true, strength: 1 } }; });
-  const off = variant(blob.config, (c) => { tier(c); c.lighting = { multipleScattering: { enabled: false, octaves: 6, a: 0.3, b: 0.9, c: 0.2 }, powder: { enabled: false, strength: 0.5 } }; });
+  const ms = variant(blob.config, (c) => { tier(c); c.lighting = { ...OFF, multipleScattering: { enabled: true } }; });   // the fitted octaves (lesson 07)
+  const pw = variant(blob.config, (c) => { tier(c); c.lighting = { ...OFF, powder: { enabled: true, strength: 1 } }; });
+  const off = variant(blob.config, (c) => { tier(c); c.lighting = { multipleScattering: { enabled: false, octaves: 6, a: 0.3, b: 0.9, c: 0.2 }, powder: { enabled: false, strength: 0.5 }, skyLight: { enabled: false, diffusion: 2, anisotropy: 0.1 } }; });
   const cpu = { primarySteps: 128, lightSteps: 32, subpixel: 2 };
   const cPlain = await compareWithReference(lab, blob, plain, cpu);
   const cMs = await compareWithReference(lab, blob, ms, cpu);
@@ -56,7 +57,7 @@ export async function runGates({ lab, log }) {
   tables.push({ title: 'Declared approximations against single scattering (blob, 128/32 steps, 2×2 sub-pixel rays): these are not errors of the march but departures from the physical single-scattering model',
     columns: ['variant', 'flux change vs single scattering', 'GPU vs CPU (same approximation) rel. RMSE', 'density fetches / pixel'],
     rows: [['single scattering', 0, sig(cPlain.rmse), Math.round(meanCounter(cPlain.gpu.counters))],
-      ['+ multiple-scattering octaves (4; a 0.5, b 0.6, c 0.5)', effect(cMs), sig(cMs.rmse), Math.round(meanCounter(cMs.gpu.counters))],
+      [`+ multiple-scattering octaves (fitted: ${ms.lighting.multipleScattering.octaves}; a ${ms.lighting.multipleScattering.a}, b ${ms.lighting.multipleScattering.b}, c ${ms.lighting.multipleScattering.c}, κ ${ms.lighting.multipleScattering.escapeWeighted ? ms.lighting.multipleScattering.kappa : '∞'})`, effect(cMs), sig(cMs.rmse), Math.round(meanCounter(cMs.gpu.counters))],
       ['+ powder (strength 1)', effect(cPw), sig(cPw.rmse), Math.round(meanCounter(cPw.gpu.counters))]] });
   return { gates, tables, bundles: [], images: [] };
 }

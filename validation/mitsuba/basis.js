@@ -1,7 +1,7 @@
 // The fit's basis images: one float64 march per reference scene gives, per pixel, every term the
 // lighting approximations are linear combinations of —
 //   sun[i][α][γ][κ] = Σ steps  w · σs · E · p(cosθ; γ·g) · e^{−α τ☉} · P_κ^i
-//     (octave i is (i, α = a^i, γ = c^i) with weight b^i; P_κ = 1 − ½(e^{−κτ↑} + e^{−κτ↓}) the chance
+//     (octave i is (i, α = a^i, γ = c^i) with weight b^i; P_κ = (1 − e^{−κτ↑})(1 − e^{−κτ↓}) the chance
 //     that scattered light meets the cloud again, κ = ∞ the classic octaves)
 //   sky[form][k][γs][up|down] = Σ steps w · σs · P_hemi(μ_out; γs·ḡ) · f_k(τ↑ or τ↓)
 // with w = T (1 − e^{−σt h})/σt the energy-conserving step weight of lesson 01, τ↑/τ↓ the optical
@@ -11,6 +11,7 @@ import { Worker, isMainThread, parentPort, workerData } from 'node:worker_thread
 import { availableParallelism } from 'node:os';
 import { cameraBasis, rayDirection, stratifiedOffsets } from '../../examples/webgpu-weather-volume-clouds/camera-model.js';
 import { evaluatePhase } from '../../examples/webgpu-weather-volume-clouds/medium/phase.js';
+import { escapeProbability } from '../../examples/webgpu-weather-volume-clouds/medium/shell.js';
 import { densitySampler, rayBox, oneMinusExpOverX, greyExtinction } from '../reference/integrator.js';
 
 export const SUN_ALPHA = [1, 0.7, 0.5, 0.35, 0.25, 0.18, 0.125, 0.09, 0.0625, 0.045, 0.03, 0.02, 0.01, 0.005, 0];
@@ -18,8 +19,8 @@ export const SUN_GAMMA = [1, 0.8, 0.6, 0.4, 0.2, 0];
 export const OCTAVES = 6;
 export const KAPPA = [0.5, 1, 2, 4, Infinity];
 /** P_κ: the chance that light scattered at a point with vertical optical depths τ↑, τ↓ scatters again (two-stream escape). */
-export const rescatter = (kappa, up, down) => (kappa === Infinity ? 1 : 1 - 0.5 * (Math.exp(-kappa * up) + Math.exp(-kappa * down)));
-export const SKY_K = [0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 0.75, 1, 1.5, 2];
+export const rescatter = escapeProbability;
+export const SKY_K = [0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 1];
 export const SKY_GAMMA = [0, 0.25, 0.5, 0.75, 1];
 export const SKY_FORMS = ['diffusion', 'exp'];
 const f = { diffusion: (k, t) => 1 / (1 + k * t), exp: (k, t) => Math.exp(-k * t) };

@@ -9,7 +9,7 @@ import { evaluatePhase } from '../../examples/webgpu-weather-volume-clouds/mediu
 import { weatherDensitySampler } from './weather.js';
 import { shellSegments, sunExitDistance, stepCounts, skyColumnWeather } from './intervals.js';
 import { hemisphereUp, diffuseTransmission, phaseMeanCosine, groundRadiance } from '../../examples/webgpu-weather-volume-clouds/medium/skyLight.js';
-import { marchedBands, scatteringOctaves, powderWeight } from '../../examples/webgpu-weather-volume-clouds/medium/shell.js';
+import { marchedBands, scatteringOctaves, powderWeight, escapeKappa, escapeProbability } from '../../examples/webgpu-weather-volume-clouds/medium/shell.js';
 
 /**
  * Slab intersection of a ray with an axis-aligned box.
@@ -85,7 +85,7 @@ export function integrateRay(model, o, d, tMin, tMax, xi = 0.5) {
   // sun optical depth ×a^i, phase g ×c^i. Powder: source ×= mix(1, 1 − e^{−2τ☉}, weight).
   const octaves = model.octaves ?? [[1, 1, 1]], powder = model.powder ?? 0, sky = model.sky;
   const ph = octaves.map(([, , c]) => evaluatePhase(scalePhase(phase, c), cosTheta));
-  const skyL = [0, 0, 0];
+  const skyL = [0, 0, 0], kappa = model.kappa ?? Infinity, needColumn = !!sky || (kappa !== Infinity && octaves.length > 1);
   const x = [0, 0, 0], y = [0, 0, 0];
   segments.forEach(([t0, t1], k) => {
     const n = counts[k], ds = (t1 - t0) / n;
@@ -95,6 +95,7 @@ export function integrateRay(model, o, d, tMin, tMax, xi = 0.5) {
       const r = rho(x); fetches++;
       if (r <= 0) continue;
       const tl = model.sunExit(x);
+      const col = needColumn ? columnDepths(model, x) : null;
       let source = 0;
       if (tl >= 0) {
         let tauSun = 0;
@@ -107,10 +108,12 @@ export function integrateRay(model, o, d, tMin, tMax, xi = 0.5) {
           }
           tauSun *= betaT;
         }
-        for (let o = 0; o < octaves.length; o++) source += ph[o] * octaves[o][1] * Math.exp(-octaves[o][0] * tauSun);
+        // Escape weighting (medium/shell.js): octave i ×P^i, P = (1 − e^{−κτ↑})(1 − e^{−κτ↓}).
+        const P = col ? escapeProbability(kappa, col.tauUp, col.tauDown) : 1;
+        for (let o = 0, Pi = 1; o < octaves.length; o++, Pi *= P) source += ph[o] * octaves[o][1] * Math.exp(-octaves[o][0] * tauSun) * Pi;
         if (powder) source *= 1 - powder + powder * -Math.expm1(-2 * tauSun);
       }
-      if (sky) skyInScatter(model, x, d, skyL);
+      if (sky) skyInScatter(model, col, d, skyL);
       const sigmaT = r * betaT;
       const w = T * ds * oneMinusExpOverX(sigmaT * ds);
       for (let c = 0; c < 3; c++) L[c] += w * r * betaS[c] * (E[c] * source + skyL[c]);
@@ -121,24 +124,30 @@ export function integrateRay(model, o, d, tMin, tMax, xi = 0.5) {
 }
 
 /**
- * Sky and ground light at x for a ray along d (medium/skyLight.js): L_sky·H·t(τ↑) + L_gnd·(1 − H)·t(τ↓),
- * τ↑/τ↓ from `steps` midpoint samples straight up / down to the medium's bounds. Writes into out.
+ * Optical depths τ↑ / τ↓ straight up / down from x to the medium's bounds, `columnSteps` midpoint
+ * samples each (shared by the sky term and the escape-weighted octaves), and the up vector.
  */
-function skyInScatter(model, x, d, out) {
-  const { rho, betaT, sky } = model, col = model.skyColumn(x), y = [0, 0, 0];
+function columnDepths(model, x) {
+  const { rho, betaT, columnSteps: n } = model, col = model.skyColumn(x), y = [0, 0, 0];
   const tau = (dir, len) => {
     if (!(len > 0)) return 0;
-    const dl = len / sky.steps;
+    const dl = len / n;
     let s = 0;
-    for (let j = 0; j < sky.steps; j++) {
+    for (let j = 0; j < n; j++) {
       const t = dir * (j + 0.5) * dl;
       y[0] = x[0] + col.up[0] * t; y[1] = x[1] + col.up[1] * t; y[2] = x[2] + col.up[2] * t;
       s += rho(y);
     }
     return s * dl * betaT;
   };
+  return { up: col.up, tauUp: tau(1, col.lUp), tauDown: tau(-1, col.lDown) };
+}
+
+/** Sky and ground light for a ray along d at a sample with column depths col (medium/skyLight.js): L_sky·H·t(τ↑) + L_gnd·(1 − H)·t(τ↓). Writes into out. */
+function skyInScatter(model, col, d, out) {
+  const sky = model.sky;
   const H = hemisphereUp(-(d[0] * col.up[0] + d[1] * col.up[1] + d[2] * col.up[2]), sky.gEff);
-  const up = diffuseTransmission(sky.diffusion, tau(1, col.lUp)), down = diffuseTransmission(sky.diffusion, tau(-1, col.lDown));
+  const up = diffuseTransmission(sky.diffusion, col.tauUp), down = diffuseTransmission(sky.diffusion, col.tauDown);
   for (let c = 0; c < 3; c++) out[c] = sky.radiance[c] * H * up + sky.ground[c] * (1 - H) * down;
 }
 
@@ -154,7 +163,7 @@ export function skyModel(config, upAtCamera) {
   const mu = sd[0] * upAtCamera[0] + sd[1] * upAtCamera[1] + sd[2] * upAtCamera[2];
   const ground = s.groundRadiance ?? groundRadiance(s.groundAlbedo, E, mu, s.radiance);
   if (s.radiance.every((v) => v === 0) && ground.every((v) => v === 0)) return null;
-  return { radiance: s.radiance, ground, steps: sl.steps, diffusion: sl.diffusion, gEff: sl.anisotropy * phaseMeanCosine(config.medium.phase) };
+  return { radiance: s.radiance, ground, diffusion: sl.diffusion, gEff: sl.anisotropy * phaseMeanCosine(config.medium.phase) };
 }
 
 /** The phase config with its asymmetry scaled by c (octave i of the multiple-scattering approximation). */
@@ -178,7 +187,8 @@ export function opticalModel(config, data, steps) {
   const m = config.medium, dens = m.density, sunDir = config.sun.directionToSun;
   const base = { betaS: m.betaS, betaT: greyExtinction(m), sunDir, E: config.sun.irradiance, phase: m.phase,
     primarySteps: steps.primarySteps, lightSteps: steps.lightSteps,
-    octaves: scatteringOctaves(config.lighting), powder: powderWeight(config.lighting) };
+    octaves: scatteringOctaves(config.lighting), powder: powderWeight(config.lighting),
+    kappa: escapeKappa(config.lighting), columnSteps: config.lighting?.columnSteps ?? 3 };
   if (dens.kind === 'weather') {
     const cap = config.march?.maxLightDistance ?? 20000, bands = marchedBands(dens, config.march ?? {});
     const cam = config.camera?.position ?? [0, 0, 0];

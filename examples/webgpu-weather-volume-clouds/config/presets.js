@@ -15,11 +15,14 @@ export function deepFreeze(value) {
  * scattering on the reference scenes (`node validation/mitsuba/fit.js`, validation/evidence/ms-fit.json;
  * a unit test keeps these equal to the fit). Approximations: the real-time tiers turn them on.
  */
-export const MULTIPLE_SCATTERING_FIT = deepFreeze({ octaves: 3, a: 0.5, b: 0.6, c: 0.5 });
-export const SKY_LIGHT_FIT = deepFreeze({ steps: 3, diffusion: 0.3, anisotropy: 0.5 });
+export const MULTIPLE_SCATTERING_FIT = deepFreeze({ octaves: 6, a: 0.65, b: 0.9375, c: 0.6, escapeWeighted: true, kappa: 2 });
+export const SKY_LIGHT_FIT = deepFreeze({ diffusion: 0.002, anisotropy: 1 });
+/** Samples of the optical depth straight up and down (sky light and escape-weighted octaves share them). */
+export const COLUMN_STEPS = 3;
 
 /** Declared lighting approximations, all off: the reference tier's lighting. */
 const SINGLE_SCATTERING = {
+  columnSteps: COLUMN_STEPS,
   multipleScattering: { enabled: false, ...MULTIPLE_SCATTERING_FIT },
   powder: { enabled: false, strength: 1 },
   skyLight: { enabled: false, ...SKY_LIGHT_FIT },
@@ -72,7 +75,7 @@ export const QUALITY_PRESETS = deepFreeze({
     offset: 'blueNoise', // hides the coarser step banding as noise
     adaptive: true, // spend steps inside clouds, not in empty air
     earlyExit: true, // opaque cores end the ray early
-    lighting: { ...FITTED_LIGHTING, skyLight: { ...FITTED_LIGHTING.skyLight, steps: 2 } }, // two sky samples each way: the diffuse term is smooth
+    lighting: { ...FITTED_LIGHTING, columnSteps: 2 }, // two column samples each way: the diffuse and escape terms are smooth
   },
 });
 
@@ -184,6 +187,7 @@ export const LAYER_PRESETS = deepFreeze({
  * Whole skies a user recognises: a `medium.density` for clouds() (spread it, or pass
  * `{ medium: { density: CLOUD_PRESETS.storm } }`). Y-up slab, a 24 km procedural weather tile.
  */
+// #region lesson-07-presets
 const sky = (coverage, layers, extra = {}) => ({
   kind: 'weather', shell: { kind: 'slab', up: 'y' },
   weatherMap: { procedural: { seed: 1, octaves: 4, cellsPerTile: 4, coverage, ...extra }, size: [128, 128], extent: [24000, 24000] },
@@ -196,6 +200,7 @@ export const CLOUD_PRESETS = deepFreeze({
   cirrus: sky([0.15, 0, 0.55, 0], [{ preset: 'cumulus', coverage: 0.7 }, { preset: 'cirrus' }]), // high wisps over a few small heaps
   storm: sky([0.5, 0.9, 0, 0], [{ preset: 'toweringCumulus' }, { preset: 'stratus', channel: 'g', base: 200, top: 800, precipitation: 0.6 }]), // towers with anvils over a low ragged deck
 });
+// #endregion
 
 /** Defaults of the macrocell grid (march.macrocells). */
 export const MACROCELL_DEFAULTS = deepFreeze({ texelsPerCell: 1, altitudeSlices: 8, windowTexels: 2 });

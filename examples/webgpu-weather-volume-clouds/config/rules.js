@@ -9,6 +9,8 @@ import { LIMITS } from './schema.js';
 import { describe } from './structure.js';
 import { filePath } from './paths.js';
 import { weatherDensity } from './weatherRules.js';
+import { worstSunFluxRatio } from '../medium/energy.js';
+import { scatteringOctaves, escapeKappa } from '../medium/shell.js';
 export { resolveRelativePath } from './paths.js';
 
 const DEG = Math.PI / 180;
@@ -153,10 +155,7 @@ export function lighting(R, l = {}, quality) {
   for (const [path, on] of [['lighting.multipleScattering.enabled', ms.enabled], ['lighting.powder.enabled', pw.enabled], ['lighting.skyLight.enabled', sky.enabled]]) {
     if (on === true && reference) { R.error(path, 'approximation-in-reference', 'must be false in reference quality: reference mode is single scattering only'); ok = false; }
   }
-  if (R.ok('lighting.multipleScattering') && !(ms.a <= ms.b)) {
-    R.error('lighting.multipleScattering.a', 'energy', `must be <= lighting.multipleScattering.b (${ms.b}): octave i scatters b^i but attenuates only a^i, so a > b would add energy; got ${ms.a}`); ok = false;
-  }
-  return ok ? { multipleScattering: ms, powder: pw, skyLight: sky } : null;
+  return ok ? { columnSteps: l.columnSteps ?? tier.columnSteps, multipleScattering: ms, powder: pw, skyLight: sky } : null;
 }
 
 /** The sky: radiance over the upper hemisphere and either the ground's albedo or its radiance. */
@@ -199,6 +198,14 @@ export function shadow(R, sh = {}) {
 }
 
 /** Rules between sections, after each section normalized. */
+const energyCache = new Map();
+/** worstSunFluxRatio, memoized (≈15 ms per phase and octave set). */
+function octaveEnergy(phase, octaves, kappa) {
+  const key = JSON.stringify([phase, octaves, kappa]);
+  if (!energyCache.has(key)) { if (energyCache.size > 256) energyCache.clear(); energyCache.set(key, worstSunFluxRatio(phase, octaves, kappa)); }
+  return energyCache.get(key);
+}
+
 export function crossRules(R, { medium: med, march: mar, shadow: sh, sun: s, lighting: lit, quality, sunIsLight = false }) {
   const slabWeather = med && med.density.kind === 'weather' && med.density.shell.kind === 'slab';
   if (med && mar && mar.emptySpaceSkipping === 'macrocells' && !slabWeather) {
@@ -220,6 +227,14 @@ export function crossRules(R, { medium: med, march: mar, shadow: sh, sun: s, lig
   if (med && s) {
     const bound = irradianceBound(med.phase, lit, s.irradiance);
     if (bound > 60000) R.error('sun.irradiance', 'out-of-range', `E·max p = ${bound.toExponential(2)} W m⁻² sr⁻¹ could overflow the rgba16float radiance target (max 65504); scale irradiance down and the exposure up by the same factor`);
+  }
+  // Energy: with albedo ≤ 1 the octaves must not send more flux out of a slab than the sun brings in
+  // (medium/energy.js; checked over its grid of optical depths and sun elevations for this phase).
+  if (med && lit && lit.multipleScattering.enabled) {
+    const worst = octaveEnergy(med.phase, scatteringOctaves(lit), escapeKappa(lit));
+    if (worst.ratio > 1 + 1e-9) {
+      R.error('lighting.multipleScattering', 'energy', `octaves (${lit.multipleScattering.octaves}, a ${lit.multipleScattering.a}, b ${lit.multipleScattering.b}, c ${lit.multipleScattering.c}) ${escapeKappa(lit) === Infinity ? '' : `escape-weighted with κ ${lit.multipleScattering.kappa} `}with this phase send ${worst.ratio.toFixed(3)}× the incident sun flux out of a slab of optical depth ${worst.tau} at sun cosine ${worst.muSun} (must be ≤ 1 with albedo ≤ 1); lower b or the octave count, or raise a`);
+    }
   }
   if (med && sh && sh.mode === 'map' && !slabWeather) {
     R.error('shadow.mode', 'unsupported', '"map" needs a weather density in a slab shell (the shadow volume is indexed by the slab\'s altitude)');

@@ -6,7 +6,7 @@
 //
 // Annotations: `x-kind` says which typed error code a failure maps to (structure.js), `x-why` is the
 // parenthetical the message adds. Units: metres, m⁻¹, W m⁻², degrees, seconds.
-import { QUALITY_PRESETS, LAYER_PRESETS, LAYER_DEFAULTS, SHADOW_DEFAULTS, MACROCELL_DEFAULTS, WEATHER_MAP_RECIPE_DEFAULTS, MULTIPLE_SCATTERING_FIT, SKY_LIGHT_FIT } from './presets.js';
+import { QUALITY_PRESETS, LAYER_PRESETS, LAYER_DEFAULTS, SHADOW_DEFAULTS, MACROCELL_DEFAULTS, WEATHER_MAP_RECIPE_DEFAULTS, MULTIPLE_SCATTERING_FIT, SKY_LIGHT_FIT, COLUMN_STEPS } from './presets.js';
 
 export const LIMITS = Object.freeze({
   maxImageSize: 4096, maxGridDim: 1024, primarySteps: [1, 4096], lightSteps: [1, 1024], subpixel: [1, 16],
@@ -144,13 +144,15 @@ const medium = object({ density, betaS: rgb('Scattering coefficient at ρ = 1 (m
   ['density', 'betaS', 'betaA']);
 
 const lighting = object({
+  columnSteps: integer(1, 16, { default: COLUMN_STEPS, description: 'Samples of the optical depth straight up and straight down (sky light and escape-weighted octaves).' }),
   multipleScattering: object({ enabled: bool(false, 'Octave multiple-scattering approximation (refused in reference quality).'),
     octaves: integer(1, 8, { default: MULTIPLE_SCATTERING_FIT.octaves }), a: halfOpen(' (extinction factor per octave)', { default: MULTIPLE_SCATTERING_FIT.a }),
-    b: halfOpen(' (scattering factor per octave)', { default: MULTIPLE_SCATTERING_FIT.b }), c: closed(0, 1, ' (phase asymmetry factor per octave)', { default: MULTIPLE_SCATTERING_FIT.c }) }),
+    b: halfOpen(' (scattering factor per octave)', { default: MULTIPLE_SCATTERING_FIT.b }), c: closed(0, 1, ' (phase asymmetry factor per octave)', { default: MULTIPLE_SCATTERING_FIT.c }),
+    escapeWeighted: bool(MULTIPLE_SCATTERING_FIT.escapeWeighted, 'Weight octave i by P^i, P = (1 − e^{−κτ↑})(1 − e^{−κτ↓}) (false: classic octaves).'),
+    kappa: positive(' (κ of the escape weighting, per unit vertical optical depth)', { default: MULTIPLE_SCATTERING_FIT.kappa }) }),
   powder: object({ enabled: bool(false, 'Powder darkening approximation (refused in reference quality).'),
     strength: closed(0, 1, ' (blend weight of the powder term)', { default: 1 }) }),
   skyLight: object({ enabled: bool(false, 'Sky and ground light approximation (refused in reference quality).'),
-    steps: integer(1, 16, { default: SKY_LIGHT_FIT.steps, description: 'Samples of the optical depth straight up and straight down.' }),
     diffusion: positive(' (k of the diffuse transmission 1/(1 + kτ))', { default: SKY_LIGHT_FIT.diffusion }),
     anisotropy: closed(0, 1, ' (share of the phase asymmetry the hemispheric light keeps)', { default: SKY_LIGHT_FIT.anisotropy }) }),
 }, [], { description: 'Declared lighting approximations, refused in reference quality; the real-time tiers turn on the fitted ones (lesson 07).' });

@@ -4349,7 +4349,7 @@ return errors === 0;
 }
 validate59.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
-const schema24 = {"$id":"cloud-lighting","type":"object","additionalProperties":false,"properties":{"multipleScattering":{"type":"object","additionalProperties":false,"properties":{"enabled":{"type":"boolean","default":false},"octaves":{"type":"integer","minimum":1,"maximum":8,"x-kind":"integer","default":3},"a":{"type":"number","exclusiveMinimum":0,"maximum":1,"x-kind":"interval","x-why":" (extinction factor per octave)","default":0.5},"b":{"type":"number","exclusiveMinimum":0,"maximum":1,"x-kind":"interval","x-why":" (scattering factor per octave)","default":0.6},"c":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (phase asymmetry factor per octave)","default":0.5}},"required":[]},"powder":{"type":"object","additionalProperties":false,"properties":{"enabled":{"type":"boolean","default":false},"strength":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (blend weight of the powder term)","default":1}},"required":[]},"skyLight":{"type":"object","additionalProperties":false,"properties":{"enabled":{"type":"boolean","default":false},"steps":{"type":"integer","minimum":1,"maximum":16,"x-kind":"integer","default":3},"diffusion":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (k of the diffuse transmission 1/(1 + kτ))","default":0.3},"anisotropy":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (share of the phase asymmetry the hemispheric light keeps)","default":0.5}},"required":[]}},"required":[]};
+const schema24 = {"$id":"cloud-lighting","type":"object","additionalProperties":false,"properties":{"columnSteps":{"type":"integer","minimum":1,"maximum":16,"x-kind":"integer","default":3},"multipleScattering":{"type":"object","additionalProperties":false,"properties":{"enabled":{"type":"boolean","default":false},"octaves":{"type":"integer","minimum":1,"maximum":8,"x-kind":"integer","default":6},"a":{"type":"number","exclusiveMinimum":0,"maximum":1,"x-kind":"interval","x-why":" (extinction factor per octave)","default":0.65},"b":{"type":"number","exclusiveMinimum":0,"maximum":1,"x-kind":"interval","x-why":" (scattering factor per octave)","default":0.9375},"c":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (phase asymmetry factor per octave)","default":0.6},"escapeWeighted":{"type":"boolean","default":true},"kappa":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (κ of the escape weighting, per unit vertical optical depth)","default":2}},"required":[]},"powder":{"type":"object","additionalProperties":false,"properties":{"enabled":{"type":"boolean","default":false},"strength":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (blend weight of the powder term)","default":1}},"required":[]},"skyLight":{"type":"object","additionalProperties":false,"properties":{"enabled":{"type":"boolean","default":false},"diffusion":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (k of the diffuse transmission 1/(1 + kτ))","default":0.002},"anisotropy":{"type":"number","minimum":0,"maximum":1,"x-kind":"interval","x-why":" (share of the phase asymmetry the hemispheric light keeps)","default":1}},"required":[]}},"required":[]};
 
 function validate61(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
 /*# sourceURL="cloud-lighting" */;
@@ -4364,7 +4364,7 @@ evaluated0.items = undefined;
 }
 if(data && typeof data == "object" && !Array.isArray(data)){
 for(const key0 in data){
-if(!(((key0 === "multipleScattering") || (key0 === "powder")) || (key0 === "skyLight"))){
+if(!((((key0 === "columnSteps") || (key0 === "multipleScattering")) || (key0 === "powder")) || (key0 === "skyLight"))){
 const err0 = {instancePath,schemaPath:"#/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key0},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err0];
@@ -4375,12 +4375,10 @@ vErrors.push(err0);
 errors++;
 }
 }
-if(data.multipleScattering !== undefined){
-let data0 = data.multipleScattering;
-if(data0 && typeof data0 == "object" && !Array.isArray(data0)){
-for(const key1 in data0){
-if(!(((((key1 === "enabled") || (key1 === "octaves")) || (key1 === "a")) || (key1 === "b")) || (key1 === "c"))){
-const err1 = {instancePath:instancePath+"/multipleScattering",schemaPath:"#/properties/multipleScattering/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
+if(data.columnSteps !== undefined){
+let data0 = data.columnSteps;
+if(!(((typeof data0 == "number") && (!(data0 % 1) && !isNaN(data0))) && (isFinite(data0)))){
+const err1 = {instancePath:instancePath+"/columnSteps",schemaPath:"#/properties/columnSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err1];
 }
@@ -4389,10 +4387,9 @@ vErrors.push(err1);
 }
 errors++;
 }
-}
-if(data0.enabled !== undefined){
-if(typeof data0.enabled !== "boolean"){
-const err2 = {instancePath:instancePath+"/multipleScattering/enabled",schemaPath:"#/properties/multipleScattering/properties/enabled/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if((typeof data0 == "number") && (isFinite(data0))){
+if(data0 > 16 || isNaN(data0)){
+const err2 = {instancePath:instancePath+"/columnSteps",schemaPath:"#/properties/columnSteps/maximum",keyword:"maximum",params:{comparison: "<=", limit: 16},message:"must be <= 16"};
 if(vErrors === null){
 vErrors = [err2];
 }
@@ -4401,11 +4398,8 @@ vErrors.push(err2);
 }
 errors++;
 }
-}
-if(data0.octaves !== undefined){
-let data2 = data0.octaves;
-if(!(((typeof data2 == "number") && (!(data2 % 1) && !isNaN(data2))) && (isFinite(data2)))){
-const err3 = {instancePath:instancePath+"/multipleScattering/octaves",schemaPath:"#/properties/multipleScattering/properties/octaves/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data0 < 1 || isNaN(data0)){
+const err3 = {instancePath:instancePath+"/columnSteps",schemaPath:"#/properties/columnSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err3];
 }
@@ -4414,9 +4408,14 @@ vErrors.push(err3);
 }
 errors++;
 }
-if((typeof data2 == "number") && (isFinite(data2))){
-if(data2 > 8 || isNaN(data2)){
-const err4 = {instancePath:instancePath+"/multipleScattering/octaves",schemaPath:"#/properties/multipleScattering/properties/octaves/maximum",keyword:"maximum",params:{comparison: "<=", limit: 8},message:"must be <= 8"};
+}
+}
+if(data.multipleScattering !== undefined){
+let data1 = data.multipleScattering;
+if(data1 && typeof data1 == "object" && !Array.isArray(data1)){
+for(const key1 in data1){
+if(!(((((((key1 === "enabled") || (key1 === "octaves")) || (key1 === "a")) || (key1 === "b")) || (key1 === "c")) || (key1 === "escapeWeighted")) || (key1 === "kappa"))){
+const err4 = {instancePath:instancePath+"/multipleScattering",schemaPath:"#/properties/multipleScattering/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err4];
 }
@@ -4425,8 +4424,10 @@ vErrors.push(err4);
 }
 errors++;
 }
-if(data2 < 1 || isNaN(data2)){
-const err5 = {instancePath:instancePath+"/multipleScattering/octaves",schemaPath:"#/properties/multipleScattering/properties/octaves/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data1.enabled !== undefined){
+if(typeof data1.enabled !== "boolean"){
+const err5 = {instancePath:instancePath+"/multipleScattering/enabled",schemaPath:"#/properties/multipleScattering/properties/enabled/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err5];
 }
@@ -4436,12 +4437,10 @@ vErrors.push(err5);
 errors++;
 }
 }
-}
-if(data0.a !== undefined){
-let data3 = data0.a;
-if((typeof data3 == "number") && (isFinite(data3))){
-if(data3 > 1 || isNaN(data3)){
-const err6 = {instancePath:instancePath+"/multipleScattering/a",schemaPath:"#/properties/multipleScattering/properties/a/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data1.octaves !== undefined){
+let data3 = data1.octaves;
+if(!(((typeof data3 == "number") && (!(data3 % 1) && !isNaN(data3))) && (isFinite(data3)))){
+const err6 = {instancePath:instancePath+"/multipleScattering/octaves",schemaPath:"#/properties/multipleScattering/properties/octaves/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err6];
 }
@@ -4450,8 +4449,9 @@ vErrors.push(err6);
 }
 errors++;
 }
-if(data3 <= 0 || isNaN(data3)){
-const err7 = {instancePath:instancePath+"/multipleScattering/a",schemaPath:"#/properties/multipleScattering/properties/a/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if((typeof data3 == "number") && (isFinite(data3))){
+if(data3 > 8 || isNaN(data3)){
+const err7 = {instancePath:instancePath+"/multipleScattering/octaves",schemaPath:"#/properties/multipleScattering/properties/octaves/maximum",keyword:"maximum",params:{comparison: "<=", limit: 8},message:"must be <= 8"};
 if(vErrors === null){
 vErrors = [err7];
 }
@@ -4460,9 +4460,8 @@ vErrors.push(err7);
 }
 errors++;
 }
-}
-else {
-const err8 = {instancePath:instancePath+"/multipleScattering/a",schemaPath:"#/properties/multipleScattering/properties/a/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data3 < 1 || isNaN(data3)){
+const err8 = {instancePath:instancePath+"/multipleScattering/octaves",schemaPath:"#/properties/multipleScattering/properties/octaves/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err8];
 }
@@ -4472,11 +4471,12 @@ vErrors.push(err8);
 errors++;
 }
 }
-if(data0.b !== undefined){
-let data4 = data0.b;
+}
+if(data1.a !== undefined){
+let data4 = data1.a;
 if((typeof data4 == "number") && (isFinite(data4))){
 if(data4 > 1 || isNaN(data4)){
-const err9 = {instancePath:instancePath+"/multipleScattering/b",schemaPath:"#/properties/multipleScattering/properties/b/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+const err9 = {instancePath:instancePath+"/multipleScattering/a",schemaPath:"#/properties/multipleScattering/properties/a/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err9];
 }
@@ -4486,7 +4486,7 @@ vErrors.push(err9);
 errors++;
 }
 if(data4 <= 0 || isNaN(data4)){
-const err10 = {instancePath:instancePath+"/multipleScattering/b",schemaPath:"#/properties/multipleScattering/properties/b/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err10 = {instancePath:instancePath+"/multipleScattering/a",schemaPath:"#/properties/multipleScattering/properties/a/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err10];
 }
@@ -4497,7 +4497,7 @@ errors++;
 }
 }
 else {
-const err11 = {instancePath:instancePath+"/multipleScattering/b",schemaPath:"#/properties/multipleScattering/properties/b/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err11 = {instancePath:instancePath+"/multipleScattering/a",schemaPath:"#/properties/multipleScattering/properties/a/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err11];
 }
@@ -4507,11 +4507,11 @@ vErrors.push(err11);
 errors++;
 }
 }
-if(data0.c !== undefined){
-let data5 = data0.c;
+if(data1.b !== undefined){
+let data5 = data1.b;
 if((typeof data5 == "number") && (isFinite(data5))){
 if(data5 > 1 || isNaN(data5)){
-const err12 = {instancePath:instancePath+"/multipleScattering/c",schemaPath:"#/properties/multipleScattering/properties/c/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+const err12 = {instancePath:instancePath+"/multipleScattering/b",schemaPath:"#/properties/multipleScattering/properties/b/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err12];
 }
@@ -4520,8 +4520,8 @@ vErrors.push(err12);
 }
 errors++;
 }
-if(data5 < 0 || isNaN(data5)){
-const err13 = {instancePath:instancePath+"/multipleScattering/c",schemaPath:"#/properties/multipleScattering/properties/c/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data5 <= 0 || isNaN(data5)){
+const err13 = {instancePath:instancePath+"/multipleScattering/b",schemaPath:"#/properties/multipleScattering/properties/b/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err13];
 }
@@ -4532,7 +4532,7 @@ errors++;
 }
 }
 else {
-const err14 = {instancePath:instancePath+"/multipleScattering/c",schemaPath:"#/properties/multipleScattering/properties/c/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err14 = {instancePath:instancePath+"/multipleScattering/b",schemaPath:"#/properties/multipleScattering/properties/b/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err14];
 }
@@ -4542,9 +4542,11 @@ vErrors.push(err14);
 errors++;
 }
 }
-}
-else {
-const err15 = {instancePath:instancePath+"/multipleScattering",schemaPath:"#/properties/multipleScattering/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data1.c !== undefined){
+let data6 = data1.c;
+if((typeof data6 == "number") && (isFinite(data6))){
+if(data6 > 1 || isNaN(data6)){
+const err15 = {instancePath:instancePath+"/multipleScattering/c",schemaPath:"#/properties/multipleScattering/properties/c/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err15];
 }
@@ -4553,13 +4555,8 @@ vErrors.push(err15);
 }
 errors++;
 }
-}
-if(data.powder !== undefined){
-let data6 = data.powder;
-if(data6 && typeof data6 == "object" && !Array.isArray(data6)){
-for(const key2 in data6){
-if(!((key2 === "enabled") || (key2 === "strength"))){
-const err16 = {instancePath:instancePath+"/powder",schemaPath:"#/properties/powder/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key2},message:"must NOT have additional properties"};
+if(data6 < 0 || isNaN(data6)){
+const err16 = {instancePath:instancePath+"/multipleScattering/c",schemaPath:"#/properties/multipleScattering/properties/c/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err16];
 }
@@ -4569,9 +4566,8 @@ vErrors.push(err16);
 errors++;
 }
 }
-if(data6.enabled !== undefined){
-if(typeof data6.enabled !== "boolean"){
-const err17 = {instancePath:instancePath+"/powder/enabled",schemaPath:"#/properties/powder/properties/enabled/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err17 = {instancePath:instancePath+"/multipleScattering/c",schemaPath:"#/properties/multipleScattering/properties/c/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err17];
 }
@@ -4581,11 +4577,9 @@ vErrors.push(err17);
 errors++;
 }
 }
-if(data6.strength !== undefined){
-let data8 = data6.strength;
-if((typeof data8 == "number") && (isFinite(data8))){
-if(data8 > 1 || isNaN(data8)){
-const err18 = {instancePath:instancePath+"/powder/strength",schemaPath:"#/properties/powder/properties/strength/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data1.escapeWeighted !== undefined){
+if(typeof data1.escapeWeighted !== "boolean"){
+const err18 = {instancePath:instancePath+"/multipleScattering/escapeWeighted",schemaPath:"#/properties/multipleScattering/properties/escapeWeighted/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err18];
 }
@@ -4594,8 +4588,12 @@ vErrors.push(err18);
 }
 errors++;
 }
-if(data8 < 0 || isNaN(data8)){
-const err19 = {instancePath:instancePath+"/powder/strength",schemaPath:"#/properties/powder/properties/strength/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data1.kappa !== undefined){
+let data8 = data1.kappa;
+if((typeof data8 == "number") && (isFinite(data8))){
+if(data8 <= 0 || isNaN(data8)){
+const err19 = {instancePath:instancePath+"/multipleScattering/kappa",schemaPath:"#/properties/multipleScattering/properties/kappa/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err19];
 }
@@ -4606,7 +4604,7 @@ errors++;
 }
 }
 else {
-const err20 = {instancePath:instancePath+"/powder/strength",schemaPath:"#/properties/powder/properties/strength/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err20 = {instancePath:instancePath+"/multipleScattering/kappa",schemaPath:"#/properties/multipleScattering/properties/kappa/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err20];
 }
@@ -4618,7 +4616,7 @@ errors++;
 }
 }
 else {
-const err21 = {instancePath:instancePath+"/powder",schemaPath:"#/properties/powder/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err21 = {instancePath:instancePath+"/multipleScattering",schemaPath:"#/properties/multipleScattering/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err21];
 }
@@ -4628,12 +4626,12 @@ vErrors.push(err21);
 errors++;
 }
 }
-if(data.skyLight !== undefined){
-let data9 = data.skyLight;
+if(data.powder !== undefined){
+let data9 = data.powder;
 if(data9 && typeof data9 == "object" && !Array.isArray(data9)){
-for(const key3 in data9){
-if(!((((key3 === "enabled") || (key3 === "steps")) || (key3 === "diffusion")) || (key3 === "anisotropy"))){
-const err22 = {instancePath:instancePath+"/skyLight",schemaPath:"#/properties/skyLight/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
+for(const key2 in data9){
+if(!((key2 === "enabled") || (key2 === "strength"))){
+const err22 = {instancePath:instancePath+"/powder",schemaPath:"#/properties/powder/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key2},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err22];
 }
@@ -4645,7 +4643,7 @@ errors++;
 }
 if(data9.enabled !== undefined){
 if(typeof data9.enabled !== "boolean"){
-const err23 = {instancePath:instancePath+"/skyLight/enabled",schemaPath:"#/properties/skyLight/properties/enabled/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+const err23 = {instancePath:instancePath+"/powder/enabled",schemaPath:"#/properties/powder/properties/enabled/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err23];
 }
@@ -4655,10 +4653,11 @@ vErrors.push(err23);
 errors++;
 }
 }
-if(data9.steps !== undefined){
-let data11 = data9.steps;
-if(!(((typeof data11 == "number") && (!(data11 % 1) && !isNaN(data11))) && (isFinite(data11)))){
-const err24 = {instancePath:instancePath+"/skyLight/steps",schemaPath:"#/properties/skyLight/properties/steps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data9.strength !== undefined){
+let data11 = data9.strength;
+if((typeof data11 == "number") && (isFinite(data11))){
+if(data11 > 1 || isNaN(data11)){
+const err24 = {instancePath:instancePath+"/powder/strength",schemaPath:"#/properties/powder/properties/strength/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err24];
 }
@@ -4667,9 +4666,8 @@ vErrors.push(err24);
 }
 errors++;
 }
-if((typeof data11 == "number") && (isFinite(data11))){
-if(data11 > 16 || isNaN(data11)){
-const err25 = {instancePath:instancePath+"/skyLight/steps",schemaPath:"#/properties/skyLight/properties/steps/maximum",keyword:"maximum",params:{comparison: "<=", limit: 16},message:"must be <= 16"};
+if(data11 < 0 || isNaN(data11)){
+const err25 = {instancePath:instancePath+"/powder/strength",schemaPath:"#/properties/powder/properties/strength/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err25];
 }
@@ -4678,8 +4676,9 @@ vErrors.push(err25);
 }
 errors++;
 }
-if(data11 < 1 || isNaN(data11)){
-const err26 = {instancePath:instancePath+"/skyLight/steps",schemaPath:"#/properties/skyLight/properties/steps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+else {
+const err26 = {instancePath:instancePath+"/powder/strength",schemaPath:"#/properties/powder/properties/strength/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err26];
 }
@@ -4690,11 +4689,8 @@ errors++;
 }
 }
 }
-if(data9.diffusion !== undefined){
-let data12 = data9.diffusion;
-if((typeof data12 == "number") && (isFinite(data12))){
-if(data12 <= 0 || isNaN(data12)){
-const err27 = {instancePath:instancePath+"/skyLight/diffusion",schemaPath:"#/properties/skyLight/properties/diffusion/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err27 = {instancePath:instancePath+"/powder",schemaPath:"#/properties/powder/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err27];
 }
@@ -4704,8 +4700,12 @@ vErrors.push(err27);
 errors++;
 }
 }
-else {
-const err28 = {instancePath:instancePath+"/skyLight/diffusion",schemaPath:"#/properties/skyLight/properties/diffusion/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.skyLight !== undefined){
+let data12 = data.skyLight;
+if(data12 && typeof data12 == "object" && !Array.isArray(data12)){
+for(const key3 in data12){
+if(!(((key3 === "enabled") || (key3 === "diffusion")) || (key3 === "anisotropy"))){
+const err28 = {instancePath:instancePath+"/skyLight",schemaPath:"#/properties/skyLight/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err28];
 }
@@ -4715,11 +4715,9 @@ vErrors.push(err28);
 errors++;
 }
 }
-if(data9.anisotropy !== undefined){
-let data13 = data9.anisotropy;
-if((typeof data13 == "number") && (isFinite(data13))){
-if(data13 > 1 || isNaN(data13)){
-const err29 = {instancePath:instancePath+"/skyLight/anisotropy",schemaPath:"#/properties/skyLight/properties/anisotropy/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data12.enabled !== undefined){
+if(typeof data12.enabled !== "boolean"){
+const err29 = {instancePath:instancePath+"/skyLight/enabled",schemaPath:"#/properties/skyLight/properties/enabled/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err29];
 }
@@ -4728,8 +4726,12 @@ vErrors.push(err29);
 }
 errors++;
 }
-if(data13 < 0 || isNaN(data13)){
-const err30 = {instancePath:instancePath+"/skyLight/anisotropy",schemaPath:"#/properties/skyLight/properties/anisotropy/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data12.diffusion !== undefined){
+let data14 = data12.diffusion;
+if((typeof data14 == "number") && (isFinite(data14))){
+if(data14 <= 0 || isNaN(data14)){
+const err30 = {instancePath:instancePath+"/skyLight/diffusion",schemaPath:"#/properties/skyLight/properties/diffusion/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err30];
 }
@@ -4740,7 +4742,7 @@ errors++;
 }
 }
 else {
-const err31 = {instancePath:instancePath+"/skyLight/anisotropy",schemaPath:"#/properties/skyLight/properties/anisotropy/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err31 = {instancePath:instancePath+"/skyLight/diffusion",schemaPath:"#/properties/skyLight/properties/diffusion/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err31];
 }
@@ -4750,9 +4752,11 @@ vErrors.push(err31);
 errors++;
 }
 }
-}
-else {
-const err32 = {instancePath:instancePath+"/skyLight",schemaPath:"#/properties/skyLight/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data12.anisotropy !== undefined){
+let data15 = data12.anisotropy;
+if((typeof data15 == "number") && (isFinite(data15))){
+if(data15 > 1 || isNaN(data15)){
+const err32 = {instancePath:instancePath+"/skyLight/anisotropy",schemaPath:"#/properties/skyLight/properties/anisotropy/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err32];
 }
@@ -4761,15 +4765,48 @@ vErrors.push(err32);
 }
 errors++;
 }
-}
-}
-else {
-const err33 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data15 < 0 || isNaN(data15)){
+const err33 = {instancePath:instancePath+"/skyLight/anisotropy",schemaPath:"#/properties/skyLight/properties/anisotropy/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err33];
 }
 else {
 vErrors.push(err33);
+}
+errors++;
+}
+}
+else {
+const err34 = {instancePath:instancePath+"/skyLight/anisotropy",schemaPath:"#/properties/skyLight/properties/anisotropy/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err34];
+}
+else {
+vErrors.push(err34);
+}
+errors++;
+}
+}
+}
+else {
+const err35 = {instancePath:instancePath+"/skyLight",schemaPath:"#/properties/skyLight/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err35];
+}
+else {
+vErrors.push(err35);
+}
+errors++;
+}
+}
+}
+else {
+const err36 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err36];
+}
+else {
+vErrors.push(err36);
 }
 errors++;
 }

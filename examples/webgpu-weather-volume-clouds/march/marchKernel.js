@@ -6,7 +6,7 @@
 // The pixel grid, camera, sun, clock and coefficients are uniforms (state/CloudState.js); only the
 // structure (density kind, layers, bands, walker, lighting terms, debug counters) is compiled in.
 import { Fn, instanceIndex, textureStore, textureLoad, vec3, vec4, float, int, uint, uvec2, ivec2, Loop, If, Return, exp, max, ceil, dot, fract } from 'three/tsl';
-import { marchedBands, scatteringOctaves, powderWeight } from '../medium/shell.js';
+import { marchedBands, scatteringOctaves, powderWeight, escapeKappa } from '../medium/shell.js';
 import { primarySegments } from './segments.js';
 import { pixelRay, opaqueViewDepth } from './cameraRays.js';
 import { scatteringStep, octavePhases } from './scatteringStep.js';
@@ -28,13 +28,16 @@ export function buildMarchKernel({ params, state, field, textures, depthTexture,
   const march = params.march, u = state.uniforms, d = params.medium.density;
   // The kernel marches the bands the skipping policy allows (all merged bands, or one spanning band).
   const density = d.kind === 'weather' ? { ...d, bands: marchedBands(d, march) } : d;
-  const counting = !!params.debug.counters;
+  const counting = !!params.debug.counters, octaves = scatteringOctaves(params.lighting);
   const ctx = {
     state, field, density, sun: u.directionToSun, macro, shadow,
-    octaves: scatteringOctaves(params.lighting), powder: powderWeight(params.lighting),
+    octaves, powder: powderWeight(params.lighting),
     cornette: params.medium.phase.kind === 'cornetteShanks', lightCap: march.maxLightDistance,
     occupiedSkipCheck: counting && !!params.debug.occupiedSkipCheck,
-    sky: params.lighting.skyLight.enabled ? { steps: params.lighting.skyLight.steps } : null,
+    sky: params.lighting.skyLight.enabled ? {} : null,
+    escapeKappa: octaves.length > 1 ? escapeKappa(params.lighting) : Infinity,
+    column: params.lighting.skyLight.enabled || (octaves.length > 1 && escapeKappa(params.lighting) !== Infinity)
+      ? { steps: params.lighting.columnSteps, always: octaves.length > 1 && escapeKappa(params.lighting) !== Infinity } : null,
     maxGrownStep: float(d.kind === 'weather' ? Math.min(d.weatherMap.extent[0] / d.weatherMap.size[0], d.weatherMap.extent[1] / d.weatherMap.size[1]) : 1e30),
     count: () => {},
   };

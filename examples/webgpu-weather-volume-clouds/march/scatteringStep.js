@@ -1,8 +1,8 @@
 // One step of the primary march (lesson 01): energy-conserving Beer–Lambert integration of single
 // scattering, exact when σt and the source are constant over the step:
 //   L += T · (j/σt) · (1 − e^{−σt h})     (→ j h as σt → 0),      T *= e^{−σt h}
-// with σs = ρβs, σt = ρβt (m⁻¹), j = σs · E · Σ_i b^i p_i(cosθ) e^{−a^i τ☉} (one octave: single
-// scattering, collimated sun of irradiance E), times the powder factor when enabled, plus σs times
+// with σs = ρβs, σt = ρβt (m⁻¹), j = σs · E · Σ_i b^i p_i(cosθ) e^{−a^i τ☉} P^i (one octave: single
+// scattering, collimated sun of irradiance E; P the escape weight, 1 for classic octaves), times the powder factor when enabled, plus σs times
 // the sky and ground light (march/skyLight.js). The octaves, powder and sky light are declared
 // approximations (medium/shell.js, medium/skyLight.js); reference quality refuses them.
 import { float, exp, select, If } from 'three/tsl';
@@ -10,6 +10,7 @@ import { sunExitNode } from './segments.js';
 import { sunOpticalDepth } from './sunTransmittance.js';
 import { phaseDualLobeNode, phaseCornetteShanksNode } from '../medium/phaseNode.js';
 import { skyInScatter } from './skyLight.js';
+import { columnDepths } from './column.js';
 
 /** (1 − e^{−x})/x, by series below 1e-3 where float32 1 − e^{−x} loses its digits. */
 export const oneMinusExpOverX = (x) =>
@@ -31,6 +32,7 @@ export function octavePhases(ctx, cosTheta) {
 export function scatteringStep(ctx, ray) {
   const { state, field, sun, count, octaves, powder } = ctx, u = state.uniforms;
   const opticalDepthToSun = sunOpticalDepth(ctx), sky = skyInScatter(ctx);   // sky: null unless lighting.skyLight is compiled
+  const column = columnDepths(ctx), kappa = ctx.escapeKappa;                   // column: null unless sky light or escape weighting is
   // #region lesson-01-step
   return (x, h) => {
     const rho = float(field.sample(x)).toVar();
@@ -38,13 +40,20 @@ export function scatteringStep(ctx, ray) {
     If(rho.greaterThan(0), () => {
       const exitSun = sunExitNode(ctx.density, state, x, sun, ctx.lightCap).toVar();
       const tauSun = opticalDepthToSun(x, exitSun);
-      let source = float(0);
-      octaves.forEach(([a, b], i) => { source = source.add(ray.phases[i].mul(b).mul(exp(tauSun.mul(-a)))); });
+      const col = column ? column(x) : null;
+      // Escape weighting (medium/shell.js escapeProbability): octave i ×P^i, P = (1 − e^{−κτ↑})(1 − e^{−κτ↓}).
+      const P = kappa === Infinity ? null : float(1).sub(exp(col.tauUp.mul(-kappa))).mul(float(1).sub(exp(col.tauDown.mul(-kappa)))).toVar();
+      let source = float(0), Pi = null;
+      octaves.forEach(([a, b], i) => {
+        const term = ray.phases[i].mul(b).mul(exp(tauSun.mul(-a)));
+        source = source.add(Pi ? term.mul(Pi) : term);
+        if (P) Pi = Pi ? Pi.mul(P) : P;
+      });
       if (powder) source = source.mul(float(1).sub(exp(tauSun.mul(-2))).mul(powder).add(1 - powder));
       source = select(exitSun.lessThan(0), float(0), source);          // the planet blocks the sun
       const sigmaT = rho.mul(u.betaT);
       const weight = ray.T.mul(h).mul(oneMinusExpOverX(sigmaT.mul(h)));   // T (1 − e^{−σt h})/σt
-      const lit = sky ? u.irradiance.mul(source).add(sky(x, ray.dir)) : u.irradiance.mul(source);   // sun (per unit σs) + sky and ground
+      const lit = sky ? u.irradiance.mul(source).add(sky(col, ray.dir)) : u.irradiance.mul(source);   // sun (per unit σs) + sky and ground
       ray.L.addAssign(u.betaS.mul(lit).mul(rho.mul(weight)));
       ray.T.mulAssign(exp(sigmaT.mul(h).negate()));
     });

@@ -8,6 +8,7 @@
 // Quadrature: Gauss–Legendre in exit cosine, uniform in azimuth, depth on a mesh graded towards both
 // faces. With P_κ (escape-weighted octaves) octave i is also weighted by P_κ(t)^i.
 import { evaluatePhase } from './phase.js';
+import { escapeProbability } from './shell.js';
 
 function gaussLegendre01(n) {
   const x = [], w = [];
@@ -24,7 +25,9 @@ function gaussLegendre01(n) {
   }
   return { x, w };
 }
-const MU = gaussLegendre01(16), DEPTH = gaussLegendre01(12), AZIMUTHS = 32;
+const FULL = { mu: gaussLegendre01(16), depth: gaussLegendre01(12), azimuths: 32 };
+/** A cheaper quadrature for parameter searches (validation/mitsuba/fit.js); the validator uses FULL. */
+export const COARSE = { mu: gaussLegendre01(8), depth: gaussLegendre01(6), azimuths: 12 };
 
 const scaled = (phase, c) => (phase.kind === 'dualLobe' ? { ...phase, g1: phase.g1 * c, g2: phase.g2 * c } : phase.kind === 'isotropic' ? phase : { ...phase, g: phase.g * c });
 
@@ -32,7 +35,7 @@ const scaled = (phase, c) => (phase.kind === 'dualLobe' ? { ...phase, g1: phase.
  * Depth nodes on [0, τ] graded geometrically towards both faces (Gauss–Legendre on each piece), so
  * e^{−t/μ} is resolved near whichever face the light leaves by, for any τ. @returns {{ t: number[], w: number[] }}
  */
-function depthNodes(tau) {
+function depthNodes(tau, DEPTH = FULL.depth) {
   const half = tau / 2, cuts = [0];
   for (let b = Math.min(half, 1e-3); ; b = Math.min(half, b * 4)) { cuts.push(b); if (b >= half) break; }
   const t = [], w = [];
@@ -43,16 +46,17 @@ function depthNodes(tau) {
   return { t, w };
 }
 
-/** P_κ(t): chance that light scattered at depth t of a slab of depth τ meets the cloud again (medium/multipleScattering.js). */
-const rescatter = (kappa, t, tau) => (kappa === Infinity ? 1 : 1 - 0.5 * (Math.exp(-kappa * t) + Math.exp(-kappa * (tau - t))));
+/** P_κ at depth t of a slab of depth τ (medium/shell.js escapeProbability). */
+const rescatter = (kappa, t, tau) => escapeProbability(kappa, t, tau - t);
 
 /**
  * F_out / (E μ☉) of the sun term for a slab (albedo 1, the worst case).
  * @param {{ tau: number, muSun: number, phase: object, octaves: Array<[number, number, number]> }} o octave factors [a^i, b^i, c^i]
  */
-export function sunFluxRatio({ tau, muSun, phase, octaves, kappa = Infinity }) {
+export function sunFluxRatio({ tau, muSun, phase, octaves, kappa = Infinity, quadrature = FULL }) {
+  const MU = quadrature.mu, AZIMUTHS = quadrature.azimuths;
   const s = [Math.sqrt(Math.max(0, 1 - muSun * muSun)), 0, muSun], phases = octaves.map(([, , c]) => scaled(phase, c));
-  const nodes = depthNodes(tau);
+  const nodes = depthNodes(tau, quadrature.depth);
   // Per depth node and octave: b^i e^{−a^i t/μ☉} P^i (the angular part is a phase value per direction).
   const src = octaves.map(([a, b], i) => nodes.t.map((t) => b * Math.exp((-a * t) / muSun) * rescatter(kappa, t, tau) ** i));
   let out = 0;
@@ -72,13 +76,13 @@ export function sunFluxRatio({ tau, muSun, phase, octaves, kappa = Infinity }) {
 }
 
 /** The grid the validator checks (optical depths and sun cosines of clouds, thin to thick, low to high sun). */
-export const ENERGY_GRID = Object.freeze({ tau: [0.1, 0.3, 1, 3, 10, 30, 100, 1000], muSun: [0.1, 0.25, 0.5, 0.75, 1] });
+export const ENERGY_GRID = Object.freeze({ tau: [0.1, 0.3, 1, 2, 3, 5, 10, 30, 100, 1000], muSun: [0.005, 0.01, 0.02, 0.05, 0.1, 0.25, 0.5, 0.75, 1] });
 
 /** The largest F_out/F_in of the octaves over ENERGY_GRID, and where. */
-export function worstSunFluxRatio(phase, octaves, kappa = Infinity) {
+export function worstSunFluxRatio(phase, octaves, kappa = Infinity, { grid = ENERGY_GRID, quadrature = FULL } = {}) {
   let worst = { ratio: 0, tau: 0, muSun: 0 };
-  for (const tau of ENERGY_GRID.tau) for (const muSun of ENERGY_GRID.muSun) {
-    const ratio = sunFluxRatio({ tau, muSun, phase, octaves, kappa });
+  for (const tau of grid.tau) for (const muSun of grid.muSun) {
+    const ratio = sunFluxRatio({ tau, muSun, phase, octaves, kappa, quadrature });
     if (ratio > worst.ratio) worst = { ratio, tau, muSun };
   }
   return worst;
@@ -89,7 +93,7 @@ export function worstSunFluxRatio(phase, octaves, kappa = Infinity) {
  * below (F_in = 2π), with H = clamp(½ − ¾ gEff μ) and t(τ) = 1/(1 + kτ) (medium/skyLight.js).
  */
 export function skyFluxRatio({ tau, gEff, diffusion }) {
-  const nodes = depthNodes(tau);
+  const nodes = depthNodes(tau), MU = FULL.mu;
   let out = 0;
   for (const sign of [1, -1]) for (let m = 0; m < MU.x.length; m++) {
     const mu = MU.x[m], H = Math.min(1, Math.max(0, 0.5 - 0.75 * gEff * sign * mu));

@@ -23,3 +23,21 @@ export function scatteringOctaves(lighting) {
 /** Powder blend weight in [0, 1] (0 = off): source ×= mix(1, 1 − e^{−2τ☉}, weight). An approximation. */
 export const powderWeight = (lighting) => (lighting?.powder?.enabled ? lighting.powder.strength : 0);   // validated to [0, 1]
 // #endregion
+
+// #region lesson-07-escape
+/**
+ * κ of the escape weighting (Infinity: classic octaves). Octave i is weighted by P^i with
+ * P = (1 − e^{−κτ↑})(1 − e^{−κτ↓}), the chance that light scattered at a point whose vertical optical
+ * depths to the layer's top and base are τ↑, τ↓ is trapped by the cloud on both sides rather than
+ * escaping through the nearer face: thin cloud and cloud faces get little multiple scattering, thick
+ * cores keep the octaves. (The one-sided form 1 − ½(e^{−κτ↑} + e^{−κτ↓}) keeps P = ½ at a face and
+ * cannot conserve energy under a grazing sun; medium/energy.js measures both.) An approximation.
+ */
+export const escapeKappa = (lighting) => {
+  const ms = lighting?.multipleScattering;
+  return ms?.enabled && ms.escapeWeighted ? ms.kappa : Infinity;
+};
+
+/** P(κ, τ↑, τ↓) of the escape weighting (1 for classic octaves). */
+export const escapeProbability = (kappa, tauUp, tauDown) => (kappa === Infinity ? 1 : -Math.expm1(-kappa * tauUp) * -Math.expm1(-kappa * tauDown));
+// #endregion

@@ -72,6 +72,7 @@ function thresholdToCoverage(field, q) {
   return field.map((v) => Math.min(1, Math.max(0, (v - thr) / (0.2 * span))));
 }
 
+// #region lesson-07-weather
 /** The Perlin–Worley field before thresholding: W + P·(1 − W) (Perlin fBm dilated by inverted-Worley fBm). */
 export function perlinWorleyField(size, seed, octaves = 4, f0 = 4) {
   const P = fbm(size, seed, octaves, f0, perlinOctave), W = fbm(size, seed + 7, Math.max(1, octaves - 1), f0, worleyOctave);
@@ -82,6 +83,7 @@ export function perlinWorleyField(size, seed, octaves = 4, f0 = 4) {
 export function coverageChannel(size, seed, q, octaves = 4, f0 = 4, algorithm = 'pw-v2') {
   return thresholdToCoverage(algorithm === 'fbm-v1' ? fbm(size, seed, octaves, f0, valueOctave) : perlinWorleyField(size, seed, octaves, f0), q);
 }
+// #endregion
 
 /** Cloud-type channel: a uniform [0, 1] field at one or two cells per tile (stratiform 0 … cumuliform 1). */
 export function cloudTypeChannel(size, seed, f0 = 2) {
