@@ -129,3 +129,21 @@ describe('the multiple-scattering slab fixture', () => {
     expect(Buffer.compare(disk, Buffer.from(makeMsSlab().buffer))).toBe(0);
   });
 });
+
+describe('normalized layers with a type channel or an optical depth re-validate', () => {
+  it('the storm fixture normalizes idempotently (typeChannel, opticalDepth-derived densityScale)', async () => {
+    const { validateCloudConfig, canonicalJSON } = await import('../examples/webgpu-weather-volume-clouds/config/index.js');
+    const { readFileSync } = await import('node:fs');
+    const raw = JSON.parse(readFileSync(new URL('../validation/fixtures/weather-storm.json', import.meta.url), 'utf8'));
+    raw.medium.density.layers[1].opticalDepth = 8;
+    delete raw.medium.density.layers[1].preset; Object.assign(raw.medium.density.layers[1], { shapeScale: 4000, detailScale: 600 });
+    const opts = { baseDir: new URL('../validation/fixtures/', import.meta.url).pathname };
+    const a = validateCloudConfig(raw, opts);
+    expect(a.errors).toEqual([]);
+    const b = validateCloudConfig(a.normalized, opts);
+    expect(b.errors).toEqual([]);
+    expect(canonicalJSON(b.normalized)).toBe(canonicalJSON(a.normalized));
+    const wrong = structuredClone(a.normalized); wrong.medium.density.layers.find((l) => l.opticalDepth).densityScale *= 2;
+    expect(validateCloudConfig(wrong, opts).errors.map((e) => e.code)).toContain('conflict');
+  });
+});

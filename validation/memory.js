@@ -9,6 +9,7 @@ import { pathToFileURL } from 'node:url';
 import { REPO_ROOT } from './harness.js';
 import { loadConfigFile } from './fixtures.js';
 import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config/index.js';
+import { NODE_SHAPE_NOISE_SIZE } from '../examples/webgpu-weather-volume-clouds/config/presets.js';
 import { macrocellLayout } from '../examples/webgpu-weather-volume-clouds/majorant/macrocellLayout.js';
 import { shadowLayout } from '../examples/webgpu-weather-volume-clouds/shadow/shadowLayout.js';
 import { BYTES_PER_TEXEL } from '../examples/webgpu-weather-volume-clouds/resources.js';
@@ -76,6 +77,11 @@ export function memoryDocument() {
     out.sections.push({ title: `1920×1080, ${tier}`, ...m });
     md += `\n## 1920×1080 output, cloud target at ${tier}: ${w}×${h}\n\n${table(m)}\n`;
   }
+  // What clouds() allocates with its own defaults: the 128³ Perlin–Worley shape volume (configs keep 64³).
+  const d = structuredClone(cfg); d.medium.density.noise = { ...d.medium.density.noise, shape: { ...d.medium.density.noise.shape, size: NODE_SHAPE_NOISE_SIZE } };
+  const nodeCfg = validateCloudConfig(d).normalized, mNode = memoryRows(nodeCfg, 1920, 1080, 1920, 1080, { counters: false });
+  out.sections.push({ title: `1920×1080, clouds() defaults (${NODE_SHAPE_NOISE_SIZE}³ shape noise)`, ...mNode });
+  md += `\n## 1920×1080 output, full resolution, clouds() default noise (${NODE_SHAPE_NOISE_SIZE}³ shape, ${nodeCfg.medium.density.noise.detail.size}³ detail)\n\n${table(mNode)}\n`;
   md += '\nThe reduced-resolution cloud target (½, ¼) belongs to the reprojection route, which has not landed yet: those rows are the\n' +
     'allocations the tier scales will need, not a route that runs today. Depth beyond 65 504 m is never written to a half float here:\n' +
     'host depth is depth32float and the march converts it to metres in registers.\n';

@@ -6,8 +6,11 @@ const tech = (on) => ({ march: { emptySpaceSkipping: on ? 'macrocells' : 'altitu
 
 export default (container) => createViewer(container, {
   title: '05 — Conservative macrocells',
+  // Single scattering, as in the lesson's gates: lesson 07's column samples sit in occupied cells and
+  // would be the same cost on both routes.
   params: { quality: 'high', march: { adaptive: false, earlyExit: false, offset: 'fixed' },
-    medium: { density: { kind: 'weather', weatherMap: { procedural: { seed: 31, octaves: 1, cellsPerTile: 2, coverage: [0.3, 0, 0, 0] }, size: [64, 64], extent: [16000, 16000] },
+    lighting: { multipleScattering: { enabled: false }, skyLight: { enabled: false } },
+    medium: { density: { kind: 'weather', weatherMap: { procedural: { seed: 31, octaves: 1, cellsPerTile: 2, coverage: [0.3, 0, 0, 0], algorithm: 'fbm-v1' }, size: [64, 64], extent: [16000, 16000] },
       layers: [{ preset: 'cumulus', base: 1500, top: 2100 }] } } },
   view: { position: [0, 900, 0], target: [8000, 2300, -2500] },
   technique: { label: 'macrocells', patch: tech, on: true },

@@ -56,23 +56,24 @@ async function mitsubaGates(lab, log, gates, tables) {
     const g = await lab.render(fx.config, fx.grid), gs = await lab.render(single.config, single.grid);
     const ours = compareToReference(rgbOf(g.radiance), ref), ss = compareToReference(rgbOf(gs.radiance), ref);
     const tRmse = fitted.relRmse + MS_MARGIN.relRmse, tFlux = Math.abs(fitted.fluxBias) + MS_MARGIN.flux;
-    gates.push(gate(`mitsuba-${scene.id}-rmse`, `relative RMSE of L, GPU (fitted approximations) vs Mitsuba full multiple scattering (MC noise removed); threshold = fitted ${sig(fitted.relRmse)} + ${MS_MARGIN.relRmse}`, ours.relRmse, +tRmse.toFixed(4), ours.relRmse <= tRmse));
-    gates.push(gate(`mitsuba-${scene.id}-flux`, `|flux bias|, GPU vs Mitsuba; threshold = fitted ${sig(Math.abs(fitted.fluxBias))} + ${MS_MARGIN.flux}`, Math.abs(ours.fluxBias), +tFlux.toFixed(4), Math.abs(ours.fluxBias) <= tFlux));
+    gates.push(gate(`mitsuba-${scene.id}-rmse`, `relative RMSE of L, GPU (fitted approximations) vs Mitsuba full multiple scattering (MC noise removed; limit = the fit's ${sig(fitted.relRmse)} + ${MS_MARGIN.relRmse})`, ours.relRmse, +tRmse.toFixed(4), ours.relRmse <= tRmse));
+    gates.push(gate(`mitsuba-${scene.id}-flux`, `|flux bias|, GPU vs Mitsuba (limit = the fit's ${sig(Math.abs(fitted.fluxBias))} + ${MS_MARGIN.flux})`, Math.abs(ours.fluxBias), +tFlux.toFixed(4), Math.abs(ours.fluxBias) <= tFlux));
     gates.push(gate(`mitsuba-${scene.id}-gpu-errors`, 'WebGPU validation errors', g.errors.length + gs.errors.length, 0, g.errors.length + gs.errors.length === 0));
     // Calibration: our single scattering against Mitsuba's (max_depth 2) — the conventions (units,
     // phase orientation, sun, camera) agree before any approximation is compared.
+    // (Sky scenes: Mitsuba's max_depth 2 includes single-scattered sky light, which we do not march; not a calibration.)
     let cal = null;
-    try { cal = compareToReference(rgbOf(gs.radiance), loadReference(scene.id, '.single')); } catch { cal = null; }
-    if (cal) gates.push(gate(`mitsuba-${scene.id}-single-calibration`, 'relative RMSE of L, GPU single scattering vs Mitsuba max_depth 2 (MC noise removed)', cal.relRmse, 0.02, cal.relRmse <= 0.02 && Math.abs(cal.fluxBias) <= 0.01, `flux ${sig(100 * cal.fluxBias)} % (threshold ±1 %)`));
+    if (scene.role !== 'sky') try { cal = compareToReference(rgbOf(gs.radiance), loadReference(scene.id, '.single')); } catch { cal = null; }
+    if (scene.role === 'sky') { /* no calibration row */ } else if (cal) gates.push(gate(`mitsuba-${scene.id}-single-calibration`, 'relative RMSE of L, GPU single scattering vs Mitsuba max_depth 2 (MC noise removed)', cal.relRmse, 0.02, cal.relRmse <= 0.02 && Math.abs(cal.fluxBias) <= 0.01, `flux ${sig(100 * cal.fluxBias)} % (threshold ±1 %)`));
     else gates.push(gate(`mitsuba-${scene.id}-single-calibration`, 'committed single-scattering reference present and current', 1, 0, false));
     const singleOk = ss.relRmse <= tRmse && Math.abs(ss.fluxBias) <= tFlux;
     if (scene.role !== 'sky') { singleTried++; if (singleOk) singlePasses++; }
     rows.push([scene.id, scene.role, scene.tau, scene.albedo, scene.phase.kind === 'hg' ? `HG ${scene.phase.g}` : 'dual lobe', ref.meta.spp, sig(ref.meta.relStdErr), cal ? sig(cal.relRmse) : '—',
-      sig(ss.relRmse), `${sig(100 * ss.fluxBias)} %`, sig(ours.relRmse), `${sig(100 * ours.fluxBias)} %`, sig(fitted.relRmse)]);
+      sig(ss.relRmse), `${sig(100 * ss.fluxBias)} %`, sig(ours.relRmse), `${sig(100 * ours.fluxBias)} %`, sig(fitted.relRmse), `${ours.excludedPixels} of ${ref.rgb.length / 3}`]);
   }
   gates.push(gate('mitsuba-single-scattering-fails', `scenes (no sky) on which single scattering alone passes the same gate (of ${singleTried})`, singlePasses, 0, singlePasses === 0 && singleTried > 0));
   tables.push({ title: 'Against Mitsuba 3 full multiple scattering (volpath, max_depth −1): relative RMSE and flux bias of L, Monte Carlo noise of the reference removed',
-    columns: ['scene', 'role', 'column τ', 'albedo', 'phase', 'Mitsuba spp', 'reference rel. std. error', 'calibration: single vs Mitsuba single, rel. RMSE', 'single scattering rel. RMSE', 'single flux', 'fitted (GPU) rel. RMSE', 'fitted flux', 'fitted (CPU fit) rel. RMSE'], rows });
+    columns: ['scene', 'role', 'column τ', 'albedo', 'phase', 'Mitsuba spp', 'reference rel. std. error', 'calibration: single vs Mitsuba single, rel. RMSE', 'single scattering rel. RMSE', 'single flux', 'fitted (GPU) rel. RMSE', 'fitted flux', 'fitted (CPU fit) rel. RMSE', 'pixels left out (reference noise-dominated)'], rows });
   const o = fit.octaves;
   tables.push({ title: 'The fitted constants (node validation/mitsuba/fit.js, validation/evidence/ms-fit.json)', columns: ['term', 'value'],
     rows: [['octaves N, a, b, c', `${o.octaves}, ${o.a}, ${o.b}, ${o.c}`], ['escape weighting κ', o.kappa], ['energy: worst slab F_out/F_in over the grid and phases', sig(o.energy)],
@@ -106,10 +107,11 @@ async function skyGates(lab, log, gates, tables) {
   // GPU vs CPU with the sky term (same approximations on both), and a wrong CPU variant.
   log('  sky term GPU vs CPU');
   const withSky = tier((c) => { c.lighting = { skyLight: { enabled: true } }; c.sky = SKY; });
-  const cmp = await compareWithReference(lab, fx, withSky, { primarySteps: 128, lightSteps: 32, subpixel: 2 });
+  const cpuSteps = { primarySteps: 128, lightSteps: 32, subpixel: 1 };   // the same single ray per pixel as the GPU tier
+  const cmp = await compareWithReference(lab, fx, withSky, cpuSteps);
   gates.push(...referenceGates('weather-below-sky', cmp, { rmse: 0.01, bias: 0.005, label: 'CPU with the same sky term' }));
   const wrong = structuredClone(withSky); wrong.lighting.skyLight.anisotropy = 0;
-  const refWrong = await renderReferenceParallel(wrong, referenceData(fx, cmp.gpu), { primarySteps: 128, lightSteps: 32, subpixel: 2 });
+  const refWrong = await renderReferenceParallel(wrong, referenceData(fx, cmp.gpu), cpuSteps);
   const w = compareImages(cmp.gpu.radiance, refWrong);
   gates.push(gate('weather-below-sky-wrong-variant', 'relative RMSE of L, GPU vs CPU with the sky phase moment dropped (γ = 0); must exceed 0.01', w.rmse, 0.01, w.rmse > 0.01));
   const sunFlux = splitRadianceT(sunOnly.radiance).L.reduce((a, b) => a + b, 0), skyFlux = cmp.L.reduce((a, b) => a + b, 0);
@@ -121,15 +123,21 @@ async function skyGates(lab, log, gates, tables) {
 async function typeGates(lab, log, gates) {
   log('  cloud types (storm fixture)');
   const fx = loadConfigFile('validation/fixtures/weather-storm.json');
-  const steps = { primarySteps: 256, lightSteps: 64, subpixel: 4 };
-  const c = await compareWithReference(lab, fx, fx.config, steps);
+  // The density model is under test: the same steps on both sides (a 150-optical-depth tower is far from
+  // converged at any real-time step count; lesson 10 treats that), single scattering, one ray per pixel.
+  const steps = { primarySteps: 256, lightSteps: 64, subpixel: 1 };
+  const raw = structuredClone(fx.raw);
+  raw.quality = 'high'; raw.march = { ...steps, offset: 'fixed', adaptive: false, earlyExit: false };
+  raw.lighting = { multipleScattering: { enabled: false }, skyLight: { enabled: false } };
+  const config = normalized(raw, join(REPO_ROOT, 'validation', 'fixtures'));
+  const c = await compareWithReference(lab, fx, config, steps);
   gates.push(...referenceGates('weather-storm', c));
   let covered = 0; for (const t of c.T) if (t < 0.9) covered++;
   gates.push(gate('weather-storm-has-clouds', 'pixels with T < 0.9 (the fixture must show cloud)', covered, 50, covered >= 50));
-  const variants = [['no-type-channel', (d) => { delete d.layers.find((l) => l.typeChannel).typeChannel; }], ['no-anvil', (d) => { d.layers.forEach((l) => { l.anvilBias = 0; }); }],
+  const variants = [['no-type-channel', (d) => { const l = d.layers.find((x) => x.typeChannel); delete l.typeChannel; l.cloudType = 1; }], ['no-anvil', (d) => { d.layers.forEach((l) => { l.anvilBias = 0; }); }],
     ['no-precipitation', (d) => { d.layers.forEach((l) => { l.precipitation = 0; }); }]];
   for (const [id, edit] of variants) {
-    const wrong = structuredClone(fx.config); edit(wrong.medium.density);
+    const wrong = structuredClone(config); edit(wrong.medium.density);
     const ref = await renderReferenceParallel(wrong, referenceData(fx, c.gpu), steps);
     const w = compareImages(c.gpu.radiance, ref);
     gates.push(gate(`weather-storm-wrong-${id}`, `relative RMSE of L, GPU vs CPU ${id.replace(/-/g, ' ')}; must exceed 0.005`, w.rmse, 0.005, w.rmse > 0.005));
@@ -151,7 +159,7 @@ async function gallery(lab, log, images, gates) {
     const n = Math.hypot(...sunDir), d = structuredClone(CLOUD_PRESETS[preset]);
     d.noise = { shape: { size: 64 }, detail: { size: 32 } };
     const raw = { camera, sun: { directionToSun: sunDir.map((x) => x / n), irradiance: [3, 3, 3] }, sky: { radiance: [0.25, 0.32, 0.45], groundAlbedo: 0.1 },
-      medium: { density: d, betaS: 0.04, betaA: 0, phase: { kind: 'hg', g: 0.6 } }, quality: 'default', output: { toneMapping: 'agx', exposure: 3 }, background: [0.25, 0.32, 0.45] };
+      medium: { density: d, betaS: 0.04, betaA: 0, phase: { kind: 'hg', g: 0.6 } }, quality: 'default', output: { toneMapping: 'agx', exposure: 1.5 }, background: [0.25, 0.32, 0.45] };
     const fx = loadConfigObject(raw, join(REPO_ROOT, 'validation', 'fixtures'), id);
     const g = await lab.render(fx.config, fx.weatherMap);
     const st = splitRadianceT(g.radiance);

@@ -49,9 +49,10 @@ export function compareToReference(ours, ref) {
 }
 
 /**
- * Pixels whose reference is dominated by a rare high-energy path (a "firefly"): the standard error
- * across the passes exceeds half the pixel's mean. They are left out of every comparison (and counted)
- * rather than letting one sample decide a scene's error.
+ * Pixels whose reference is noise-dominated: the standard error across the passes exceeds half the
+ * pixel's mean (a rare high-energy path — one pass put 7.9 into a pixel whose neighbours hold 1.2 —
+ * or a dim silhouette pixel). They are left out of every comparison (and counted) rather than letting
+ * one sample decide a scene's error.
  */
 export function fireflies(ref) {
   const out = new Set();

@@ -202,6 +202,9 @@ export const CLOUD_PRESETS = deepFreeze({
 });
 // #endregion
 
+/** clouds()'s shape-noise volume edge (texels): 128³ Perlin–Worley (8 MiB r32float); configs and the CLI keep 64³. */
+export const NODE_SHAPE_NOISE_SIZE = 128;
+
 /** Defaults of the macrocell grid (march.macrocells). */
 export const MACROCELL_DEFAULTS = deepFreeze({ texelsPerCell: 1, altitudeSlices: 8, windowTexels: 2 });
 

@@ -162,9 +162,9 @@ export function lighting(R, l = {}, quality) {
 export function sky(R, s = {}) {
   if (!R.ok('sky')) return null;
   if (s.groundAlbedo !== undefined && s.groundRadiance !== undefined) { R.error('sky.groundRadiance', 'conflict', 'give sky.groundAlbedo or sky.groundRadiance, not both'); return null; }
-  const out = { radiance: s.radiance === undefined ? [0, 0, 0] : rgb(s.radiance), groundAlbedo: s.groundAlbedo ?? 0 };
-  if (s.groundRadiance !== undefined) out.groundRadiance = rgb(s.groundRadiance);
-  return out;
+  const radiance = s.radiance === undefined ? [0, 0, 0] : rgb(s.radiance);
+  // One ground source in the normalized form too, so it re-validates.
+  return s.groundRadiance !== undefined ? { radiance, groundRadiance: rgb(s.groundRadiance) } : { radiance, groundAlbedo: s.groundAlbedo ?? 0 };
 }
 
 export function march(R, m = {}, quality, maxDistanceDefault) {

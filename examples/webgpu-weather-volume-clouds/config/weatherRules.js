@@ -1,7 +1,7 @@
 // Normalization and rules of a weather density (medium.density kind "weather"): layers with their
 // presets and defaults, disjoint altitudes, unique channels and indices, bounded motion, the merged
 // altitude bands, exactly one weather-map source, noise sizes. Called from rules.js#density.
-import { LAYER_DEFAULTS, LAYER_PRESETS, profileColumn } from './presets.js';
+import { LAYER_DEFAULTS, LAYER_PRESETS, profileColumn, NODE_SHAPE_NOISE_SIZE } from './presets.js';
 import { LIMITS } from './schema.js';
 import { describe } from './structure.js';
 import { filePath } from './paths.js';
@@ -44,13 +44,16 @@ function layers(R, list, P, shell, betaT) {
         ok = false;
       }
     }
-    if (raw.opticalDepth !== undefined && raw.densityScale !== undefined) { R.error(`${Pi}.opticalDepth`, 'conflict', 'give densityScale or opticalDepth, not both (opticalDepth derives densityScale)'); ok = false; }
+    // Both given is a conflict unless densityScale is the one opticalDepth derives (a normalized layer re-validating).
+    const derived = L.opticalDepth !== undefined && betaT > 0 ? L.opticalDepth / (betaT * (L.top - L.base) * profileColumn(L)) : NaN;
+    if (raw.opticalDepth !== undefined && raw.densityScale !== undefined && !(Math.abs(raw.densityScale - derived) <= 1e-9 * derived)) { R.error(`${Pi}.opticalDepth`, 'conflict', 'give densityScale or opticalDepth, not both (opticalDepth derives densityScale)'); ok = false; }
     if (raw.typeChannel !== undefined && raw.cloudType !== undefined) { R.error(`${Pi}.typeChannel`, 'conflict', 'give cloudType or typeChannel, not both (the channel supplies the cloud type per texel)'); ok = false; }
     if (L.typeChannel !== undefined && L.typeChannel === L.channel) { R.error(`${Pi}.typeChannel`, 'duplicate', `is the layer's own coverage channel "${L.channel}"; the cloud type needs another channel`); ok = false; }
     if (L.opticalDepth !== undefined && ok) {
       if (!(betaT > 0)) { R.error(`${Pi}.opticalDepth`, 'needs-extinction', 'needs medium.betaS + medium.betaA > 0 to derive densityScale'); ok = false; }
       else L.densityScale = L.opticalDepth / (betaT * (L.top - L.base) * profileColumn(L));
     }
+    if (L.typeChannel !== undefined) delete L.cloudType;   // the channel supplies it (and the normalized layer re-validates)
     out.push({ index: raw.index ?? i, ...L });
   });
   for (let j = 0; j < n; j++) for (let i = 0; i < j; i++) {
@@ -131,7 +134,7 @@ export function weatherDensity(R, d, P, options, mode, betaT) {
   }
   const noise = {};
   // clouds() gets a 128³ shape volume (8 MiB, measured in the memory table); the CLI and its fixtures keep 64³.
-  for (const [key, dflt] of [['shape', { size: mode === 'params' ? 128 : 64, seed: 17, octaves: 3 }], ['detail', { size: 32, seed: 29, octaves: 3 }]]) {
+  for (const [key, dflt] of [['shape', { size: mode === 'params' ? NODE_SHAPE_NOISE_SIZE : 64, seed: 17, octaves: 3 }], ['detail', { size: 32, seed: 29, octaves: 3 }]]) {
     noise[key] = { ...dflt, ...(R.ok(`${P}.noise`) ? d.noise?.[key] : {}) };
     const s = noise[key].size;
     if (R.ok(`${P}.noise.${key}.size`) && (s & (s - 1)) !== 0) {

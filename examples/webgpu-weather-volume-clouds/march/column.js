@@ -27,11 +27,16 @@ function columnGeometry(density, state) {
 // #region lesson-07-column
 export function columnDepths(ctx) {
   if (!ctx.column) return null;
-  const { state, field, count } = ctx, u = state.uniforms, { steps, always } = ctx.column, geometry = columnGeometry(ctx.density, state);
+  const { state, field, count, macro } = ctx, u = state.uniforms, { steps, always } = ctx.column, geometry = columnGeometry(ctx.density, state);
+  // With macrocells, samples in cells whose majorant is zero are skipped (ρ = 0 there: exact), as the sun march does.
   const opticalDepth = (x, up, len, sign, out) => {
     const name = sign > 0 ? 'columnUp' : 'columnDown', dl = len.div(steps);
     Loop({ start: int(0), end: int(steps), type: 'int', name }, ({ [name]: j }) => {
-      out.addAssign(field.sample(x.add(up.mul(float(j).add(0.5).mul(dl).mul(sign)))));
+      const q = x.add(up.mul(float(j).add(0.5).mul(dl).mul(sign))).toVar();
+      if (macro) {
+        count('probes', 1);
+        If(macro.lookup(q, up.mul(sign)).majorant.greaterThan(0), () => { out.addAssign(field.sample(q)); count('fetches', 1); });
+      } else out.addAssign(field.sample(q));
     });
     out.mulAssign(dl.mul(u.betaT));
   };
@@ -39,7 +44,7 @@ export function columnDepths(ctx) {
     const c = geometry(x), up = c.up.toVar(), tauUp = float(0).toVar(), tauDown = float(0).toVar();
     const march = () => { opticalDepth(x, up, c.lUp, 1, tauUp); opticalDepth(x, up, c.lDown, -1, tauDown); };
     if (always) march(); else If(u.skyOn.greaterThan(0), march);
-    count('fetches', 2 * steps);
+    if (!macro) count('fetches', 2 * steps);
     return { up, tauUp, tauDown };
   };
 }
