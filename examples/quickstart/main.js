@@ -3,6 +3,7 @@
 import * as THREE from 'three/webgpu';
 import { pass } from 'three/tsl';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { SkyMesh } from 'three/addons/objects/SkyMesh.js';
 import { clouds } from 'webgpu-volumetric-clouds';
 
 const renderer = new THREE.WebGPURenderer({ antialias: false });
@@ -29,6 +30,13 @@ for (const [x, z, h] of [[-120, -60, 80], [40, -140, 160], [150, 20, 60]]) {
 const sun = new THREE.DirectionalLight(0xffffff, 3);
 sun.position.set(500, 600, 620);
 scene.add(sun, new THREE.HemisphereLight(0x9ab8e8, 0x3a3020, 0.6));
+// A sky behind the clouds: SkyMesh with its sun on the DirectionalLight and its painted clouds off.
+const skyMesh = new SkyMesh();   // a box at 0.87·far around the origin; the orbit stays near it
+skyMesh.scale.setScalar(camera.far);
+skyMesh.cloudCoverage.value = 0;
+skyMesh.sunPosition.value.copy(sun.position).normalize();
+skyMesh.frustumCulled = false;
+scene.add(skyMesh);
 
 // #region quickstart
 const scenePass = pass(scene, camera);
