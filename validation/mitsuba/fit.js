@@ -5,7 +5,8 @@
 //   node validation/mitsuba/fit.js        prints the search and writes validation/evidence/ms-fit.json
 //
 // Sun: octaves (Wrenninge 2013) — L = Σ_{i<N} b^i · sun[α = a^i][γ = c^i]; searched over N, a, c on
-// a grid, b by a 1-D scan; objective: the worst relative RMSE over the "fit" scenes, then flux.
+// a grid, b by a scan cut back to the energy bound; objective: the worst relative RMSE over the "fit"
+// scenes plus half the worst |flux bias|.
 // Sky: L += Σ_c L_sky,c · up[form, k, γs] + L_gnd,c · down[form, k, γs] on the "sky" scenes, with the sun fitted first.
 import { readFileSync, writeFileSync, existsSync } from 'node:fs';
 import { fileURLToPath, pathToFileURL } from 'node:url';

@@ -31,7 +31,8 @@ export const powderWeight = (lighting) => (lighting?.powder?.enabled ? lighting.
  * depths to the layer's top and base are τ↑, τ↓ is trapped by the cloud on both sides rather than
  * escaping through the nearer face: thin cloud and cloud faces get little multiple scattering, thick
  * cores keep the octaves. (The one-sided form 1 − ½(e^{−κτ↑} + e^{−κτ↓}) keeps P = ½ at a face and
- * cannot conserve energy under a grazing sun; medium/energy.js measures both.) An approximation.
+ * leaves the octaves nearly unweighted where a grazing sun deposits all its light, so medium/energy.js's
+ * bound forces them weak everywhere.) An approximation.
  */
 export const escapeKappa = (lighting) => {
   const ms = lighting?.multipleScattering;
