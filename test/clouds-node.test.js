@@ -101,7 +101,7 @@ describe('clouds(): inputs, uniforms and rebuilds', () => {
   });
 
   it('setSize reallocates the targets and changes the dispatch count, never the kernel', () => {
-    const sky = clouds(null, camera(), { debug: { counters: true } });
+    const sky = clouds(null, camera(), { debug: { counters: true }, temporal: { route: 'full' } });
     const kernel = sky.marchKernel;
     sky.setSize(320, 180);
     expect([sky.radianceTarget.image.width, sky.radianceTarget.image.height]).toEqual([320, 180]);
@@ -109,6 +109,14 @@ describe('clouds(): inputs, uniforms and rebuilds', () => {
     expect(kernel.count).toBe(320 * 180);
     sky.setSize(64, 36);
     expect(kernel.count).toBe(64 * 36);
+    // The default sparse route at ¼ marches one pixel per 4×4 block; the history is full size.
+    const sparse = clouds(null, camera(), { debug: { counters: true } });
+    sparse.setSize(320, 180);
+    expect([sparse.radianceTarget.image.width, sparse.radianceTarget.image.height]).toEqual([80, 45]);
+    expect([sparse.counterTarget.image.width, sparse.counterTarget.image.height]).toEqual([80, 45]);
+    expect([sparse.outputTarget.image.width, sparse.outputTarget.image.height]).toEqual([320, 180]);
+    expect(sparse.marchKernel.count).toBe(80 * 45);
+    sparse.dispose();
     expect(sky.marchKernel).toBe(kernel);
     expect(sky.info).toMatchObject({ builds: 1, resizes: 2, width: 64, height: 36 });
     sky.dispose();

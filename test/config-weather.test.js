@@ -198,7 +198,7 @@ describe('weather density: good configs', () => {
     const r = validateCloudConfig(c);
     expect(r.errors).toEqual([]);
     const n = r.normalized;
-    expect(Object.keys(n)).toEqual(['camera', 'sun', 'sky', 'medium', 'lighting', 'shadow', 'quality', 'march', 'output', 'background', 'debug']);
+    expect(Object.keys(n)).toEqual(['camera', 'sun', 'sky', 'medium', 'lighting', 'shadow', 'quality', 'march', 'temporal', 'output', 'background', 'debug']);
     expect(n.medium.phase).toEqual({ kind: 'cornetteShanks', g: 0.8 });
     expect(n.lighting).toEqual({
       columnSteps: QUALITY_PRESETS.high.lighting.columnSteps,

@@ -332,7 +332,7 @@ describe('validateCloudConfig properties (seed 20261213)', () => {
         expect(r1.ok).toBe(true);
         expect(r1.warnings).toEqual([]);
         const n = r1.normalized;
-        expect(Object.keys(n)).toEqual(['camera', 'sun', 'sky', 'medium', 'lighting', 'shadow', 'quality', 'march', 'output', 'background', 'debug']);
+        expect(Object.keys(n)).toEqual(['camera', 'sun', 'sky', 'medium', 'lighting', 'shadow', 'quality', 'march', 'temporal', 'output', 'background', 'debug']);
         expect(Math.abs(Math.hypot(...n.camera.up) - 1)).toBeLessThan(1e-12);
         expect(Math.abs(Math.hypot(...n.sun.directionToSun) - 1)).toBeLessThan(1e-12);
         const ratio = Math.tan((n.camera.fovYDeg * Math.PI) / 360) / Math.tan((n.camera.fovXDeg * Math.PI) / 360);

@@ -56,7 +56,7 @@ describe('validateCloudConfig: baseline', () => {
     expect(r.warnings).toEqual([]);
     expect(r.ok).toBe(true);
     const n = r.normalized;
-    expect(Object.keys(n)).toEqual(['camera', 'sun', 'sky', 'medium', 'lighting', 'shadow', 'quality', 'march', 'output', 'background', 'debug']);
+    expect(Object.keys(n)).toEqual(['camera', 'sun', 'sky', 'medium', 'lighting', 'shadow', 'quality', 'march', 'temporal', 'output', 'background', 'debug']);
     expect(n.camera.up).toEqual([0, 0, 1]);
     expect(n.camera.fovXDeg).toBe(40);
     const expectedY = (2 * Math.atan(Math.tan((20 * Math.PI) / 180) * 0.5) * 180) / Math.PI;

@@ -22,7 +22,8 @@ describe('ownership', () => {
     for (const [name, d] of Object.entries(RESOURCES)) expect(byRes[name]).toEqual({ resource: name, owner: d.owner, module: d.module, note: d.note });
     expect(byRes.toneMapping.owner).toMatch(/the app/);
     expect(byRes.cloudRadiance).toMatchObject({ owner: 'CloudsNode', module: 'CloudsNode.js' });
-    expect(byRes.history.owner).toBe('unallocated');
+    expect(byRes.history.owner).toBe('CloudHistory');
+    expect(byRes.historyAux.owner).toBe('CloudHistory');
     expect(byRes.shadowCascade.owner).toBe('CloudShadowMap');
     expect(byRes.macrocellGrid.owner).toBe('MacrocellGrid');
   });
@@ -32,9 +33,12 @@ describe('ownership', () => {
     const full = clouds(null, camera, { quality: 'high', shadow: { mode: 'map' }, march: { emptySpaceSkipping: 'macrocells' }, debug: { counters: true } });
     full.setSize(64, 32);
     const live = full.resources();
-    expect(live.map((r) => r.name).sort()).toEqual(['blueNoise', 'cloudCounters', 'cloudRadiance', 'detailNoise', 'macrocellGrid', 'shadowCascade', 'shadowCascade', 'shapeNoise', 'weatherMap']);
+    // clouds() runs the sparse temporal route at ¼ by default: a 16×8 march lattice, full-resolution history (two of each).
+    expect(live.map((r) => r.name).sort()).toEqual(['blueNoise', 'cloudCounters', 'cloudRadiance', 'cloudSampleDepth', 'detailNoise', 'history', 'history', 'historyAux', 'historyAux',
+      'macrocellGrid', 'shadowCascade', 'shadowCascade', 'shapeNoise', 'weatherMap']);
     expect(checkLiveResources(live)).toEqual({ ok: true, errors: [] });
-    expect(live.find((r) => r.name === 'cloudRadiance')).toMatchObject({ size: [64, 32], bytes: 64 * 32 * 8, format: 'rgba16float' });
+    expect(live.find((r) => r.name === 'cloudRadiance')).toMatchObject({ size: [16, 8], bytes: 16 * 8 * 8, format: 'rgba16float' });
+    expect(live.find((r) => r.name === 'history')).toMatchObject({ size: [64, 32], bytes: 64 * 32 * 8, format: 'rgba16float' });
     // a texture the registry does not know, one made in the wrong format, or bytes that do not follow from the size, fail
     const bad = checkLiveResources([...live, { ...live[0], name: 'mystery' }, { ...live[0], format: 'rgba32float' }, { ...live[0], bytes: 1 }]);
     expect(bad.errors.map((e) => e.code)).toEqual(['unregistered', 'wrong-format', 'size-mismatch']);

@@ -16,8 +16,8 @@ import { BYTES_PER_TEXEL } from '../examples/webgpu-weather-volume-clouds/resour
 import { resourcesOf, hostRows } from './resources-of.js';
 
 const BPT = BYTES_PER_TEXEL;
-/** Linear resolution scales of the spec's workload tuples (a full-resolution row for reference). */
-export const TIER_SCALES = [['reference (full)', 1], ['ultra / high (½)', 0.5], ['default / reduced (¼)', 0.25]];
+/** The routes at 1920×1080 output: every pixel, and the sparse temporal route at ½ and ¼ (lesson 08). */
+export const ROUTES = [['full (every pixel, no history)', { route: 'full' }], ['sparse ½ (history)', { route: 'sparse', scale: 2 }], ['sparse ¼ (history; the clouds() default)', { route: 'sparse', scale: 4 }]];
 
 /**
  * Every texture and target of a config's route — what the library's node allocates for it
@@ -28,12 +28,20 @@ export function memoryRows(config, cloudW, cloudH, hostW = cloudW, hostH = cloud
   const d = config.medium.density;
   const rows = [...resourcesOf(config, { width: cloudW, height: cloudH, counters }), ...hostRows(hostW, hostH)]
     .map((r) => ({ name: r.label, format: r.format, size: r.size.join('×'), bytes: r.bytes, owner: r.owner }));
-  const px = cloudW * cloudH;
+  const t = config.temporal ?? { route: 'full' }, sc = t.route === 'full' ? 1 : t.scale;
+  const px = Math.ceil(cloudW / sc) * Math.ceil(cloudH / sc), full = cloudW * cloudH;
   const perDispatch = [
-    { pass: `march: writes cloudRadiance${counters ? ' + cloudCounters' : ''}`, bytes: px * (BPT.rgba16float + (counters ? BPT.rgba32float : 0)) },
-    { pass: 'march: reads host depth (one texel per pixel)', bytes: px * BPT.depth32float },
-    { pass: 'composite: reads host colour + cloudRadiance, writes output (rgba16float)', bytes: hostW * hostH * 3 * BPT.rgba16float },
+    { pass: `march: writes cloudRadiance${t.route === 'full' ? '' : ' + cloudSampleDepth'}${counters ? ' + cloudCounters' : ''} (${px} marched pixels)`, bytes: px * (BPT.rgba16float + (t.route === 'full' ? 0 : BPT.rgba16float) + (counters ? BPT.rgba32float : 0)) },
+    { pass: 'march: reads host depth (one texel per marched pixel)', bytes: px * BPT.depth32float },
   ];
+  if (t.route !== 'full') {
+    // Texels the resolve reads per pixel: 4 block samples × (radiance + depth), one host depth texel, and
+    // for "sparse" 16 history texels (Catmull–Rom) + 1 aux texel; it writes history + aux.
+    const reads = 4 * 2 * BPT.rgba16float + BPT.depth32float + (t.route === 'sparse' ? 17 * BPT.rgba16float : 0);
+    perDispatch.push({ pass: `resolve: reads (texels through the cache, ${reads} B per pixel)`, bytes: full * reads });
+    perDispatch.push({ pass: 'resolve: writes history + historyAux', bytes: full * 2 * BPT.rgba16float });
+  }
+  perDispatch.push({ pass: `composite: reads host colour + ${t.route === 'full' ? 'cloudRadiance' : 'history'}, writes output (rgba16float)`, bytes: hostW * hostH * 3 * BPT.rgba16float });
   if (d.kind === 'weather' && config.shadow.mode === 'map') {
     const L = shadowLayout(config);
     perDispatch.push({ pass: `shadow: one cascade refresh writes (${config.shadow.update === 'roundRobin' ? 'one per frame, round robin' : 'every cascade per frame'})`, bytes: L.res * L.res * L.slices * BPT.r32float });
@@ -71,20 +79,18 @@ export function memoryDocument() {
   const base = loadConfigFile('validation/fixtures/weather-coverage-30.json').config;
   const c = structuredClone(base); c.march.emptySpaceSkipping = 'macrocells'; c.march.offset = 'blueNoise'; c.shadow = { mode: 'map' };
   const cfg = validateCloudConfig(c).normalized;
-  for (const [tier, scale] of TIER_SCALES) {
-    const w = Math.round(1920 * scale), h = Math.round(1080 * scale);
-    const m = memoryRows(cfg, w, h, 1920, 1080, { counters: false });
-    out.sections.push({ title: `1920×1080, ${tier}`, ...m });
-    md += `\n## 1920×1080 output, cloud target at ${tier}: ${w}×${h}\n\n${table(m)}\n`;
+  for (const [name, temporal] of ROUTES) {
+    const m = memoryRows(validateCloudConfig({ ...c, temporal }).normalized, 1920, 1080, 1920, 1080, { counters: false });
+    out.sections.push({ title: `1920×1080, ${name}`, ...m });
+    md += `\n## 1920×1080 output, ${name}\n\n${table(m)}\n`;
   }
   // What clouds() allocates with its own defaults: the 128³ Perlin–Worley shape volume (configs keep 64³).
   const d = structuredClone(cfg); d.medium.density.noise = { ...d.medium.density.noise, shape: { ...d.medium.density.noise.shape, size: NODE_SHAPE_NOISE_SIZE } };
   const nodeCfg = validateCloudConfig(d).normalized, mNode = memoryRows(nodeCfg, 1920, 1080, 1920, 1080, { counters: false });
   out.sections.push({ title: `1920×1080, clouds() defaults (${NODE_SHAPE_NOISE_SIZE}³ shape noise)`, ...mNode });
   md += `\n## 1920×1080 output, full resolution, clouds() default noise (${NODE_SHAPE_NOISE_SIZE}³ shape, ${nodeCfg.medium.density.noise.detail.size}³ detail)\n\n${table(mNode)}\n`;
-  md += '\nThe reduced-resolution cloud target (½, ¼) belongs to the reprojection route, which has not landed yet: those rows are the\n' +
-    'allocations the tier scales will need, not a route that runs today. Depth beyond 65 504 m is never written to a half float here:\n' +
-    'host depth is depth32float and the march converts it to metres in registers.\n';
+  md += '\nDepth beyond 65 504 m is never written to a half float here: host depth is depth32float, the march converts it to metres in\n' +
+    'registers, and the temporal routes store logarithms of distances (cloudSampleDepth, historyAux).\n';
   return { md, out };
 }
 

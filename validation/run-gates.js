@@ -11,11 +11,13 @@ import * as lesson04 from './gates/lesson-04.js';
 import * as lesson05 from './gates/lesson-05.js';
 import * as lesson07 from './gates/lesson-07.js';
 import * as lesson06 from './gates/lesson-06.js';
+import * as lesson08 from './gates/lesson-08.js';
+import * as lesson09 from './gates/lesson-09.js';
 import * as cloudsNode from './gates/clouds-node.js';
 import * as debugViews from './gates/debug-views.js';
 import * as quickstart from './gates/quickstart.js';
 
-const LESSONS = [quickstart, cloudsNode, debugViews, lesson01, lesson02, lesson03, lesson04, lesson05, lesson06, lesson07];
+const LESSONS = [quickstart, cloudsNode, debugViews, lesson01, lesson02, lesson03, lesson04, lesson05, lesson06, lesson07, lesson08, lesson09];
 const EVIDENCE = join(REPO_ROOT, 'validation', 'evidence');
 const log = (s) => console.log(s);
 

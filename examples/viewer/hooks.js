@@ -17,8 +17,8 @@ const toBase64 = (bytes) => { let s = ''; for (let i = 0; i < bytes.length; i +=
 async function cloudMeans(v) {
   const { renderer, sky } = v;
   await renderer.backend.device.queue.onSubmittedWorkDone();
-  const w = sky.radianceTarget.image.width, h = sky.radianceTarget.image.height;   // the texture's size now (a resize may be pending)
-  const raw = await renderer.readRenderTargetPixelsAsync({ textures: [sky.radianceTarget] }, 0, 0, w, h);
+  const tex = sky.outputTarget, w = tex.image.width, h = tex.image.height;   // the full-resolution clouds the composite reads (a resize may be pending)
+  const raw = await renderer.readRenderTargetPixelsAsync({ textures: [tex] }, 0, 0, w, h);
   const row = (Math.ceil((w * 8) / 256) * 256) / 2;
   const half = (x) => { const e = (x >> 10) & 31, f = x & 1023; return e === 0 ? 2 ** -14 * (f / 1024) : 2 ** (e - 15) * (1 + f / 1024); };
   let T = 0, L = 0, Lc = 0, nc = 0;

@@ -29,7 +29,8 @@ export function createStats(el, { renderer, sky, viewer }) {
         if (Number.isFinite(c) || Number.isFinite(r)) stats.gpuMs = (c || 0) + (r || 0);
       }
       const t = sky.counterTarget, w = t?.image.width, h = t?.image.height;   // read the size right before the copy is recorded
-      if (t && w > 1) stats.fetchesPerPixel = meanRed(await renderer.readRenderTargetPixelsAsync({ textures: [t] }, 0, 0, w, h), w, h);
+      // per output pixel: a temporal route marches one pixel per block, so the lattice mean is scaled by its share
+      if (t && w > 1) stats.fetchesPerPixel = meanRed(await renderer.readRenderTargetPixelsAsync({ textures: [t] }, 0, 0, w, h), w, h) * (w * h) / Math.max(1, sky.info.width * sky.info.height);
     } catch { /* a frame in flight during a resize: the next sample will do */ }
     busy = false;
   }

@@ -25,6 +25,8 @@ import { MacrocellGrid } from './majorant/MacrocellGrid.js';
 import { CloudShadowMap } from './shadow/CloudShadowMap.js';
 import { buildMarchKernel } from './march/marchKernel.js';
 import { compositeCloudOverScene } from './composite/cloudComposite.js';
+import { CloudHistory } from './temporal/CloudHistory.js';
+import { latticeSize } from './temporal/jitter.js';
 
 const _size = /*@__PURE__*/ new Vector2();
 const _a = /*@__PURE__*/ new Vector3(), _b = /*@__PURE__*/ new Vector3();
@@ -52,6 +54,8 @@ export function structureKey(p) {
   delete s.medium.density.advection;
   for (const L of s.medium.density.layers ?? []) delete L.motion;
   for (const k of ['primarySteps', 'lightSteps', 'subpixel', 'radianceBudget', 'emptyDensity', 'maxStepStretch', 'frameIndex', 'maxDistance']) delete s.march[k];
+  // The temporal route, block size and variants are compiled in; its tolerances and reset thresholds are uniforms or CPU-side.
+  if (s.temporal) s.temporal = { route: s.temporal.route, ...(s.temporal.route === 'full' ? {} : { scale: s.temporal.scale, upsample: s.temporal.upsample, reprojection: s.temporal.reprojection }) };
   return canonicalJSON(s);
 }
 
@@ -86,6 +90,12 @@ export class CloudsNode extends TempNode {
     this.state.setFrameIndex(this.params.march.frameIndex);
     this.radianceTarget = createResource('cloudRadiance', [1, 1]);
     this.counterTarget = null;
+    /** Temporal routes (lessons 08–09): the history, or null for route "full". */
+    this.history = null;
+    /** Seconds per frame for the history's response; null: the renderer's frame delta. */
+    this.frameDeltaTime = null;
+    /** The composite's lookup: the march target (route "full") or the latest history. */
+    this._outputNode = texture(this.radianceTarget, screenUV);
     /** builds: structural (re)compiles; resizes: target reallocations; dispatches: march kernels run. */
     this.info = { builds: 0, resizes: 0, dispatches: 0, width: 0, height: 0 };
     this._parts = null;
@@ -102,7 +112,7 @@ export class CloudsNode extends TempNode {
     if (!r.ok) throw new CloudParamsError(r.errors);
     const before = this.params;
     this.rawParams = params; this.params = r.normalized; this.sunLight = r.sunLight; this.skyLight = r.skyLight;
-    if (structureKey(this.params) === this._builtKey) { this.state.setParams(this.params); this._parts.macro?.setDensity(this.params.medium.density); }
+    if (structureKey(this.params) === this._builtKey) { this.state.setParams(this.params); this._parts.macro?.setDensity(this.params.medium.density); this.history?.setParams(this.params.temporal); }
     else this._build();
     const d0 = before.medium.density, d1 = this.params.medium.density, u = this.state.uniforms;
     if (d1.kind === 'weather' && d0.kind === 'weather') {
@@ -120,10 +130,13 @@ export class CloudsNode extends TempNode {
   /** Size of the cloud target (pixels): from the drawing buffer every frame; reallocates, never recompiles. */
   setSize(width, height) {
     if (width === this.info.width && height === this.info.height) return;
-    this.radianceTarget.setSize(width, height);
-    this.counterTarget?.setSize(width, height);
+    // Temporal routes march one pixel per scale×scale block: the march targets are the lattice's size.
+    const [mw, mh] = this.history ? latticeSize(width, height, this.history.scale) : [width, height];
+    this.radianceTarget.setSize(mw, mh);
+    this.counterTarget?.setSize(mw, mh);
+    this.history?.setSize(width, height);
     this.state.uniforms.size.value.set(width, height);
-    if (this._parts) this._parts.kernel.count = width * height;
+    if (this._parts) this._parts.kernel.count = mw * mh;
     this.info.width = width; this.info.height = height; this.info.resizes++;
   }
 
@@ -154,10 +167,20 @@ export class CloudsNode extends TempNode {
     if (d.kind === 'weather' && p.shadow.mode === 'map') {
       shadow = old?.shadow && old.shadow.layoutKey === CloudShadowMap.layoutKey(p) ? old.shadow.rebuild(p, field) : new CloudShadowMap(p, field, state);
     }
-    const counters = p.debug.counters ? createResource('cloudCounters', [Math.max(1, this.info.width), Math.max(1, this.info.height)]) : null;
+    // The temporal state: kept across rebuilds while its route and block size stay (its kernels are remade).
+    const t = p.temporal ?? { route: 'full' };
+    if (t.route === 'full') { this.history?.dispose(); this.history = null; }
+    else if (!this.history || this.history.scale !== t.scale || this.history.params.route !== t.route) { this.history?.dispose(); this.history = new CloudHistory(t, state); }
+    else { this.history.params = t; this.history.setParams(t); this.history.reset('tier-change'); }
+    const W = Math.max(1, this.info.width), H = Math.max(1, this.info.height);
+    const [mw, mh] = this.history ? latticeSize(W, H, this.history.scale) : [W, H];
+    this.radianceTarget.setSize(mw, mh);
+    const counters = p.debug.counters ? createResource('cloudCounters', [mw, mh]) : null;
     const kernel = buildMarchKernel({ params: p, state, field, textures, depthTexture: this.depthNode?.value ?? null,
-      targets: { radiance: this.radianceTarget, counters }, macro, shadow });
-    kernel.count = Math.max(1, this.info.width * this.info.height);
+      targets: { radiance: this.radianceTarget, counters, depth: this.history?.sampleDepth ?? null }, macro, shadow, lattice: this.history?.lattice ?? null });
+    kernel.count = mw * mh;
+    this.history?.build(this.radianceTarget, this.depthNode?.value ?? null);
+    this.history?.setSize(W, H);
     if (old) this._disposeParts(shadow);
     this.counterTarget = counters;
     this._parts = { textures, owned, noise, field, macro, shadow, kernel };
@@ -204,19 +227,33 @@ export class CloudsNode extends TempNode {
     this.state.setCamera(this.camera);
     if (this.advanceFrameIndex) this.state.setFrameIndex(frame.frameId);
     const { noise, macro, shadow, kernel } = this._parts;
+    if (this.history) {
+      const d = this.params.medium.density;
+      kernel.count = this.history.beginFrame({ camera: this.camera, width: this.info.width, height: this.info.height, frameIndex: this.state.frameIndex,
+        deltaTime: this.frameDeltaTime ?? frame.deltaTime ?? 0, advection: d.kind === 'weather' ? d.advection : null,
+        structure: this._builtKey + canonicalJSON({ quality: this.params.quality, march: this.params.march, lighting: this.params.lighting }), weather: d.kind === 'weather' ? (d.weatherMap.texture?.version ?? 0) : 0 });
+    }
     for (const e of noise) noiseVolumes.prepare(renderer, e);
     macro?.update(renderer);
     shadow?.update(renderer);
     renderer.compute(kernel);
     this.info.dispatches++;
+    if (this.history) this.history.resolve(renderer);
+    this._outputNode.value = this.outputTarget;
   }
 
   /** The composited lookup: cloud radiance (rgb, linear) and transmittance (a) at this screen position. */
   setup(builder) {
     // Build the app's depth pass first, so its updateBefore (the scene render) runs before ours.
     if (this.depthNode) this.depthNode.build(builder);
-    return texture(this.radianceTarget, screenUV);
+    return this._outputNode;
   }
+
+  /** The full-resolution cloud texture the composite reads this frame: the march target, or the latest history. */
+  get outputTarget() { return this.history ? this.history.outputTexture : this.radianceTarget; }
+
+  /** Drop the temporal history on the next frame (a camera cut the app knows of); a no-op for route "full". */
+  resetHistory(cause = 'app') { this.history?.reset(cause); return this; }
 
   /** C = C_scene·T + L in linear HDR: put this before the app's single output transform. */
   over(sceneColorNode) { return compositeCloudOverScene(sceneColorNode, this); }
@@ -249,6 +286,7 @@ export class CloudsNode extends TempNode {
       for (const e of this._parts.noise) out.push(noiseVolumes.describe(e));
       if (this._parts.macro) out.push(...this._parts.macro.resources());
       if (this._parts.shadow) out.push(...this._parts.shadow.resources());
+      if (this.history) out.push(...this.history.resources());
     }
     return out;
   }
@@ -266,6 +304,7 @@ export class CloudsNode extends TempNode {
 
   dispose() {
     this._disposeParts();
+    this.history?.dispose(); this.history = null;
     this.radianceTarget.dispose();
     super.dispose();
   }

@@ -21,7 +21,7 @@ const KINDS = { storage2d: StorageTexture, storage3d: Storage3DTexture, data2d: 
  */
 export const RESOURCES = Object.freeze({
   cloudRadiance: { owner: 'CloudsNode', module: 'CloudsNode.js', kind: 'storage2d', format: 'rgba16float', filter: 'nearest', wrap: 'clamp',
-    note: 'Linear in-scattered radiance (rgb) and transmittance (a) written by the march kernel; the composite reads it.' },
+    note: 'Linear in-scattered radiance (rgb) and transmittance (a) written by the march kernel: every pixel (route "full", the composite reads it) or one per scale×scale block (temporal routes).' },
   cloudCounters: { owner: 'CloudsNode', module: 'CloudsNode.js', kind: 'storage2d', format: 'rgba32float', filter: 'nearest', wrap: 'clamp',
     note: 'Debug builds only (debug.counters): r = density evaluations, g = occupancy probes, b = occupied samples skipped (debug.occupiedSkipCheck), a = samples skipped by macrocells.' },
   weatherMap: { owner: 'CloudsNode', module: 'CloudsNode.js', kind: 'data2d', format: 'rgba32float', filter: 'linear', wrap: 'repeat',
@@ -46,7 +46,12 @@ export const RESOURCES = Object.freeze({
     note: 'Tone mapping happens once, in the app\'s RenderPipeline output transform; the cloud node outputs linear scene-referred radiance.' },
   outputColorTransform: { owner: 'host RenderPipeline (the app)', module: null, kind: 'stage',
     note: 'The app\'s pipeline (outputColorTransform, or an explicit renderOutput()) converts to the display colour space once.' },
-  history: { owner: 'unallocated', module: null, kind: 'stage', note: 'None yet: temporal reprojection lands in a later lesson.' },
+  cloudSampleDepth: { owner: 'CloudHistory', module: 'temporal/CloudHistory.js', kind: 'storage2d', format: 'rgba16float', filter: 'nearest', wrap: 'clamp',
+    note: 'Temporal routes: per marched sample ln t̄ (transmittance-weighted mean distance), σ/t̄, ln of the ray end, opacity; logarithms, never metres in a half float.' },
+  history: { owner: 'CloudHistory', module: 'temporal/CloudHistory.js', kind: 'storage2d', format: 'rgba16float', filter: 'nearest', wrap: 'clamp',
+    note: 'Temporal routes: full-resolution cloud radiance and transmittance, ping-pong (two), written by the resolve kernel; the composite reads the latest.' },
+  historyAux: { owner: 'CloudHistory', module: 'temporal/CloudHistory.js', kind: 'storage2d', format: 'rgba16float', filter: 'nearest', wrap: 'clamp',
+    note: 'Temporal routes: per pixel ln of the ray end (disocclusion test), fresh samples behind the history, the rejection reason; ping-pong (two).' },
 });
 
 /**

@@ -6,7 +6,7 @@ import { createViewer } from '../../examples/viewer/viewer.js';
 
 export default (container) => createViewer(container, {
   title: '01 — Beer–Lambert',
-  params: {
+  params: { temporal: { route: 'full' }, // every pixel every frame: the temporal route is lesson 08's
     quality: 'high',
     medium: { density: { kind: 'box', value: 1, boundsMin: [-30000, 1000, -30000], boundsMax: [30000, 1600, 30000] }, betaS: 0.002, betaA: 0.0001, phase: { kind: 'hg', g: 0.6 } },
     march: { offset: 'fixed', adaptive: false, earlyExit: false },

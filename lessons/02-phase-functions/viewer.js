@@ -13,7 +13,8 @@ const toward = (dist) => { const e = SUN.elevation * Math.PI / 180, a = SUN.azim
 
 export default (container) => createViewer(container, {
   title: '02 — Phase functions',
-  params: { quality: 'high', medium: { betaS: 0.006, phase: phase(), density: { kind: 'weather', weatherMap: { procedural: { seed: 5, coverage: [0.6, 0, 0, 0] }, size: [128, 128], extent: [24000, 24000] },
+  params: { temporal: { route: 'full' }, // every pixel every frame: the temporal route is lesson 08's
+    quality: 'high', medium: { betaS: 0.006, phase: phase(), density: { kind: 'weather', weatherMap: { procedural: { seed: 5, coverage: [0.6, 0, 0, 0] }, size: [128, 128], extent: [24000, 24000] },
     layers: [{ preset: 'stratocumulus', channel: 'r', base: 1800, top: 2300 }] } } },
   view: { position: [0, 80, 0], target: toward(6000), fov: 70 },
   sun: SUN,

@@ -12,7 +12,8 @@ const shape = { base: 1500, thickness: 900, cloudType: 0.8, erosion: 0.55 };
 
 export default (container) => createViewer(container, {
   title: '03 — Weather-shaped density',
-  params: { quality: 'high', medium: { density: { kind: 'weather', weatherMap: { procedural: { seed: 7, coverage: [0.5, 0.4, 0, 0] }, size: [128, 128], extent: [24000, 24000] }, layers: layers() } } },
+  params: { temporal: { route: 'full' }, // every pixel every frame: the temporal route is lesson 08's
+    quality: 'high', medium: { density: { kind: 'weather', weatherMap: { procedural: { seed: 7, coverage: [0.5, 0.4, 0, 0] }, size: [128, 128], extent: [24000, 24000] }, layers: layers() } } },
   view: { position: [0, 120, 0], target: [3000, 1600, -4000] },
   altitude: { min: 20, max: 7000 },   // fly below, through and above the two bands (lesson 03's segments)
   controls(gui, v) {

@@ -7,7 +7,8 @@ const tech = (on) => ({ march: { adaptive: on, earlyExit: on } });
 
 export default (container) => createViewer(container, {
   title: '04 — Blue noise, adaptive steps, early exit',
-  params: { quality: 'high', march: { primarySteps: 64 } },
+  params: { temporal: { route: 'full' }, // every pixel every frame: the temporal route is lesson 08's
+    quality: 'high', march: { primarySteps: 64 } },
   view: { position: [0, 90, 0], target: [-3000, 1300, -3500] },
   technique: { label: 'adaptive steps + early exit', patch: tech, on: true },
   controls(gui, v) {

@@ -8,7 +8,8 @@ export default (container) => createViewer(container, {
   title: '05 — Conservative macrocells',
   // Single scattering, as in the lesson's gates: lesson 07's column samples sit in occupied cells and
   // would be the same cost on both routes.
-  params: { quality: 'high', march: { adaptive: false, earlyExit: false, offset: 'fixed' },
+  params: { temporal: { route: 'full' }, // every pixel every frame: the temporal route is lesson 08's
+    quality: 'high', march: { adaptive: false, earlyExit: false, offset: 'fixed' },
     lighting: { multipleScattering: { enabled: false }, skyLight: { enabled: false } },
     medium: { density: { kind: 'weather', weatherMap: { procedural: { seed: 31, octaves: 1, cellsPerTile: 2, coverage: [0.3, 0, 0, 0], algorithm: 'fbm-v1' }, size: [64, 64], extent: [16000, 16000] },
       layers: [{ preset: 'cumulus', base: 1500, top: 2100 }] } } },

@@ -10,7 +10,8 @@ const tech = (on) => ({ shadow: { mode: on ? 'map' : 'march' } });
 export default async (container) => {
   const v = await createViewer(container, {
     title: '06 — The cloud shadow product',
-    params: { quality: 'high', shadow: { mode: 'map' }, march: { lightSteps: 16 } },
+    params: { temporal: { route: 'full' }, // every pixel every frame: the temporal route is lesson 08's
+    quality: 'high', shadow: { mode: 'map' }, march: { lightSteps: 16 } },
     view: { position: [0, 3600, 2500], target: [2500, 0, -2000] },
     sun: { elevation: 40, azimuth: 120 },
     technique: { label: 'shadow product (off: march the sun)', patch: tech, on: true },

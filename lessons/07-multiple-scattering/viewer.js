@@ -11,7 +11,8 @@ export default async (container) => {
   const state = { preset: 'cumulus', octaves: true, skyLight: true };
   return createViewer(container, {
     title: '07 — What single scattering misses',
-    params: { quality: 'default', ...preset(state.preset) },
+    params: { temporal: { route: 'full' }, // every pixel every frame: the temporal route is lesson 08's
+    quality: 'default', ...preset(state.preset) },
     view: { position: [0, 40, 0], target: [3000, 1500, -5000] },
     sun: { elevation: 30, azimuth: 150 },
     technique: { label: 'multiple scattering + sky light', patch: tech, on: true },

@@ -42,12 +42,12 @@ export class CloudFrame {
    * @param {object} config normalized config
    * @param {{ scene: Scene, densityData?: Float32Array, weatherMapData?: Float32Array, debugSkipped?: boolean }} options
    */
-  constructor(renderer, config, { scene, densityData = null, weatherMapData = null, debugSkipped = false }) {
+  constructor(renderer, config, { scene, densityData = null, weatherMapData = null, debugSkipped = false, counters = true }) {
     this.renderer = renderer; this.config = config; this.scene = scene;
     this.camera = createConfigCamera(config.camera);
     this.scenePass = pass(scene, this.camera);
     this.scenePass.renderTarget.depthTexture.type = FloatType;        // depth32float, as the CPU reference assumes
-    this.sky = clouds(this.scenePass.getTextureNode('depth'), this.camera, paramsFromConfig(config, { densityData, weatherMapData, debugSkipped }));
+    this.sky = clouds(this.scenePass.getTextureNode('depth'), this.camera, paramsFromConfig(config, { densityData, weatherMapData, debugSkipped, counters }));
     this.sky.advanceFrameIndex = false;                               // a still frame: config.march.frameIndex
     this.pipeline = new RenderPipeline(renderer);
     this.pipeline.outputColorTransform = false;                       // renderOutput() below is the single output transform

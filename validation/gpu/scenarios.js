@@ -6,6 +6,7 @@ import { CloudFrame, createConfigCamera } from './CloudFrame.js';
 import { readTexture, readVolume } from './readback.js';
 import { noiseVolumes } from '../../examples/webgpu-weather-volume-clouds/noise/noiseVolumes.js';
 import { debugView } from '../../examples/webgpu-weather-volume-clouds/debug/debugViews.js';
+import { TEMPORAL_SCENARIOS } from './temporal.js';
 
 const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
 
@@ -35,6 +36,7 @@ function pose(camera, cam) {
 const lerp = (a, b, s) => (s === 1 ? [...b] : a.map((v, i) => v + (b[i] - v) * s));
 
 export const SCENARIOS = {
+  ...TEMPORAL_SCENARIOS,
   /** Render at the config pose, move the camera over `frames` frames to `to`, read; then a fresh render at `to`. */
   async cameraMotion(renderer, { config, data, to, frames }) {
     const a = open(renderer, config, data);

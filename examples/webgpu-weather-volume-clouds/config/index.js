@@ -16,7 +16,7 @@ import * as rules from './rules.js';
 import { deepFreeze, QUALITY_PRESETS, NODE_DEFAULTS } from './presets.js';
 import { CONFIG_SCHEMA, PARAMS_SCHEMA, LIMITS, TONE_MAPPINGS, DENSITY_KINDS, PHASE_KINDS, SHELL_KINDS, WEATHER_CHANNELS } from './schema.js';
 
-export { QUALITY_PRESETS, LAYER_PRESETS, CLOUD_PRESETS, LAYER_DEFAULTS, SHADOW_DEFAULTS, MACROCELL_DEFAULTS, NODE_DEFAULTS, WEATHER_MAP_RECIPE_DEFAULTS } from './presets.js';
+export { QUALITY_PRESETS, LAYER_PRESETS, CLOUD_PRESETS, LAYER_DEFAULTS, SHADOW_DEFAULTS, MACROCELL_DEFAULTS, NODE_DEFAULTS, TEMPORAL_DEFAULTS, NODE_TEMPORAL, WEATHER_MAP_RECIPE_DEFAULTS } from './presets.js';
 export { CONFIG_SCHEMA, PARAMS_SCHEMA, LIMITS, TONE_MAPPINGS, DENSITY_KINDS, PHASE_KINDS, SHELL_KINDS, WEATHER_CHANNELS };
 export { resolveRelativePath } from './rules.js';
 export { didYouMean } from './structure.js';
@@ -110,17 +110,18 @@ function run(raw, options, mode) {
     const maxDistance = mode === 'config' ? (camera ? camera.far : 1) : NODE_DEFAULTS.march.maxDistance;
     const march = quality && rules.march(R, section('march'), quality, maxDistance);
     const shadow = rules.shadow(R, section('shadow'));
+    const temporal = rules.temporal(R, section('temporal'));
     const debug = { counters: false, occupiedSkipCheck: false, ...section('debug') };
-    rules.crossRules(R, { medium, march, shadow, sun, lighting, quality, sunIsLight: !!options.sunIsLight });
+    rules.crossRules(R, { medium, march, shadow, sun, lighting, quality, temporal, sunIsLight: !!options.sunIsLight });
     errors.push(...R.errors); warnings.push(...R.warnings);
     let normalized = null;
-    if (errors.length === 0 && sun && sky && medium && lighting && shadow && quality && march && (mode === 'params' || camera)) {
+    if (errors.length === 0 && sun && sky && medium && lighting && shadow && temporal && quality && march && (mode === 'params' || camera)) {
       normalized = mode === 'config'
-        ? { camera, sun, sky, medium, lighting, shadow, quality, march,
+        ? { camera, sun, sky, medium, lighting, shadow, quality, march, temporal,
           output: { ...CLOUD_CONFIG_DEFAULTS.output, ...section('output') },
           background: data.background === undefined ? [...CLOUD_CONFIG_DEFAULTS.background] : (typeof data.background === 'number' ? [data.background, data.background, data.background] : [...data.background]),
           debug }
-        : { sun, sky, medium, lighting, shadow, quality, march, debug };
+        : { sun, sky, medium, lighting, shadow, quality, march, temporal, debug };
     }
     return { ok: errors.length === 0 && normalized !== null, errors, warnings, normalized };
   } catch (err) {

@@ -217,6 +217,28 @@ export const SHADOW_DEFAULTS = deepFreeze({
   update: 'roundRobin', // one cascade per frame after the first full refresh: the product is amortized, never every texel every frame
 });
 
+/**
+ * Defaults of the temporal route (lessons 08–09). Configs keep route "full" (every pixel every
+ * frame, no history: what the gates compare with the CPU reference); clouds() uses NODE_TEMPORAL.
+ */
+export const TEMPORAL_DEFAULTS = deepFreeze({
+  route: 'full',
+  scale: 4, // ¼ linear: one of every 16 pixels marched per frame (the specification's default tier)
+  responseTime: 2, // s: α = 1 − e^{−Δt/τ} per fresh sample (frame-rate independent); ~15 samples deep at ¼ and 60 fps, since one sample of the default march is ~11 % noisy
+  clipGamma: 1.25, // variance-clip box μ ± γσ of the current samples (widened to their min/max)
+  depthTolerance: 0.1, // relative change of the ray's end (scene depth) that marks a disocclusion
+  motionPixels: 4, // px: a history's sample count decays as e^{−|Δp|/λ} with the distance it was reprojected (resampling blurs it)
+  maxVelocity: 64, // px per frame: a reprojection moving farther is rejected
+  reprojection: true, // false: same-UV blend (the wrong variant the gates show failing)
+  upsample: 'depthAware', // "bilinear": the blind variant the gates show failing at silhouettes
+  teleportDistance: 500, // m per frame: the eye moving farther is a camera cut
+  cutAngleDeg: 30, // degrees per frame: the view turning farther is a camera cut
+  sunJumpDeg: 5, // degrees per frame: the sun moving farther resets history
+  timeJump: 10, // s per frame: the cloud clock jumping farther resets history
+});
+/** What clouds() runs unless told: the sparse route at ¼ (reference quality keeps "full"). */
+export const NODE_TEMPORAL = deepFreeze({ route: 'sparse', scale: 4 });
+
 /** The procedural weather map's default recipe (noise/weatherMap.js). */
 export const WEATHER_MAP_RECIPE_DEFAULTS = deepFreeze({ seed: 1, octaves: 4, cellsPerTile: 4, coverage: [0.45, 0.35, 0, 0], algorithm: 'pw-v2' });
 

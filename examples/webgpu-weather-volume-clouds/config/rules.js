@@ -4,7 +4,7 @@
 // between fields (ordering, disjoint layers, weights that sum to one, grey extinction, refusals in
 // reference quality, what the shadow product and macrocells support, half-float overflow).
 // Runs on structurally valid sections only (structure.js reported the rest).
-import { QUALITY_PRESETS, REFERENCE_MIN_SUBPIXEL, MACROCELL_DEFAULTS, SHADOW_DEFAULTS, NODE_DEFAULTS } from './presets.js';
+import { QUALITY_PRESETS, REFERENCE_MIN_SUBPIXEL, MACROCELL_DEFAULTS, SHADOW_DEFAULTS, NODE_DEFAULTS, TEMPORAL_DEFAULTS, NODE_TEMPORAL } from './presets.js';
 import { LIMITS } from './schema.js';
 import { describe } from './structure.js';
 import { filePath } from './paths.js';
@@ -197,6 +197,11 @@ export function shadow(R, sh = {}) {
   return ok ? out : null;
 }
 
+/** The temporal section over its defaults. */
+export function temporal(R, t = {}) {
+  return R.ok('temporal') ? { ...TEMPORAL_DEFAULTS, ...t } : null;
+}
+
 /** Rules between sections, after each section normalized. */
 const energyCache = new Map();
 /** worstSunFluxRatio, memoized (≈15 ms per phase and octave set). */
@@ -206,7 +211,10 @@ function octaveEnergy(phase, octaves, kappa) {
   return energyCache.get(key);
 }
 
-export function crossRules(R, { medium: med, march: mar, shadow: sh, sun: s, lighting: lit, quality, sunIsLight = false }) {
+export function crossRules(R, { medium: med, march: mar, shadow: sh, sun: s, lighting: lit, quality, temporal: tem = null, sunIsLight = false }) {
+  if (tem && tem.route !== 'full' && quality === 'reference') {
+    R.error('temporal.route', 'approximation-in-reference', `"${tem.route}" must not be used in reference quality: reference marches every pixel every frame (set temporal.route "full")`);
+  }
   const slabWeather = med && med.density.kind === 'weather' && med.density.shell.kind === 'slab';
   if (med && mar && mar.emptySpaceSkipping === 'macrocells' && !slabWeather) {
     R.error('march.emptySpaceSkipping', 'unsupported', '"macrocells" needs a weather density in a slab shell (the grid is built over the weather map and altitude bands)');
@@ -259,6 +267,7 @@ export function withNodeDefaults(p) {
     ...p,
     quality: pick(p.quality, NODE_DEFAULTS.quality),
     sun: pick(p.sun, NODE_DEFAULTS.sun),
+    temporal: pick(p.temporal, (p.quality ?? NODE_DEFAULTS.quality) === 'reference' ? { route: 'full' } : NODE_TEMPORAL),
     medium: med === undefined ? clone(NODE_DEFAULTS.medium) : !isObj(med) ? med : {
       ...med, density: pick(med.density, NODE_DEFAULTS.medium.density), betaS: pick(med.betaS, NODE_DEFAULTS.medium.betaS),
       betaA: pick(med.betaA, NODE_DEFAULTS.medium.betaA), phase: pick(med.phase, NODE_DEFAULTS.medium.phase) },

@@ -6,7 +6,7 @@
 //
 // Annotations: `x-kind` says which typed error code a failure maps to (structure.js), `x-why` is the
 // parenthetical the message adds. Units: metres, m⁻¹, W m⁻², degrees, seconds.
-import { QUALITY_PRESETS, LAYER_PRESETS, LAYER_DEFAULTS, SHADOW_DEFAULTS, MACROCELL_DEFAULTS, WEATHER_MAP_RECIPE_DEFAULTS, MULTIPLE_SCATTERING_FIT, SKY_LIGHT_FIT, COLUMN_STEPS } from './presets.js';
+import { QUALITY_PRESETS, LAYER_PRESETS, LAYER_DEFAULTS, SHADOW_DEFAULTS, MACROCELL_DEFAULTS, WEATHER_MAP_RECIPE_DEFAULTS, MULTIPLE_SCATTERING_FIT, SKY_LIGHT_FIT, COLUMN_STEPS, TEMPORAL_DEFAULTS } from './presets.js';
 
 export const LIMITS = Object.freeze({
   maxImageSize: 4096, maxGridDim: 1024, primarySteps: [1, 4096], lightSteps: [1, 1024], subpixel: [1, 16],
@@ -177,16 +177,31 @@ const march = object({
     windowTexels: positive(' (weather-map texels the fastest layer may travel before the grid is rebuilt)', { default: MACROCELL_DEFAULTS.windowTexels }) }),
 }, [], { description: 'March settings; every field defaults to the quality preset.' });
 
+const T = TEMPORAL_DEFAULTS;
+const temporal = object({
+  route: oneOfValues(['full', 'reduced', 'sparse'], { default: T.route, description: '"full": every pixel every frame, no history; "reduced": a 1/scale grid upsampled by depth each frame, no history; "sparse": one jittered pixel of each scale×scale block per frame, full-resolution history with reprojection.' }),
+  scale: oneOfValues([2, 4], { default: T.scale, description: 'Linear divisor of the marched grid (2: ¼ of the pixels, 4: 1/16).' }),
+  responseTime: positive(' (s, the history time constant τ of α = 1 − e^{−Δt/τ})', { default: T.responseTime }),
+  clipGamma: nonNegative(' (width of the variance-clip box in standard deviations)', { default: T.clipGamma }),
+  depthTolerance: positive(' (relative change of the ray end that is a disocclusion)', { default: T.depthTolerance }),
+  maxVelocity: positive(' (pixels per frame)', { default: T.maxVelocity }),
+  motionPixels: positive(' (pixels: the reprojection distance over which a history\'s sample count decays by e)', { default: T.motionPixels }),
+  reprojection: bool(T.reprojection, 'Reproject history along the cloud\'s own motion; false blends the same UV (a wrong variant, for teaching).'),
+  upsample: oneOfValues(['depthAware', 'bilinear'], { default: T.upsample, description: '"bilinear" ignores scene depth (a wrong variant, for teaching).' }),
+  teleportDistance: positive(' (m per frame)', { default: T.teleportDistance }), cutAngleDeg: open(0, 180, ' (degrees per frame)', { default: T.cutAngleDeg }),
+  sunJumpDeg: open(0, 180, ' (degrees per frame)', { default: T.sunJumpDeg }), timeJump: positive(' (s per frame)', { default: T.timeJump }),
+}, [], { description: 'Temporal reconstruction (lessons 08–09): which pixels are marched per frame and how history is reprojected and rejected.' });
+
 const output = object({ toneMapping: oneOfValues(TONE_MAPPINGS, { default: 'agx' }), exposure: positive('', { default: 1 }) },
   [], { description: 'Render CLI only: the tone map and exposure of its preview (the clouds() node never tone-maps).' });
 
 const debug = object({ counters: bool(false, 'Compile the per-pixel cost counters (cloudCounters).'),
   occupiedSkipCheck: bool(false, 'Count occupied samples a macrocell skip jumped over (needs counters; must stay 0).') });
 
-const SECTIONS = { camera, sun, sky, medium, lighting, shadow, march, output, debug };
+const SECTIONS = { camera, sun, sky, medium, lighting, shadow, march, temporal, output, debug };
 const CLI_ONLY = ['camera', 'output', 'background'];
 const rootProperties = (section) => ({ $schema: { type: 'string' }, $comment: { type: 'string' }, camera: section('camera'), sun: section('sun'), sky: section('sky'), medium: section('medium'),
-  lighting: section('lighting'), shadow: section('shadow'), quality: oneOfValues(Object.keys(QUALITY_PRESETS)), march: section('march'),
+  lighting: section('lighting'), shadow: section('shadow'), quality: oneOfValues(Object.keys(QUALITY_PRESETS)), march: section('march'), temporal: section('temporal'),
   output: section('output'), background: rgb('Render CLI only: linear radiance behind the clouds.'), debug: section('debug') });
 const paramsOnly = (props) => Object.fromEntries(Object.entries(props).filter(([k]) => !CLI_ONLY.includes(k)));
 const inline = (name) => SECTIONS[name];

@@ -2,7 +2,7 @@
 /* eslint-disable */
 "use strict";
 export const validateConfig = validate52;
-const schema19 = {"$id":"config","type":"object","additionalProperties":false,"properties":{"$schema":{"type":"string"},"$comment":{"type":"string"},"camera":{"$ref":"cloud-camera"},"sun":{"$ref":"cloud-sun"},"sky":{"$ref":"cloud-sky"},"medium":{"$ref":"cloud-medium"},"lighting":{"$ref":"cloud-lighting"},"shadow":{"$ref":"cloud-shadow"},"quality":{"enum":["reference","high","default"],"x-kind":"enum"},"march":{"$ref":"cloud-march"},"output":{"$ref":"cloud-output"},"background":{"type":["number","array"],"minimum":0,"items":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"minItems":3,"maxItems":3,"x-kind":"rgb","x-what":"a finite number >= 0 or an [r, g, b] array of them"},"debug":{"$ref":"cloud-debug"}},"required":["camera","sun","medium"]};
+const schema19 = {"$id":"config","type":"object","additionalProperties":false,"properties":{"$schema":{"type":"string"},"$comment":{"type":"string"},"camera":{"$ref":"cloud-camera"},"sun":{"$ref":"cloud-sun"},"sky":{"$ref":"cloud-sky"},"medium":{"$ref":"cloud-medium"},"lighting":{"$ref":"cloud-lighting"},"shadow":{"$ref":"cloud-shadow"},"quality":{"enum":["reference","high","default"],"x-kind":"enum"},"march":{"$ref":"cloud-march"},"temporal":{"$ref":"cloud-temporal"},"output":{"$ref":"cloud-output"},"background":{"type":["number","array"],"minimum":0,"items":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"minItems":3,"maxItems":3,"x-kind":"rgb","x-what":"a finite number >= 0 or an [r, g, b] array of them"},"debug":{"$ref":"cloud-debug"}},"required":["camera","sun","medium"]};
 const func1 = Object.prototype.hasOwnProperty;
 const schema20 = {"$id":"cloud-camera","type":"object","additionalProperties":false,"properties":{"position":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"},"target":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"},"up":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers","default":[0,0,1]},"fovXDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (horizontal field of view in degrees)"},"fovYDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (vertical field of view in degrees)"},"width":{"type":"integer","minimum":1,"maximum":4096,"x-kind":"positiveInteger"},"height":{"type":"integer","minimum":1,"maximum":4096,"x-kind":"positiveInteger"},"near":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""},"far":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""}},"required":["position","target","width","height","near","far"]};
 
@@ -5613,13 +5613,351 @@ return errors === 0;
 }
 validate65.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
-const schema27 = {"$id":"cloud-output","type":"object","additionalProperties":false,"properties":{"toneMapping":{"enum":["agx","aces","neutral","none"],"x-kind":"enum","default":"agx"},"exposure":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":"","default":1}},"required":[]};
+const schema27 = {"$id":"cloud-temporal","type":"object","additionalProperties":false,"properties":{"route":{"enum":["full","reduced","sparse"],"x-kind":"enum","default":"full"},"scale":{"enum":[2,4],"x-kind":"enum","default":4},"responseTime":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (s, the history time constant τ of α = 1 − e^{−Δt/τ})","default":2},"clipGamma":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (width of the variance-clip box in standard deviations)","default":1.25},"depthTolerance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (relative change of the ray end that is a disocclusion)","default":0.1},"maxVelocity":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (pixels per frame)","default":64},"motionPixels":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (pixels: the reprojection distance over which a history's sample count decays by e)","default":4},"reprojection":{"type":"boolean","default":true},"upsample":{"enum":["depthAware","bilinear"],"x-kind":"enum","default":"depthAware"},"teleportDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m per frame)","default":500},"cutAngleDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees per frame)","default":30},"sunJumpDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees per frame)","default":5},"timeJump":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (s per frame)","default":10}},"required":[]};
 
 function validate67(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
-/*# sourceURL="cloud-output" */;
+/*# sourceURL="cloud-temporal" */;
 let vErrors = null;
 let errors = 0;
 const evaluated0 = validate67.evaluated;
+if(evaluated0.dynamicProps){
+evaluated0.props = undefined;
+}
+if(evaluated0.dynamicItems){
+evaluated0.items = undefined;
+}
+if(data && typeof data == "object" && !Array.isArray(data)){
+for(const key0 in data){
+if(!(func1.call(schema27.properties, key0))){
+const err0 = {instancePath,schemaPath:"#/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key0},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err0];
+}
+else {
+vErrors.push(err0);
+}
+errors++;
+}
+}
+if(data.route !== undefined){
+let data0 = data.route;
+if(!(((data0 === "full") || (data0 === "reduced")) || (data0 === "sparse"))){
+const err1 = {instancePath:instancePath+"/route",schemaPath:"#/properties/route/enum",keyword:"enum",params:{allowedValues: schema27.properties.route.enum},message:"must be equal to one of the allowed values"};
+if(vErrors === null){
+vErrors = [err1];
+}
+else {
+vErrors.push(err1);
+}
+errors++;
+}
+}
+if(data.scale !== undefined){
+let data1 = data.scale;
+if(!((data1 === 2) || (data1 === 4))){
+const err2 = {instancePath:instancePath+"/scale",schemaPath:"#/properties/scale/enum",keyword:"enum",params:{allowedValues: schema27.properties.scale.enum},message:"must be equal to one of the allowed values"};
+if(vErrors === null){
+vErrors = [err2];
+}
+else {
+vErrors.push(err2);
+}
+errors++;
+}
+}
+if(data.responseTime !== undefined){
+let data2 = data.responseTime;
+if((typeof data2 == "number") && (isFinite(data2))){
+if(data2 <= 0 || isNaN(data2)){
+const err3 = {instancePath:instancePath+"/responseTime",schemaPath:"#/properties/responseTime/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err3];
+}
+else {
+vErrors.push(err3);
+}
+errors++;
+}
+}
+else {
+const err4 = {instancePath:instancePath+"/responseTime",schemaPath:"#/properties/responseTime/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err4];
+}
+else {
+vErrors.push(err4);
+}
+errors++;
+}
+}
+if(data.clipGamma !== undefined){
+let data3 = data.clipGamma;
+if((typeof data3 == "number") && (isFinite(data3))){
+if(data3 < 0 || isNaN(data3)){
+const err5 = {instancePath:instancePath+"/clipGamma",schemaPath:"#/properties/clipGamma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err5];
+}
+else {
+vErrors.push(err5);
+}
+errors++;
+}
+}
+else {
+const err6 = {instancePath:instancePath+"/clipGamma",schemaPath:"#/properties/clipGamma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err6];
+}
+else {
+vErrors.push(err6);
+}
+errors++;
+}
+}
+if(data.depthTolerance !== undefined){
+let data4 = data.depthTolerance;
+if((typeof data4 == "number") && (isFinite(data4))){
+if(data4 <= 0 || isNaN(data4)){
+const err7 = {instancePath:instancePath+"/depthTolerance",schemaPath:"#/properties/depthTolerance/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err7];
+}
+else {
+vErrors.push(err7);
+}
+errors++;
+}
+}
+else {
+const err8 = {instancePath:instancePath+"/depthTolerance",schemaPath:"#/properties/depthTolerance/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err8];
+}
+else {
+vErrors.push(err8);
+}
+errors++;
+}
+}
+if(data.maxVelocity !== undefined){
+let data5 = data.maxVelocity;
+if((typeof data5 == "number") && (isFinite(data5))){
+if(data5 <= 0 || isNaN(data5)){
+const err9 = {instancePath:instancePath+"/maxVelocity",schemaPath:"#/properties/maxVelocity/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err9];
+}
+else {
+vErrors.push(err9);
+}
+errors++;
+}
+}
+else {
+const err10 = {instancePath:instancePath+"/maxVelocity",schemaPath:"#/properties/maxVelocity/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err10];
+}
+else {
+vErrors.push(err10);
+}
+errors++;
+}
+}
+if(data.motionPixels !== undefined){
+let data6 = data.motionPixels;
+if((typeof data6 == "number") && (isFinite(data6))){
+if(data6 <= 0 || isNaN(data6)){
+const err11 = {instancePath:instancePath+"/motionPixels",schemaPath:"#/properties/motionPixels/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err11];
+}
+else {
+vErrors.push(err11);
+}
+errors++;
+}
+}
+else {
+const err12 = {instancePath:instancePath+"/motionPixels",schemaPath:"#/properties/motionPixels/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err12];
+}
+else {
+vErrors.push(err12);
+}
+errors++;
+}
+}
+if(data.reprojection !== undefined){
+if(typeof data.reprojection !== "boolean"){
+const err13 = {instancePath:instancePath+"/reprojection",schemaPath:"#/properties/reprojection/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(vErrors === null){
+vErrors = [err13];
+}
+else {
+vErrors.push(err13);
+}
+errors++;
+}
+}
+if(data.upsample !== undefined){
+let data8 = data.upsample;
+if(!((data8 === "depthAware") || (data8 === "bilinear"))){
+const err14 = {instancePath:instancePath+"/upsample",schemaPath:"#/properties/upsample/enum",keyword:"enum",params:{allowedValues: schema27.properties.upsample.enum},message:"must be equal to one of the allowed values"};
+if(vErrors === null){
+vErrors = [err14];
+}
+else {
+vErrors.push(err14);
+}
+errors++;
+}
+}
+if(data.teleportDistance !== undefined){
+let data9 = data.teleportDistance;
+if((typeof data9 == "number") && (isFinite(data9))){
+if(data9 <= 0 || isNaN(data9)){
+const err15 = {instancePath:instancePath+"/teleportDistance",schemaPath:"#/properties/teleportDistance/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err15];
+}
+else {
+vErrors.push(err15);
+}
+errors++;
+}
+}
+else {
+const err16 = {instancePath:instancePath+"/teleportDistance",schemaPath:"#/properties/teleportDistance/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err16];
+}
+else {
+vErrors.push(err16);
+}
+errors++;
+}
+}
+if(data.cutAngleDeg !== undefined){
+let data10 = data.cutAngleDeg;
+if((typeof data10 == "number") && (isFinite(data10))){
+if(data10 >= 180 || isNaN(data10)){
+const err17 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
+if(vErrors === null){
+vErrors = [err17];
+}
+else {
+vErrors.push(err17);
+}
+errors++;
+}
+if(data10 <= 0 || isNaN(data10)){
+const err18 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err18];
+}
+else {
+vErrors.push(err18);
+}
+errors++;
+}
+}
+else {
+const err19 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err19];
+}
+else {
+vErrors.push(err19);
+}
+errors++;
+}
+}
+if(data.sunJumpDeg !== undefined){
+let data11 = data.sunJumpDeg;
+if((typeof data11 == "number") && (isFinite(data11))){
+if(data11 >= 180 || isNaN(data11)){
+const err20 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
+if(vErrors === null){
+vErrors = [err20];
+}
+else {
+vErrors.push(err20);
+}
+errors++;
+}
+if(data11 <= 0 || isNaN(data11)){
+const err21 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err21];
+}
+else {
+vErrors.push(err21);
+}
+errors++;
+}
+}
+else {
+const err22 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err22];
+}
+else {
+vErrors.push(err22);
+}
+errors++;
+}
+}
+if(data.timeJump !== undefined){
+let data12 = data.timeJump;
+if((typeof data12 == "number") && (isFinite(data12))){
+if(data12 <= 0 || isNaN(data12)){
+const err23 = {instancePath:instancePath+"/timeJump",schemaPath:"#/properties/timeJump/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err23];
+}
+else {
+vErrors.push(err23);
+}
+errors++;
+}
+}
+else {
+const err24 = {instancePath:instancePath+"/timeJump",schemaPath:"#/properties/timeJump/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err24];
+}
+else {
+vErrors.push(err24);
+}
+errors++;
+}
+}
+}
+else {
+const err25 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err25];
+}
+else {
+vErrors.push(err25);
+}
+errors++;
+}
+validate67.errors = vErrors;
+return errors === 0;
+}
+validate67.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
+
+const schema28 = {"$id":"cloud-output","type":"object","additionalProperties":false,"properties":{"toneMapping":{"enum":["agx","aces","neutral","none"],"x-kind":"enum","default":"agx"},"exposure":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":"","default":1}},"required":[]};
+
+function validate69(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
+/*# sourceURL="cloud-output" */;
+let vErrors = null;
+let errors = 0;
+const evaluated0 = validate69.evaluated;
 if(evaluated0.dynamicProps){
 evaluated0.props = undefined;
 }
@@ -5642,7 +5980,7 @@ errors++;
 if(data.toneMapping !== undefined){
 let data0 = data.toneMapping;
 if(!((((data0 === "agx") || (data0 === "aces")) || (data0 === "neutral")) || (data0 === "none"))){
-const err1 = {instancePath:instancePath+"/toneMapping",schemaPath:"#/properties/toneMapping/enum",keyword:"enum",params:{allowedValues: schema27.properties.toneMapping.enum},message:"must be equal to one of the allowed values"};
+const err1 = {instancePath:instancePath+"/toneMapping",schemaPath:"#/properties/toneMapping/enum",keyword:"enum",params:{allowedValues: schema28.properties.toneMapping.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err1];
 }
@@ -5688,18 +6026,18 @@ vErrors.push(err4);
 }
 errors++;
 }
-validate67.errors = vErrors;
+validate69.errors = vErrors;
 return errors === 0;
 }
-validate67.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
+validate69.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
-const schema28 = {"$id":"cloud-debug","type":"object","additionalProperties":false,"properties":{"counters":{"type":"boolean","default":false},"occupiedSkipCheck":{"type":"boolean","default":false}},"required":[]};
+const schema29 = {"$id":"cloud-debug","type":"object","additionalProperties":false,"properties":{"counters":{"type":"boolean","default":false},"occupiedSkipCheck":{"type":"boolean","default":false}},"required":[]};
 
-function validate69(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
+function validate71(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
 /*# sourceURL="cloud-debug" */;
 let vErrors = null;
 let errors = 0;
-const evaluated0 = validate69.evaluated;
+const evaluated0 = validate71.evaluated;
 if(evaluated0.dynamicProps){
 evaluated0.props = undefined;
 }
@@ -5754,10 +6092,10 @@ vErrors.push(err3);
 }
 errors++;
 }
-validate69.errors = vErrors;
+validate71.errors = vErrors;
 return errors === 0;
 }
-validate69.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
+validate71.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
 
 function validate52(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
@@ -5893,15 +6231,21 @@ vErrors = vErrors === null ? validate65.errors : vErrors.concat(validate65.error
 errors = vErrors.length;
 }
 }
-if(data.output !== undefined){
-if(!(validate67(data.output, {instancePath:instancePath+"/output",parentData:data,parentDataProperty:"output",rootData,dynamicAnchors}))){
+if(data.temporal !== undefined){
+if(!(validate67(data.temporal, {instancePath:instancePath+"/temporal",parentData:data,parentDataProperty:"temporal",rootData,dynamicAnchors}))){
 vErrors = vErrors === null ? validate67.errors : vErrors.concat(validate67.errors);
 errors = vErrors.length;
 }
 }
+if(data.output !== undefined){
+if(!(validate69(data.output, {instancePath:instancePath+"/output",parentData:data,parentDataProperty:"output",rootData,dynamicAnchors}))){
+vErrors = vErrors === null ? validate69.errors : vErrors.concat(validate69.errors);
+errors = vErrors.length;
+}
+}
 if(data.background !== undefined){
-let data11 = data.background;
-if((!((typeof data11 == "number") && (isFinite(data11)))) && (!(Array.isArray(data11)))){
+let data12 = data.background;
+if((!((typeof data12 == "number") && (isFinite(data12)))) && (!(Array.isArray(data12)))){
 const err7 = {instancePath:instancePath+"/background",schemaPath:"#/properties/background/type",keyword:"type",params:{type: schema19.properties.background.type},message:"must be number,array"};
 if(vErrors === null){
 vErrors = [err7];
@@ -5911,8 +6255,8 @@ vErrors.push(err7);
 }
 errors++;
 }
-if((typeof data11 == "number") && (isFinite(data11))){
-if(data11 < 0 || isNaN(data11)){
+if((typeof data12 == "number") && (isFinite(data12))){
+if(data12 < 0 || isNaN(data12)){
 const err8 = {instancePath:instancePath+"/background",schemaPath:"#/properties/background/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err8];
@@ -5923,8 +6267,8 @@ vErrors.push(err8);
 errors++;
 }
 }
-if(Array.isArray(data11)){
-if(data11.length > 3){
+if(Array.isArray(data12)){
+if(data12.length > 3){
 const err9 = {instancePath:instancePath+"/background",schemaPath:"#/properties/background/maxItems",keyword:"maxItems",params:{limit: 3},message:"must NOT have more than 3 items"};
 if(vErrors === null){
 vErrors = [err9];
@@ -5934,7 +6278,7 @@ vErrors.push(err9);
 }
 errors++;
 }
-if(data11.length < 3){
+if(data12.length < 3){
 const err10 = {instancePath:instancePath+"/background",schemaPath:"#/properties/background/minItems",keyword:"minItems",params:{limit: 3},message:"must NOT have fewer than 3 items"};
 if(vErrors === null){
 vErrors = [err10];
@@ -5944,11 +6288,11 @@ vErrors.push(err10);
 }
 errors++;
 }
-const len0 = data11.length;
+const len0 = data12.length;
 for(let i0=0; i0<len0; i0++){
-let data12 = data11[i0];
-if((typeof data12 == "number") && (isFinite(data12))){
-if(data12 < 0 || isNaN(data12)){
+let data13 = data12[i0];
+if((typeof data13 == "number") && (isFinite(data13))){
+if(data13 < 0 || isNaN(data13)){
 const err11 = {instancePath:instancePath+"/background/" + i0,schemaPath:"#/properties/background/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err11];
@@ -5973,8 +6317,8 @@ errors++;
 }
 }
 if(data.debug !== undefined){
-if(!(validate69(data.debug, {instancePath:instancePath+"/debug",parentData:data,parentDataProperty:"debug",rootData,dynamicAnchors}))){
-vErrors = vErrors === null ? validate69.errors : vErrors.concat(validate69.errors);
+if(!(validate71(data.debug, {instancePath:instancePath+"/debug",parentData:data,parentDataProperty:"debug",rootData,dynamicAnchors}))){
+vErrors = vErrors === null ? validate71.errors : vErrors.concat(validate71.errors);
 errors = vErrors.length;
 }
 }
@@ -5994,14 +6338,14 @@ return errors === 0;
 }
 validate52.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
-export const validateParams = validate71;
-const schema29 = {"$id":"params","type":"object","additionalProperties":false,"properties":{"$schema":{"type":"string"},"$comment":{"type":"string"},"sun":{"$ref":"cloud-sun"},"sky":{"$ref":"cloud-sky"},"medium":{"$ref":"cloud-medium"},"lighting":{"$ref":"cloud-lighting"},"shadow":{"$ref":"cloud-shadow"},"quality":{"enum":["reference","high","default"],"x-kind":"enum"},"march":{"$ref":"cloud-march"},"debug":{"$ref":"cloud-debug"}},"required":[]};
+export const validateParams = validate73;
+const schema30 = {"$id":"params","type":"object","additionalProperties":false,"properties":{"$schema":{"type":"string"},"$comment":{"type":"string"},"sun":{"$ref":"cloud-sun"},"sky":{"$ref":"cloud-sky"},"medium":{"$ref":"cloud-medium"},"lighting":{"$ref":"cloud-lighting"},"shadow":{"$ref":"cloud-shadow"},"quality":{"enum":["reference","high","default"],"x-kind":"enum"},"march":{"$ref":"cloud-march"},"temporal":{"$ref":"cloud-temporal"},"debug":{"$ref":"cloud-debug"}},"required":[]};
 
-function validate71(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
+function validate73(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
 /*# sourceURL="params" */;
 let vErrors = null;
 let errors = 0;
-const evaluated0 = validate71.evaluated;
+const evaluated0 = validate73.evaluated;
 if(evaluated0.dynamicProps){
 evaluated0.props = undefined;
 }
@@ -6010,7 +6354,7 @@ evaluated0.items = undefined;
 }
 if(data && typeof data == "object" && !Array.isArray(data)){
 for(const key0 in data){
-if(!(func1.call(schema29.properties, key0))){
+if(!(func1.call(schema30.properties, key0))){
 const err0 = {instancePath,schemaPath:"#/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key0},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err0];
@@ -6078,7 +6422,7 @@ errors = vErrors.length;
 if(data.quality !== undefined){
 let data7 = data.quality;
 if(!(((data7 === "reference") || (data7 === "high")) || (data7 === "default"))){
-const err3 = {instancePath:instancePath+"/quality",schemaPath:"#/properties/quality/enum",keyword:"enum",params:{allowedValues: schema29.properties.quality.enum},message:"must be equal to one of the allowed values"};
+const err3 = {instancePath:instancePath+"/quality",schemaPath:"#/properties/quality/enum",keyword:"enum",params:{allowedValues: schema30.properties.quality.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err3];
 }
@@ -6094,9 +6438,15 @@ vErrors = vErrors === null ? validate65.errors : vErrors.concat(validate65.error
 errors = vErrors.length;
 }
 }
+if(data.temporal !== undefined){
+if(!(validate67(data.temporal, {instancePath:instancePath+"/temporal",parentData:data,parentDataProperty:"temporal",rootData,dynamicAnchors}))){
+vErrors = vErrors === null ? validate67.errors : vErrors.concat(validate67.errors);
+errors = vErrors.length;
+}
+}
 if(data.debug !== undefined){
-if(!(validate69(data.debug, {instancePath:instancePath+"/debug",parentData:data,parentDataProperty:"debug",rootData,dynamicAnchors}))){
-vErrors = vErrors === null ? validate69.errors : vErrors.concat(validate69.errors);
+if(!(validate71(data.debug, {instancePath:instancePath+"/debug",parentData:data,parentDataProperty:"debug",rootData,dynamicAnchors}))){
+vErrors = vErrors === null ? validate71.errors : vErrors.concat(validate71.errors);
 errors = vErrors.length;
 }
 }
@@ -6111,8 +6461,8 @@ vErrors.push(err4);
 }
 errors++;
 }
-validate71.errors = vErrors;
+validate73.errors = vErrors;
 return errors === 0;
 }
-validate71.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
+validate73.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 

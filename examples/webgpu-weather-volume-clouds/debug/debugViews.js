@@ -7,6 +7,10 @@
 //                    otherwise the smooth coverage × profile bound that adaptive steps use
 //   shadowProduct  — the shadow product's transmittance e^{−τ} from that plane to the sun
 //   stepsPerPixel  — density fetches per pixel (cost counters) as a heat map, saturating at `scale`
+//   historyReason  — temporal routes: why each pixel's history was kept or dropped this frame (lesson 08):
+//                    grey accepted, yellow clipped, red disoccluded, blue off screen, orange too fast,
+//                    white reset, magenta non-finite, cyan no history yet
+//   historyAge     — temporal routes: fresh samples behind each pixel's history, saturating at `scale`
 // Slices are written by a compute kernel into an r32float texture (`debugSlice` in the registry)
 // each frame the view is shown; colours are linear, so the app's output transform applies to them.
 import { TempNode, NodeUpdateType } from 'three/webgpu';
@@ -15,7 +19,10 @@ import { createResource } from '../resources.js';
 import { CloudParamsError } from '../config/index.js';
 import { axisNames } from '../majorant/axes.js';
 
-export const DEBUG_VIEWS = Object.freeze(['densitySlice', 'majorantSlice', 'shadowProduct', 'stepsPerPixel']);
+export const DEBUG_VIEWS = Object.freeze(['densitySlice', 'majorantSlice', 'shadowProduct', 'stepsPerPixel', 'historyReason', 'historyAge']);
+
+/** historyReason colours, in temporal/resetCauses.js HISTORY_REASONS order. */
+export const REASON_COLOURS = Object.freeze([[0.25, 0.25, 0.25], [0.1, 0.3, 1], [1, 0.1, 0.1], [1, 0.5, 0], [1, 1, 1], [1, 0, 1], [1, 0.9, 0.1], [0, 0.9, 0.9]]);
 
 /** A perceptually ordered ramp (dark blue → teal → yellow) for t ∈ [0, 1]. */
 const ramp = (t) => {
@@ -43,11 +50,23 @@ class DebugViewNode extends TempNode {
  */
 export function debugView(sky, kind, o = {}) {
   if (!DEBUG_VIEWS.includes(kind)) throw new CloudParamsError([{ path: 'debugView', code: 'bad-enum', message: `debugView: must be one of ${DEBUG_VIEWS.join(', ')}, got ${JSON.stringify(kind)}` }]);
-  const view = { kind, altitude: uniform(o.altitude ?? 1500), extent: uniform(o.extent ?? 20000), scale: uniform(o.scale ?? 200), kernel: null, slice: null };
+  const view = { kind, altitude: uniform(o.altitude ?? 1500), extent: uniform(o.extent ?? 20000), scale: uniform(o.scale ?? (kind === 'historyAge' ? 16 : 200)), kernel: null, slice: null };
   if (kind === 'stepsPerPixel') {
     if (!sky.counterTarget) throw new CloudParamsError([{ path: 'debug.counters', code: 'required', message: 'debug.counters: stepsPerPixel reads the cost counters: set debug.counters to true' }]);
     view.node = new DebugViewNode(sky, vec4(ramp(texture(sky.counterTarget, screenUV).r.div(view.scale)), 1), null);
     return Object.assign(view, { dispose() { view.node.dispose(); } });
+  }
+  if (kind === 'historyReason' || kind === 'historyAge') {
+    if (!sky.history) throw new CloudParamsError([{ path: 'temporal.route', code: 'unsupported', message: `temporal.route: the ${kind} view reads the temporal history: set temporal.route to "sparse" or "reduced"` }]);
+    const aux = sky.history.auxLookup();
+    let colour;
+    if (kind === 'historyAge') colour = ramp(aux.node.g.div(view.scale));
+    else {
+      colour = vec3(...REASON_COLOURS[0]);
+      REASON_COLOURS.forEach((c, i) => { if (i) colour = select(aux.node.b.equal(i), vec3(...c), colour); });
+    }
+    view.node = new DebugViewNode(sky, vec4(colour, 1), null);
+    return Object.assign(view, { dispose() { aux.release(); view.node.dispose(); } });
   }
   const d = sky.params.medium.density;
   if (d.kind !== 'weather') throw new CloudParamsError([{ path: 'medium.density.kind', code: 'unsupported', message: `medium.density.kind: the ${kind} view slices a weather density` }]);

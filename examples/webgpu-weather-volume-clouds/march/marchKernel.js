@@ -5,7 +5,7 @@
 //   → early exit on a bounded remaining contribution → linear HDR radiance + transmittance.
 // The pixel grid, camera, sun, clock and coefficients are uniforms (state/CloudState.js); only the
 // structure (density kind, layers, bands, walker, lighting terms, debug counters) is compiled in.
-import { Fn, instanceIndex, textureStore, textureLoad, vec3, vec4, float, int, uint, uvec2, ivec2, Loop, If, Return, exp, max, ceil, dot, fract } from 'three/tsl';
+import { Fn, instanceIndex, textureStore, textureLoad, vec3, vec4, float, int, uint, uvec2, ivec2, Loop, If, Return, exp, max, min, ceil, dot, fract, log, sqrt, select } from 'three/tsl';
 import { marchedBands, scatteringOctaves, powderWeight, escapeKappa } from '../medium/shell.js';
 import { primarySegments } from './segments.js';
 import { pixelRay, opaqueViewDepth } from './cameraRays.js';
@@ -19,12 +19,13 @@ import { fixedWalker, macrocellWalker, adaptiveWalker } from './walkers.js';
  * @param {{ sample, majorant, ceiling }} o.field density field (medium/densityField.js)
  * @param {{ blueNoise? }} o.textures
  * @param {import('three/webgpu').Texture | null} o.depthTexture the app's opaque depth
- * @param {{ radiance, counters? }} o.targets storage textures written by the kernel
+ * @param {{ radiance, counters?, depth? }} o.targets storage textures written by the kernel (depth: the lattice's representative depth)
+ * @param {{ size: Node, jitter: Node, scale: number } | null} [o.lattice] march one pixel of each scale×scale block (lesson 08), or every pixel
  * @param {import('../majorant/MacrocellGrid.js').MacrocellGrid | null} o.macro
  * @param {import('../shadow/CloudShadowMap.js').CloudShadowMap | null} o.shadow
  * @returns {import('three/webgpu').ComputeNode} dispatch count = pixels (set by the owner on resize)
  */
-export function buildMarchKernel({ params, state, field, textures, depthTexture, targets, macro, shadow }) {
+export function buildMarchKernel({ params, state, field, textures, depthTexture, targets, macro, shadow, lattice = null }) {
   const march = params.march, u = state.uniforms, d = params.medium.density;
   // The kernel marches the bands the skipping policy allows (all merged bands, or one spanning band).
   const density = d.kind === 'weather' ? { ...d, bands: marchedBands(d, march) } : d;
@@ -45,10 +46,14 @@ export function buildMarchKernel({ params, state, field, textures, depthTexture,
   const blueNoise = march.offset === 'blueNoise' ? textures.blueNoise : null;
 
   return Fn(() => {
-    const W = uint(u.size.x), H = uint(u.size.y);
     // The dispatch is rounded up to whole workgroups; surplus invocations must not store.
-    If(instanceIndex.greaterThanEqual(W.mul(H)), () => { Return(); });
-    const x = instanceIndex.mod(W), y = instanceIndex.div(W);
+    // Lattice (lesson 08): invocation (i, k) marches pixel (i·s + jx, k·s + jy) of the full image.
+    const GW = uint(lattice ? lattice.size.x : u.size.x), GH = uint(lattice ? lattice.size.y : u.size.y);
+    If(instanceIndex.greaterThanEqual(GW.mul(GH)), () => { Return(); });
+    const gx = instanceIndex.mod(GW), gy = instanceIndex.div(GW);
+    const x = lattice ? min(gx.mul(lattice.scale).add(uint(lattice.jitter.x)), uint(u.size.x).sub(1)) : gx;
+    const y = lattice ? min(gy.mul(lattice.scale).add(uint(lattice.jitter.y)), uint(u.size.y).sub(1)) : gy;
+    const depthMoments = targets.depth ? { w: float(0).toVar(), wt: float(0).toVar(), wt2: float(0).toVar(), tMid: float(0).toVar() } : null;
     const counters = { fetches: float(0).toVar(), probes: float(0).toVar(), occupiedSkipped: float(0).toVar(), skipped: float(0).toVar() };
     if (counting) ctx.count = (name, n) => counters[name].addAssign(n);
     const viewDepth = opaqueViewDepth(state, depthTexture, x, y).toVar();
@@ -66,7 +71,8 @@ export function buildMarchKernel({ params, state, field, textures, depthTexture,
       const segments = primarySegments(density, state, dir, u.near.div(cosF), viewDepth.div(cosF)).map((s) => ({ t0: s.t0.toVar(), t1: s.t1.toVar() }));
       const lens = segments.map((s) => max(s.t1.sub(s.t0), 0).toVar());
       const total = lens.reduce((a, b) => a.add(b), float(0)).toVar();
-      const ray = { L: vec3(0).toVar(), T: float(1).toVar(), phases: null, dir };
+      const ray = { L: vec3(0).toVar(), T: float(1).toVar(), phases: null, dir, depth: depthMoments };
+      if (depthMoments) depthMoments.tMid.addAssign(select(total.greaterThan(0), segments[0].t0.add(segments[segments.length - 1].t1).mul(0.5), viewDepth.div(cosF).mul(0.5)).div(nf.mul(nf)));
       If(total.greaterThan(0), () => {
         const delta = total.div(float(u.primarySteps));
         ray.phases = octavePhases(ctx, dot(dir, u.directionToSun));
@@ -95,8 +101,20 @@ export function buildMarchKernel({ params, state, field, textures, depthTexture,
       });
       Lsum.addAssign(ray.L); Tsum.addAssign(ray.T);
     });
-    const inv = float(1).div(float(n.mul(n))), coord = uvec2(x, y);
+    const inv = float(1).div(float(n.mul(n))), coord = uvec2(gx, gy);
     textureStore(targets.radiance, coord, vec4(Lsum.mul(inv), Tsum.mul(inv))).toWriteOnly();
     if (counting) textureStore(targets.counters, coord, vec4(counters.fetches, counters.probes, counters.occupiedSkipped, counters.skipped)).toWriteOnly();
+    if (depthMoments) {
+      // #region lesson-08-depth
+      // Stored as logarithms (never metres in a half float): ln t̄, relative spread σ/t̄, ln of the ray's
+      // end (the scene or maxDistance), opacity. Without cloud, t̄ is the middle of the marched interval.
+      const { w, wt, wt2, tMid } = depthMoments;
+      const { cosF } = pixelRay(state, float(x).add(0.5), float(y).add(0.5));
+      const tEnd = viewDepth.div(cosF);
+      const mean = select(w.greaterThan(1e-4), wt.div(max(w, 1e-30)), max(tMid, u.near)).toVar();
+      const spread = sqrt(max(wt2.div(max(w, 1e-30)).sub(mean.mul(mean)), 0)).div(mean);
+      textureStore(targets.depth, coord, vec4(log(min(mean, tEnd)), select(w.greaterThan(1e-4), spread, float(0)), log(tEnd), float(1).sub(Tsum.mul(inv)))).toWriteOnly();
+      // #endregion
+    }
   })().compute(1, [64]);
 }

@@ -5,7 +5,7 @@
 // scattering, collimated sun of irradiance E; P the escape weight, 1 for classic octaves), times the powder factor when enabled, plus σs times
 // the sky and ground light (march/skyLight.js). The octaves, powder and sky light are declared
 // approximations (medium/shell.js, medium/skyLight.js); reference quality refuses them.
-import { float, exp, select, If } from 'three/tsl';
+import { float, exp, select, If, length } from 'three/tsl';
 import { sunExitNode } from './segments.js';
 import { sunOpticalDepth } from './sunTransmittance.js';
 import { phaseDualLobeNode, phaseCornetteShanksNode } from '../medium/phaseNode.js';
@@ -55,6 +55,11 @@ export function scatteringStep(ctx, ray) {
       const weight = ray.T.mul(h).mul(oneMinusExpOverX(sigmaT.mul(h)));   // T (1 − e^{−σt h})/σt
       const lit = sky ? u.irradiance.mul(source).add(sky(col, ray.dir)) : u.irradiance.mul(source);   // sun (per unit σs) + sky and ground
       ray.L.addAssign(u.betaS.mul(lit).mul(rho.mul(weight)));
+      if (ray.depth) {
+        // Representative depth (lesson 08): moments of distance weighted by this step's opacity T(1 − e^{−σt h}).
+        const w = ray.T.mul(float(1).sub(exp(sigmaT.mul(h).negate()))), t = length(x);
+        ray.depth.w.addAssign(w); ray.depth.wt.addAssign(w.mul(t)); ray.depth.wt2.addAssign(w.mul(t).mul(t));
+      }
       ray.T.mulAssign(exp(sigmaT.mul(h).negate()));
     });
     return rho;

@@ -1,0 +1,135 @@
+// The temporal state of one clouds() node (lessons 08–09): the lattice's depth target, the
+// full-resolution history (ping-pong), the previous camera, the reset causes and the resolve kernel.
+// Per frame (CloudsNode.updateBefore): `beginFrame` picks this frame's lattice pixel and decides on a
+// reset before the march; `resolve` runs the resolve kernel after it and swaps the ping-pong.
+import { Vector2, Vector3, Matrix4 } from 'three/webgpu';
+import { uniform, texture, screenUV } from 'three/tsl';
+import { createResource, describeTexture } from '../resources.js';
+import { latticeOffset, blockCentre, latticeSize } from './jitter.js';
+import { resetCause } from './resetCauses.js';
+import { buildResolveKernel } from './resolveKernel.js';
+
+const _m = /*@__PURE__*/ new Matrix4();
+
+export class CloudHistory {
+  /**
+   * @param {object} temporal normalized temporal params (route "reduced" or "sparse")
+   * @param {import('../state/CloudState.js').CloudState} state
+   */
+  constructor(temporal, state) {
+    this.params = temporal; this.state = state; this.scale = temporal.scale;
+    /** Uniforms the march (lattice) and the resolve read; the tunables follow setParams. */
+    this.uniforms = {
+      lattice: uniform(new Vector2(1, 1)), jitter: uniform(new Vector2()),
+      previousViewProjection: uniform(new Matrix4()), eyeDelta: uniform(new Vector3()), cloudShift: uniform(new Vector3()),
+      depthTolerance: uniform(0.1), maxVelocity: uniform(64), clipGamma: uniform(1.25), alphaFresh: uniform(0.5), reset: uniform(1), motionPixels: uniform(2),
+    };
+    this.sampleDepth = createResource('cloudSampleDepth', [1, 1]);
+    this.histories = [createResource('history', [1, 1], null, 'history.0'), createResource('history', [1, 1], null, 'history.1')];
+    this.auxes = [createResource('historyAux', [1, 1], null, 'historyAux.0'), createResource('historyAux', [1, 1], null, 'historyAux.1')];
+    this.current = 0;                       // index of the history written last frame (read by the composite)
+    /** The composite's lookup and the debug views' aux lookup: their textures follow the ping-pong. */
+    this.outputNode = texture(this.histories[0], screenUV);
+    this._auxLookups = new Set();
+    this.previous = null;                   // the previous frame's record (temporal/resetCauses.js)
+    /** Why the history was last reset, and counts. */
+    this.info = { lastReset: null, resets: 0, frames: 0 };
+    this._forceReset = 'first-frame';
+    this.setParams(temporal);
+  }
+
+  setParams(t) {
+    this.params = t; const u = this.uniforms;
+    u.depthTolerance.value = t.depthTolerance; u.maxVelocity.value = t.maxVelocity; u.clipGamma.value = t.clipGamma; u.motionPixels.value = t.motionPixels;
+  }
+
+  /** Build the two resolve kernels (A→B, B→A) for the march's sample target. */
+  build(sampleTarget, depthTexture) {
+    this.kernels?.forEach((k) => k.dispose());
+    this.kernels = [0, 1].map((w) => buildResolveKernel({ state: this.state, temporal: this.params, u: this.uniforms, depthTexture,
+      textures: { sample: sampleTarget, sampleDepth: this.sampleDepth, historyIn: this.histories[1 - w], auxIn: this.auxes[1 - w], historyOut: this.histories[w], auxOut: this.auxes[w] } }));
+    this._resize(this.width ?? 1, this.height ?? 1);   // (re)sets the new kernels' dispatch count
+  }
+
+  /** The march's lattice: its uniforms and block size. */
+  get lattice() { return { size: this.uniforms.lattice, jitter: this.uniforms.jitter, scale: this.scale }; }
+
+  /** Drop the history on the next frame (an app's camera cut, a teleport it knows of). */
+  reset(cause = 'app') { this._forceReset = cause; }
+
+  /** Full-resolution size (the node's); the lattice follows. */
+  setSize(width, height) { if (width !== this.width || height !== this.height) this._resize(width, height); }
+
+  _resize(width, height) {
+    const [lw, lh] = latticeSize(width, height, this.scale);
+    this.sampleDepth.setSize(lw, lh);
+    for (const t of [...this.histories, ...this.auxes]) t.setSize(width, height);
+    this.uniforms.lattice.value.set(lw, lh);
+    if (this.kernels) for (const k of this.kernels) k.count = width * height;
+    this.width = width; this.height = height;
+    return lw * lh;
+  }
+
+  /**
+   * Before the march: size, this frame's lattice pixel, the previous camera relative to this eye, the
+   * cloud's shift over the clock step, the response α and whether the history survives.
+   * @returns {number} marched samples (the march kernel's dispatch count)
+   */
+  beginFrame({ camera, width, height, frameIndex, deltaTime, advection, structure, weather }) {
+    const u = this.uniforms, st = this.state, t = this.params, s = this.scale;
+    const samples = width === this.width && height === this.height ? u.lattice.value.x * u.lattice.value.y : this._resize(width, height);
+    const [jx, jy] = t.route === 'sparse' ? latticeOffset(frameIndex, s) : blockCentre(s);
+    u.jitter.value.set(jx, jy);
+    const e = camera.matrixWorld.elements;
+    const record = { eye: [e[12], e[13], e[14]], forward: st.uniforms.forward.value.toArray(), sun: st.uniforms.directionToSun.value.toArray(),
+      time: st.uniforms.time.value, coverage: st.uniforms.coverageScale.value, width, height, structure, weather,
+      // Last frame's view rotation and projection (camera-relative: no translation), for the reprojection.
+      viewProjection: new Matrix4().multiplyMatrices(camera.projectionMatrix, _m.copy(camera.matrixWorldInverse).setPosition(0, 0, 0)) };
+    // #region lesson-08-reset
+    const cause = this._forceReset ?? resetCause(this.previous, record, t);
+    this._forceReset = null;
+    u.reset.value = cause ? 1 : 0;
+    if (cause) { this.info.lastReset = { frame: this.info.frames, cause }; this.info.resets++; }
+    const prev = this.previous ?? record;
+    u.previousViewProjection.value.copy(prev.viewProjection);
+    // Float64 on the CPU: this eye relative to the last, and where the cloud at a point now was then.
+    u.eyeDelta.value.set(record.eye[0] - prev.eye[0], record.eye[1] - prev.eye[1], record.eye[2] - prev.eye[2]);
+    const dtCloud = record.time - prev.time, A = advection ?? [0, 0, 0];
+    u.cloudShift.value.set(-A[0] * dtCloud, -A[1] * dtCloud, -A[2] * dtCloud);
+    // A pixel is marched once every s² frames: its fresh-sample weight covers that much time.
+    u.alphaFresh.value = t.route === 'sparse' ? 1 - Math.exp(-(s * s * Math.max(deltaTime, 0)) / t.responseTime) : 1;
+    // #endregion
+    this.previous = record;
+    this.info.frames++;
+    return samples;
+  }
+
+  /** After the march: the resolve kernel writes the other history, which the composite then reads. */
+  resolve(renderer) {
+    const w = 1 - this.current;
+    renderer.compute(this.kernels[w]);
+    this.current = w;
+    this.outputNode.value = this.histories[w];
+    for (const n of this._auxLookups) n.value = this.auxes[w];
+  }
+
+  /** A screen-space lookup of this frame's aux texture (ln ray end, samples, reason) for a debug view; release() it after. */
+  auxLookup() {
+    const n = texture(this.auxes[this.current], screenUV);
+    this._auxLookups.add(n);
+    return { node: n, release: () => this._auxLookups.delete(n) };
+  }
+
+  /** The texture the composite reads this frame (full resolution). */
+  get outputTexture() { return this.histories[this.current]; }
+  get auxTexture() { return this.auxes[this.current]; }
+
+  resources() {
+    return [this.sampleDepth, ...this.histories, ...this.auxes].map((t) => describeTexture(t, 'CloudHistory'));
+  }
+
+  dispose() {
+    this.kernels?.forEach((k) => k.dispose());
+    for (const t of [this.sampleDepth, ...this.histories, ...this.auxes]) t.dispose();
+  }
+}

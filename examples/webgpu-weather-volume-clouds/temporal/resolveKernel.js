@@ -1,0 +1,132 @@
+// The temporal resolve (lesson 08): one full-resolution compute pass that turns this frame's marched
+// samples (one pixel per scale×scale block) and last frame's history into this frame's clouds.
+//   H_t = α C_t + (1 − α) clip(H_{t−1}(p − Δp))       (the specification's reprojection form)
+// Δp comes from the cloud's own point — the pixel ray at its representative depth, moved back by the
+// cloud's advection over the clock step and projected with last frame's camera — never from host
+// velocity (three r185 has none for sky pixels). History is rejected off screen, where the ray end
+// changed (a disocclusion against the full-resolution scene depth), beyond a velocity limit and on an
+// explicit reset; it is clipped to the current samples' neighbourhood (μ ± γσ, widened to min/max);
+// anything non-finite is replaced before it is written. A pixel marched this frame blends with
+// α = max(1/n, 1 − e^{−s²Δt/τ}) (n its fresh samples since a reset, s²Δt the time since its last one);
+// the other pixels keep the reprojected history, or the depth-aware upsample where there is none.
+import { Fn, instanceIndex, textureStore, textureLoad, uint, int, ivec2, uvec2, vec2, vec3, vec4, float, If, Return, log, exp, min, max, abs, floor, mix, clamp, select, sqrt, length } from 'three/tsl';
+import { pixelRay, opaqueViewDepth } from '../march/cameraRays.js';
+import { depthAwareUpsample, finite4 } from '../upsample/depthAwareUpsample.js';
+
+/** Reprojection distance (pixels) below which history counts as still and is not clipped. */
+const STILL_PIXELS = 0.1;
+
+/** Reason codes written to aux.b (temporal/resetCauses.js HISTORY_REASONS). */
+const R = { accepted: 0, offScreen: 1, disoccluded: 2, tooFast: 3, reset: 4, nonFinite: 5, clipped: 6, noHistory: 7 };
+
+/**
+ * History fetch at image position p (pixels, top-left origin): Catmull–Rom over 4×4 texels, so that
+ * resampling a moving history every frame does not blur it the way bilinear does (a bilinear fetch
+ * at fraction f adds f(1 − f) px² of blur per frame). The overshoot is bounded by the caller's clip.
+ */
+function catmullRomLoad(tex, p, size) {
+  const q = p.sub(0.5), q0 = floor(q), f = q.sub(q0);
+  const weights = (t) => {
+    const t2 = t.mul(t), t3 = t2.mul(t);
+    return [t3.mul(-0.5).add(t2).sub(t.mul(0.5)), t3.mul(1.5).sub(t2.mul(2.5)).add(1), t3.mul(-1.5).add(t2.mul(2)).add(t.mul(0.5)), t3.mul(0.5).sub(t2.mul(0.5))];
+  };
+  const wx = weights(f.x), wy = weights(f.y);
+  let sum = vec4(0);
+  for (let j = 0; j < 4; j++) {
+    let row = vec4(0);
+    for (let i = 0; i < 4; i++) {
+      const texel = textureLoad(tex, ivec2(int(clamp(q0.x.add(i - 1), 0, size.x.sub(1))), int(clamp(q0.y.add(j - 1), 0, size.y.sub(1)))));
+      row = row.add(texel.mul(wx[i]));
+    }
+    sum = sum.add(row.mul(wy[j]));
+  }
+  return sum;
+}
+
+/**
+ * @param {object} o
+ * @param {import('../state/CloudState.js').CloudState} o.state
+ * @param {object} o.temporal normalized temporal params (route, scale, reprojection, upsample compiled in)
+ * @param {object} o.u the history's uniforms (CloudHistory)
+ * @param {{ sample, sampleDepth, historyIn?, auxIn?, historyOut, auxOut }} o.textures
+ * @param {import('three/webgpu').Texture | null} o.depthTexture the app's opaque depth (full resolution)
+ * @returns {import('three/webgpu').ComputeNode} dispatch count = W·H (set by the owner)
+ */
+export function buildResolveKernel({ state, temporal: t, u, textures, depthTexture }) {
+  const s = t.scale, withHistory = t.route === 'sparse', su = state.uniforms;
+  const up = { sample: textures.sample, sampleDepth: textures.sampleDepth, u, scale: s, mode: t.upsample };
+  return Fn(() => {
+    const W = uint(su.size.x), H = uint(su.size.y);
+    If(instanceIndex.greaterThanEqual(W.mul(H)), () => { Return(); });
+    const x = int(instanceIndex.mod(W)), y = int(instanceIndex.div(W)), coord = uvec2(x, y);
+    const { dir, cosF } = pixelRay(state, float(x).add(0.5), float(y).add(0.5));
+    const tEnd = opaqueViewDepth(state, depthTexture, x, y).div(cosF).toVar(), lnEnd = log(tEnd).toVar();
+    // #region lesson-09-upsample
+    const spatial = depthAwareUpsample(up, x, y, lnEnd);
+    // #endregion
+    // Is this pixel the one its block marched this frame?
+    const jx = int(u.jitter.x), jy = int(u.jitter.y);
+    const fresh = x.sub(jx).mod(s).equal(0).and(y.sub(jy).mod(s).equal(0)).and(x.greaterThanEqual(jx)).and(y.greaterThanEqual(jy));
+    const own = spatial.corners[0];
+    const freshOk = fresh.and(own.ok);
+    const current = select(freshOk, own.S, spatial.value).toVar();
+    if (!withHistory) {
+      textureStore(textures.historyOut, coord, current).toWriteOnly();
+      textureStore(textures.auxOut, coord, vec4(lnEnd, 0, R.noHistory, 0)).toWriteOnly();
+      return;
+    }
+    // #region lesson-08-reproject
+    // The cloud's own point: this ray at its representative depth (never beyond the scene), moved back
+    // along the wind over the clock step, relative to last frame's eye, in last frame's projection.
+    const lnDepth = select(freshOk, own.D.x, spatial.lnDepth);
+    const depth = min(exp(lnDepth), tEnd);
+    const clip = u.previousViewProjection.mul(vec4(dir.mul(depth).add(u.eyeDelta).add(u.cloudShift), 1)).toVar();
+    const ndc = clip.xy.div(clip.w);
+    const reprojected = vec2(ndc.x.add(1).mul(0.5).mul(su.size.x), float(1).sub(ndc.y).mul(0.5).mul(su.size.y));
+    const here = vec2(float(x).add(0.5), float(y).add(0.5));
+    const p = t.reprojection ? reprojected : here;
+    // #endregion
+    const previous = catmullRomLoad(textures.historyIn, p, su.size).toVar();
+    const prevAux = textureLoad(textures.auxIn, ivec2(int(clamp(floor(p.x), 0, su.size.x.sub(1))), int(clamp(floor(p.y), 0, su.size.y.sub(1))))).toVar();
+    const reason = float(R.accepted).toVar();
+    // #region lesson-08-reject
+    If(prevAux.y.lessThanEqual(0), () => { reason.assign(R.noHistory); });
+    If(abs(prevAux.x.sub(lnEnd)).greaterThan(u.depthTolerance), () => { reason.assign(R.disoccluded); });   // the ray's end moved: geometry came or went
+    If(length(p.sub(here)).greaterThan(u.maxVelocity), () => { reason.assign(R.tooFast); });
+    if (t.reprojection) If(clip.w.lessThanEqual(0).or(p.x.lessThan(0)).or(p.y.lessThan(0)).or(p.x.greaterThan(su.size.x)).or(p.y.greaterThan(su.size.y)), () => { reason.assign(R.offScreen); });
+    If(finite4(previous).not().or(finite4(prevAux).not()), () => { reason.assign(R.nonFinite); });
+    If(u.reset.greaterThan(0), () => { reason.assign(R.reset); });
+    // Variance clip against the current samples of the four blocks around this pixel.
+    const m1 = vec4(0).toVar(), m2 = vec4(0).toVar(), lo = vec4(1e30).toVar(), hi = vec4(-1e30).toVar(), nOk = float(0).toVar();
+    for (const c of spatial.corners) {
+      If(c.ok, () => { m1.addAssign(c.S); m2.addAssign(c.S.mul(c.S)); lo.assign(min(lo, c.S)); hi.assign(max(hi, c.S)); nOk.addAssign(1); });
+    }
+    const mean = m1.div(max(nOk, 1)), sigma = sqrt(max(m2.div(max(nOk, 1)).sub(mean.mul(mean)), vec4(0)));
+    const boxLo = min(mean.sub(sigma.mul(u.clipGamma)), lo), boxHi = max(mean.add(sigma.mul(u.clipGamma)), hi);
+    // The clip follows the motion: history that did not move (a still camera, slow clouds) is the pixel's
+    // own past samples and is kept; a thin feature between the block samples would otherwise be eroded.
+    const moved = length(p.sub(here)), stillness = exp(moved.mul(moved).div(STILL_PIXELS * STILL_PIXELS).negate());
+    const clipped = select(nOk.greaterThan(0), mix(clamp(previous, boxLo, boxHi), previous, stillness), previous).toVar();
+    If(reason.equal(R.accepted).and(abs(clipped.sub(previous)).dot(vec4(1)).greaterThan(1e-4)), () => { reason.assign(R.clipped); });
+    // #endregion
+    // #region lesson-08-blend
+    const accepted = reason.equal(R.accepted).or(reason.equal(R.clipped));
+    // Fresh samples behind the history (0: an upsample only). Resampling a moved history blurs it, so its
+    // count decays with the distance it moved: n·e^{−|Δp|/λ} (λ = temporal.motionPixels), and a moving
+    // pixel's next fresh sample weighs more.
+    const n = select(accepted, prevAux.y.mul(exp(moved.div(u.motionPixels).negate())), float(0)).toVar();
+    const out = vec4(0).toVar();
+    If(freshOk, () => {
+      n.assign(min(n.add(1), 1024));
+      const alpha = max(float(1).div(n), u.alphaFresh);
+      out.assign(select(accepted.and(n.greaterThan(1)), mix(clipped, current, alpha), current));
+    }).ElseIf(accepted.and(prevAux.y.greaterThan(0)), () => { out.assign(clipped); n.assign(max(n, 1e-3)); })
+      .Else(() => { out.assign(spatial.value); n.assign(0); });
+    out.assign(vec4(max(out.xyz, vec3(0)), clamp(out.w, 0, 1)));   // L ≥ 0, T ∈ [0, 1] (the resampling may overshoot)
+    // Nothing non-finite is ever written to history: an unusable pixel restarts from clear sky.
+    If(finite4(out).not(), () => { out.assign(vec4(0, 0, 0, 1)); n.assign(0); reason.assign(R.nonFinite); });
+    // #endregion
+    textureStore(textures.historyOut, coord, out).toWriteOnly();
+    textureStore(textures.auxOut, coord, vec4(lnEnd, n, reason, 0)).toWriteOnly();
+  })().compute(1, [64]);
+}

@@ -1,0 +1,82 @@
+// The CPU halves of the temporal route (lesson 08): the lattice order, the reset causes, the config.
+import { describe, it, expect } from 'vitest';
+import { PerspectiveCamera } from 'three/webgpu';
+import { latticeOffset, latticeSize, BAYER } from '../examples/webgpu-weather-volume-clouds/temporal/jitter.js';
+import { resetCause } from '../examples/webgpu-weather-volume-clouds/temporal/resetCauses.js';
+import { validateCloudParams, TEMPORAL_DEFAULTS } from '../examples/webgpu-weather-volume-clouds/config/index.js';
+import { clouds, structureKey } from '../examples/webgpu-weather-volume-clouds/CloudsNode.js';
+
+describe('lattice order', () => {
+  for (const s of [2, 4]) {
+    it(`visits every pixel of a ${s}×${s} block once every ${s * s} frames`, () => {
+      const seen = new Set();
+      for (let k = 0; k < s * s; k++) seen.add(latticeOffset(k, s).join());
+      expect(seen.size).toBe(s * s);
+      expect(latticeOffset(s * s + 3, s)).toEqual(latticeOffset(3, s));
+      expect(BAYER[s].flat().sort((a, b) => a - b)).toEqual([...Array(s * s).keys()]);
+    });
+  }
+  it('consecutive frames land apart in the block (Bayer order), and the lattice covers the image', () => {
+    for (let k = 0; k < 15; k++) { const a = latticeOffset(k, 4), b = latticeOffset(k + 1, 4); expect(Math.hypot(a[0] - b[0], a[1] - b[1])).toBeGreaterThanOrEqual(Math.SQRT2 - 1e-9); }
+    expect(latticeSize(1920, 1080, 4)).toEqual([480, 270]);
+    expect(latticeSize(321, 181, 4)).toEqual([81, 46]);
+    expect(() => latticeOffset(0, 3)).toThrow(/scale/);
+  });
+});
+
+describe('history reset causes', () => {
+  const t = TEMPORAL_DEFAULTS;
+  const base = { eye: [0, 500, 0], forward: [1, 0, 0], sun: [0, 1, 0], time: 0, coverage: 1, width: 64, height: 32, structure: 's', weather: 0 };
+  const rot = (deg) => [Math.cos(deg * Math.PI / 180), 0, Math.sin(deg * Math.PI / 180)];
+  it('ordinary motion is not a reset; each named cause is', () => {
+    expect(resetCause(null, base, t)).toBe('first-frame');
+    expect(resetCause(base, { ...base, eye: [50, 500, 0], forward: rot(2), time: 1 / 60 }, t)).toBe(null);
+    expect(resetCause(base, { ...base, width: 65 }, t)).toBe('resize');
+    expect(resetCause(base, { ...base, structure: 'x' }, t)).toBe('tier-change');
+    expect(resetCause(base, { ...base, eye: [501, 500, 0] }, t)).toBe('teleport');
+    expect(resetCause(base, { ...base, forward: rot(31) }, t)).toBe('camera-cut');
+    expect(resetCause(base, { ...base, sun: [Math.sin(0.1), Math.cos(0.1), 0] }, t)).toBe('sun-jump');
+    expect(resetCause(base, { ...base, time: 11 }, t)).toBe('weather-jump');
+    expect(resetCause(base, { ...base, coverage: 1.1 }, t)).toBe('weather-jump');
+    expect(resetCause(base, { ...base, weather: 1 }, t)).toBe('weather-jump');
+  });
+});
+
+describe('temporal params', () => {
+  it('clouds() defaults to the sparse route at ¼; reference quality keeps full and refuses the others', () => {
+    expect(validateCloudParams({}).normalized.temporal).toMatchObject({ route: 'sparse', scale: 4 });
+    expect(validateCloudParams({ quality: 'reference' }).normalized.temporal.route).toBe('full');
+    const bad = validateCloudParams({ quality: 'reference', temporal: { route: 'sparse' } });
+    expect(bad.ok).toBe(false);
+    expect(bad.errors[0]).toMatchObject({ path: 'temporal.route', code: 'approximation-in-reference' });
+  });
+  it('bad temporal fields are errors naming the field', () => {
+    for (const [t, path] of [[{ route: 'half' }, 'temporal.route'], [{ scale: 3 }, 'temporal.scale'], [{ responseTime: 0 }, 'temporal.responseTime'], [{ clipGamma: -1 }, 'temporal.clipGamma'], [{ upsample: 'nearest' }, 'temporal.upsample'], [{ bogus: 1 }, 'temporal.bogus']]) {
+      const r = validateCloudParams({ temporal: t });
+      expect(r.ok, JSON.stringify(t)).toBe(false);
+      expect(r.errors.map((e) => e.path)).toContain(path);
+    }
+  });
+  it('route, block size and variants are compiled in; tolerances and thresholds are not', () => {
+    const p = validateCloudParams({}).normalized, key = structureKey(p);
+    expect(structureKey({ ...p, temporal: { ...p.temporal, responseTime: 9, clipGamma: 3, depthTolerance: 0.3, teleportDistance: 1 } })).toBe(key);
+    for (const change of [{ route: 'reduced' }, { scale: 2 }, { upsample: 'bilinear' }, { reprojection: false }]) expect(structureKey({ ...p, temporal: { ...p.temporal, ...change } })).not.toBe(key);
+  });
+  it('a route change rebuilds once; tunables are uniforms; resetHistory names its cause', () => {
+    const sky = clouds(null, new PerspectiveCamera(60, 2, 1, 1e5), {});
+    sky.setSize(64, 32);
+    expect(sky.history.uniforms.lattice.value.toArray()).toEqual([16, 8]);
+    sky.setParams({ temporal: { route: 'sparse', scale: 4, clipGamma: 2 } });
+    expect(sky.info.builds).toBe(1);
+    expect(sky.history.uniforms.clipGamma.value).toBe(2);
+    sky.setParams({ temporal: { route: 'sparse', scale: 2 } });
+    expect(sky.info.builds).toBe(2);
+    expect(sky.history.uniforms.lattice.value.toArray()).toEqual([32, 16]);
+    expect([sky.radianceTarget.image.width, sky.radianceTarget.image.height]).toEqual([32, 16]);
+    sky.setParams({ temporal: { route: 'full' } });
+    expect(sky.history).toBe(null);
+    expect(sky.outputTarget).toBe(sky.radianceTarget);
+    expect([sky.radianceTarget.image.width, sky.radianceTarget.image.height]).toEqual([64, 32]);
+    sky.dispose();
+  });
+});

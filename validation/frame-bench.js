@@ -1,0 +1,74 @@
+#!/usr/bin/env node
+// npm run bench:frame — the whole-frame cost of every route on the issue-10 scene (validation/fixtures/
+// frame-bench.json) at 320×180 and 640×360, written to validation/evidence/frame-bench.json.
+// Rows: `naive` (full resolution, 128 fixed steps, no skipping, one ray per pixel, marched sun, no
+// history) and the default tier's routes. frameMs: whole-frame GPU timestamps (every compute and render
+// pass), routes interleaved frame by frame in one run; fetchesPerOutputPixel: the march's density
+// fetches (the only kernel that reads density on these routes) ÷ output pixels, averaged over 16
+// frames; relRmseStatic / relRmseMotion: relative RMSE of L against the converged reference of the
+// row's own march (the "full" route averaged over blue-noise offsets; naive's fixed offset is its own),
+// after 96 still frames, and RMS over frames 30/60/90/120 of the motion path. SwiftShader timings are
+// relative work, not GPU times.
+import { writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { openLab, REPO_ROOT } from './harness.js';
+import { benchConfig, pathFrames, temporalError, rms, DT } from './gates/temporal-common.js';
+import { percentile } from './metrics.js';
+
+const SIZES = process.argv.includes('--small') ? [[160, 90]] : [[320, 180], [640, 360]];
+const OFFSETS = 16, MOTION = { settle: 32, frames: 120, yawDeg: 0.25, dolly: 1 };
+const ROUTES = [
+  { route: 'naive', patch: () => ({ temporal: { route: 'full' }, march: { primarySteps: 128, adaptive: false, earlyExit: false, emptySpaceSkipping: 'none', offset: 'fixed', subpixel: 1 }, shadow: { mode: 'march' } }), history: false },
+  { route: 'default/full', patch: () => ({ temporal: { route: 'full' } }), history: false },
+  { route: 'default/reduced-1/4', patch: () => ({ temporal: { route: 'reduced', scale: 4 } }), history: false },
+  { route: 'default/sparse-1/2', patch: () => ({ temporal: { route: 'sparse', scale: 2 } }), history: true },
+  { route: 'default/sparse-1/4 (default route)', patch: () => ({ temporal: { route: 'sparse', scale: 4 } }), history: true },
+];
+
+async function bench(lab, W, H, log) {
+  const cfg = ROUTES.map((r) => benchConfig(W, H, r.patch));
+  const refOf = (i) => (ROUTES[i].route === 'naive' ? { config: cfg[0], offsets: 1 } : { config: benchConfig(W, H, () => ({ temporal: { route: 'full' } })), offsets: OFFSETS });
+  const seq = (variants, frames, reference, extra = {}) => lab.scenario('temporalSequence', { variants, data: null, frames, reference, dt: DT, ...extra });
+  const rows = ROUTES.map((r) => ({ route: r.route, width: W, height: H }));
+  log(`  ${W}×${H}: paired frames`);
+  const still = pathFrames(cfg[0], { settle: 16, clock: false }).map((f) => ({ ...f, count: true }));
+  const timed = await seq(cfg, still, null, { counters: true });
+  timed.runs.forEach((r, i) => { rows[i].fetchesPerOutputPixel = +(r.fetches.reduce((a, b) => a + b, 0) / r.fetches.length).toFixed(2); });
+  const timing = await seq(cfg.map((c) => ({ ...c, debug: { counters: false } })), pathFrames(cfg[0], { settle: 14, clock: false }), null);
+  timing.runs.forEach((r, i) => { const ms = r.ms.slice(2); rows[i].frameMs = { p50: +percentile(ms, 50).toFixed(2), p95: +percentile(ms, 95).toFixed(2) }; });
+  log(`  ${W}×${H}: static and motion errors`);
+  const hist = ROUTES.map((r, i) => (r.history ? i : -1)).filter((i) => i >= 0), once = ROUTES.map((r, i) => (r.history ? -1 : i)).filter((i) => i >= 0);
+  const stillFrames = pathFrames(cfg[0], { settle: 96, clock: false, reads: [95] });
+  const motionReads = [29, 59, 89, 119].map((k) => MOTION.settle + k), motionFrames = pathFrames(cfg[0], { ...MOTION, reads: motionReads });
+  const defaultRef = refOf(1);
+  const sH = await seq(hist.map((i) => cfg[i]), stillFrames, defaultRef), mH = await seq(hist.map((i) => cfg[i]), motionFrames, defaultRef);
+  hist.forEach((i, v) => {
+    rows[i].relRmseStatic = +temporalError(sH.runs[v].reads[0].out, sH.runs[v].reads[0].ref).L.toFixed(4);
+    rows[i].relRmseMotion = +rms(mH.runs[v].reads.map((x) => temporalError(x.out, x.ref).L)).toFixed(4);
+  });
+  // Routes without history: only the frames read matter (each frame stands alone).
+  for (const i of once) {
+    const s = await seq([cfg[i]], [stillFrames[95]], refOf(i)), m = await seq([cfg[i]], motionFrames.filter((f) => f.read), refOf(i));
+    rows[i].relRmseStatic = +temporalError(s.runs[0].reads[0].out, s.runs[0].reads[0].ref).L.toFixed(4);
+    rows[i].relRmseMotion = +rms(m.runs[0].reads.map((x) => temporalError(x.out, x.ref).L)).toFixed(4);
+  }
+  return rows;
+}
+
+const lab = await openLab();
+const t0 = Date.now(), rows = [];
+for (const [W, H] of SIZES) rows.push(...await bench(lab, W, H, console.log));
+await lab.close();
+const naive = (w) => rows.find((r) => r.route === 'naive' && r.width === w);
+const checks = rows.filter((r) => r.route.includes('default route')).map((r) => {
+  const n = naive(r.width), fetchRatio = n.fetchesPerOutputPixel / r.fetchesPerOutputPixel, timeRatio = n.frameMs.p50 / r.frameMs.p50;
+  return { width: r.width, height: r.height, fetchRatio: +fetchRatio.toFixed(2), frameP50Ratio: +timeRatio.toFixed(2), relRmseStatic: r.relRmseStatic, relRmseMotion: r.relRmseMotion,
+    required: { fetchRatio: 20, frameP50Ratio: 8, relRmseStatic: 0.04, relRmseMotion: 0.08 },
+    met: { fetchRatio: fetchRatio >= 20, frameP50Ratio: timeRatio >= 8, relRmseStatic: r.relRmseStatic <= 0.04, relRmseMotion: r.relRmseMotion <= 0.08 } };
+});
+const out = { command: 'npm run bench:frame', generatedAt: new Date().toISOString(), adapter: `${lab.adapter.vendor} ${lab.adapter.architecture} (SwiftShader: relative work, not GPU times)`,
+  durationS: Math.round((Date.now() - t0) / 1000), rows, checks };
+if (!process.argv.includes('--small')) writeFileSync(join(REPO_ROOT, 'validation', 'evidence', 'frame-bench.json'), JSON.stringify(out, null, 1) + '\n');
+console.log(JSON.stringify(checks, null, 1));
+for (const r of rows) console.log(r.route.padEnd(36), `${r.width}×${r.height}`, 'p50', r.frameMs.p50, 'p95', r.frameMs.p95, 'fetches', r.fetchesPerOutputPixel, 'static', r.relRmseStatic, 'motion', r.relRmseMotion);
+process.exit(0);

@@ -1,0 +1,75 @@
+// Lesson 09 gates: the depth-aware upsample at geometry silhouettes. The "reduced" route marches one
+// pixel per 4×4 block (no history) and upsamples with the scene depth as guide; blind bilinear is the
+// wrong variant. Both against the full-resolution march of the same frame (fixed offset: no noise),
+// over the pixels near a depth edge (a box in front of the clouds) and over the rest.
+import { gate, sig } from './common.js';
+import { benchConfig, pathFrames, DT } from './temporal-common.js';
+import { relativeRmse, splitRadianceT } from '../metrics.js';
+import { readFileSync, existsSync } from 'node:fs';
+import { join } from 'node:path';
+import { REPO_ROOT } from '../harness.js';
+import { scatterPlot } from '../plot.js';
+
+/** Route colours of the frame-bench plot (the caption names them). */
+const COLOURS = { naive: [0.85, 0.1, 0.1], 'default/full': [0.45, 0.45, 0.45], 'default/reduced-1/4': [1, 0.55, 0], 'default/sparse-1/2': [0.1, 0.35, 0.95], 'default/sparse-1/4 (default route)': [0.05, 0.65, 0.2] };
+
+export const LESSON = '09-depth-aware-upsample';
+const W = 192, H = 112;
+
+/** Split pixels by whether their 5×5 neighbourhood crosses a ray-end jump of more than e (a silhouette). */
+function edgeMask(lnEnd) {
+  const mask = new Uint8Array(W * H);
+  for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) {
+    let lo = Infinity, hi = -Infinity;
+    for (let dy = -2; dy <= 2; dy++) for (let dx = -2; dx <= 2; dx++) {
+      const xx = Math.min(W - 1, Math.max(0, x + dx)), yy = Math.min(H - 1, Math.max(0, y + dy)), v = lnEnd[yy * W + xx];
+      lo = Math.min(lo, v); hi = Math.max(hi, v);
+    }
+    mask[y * W + x] = hi - lo > 1 ? 1 : 0;
+  }
+  return mask;
+}
+
+const pick = (a, mask, want, ch) => { const o = []; for (let i = 0; i < W * H; i++) if (mask[i] === want) for (const c of ch) o.push(a[4 * i + c]); return o; };
+
+export async function runGates({ lab }) {
+  const gates = [], rows = [];
+  const cfg = (temporal) => benchConfig(W, H, () => ({ temporal, march: { offset: 'fixed' } }));
+  const variants = [['depthAware', 'depth-aware (joint bilateral)'], ['bilinear', 'blind bilinear (wrong)']];
+  const frames = pathFrames(cfg({ route: 'full' }), { settle: 1, clock: false, reads: [0] });
+  frames[0].box = [frames[0].position[0] + 150, frames[0].position[1] + 60, 0];
+  const r = await lab.scenario('temporalSequence', { variants: variants.map(([u]) => cfg({ route: 'reduced', scale: 4, upsample: u })), data: null, frames, box: [10, 60, 30],
+    reference: { config: cfg({ route: 'full' }), offsets: 1 }, dt: DT });
+  const mask = edgeMask(r.runs[0].reads[0].lnEnd);
+  const edgeCount = mask.reduce((a, b) => a + b, 0);
+  const errs = r.runs.map((run, v) => {
+    const { out, ref } = run.reads[0];
+    const e = { edgeL: relativeRmse(pick(out, mask, 1, [0, 1, 2]), pick(ref, mask, 1, [0, 1, 2])), edgeT: relativeRmse(pick(out, mask, 1, [3]).map((t) => 1 - t), pick(ref, mask, 1, [3]).map((t) => 1 - t)),
+      restL: relativeRmse(pick(out, mask, 0, [0, 1, 2]), pick(ref, mask, 0, [0, 1, 2])), allL: relativeRmse(splitRadianceT(out).L, splitRadianceT(ref).L) };
+    rows.push({ variant: variants[v][1], edgePixels: edgeCount, edgeRelRmseL: sig(e.edgeL), edgeRelRmseCover: sig(e.edgeT), interiorRelRmseL: sig(e.restL), allRelRmseL: sig(e.allL) });
+    return e;
+  });
+  const [da, bl] = errs;
+  gates.push(gate('silhouette-pixels-found', 'pixels within 2 px of a depth edge (must be > 50)', edgeCount, 50, edgeCount > 50));
+  // At a silhouette the depth-aware upsample must do no worse than away from it (its own interior error),
+  // and blind bilinear must: it bleeds sky clouds over the box and box-clear values into the sky.
+  gates.push(gate('silhouette-depth-aware', 'depth-aware: edge ÷ interior relative RMSE of L (must be ≤ 1.5)', da.edgeL / da.restL, 1.5, da.edgeL / da.restL <= 1.5));
+  gates.push(gate('silhouette-bilinear-fails', 'blind bilinear: edge ÷ interior relative RMSE of L (must exceed 1.5)', bl.edgeL / bl.restL, 1.5, bl.edgeL / bl.restL > 1.5));
+  gates.push(gate('silhouette-coverage', 'depth-aware: relative RMSE of 1 − T at the edge, below bilinear\'s', da.edgeT, sig(bl.edgeT), da.edgeT < bl.edgeT));
+  const tables = [{ title: `Depth-aware upsample at silhouettes (reduced route ¼, ${W}×${H}, vs the full-resolution march)`, rows }], images = [];
+  // The frame bench (npm run bench:frame, not rerun here: it takes ~25 min on SwiftShader): its table and plot.
+  const benchFile = join(REPO_ROOT, 'validation', 'evidence', 'frame-bench.json');
+  if (existsSync(benchFile)) {
+    const bench = JSON.parse(readFileSync(benchFile, 'utf8'));
+    tables.push({ title: `Frame bench (${bench.command}, ${bench.generatedAt.slice(0, 10)}; ${bench.adapter})`, rows: bench.rows.map((r) => ({ route: r.route, size: `${r.width}×${r.height}`,
+      frameMsP50: r.frameMs.p50, frameMsP95: r.frameMs.p95, fetchesPerOutputPixel: r.fetchesPerOutputPixel, relRmseStatic: r.relRmseStatic, relRmseMotion: r.relRmseMotion })) });
+    tables.push({ title: 'The default route against naive (issue 10\'s requirements)', rows: bench.checks.map((c) => ({ size: `${c.width}×${c.height}`,
+      fetchRatio: `${c.fetchRatio} (≥ 20: ${c.met.fetchRatio ? 'met' : 'not met'})`, frameP50Ratio: `${c.frameP50Ratio} (≥ 8: ${c.met.frameP50Ratio ? 'met' : 'not met'})`,
+      relRmseStatic: `${c.relRmseStatic} (≤ 0.04: ${c.met.relRmseStatic ? 'met' : 'not met'})`, relRmseMotion: `${c.relRmseMotion} (≤ 0.08: ${c.met.relRmseMotion ? 'met' : 'not met'})` })) });
+    const pts = bench.rows.flatMap((r) => [{ x: r.fetchesPerOutputPixel, y: r.relRmseMotion, colour: COLOURS[r.route] ?? [0, 0, 0], size: r.width > 400 ? 5 : 3 }]);
+    const xs = bench.rows.map((r) => r.fetchesPerOutputPixel);
+    const plot = scatterPlot({ points: pts, xLog: true, xRange: [Math.min(...xs) / 2, Math.max(...xs) * 2], yRange: [0, 0.4], guides: [0.04, 0.08] });
+    images.push({ name: 'frame-bench.png', ...plot, scale: 1, caption: 'Frame bench: motion-path relative RMSE of L (y, 0–0.4; dashed: 0.04 and 0.08) against density fetches per output pixel (x, log). Red naive, grey full, orange reduced ¼, blue sparse ½, green sparse ¼ (the default route); small squares 320×180, large 640×360.' });
+  }
+  return { gates, tables, images };
+}
