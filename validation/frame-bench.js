@@ -6,7 +6,7 @@
 // pass), routes interleaved frame by frame in one run; fetchesPerOutputPixel: the march's density
 // fetches (the only kernel that reads density on these routes) ÷ output pixels, averaged over 16
 // frames; relRmseStatic / relRmseMotion: relative RMSE of L against the converged reference of the
-// row's own march (the "full" route averaged over blue-noise offsets; naive's fixed offset is its own),
+// default march (the "full" route averaged over 16 blue-noise offsets; naive, another estimator, has none),
 // after 96 still frames, and RMS over frames 30/60/90/120 of the motion path. SwiftShader timings are
 // relative work, not GPU times.
 import { writeFileSync } from 'node:fs';
@@ -27,7 +27,6 @@ const ROUTES = [
 
 async function bench(lab, W, H, log) {
   const cfg = ROUTES.map((r) => benchConfig(W, H, r.patch));
-  const refOf = (i) => (ROUTES[i].route === 'naive' ? { config: cfg[0], offsets: 1 } : { config: benchConfig(W, H, () => ({ temporal: { route: 'full' } })), offsets: OFFSETS });
   const seq = (variants, frames, reference, extra = {}) => lab.scenario('temporalSequence', { variants, data: null, frames, reference, dt: DT, ...extra });
   const rows = ROUTES.map((r) => ({ route: r.route, width: W, height: H }));
   log(`  ${W}×${H}: paired frames`);
@@ -37,21 +36,26 @@ async function bench(lab, W, H, log) {
   const timing = await seq(cfg.map((c) => ({ ...c, debug: { counters: false } })), pathFrames(cfg[0], { settle: 14, clock: false }), null);
   timing.runs.forEach((r, i) => { const ms = r.ms.slice(2); rows[i].frameMs = { p50: +percentile(ms, 50).toFixed(2), p95: +percentile(ms, 95).toFixed(2) }; });
   log(`  ${W}×${H}: static and motion errors`);
-  const hist = ROUTES.map((r, i) => (r.history ? i : -1)).filter((i) => i >= 0), once = ROUTES.map((r, i) => (r.history ? -1 : i)).filter((i) => i >= 0);
+  const hist = ROUTES.map((r, i) => (r.history ? i : -1)).filter((i) => i >= 0);
+  const once = ROUTES.map((r, i) => (!r.history && r.route !== 'naive' ? i : -1)).filter((i) => i >= 0);
   const stillFrames = pathFrames(cfg[0], { settle: 96, clock: false, reads: [95] });
   const motionReads = [29, 59, 89, 119].map((k) => MOTION.settle + k), motionFrames = pathFrames(cfg[0], { ...MOTION, reads: motionReads });
-  const defaultRef = refOf(1);
-  const sH = await seq(hist.map((i) => cfg[i]), stillFrames, defaultRef), mH = await seq(hist.map((i) => cfg[i]), motionFrames, defaultRef);
+  const reference = { config: benchConfig(W, H, () => ({ temporal: { route: 'full' } })), offsets: OFFSETS };
+  const sH = await seq(hist.map((i) => cfg[i]), stillFrames, reference), mH = await seq(hist.map((i) => cfg[i]), motionFrames, reference);
+  const staticRef = sH.runs[0].reads[0].ref, motionRefs = mH.runs[0].reads.map((r) => r.ref);
   hist.forEach((i, v) => {
-    rows[i].relRmseStatic = +temporalError(sH.runs[v].reads[0].out, sH.runs[v].reads[0].ref).L.toFixed(4);
-    rows[i].relRmseMotion = +rms(mH.runs[v].reads.map((x) => temporalError(x.out, x.ref).L)).toFixed(4);
+    rows[i].relRmseStatic = +temporalError(sH.runs[v].reads[0].out, staticRef).L.toFixed(4);
+    rows[i].relRmseMotion = +rms(mH.runs[v].reads.map((x, k) => temporalError(x.out, motionRefs[k]).L)).toFixed(4);
   });
-  // Routes without history: only the frames read matter (each frame stands alone).
-  for (const i of once) {
-    const s = await seq([cfg[i]], [stillFrames[95]], refOf(i)), m = await seq([cfg[i]], motionFrames.filter((f) => f.read), refOf(i));
-    rows[i].relRmseStatic = +temporalError(s.runs[0].reads[0].out, s.runs[0].reads[0].ref).L.toFixed(4);
-    rows[i].relRmseMotion = +rms(m.runs[0].reads.map((x) => temporalError(x.out, x.ref).L)).toFixed(4);
-  }
+  // Routes without history: only the frames read matter (each frame stands alone); same references.
+  const alone = await seq(once.map((i) => cfg[i]), [stillFrames[95], ...motionFrames.filter((f) => f.read)], null);
+  once.forEach((i, v) => {
+    const [st, ...mo] = alone.runs[v].reads;
+    rows[i].relRmseStatic = +temporalError(st.out, staticRef).L.toFixed(4);
+    rows[i].relRmseMotion = +rms(mo.map((x, k) => temporalError(x.out, motionRefs[k]).L)).toFixed(4);
+  });
+  // naive marches a different estimator (fixed offset, 128 fixed steps): its own converged reference is itself.
+  rows[0].relRmseStatic = null; rows[0].relRmseMotion = null;
   return rows;
 }
 

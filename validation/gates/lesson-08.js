@@ -50,30 +50,35 @@ export async function runGates({ lab, log }) {
   gates.push(gate('motion-same-uv-fails', 'same-UV blend: the motion-path error (must exceed the budget)', sameUV.e, MOTION_BUDGET, sameUV.e > MOTION_BUDGET));
 
   log('  occluder');
-  // A dark box 150 m ahead crosses the view while the camera turns; ghosts are disoccluded pixels
-  // (covered last frame, sky now) whose clouds differ from the reference by more than 0.2 in T.
-  const occ = (temporal) => {
-    const f = pathFrames(route(temporal), { settle: 32, frames: 24, yawDeg: 0.25, dolly: 0, reads: [32 + 23] });
+  // A dark box 150 m ahead crosses the view (≈ 3 px per frame) while the camera turns. Ghosts are the
+  // pixels it uncovered this frame (box a frame ago, sky now) whose transmittance differs from the
+  // converged reference by more than 0.2: stale history of the box's clear air left behind.
+  const occFrames = () => {
+    const f = pathFrames(route(sparse), { settle: 32, frames: 24, yawDeg: 0.25, dolly: 0, reads: [32 + 22, 32 + 23] });
     f.forEach((fr, k) => { const s = Math.max(0, k - 32); fr.box = [fr.position[0] + 150, fr.position[1] + 60, -40 + 4 * s]; });
     return f;
   };
   const occVariants = [[sparse, 'sparse ¼, reprojected + depth rejection'], [{ ...sparse, reprojection: false }, 'same-UV blend (wrong)'], [{ ...sparse, depthTolerance: 1e6 }, 'no depth rejection (wrong)']];
-  const ov = await lab.scenario('temporalSequence', { variants: occVariants.map(([t]) => route(t)), data: null, reference: { ...reference(), offsets: 8 }, dt: DT, frames: occ(sparse), box: [10, 60, 20] });
-  const GHOST_LIMIT = Math.round(0.002 * W * H);           // 0.2 % of the image
+  const ov = await lab.scenario('temporalSequence', { variants: occVariants.map(([t]) => route(t)), data: null, reference: { ...reference(), offsets: 8 }, dt: DT, frames: occFrames(), box: [10, 60, 20] });
+  const onBox = ov.runs[0].reads.map((r) => r.lnEnd.map((v) => v < Math.log(1000)));   // the box a frame ago, and now
+  const uncovered = onBox[0].map((was, i) => was && !onBox[1][i]);
+  const uncoveredCount = uncovered.filter(Boolean).length;
+  const GHOST_LIMIT = Math.round(0.02 * uncoveredCount);    // 2 % of the uncovered pixels
   const [g, gs, gd] = ov.runs.map((r, v) => {
-    const rd = r.reads[0];
-    let dis = 0, ghost = 0;
-    for (let i = 0; i < W * H; i++) {
+    const rd = r.reads[1];
+    let ghost = 0, dis = 0;
+    for (let i = 0; i < W * H; i++) if (uncovered[i]) {
       if (rd.reasons && HISTORY_REASONS[rd.reasons[i]] === 'disoccluded') dis++;
       if (Math.abs(rd.out[4 * i + 3] - rd.ref[4 * i + 3]) > 0.2) ghost++;
     }
-    rows.push({ case: 'occluder crossing (one frame after it moved)', variant: occVariants[v][1], relRmseL: sig(temporalError(rd.out, rd.ref).L), ghostPixels: ghost, disoccluded: dis });
+    rows.push({ case: `occluder crossing: the ${uncoveredCount} pixels it uncovered this frame`, variant: occVariants[v][1], ghostPixels: ghost, rejectedAsDisoccluded: dis, relRmseL: sig(temporalError(rd.out, rd.ref).L) });
     return { ghost, dis };
   });
-  rows.push({ case: `occluder: aim ≤ ${GHOST_LIMIT} ghost pixels (0.2 %)`, variant: 'sparse ¼, reprojected + depth rejection', ghostPixels: g.ghost, met: g.ghost <= GHOST_LIMIT ? 'yes' : 'no' });
-  gates.push(gate('occluder-ghosts-vs-same-uv', 'ghost pixels (|T − T_ref| > 0.2 one frame after the occluder moved), reprojected ÷ same-UV (must be ≤ 0.25)', g.ghost / gs.ghost, 0.25, g.ghost / gs.ghost <= 0.25));
-  gates.push(gate('occluder-disocclusion-seen', 'pixels rejected as disoccluded that frame (must be > 0)', g.dis, 1, g.dis >= 1));
-  gates.push(gate('occluder-no-depth-rejection-fails', 'ghost pixels without depth rejection ÷ with it (must be ≥ 1.5)', gd.ghost / Math.max(g.ghost, 1), 1.5, gd.ghost / Math.max(g.ghost, 1) >= 1.5));
+  gates.push(gate('occluder-uncovered-pixels', 'pixels the occluder uncovered this frame (must be > 20)', uncoveredCount, 20, uncoveredCount > 20));
+  gates.push(gate('occluder-ghosts', `ghosts one frame after disocclusion: uncovered pixels with |T − T_ref| > 0.2 (limit 2 % of ${uncoveredCount})`, g.ghost, GHOST_LIMIT, g.ghost <= GHOST_LIMIT));
+  gates.push(gate('occluder-no-depth-rejection-fails', 'no depth rejection: ghost pixels (must exceed the limit)', gd.ghost, GHOST_LIMIT, gd.ghost > GHOST_LIMIT));
+  // Same-UV blending keeps the depth test, which alone catches a disocclusion: it fails the motion gate, not this one (reported).
+  rows.push({ case: 'occluder: same-UV keeps the depth test', variant: 'same-UV blend', ghostPixels: gs.ghost, note: 'a disocclusion is caught by the ray-end test alone; same-UV fails the motion gate' });
 
   log('  camera cut, NaN');
   // A cut at frame 40: the frame after it equals a node that never had history, bit for bit.

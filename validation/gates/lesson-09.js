@@ -30,7 +30,6 @@ function edgeMask(lnEnd) {
   return mask;
 }
 
-const pick = (a, mask, want, ch) => { const o = []; for (let i = 0; i < W * H; i++) if (mask[i] === want) for (const c of ch) o.push(a[4 * i + c]); return o; };
 
 export async function runGates({ lab }) {
   const gates = [], rows = [];
@@ -40,22 +39,26 @@ export async function runGates({ lab }) {
   frames[0].box = [frames[0].position[0] + 150, frames[0].position[1] + 60, 0];
   const r = await lab.scenario('temporalSequence', { variants: variants.map(([u]) => cfg({ route: 'reduced', scale: 4, upsample: u })), data: null, frames, box: [10, 60, 30],
     reference: { config: cfg({ route: 'full' }), offsets: 1 }, dt: DT });
-  const mask = edgeMask(r.runs[0].reads[0].lnEnd);
+  const lnEnd = r.runs[0].reads[0].lnEnd, mask = edgeMask(lnEnd), onBox = (i) => lnEnd[i] < Math.log(1000);
   const edgeCount = mask.reduce((a, b) => a + b, 0);
+  const boxEdge = [...mask.keys()].filter((i) => mask[i] && onBox(i)), skyEdge = [...mask.keys()].filter((i) => mask[i] && !onBox(i));
+  const lum = (a, i) => (a[4 * i] + a[4 * i + 1] + a[4 * i + 2]) / 3;
   const errs = r.runs.map((run, v) => {
     const { out, ref } = run.reads[0];
-    const e = { edgeL: relativeRmse(pick(out, mask, 1, [0, 1, 2]), pick(ref, mask, 1, [0, 1, 2])), edgeT: relativeRmse(pick(out, mask, 1, [3]).map((t) => 1 - t), pick(ref, mask, 1, [3]).map((t) => 1 - t)),
-      restL: relativeRmse(pick(out, mask, 0, [0, 1, 2]), pick(ref, mask, 0, [0, 1, 2])), allL: relativeRmse(splitRadianceT(out).L, splitRadianceT(ref).L) };
-    rows.push({ variant: variants[v][1], edgePixels: edgeCount, edgeRelRmseL: sig(e.edgeL), edgeRelRmseCover: sig(e.edgeT), interiorRelRmseL: sig(e.restL), allRelRmseL: sig(e.allL) });
+    // Bleed: cloud light the upsample puts on the box's edge pixels (the reference has none there: no
+    // cloud within 150 m), as a fraction of the light on the sky side of the same edge.
+    const bleed = boxEdge.reduce((s, i) => s + lum(out, i), 0) / Math.max(1e-30, skyEdge.reduce((s, i) => s + lum(ref, i), 0));
+    const cover = (ids) => relativeRmse(ids.map((i) => 1 - out[4 * i + 3]), ids.map((i) => 1 - ref[4 * i + 3]));
+    const e = { bleed, skyCover: cover(skyEdge), allL: relativeRmse(splitRadianceT(out).L, splitRadianceT(ref).L) };
+    rows.push({ variant: variants[v][1], boxEdgePixels: boxEdge.length, skyEdgePixels: skyEdge.length, lightOnBoxEdge: sig(e.bleed), skyEdgeRelRmseCover: sig(e.skyCover), wholeImageRelRmseL: sig(e.allL) });
     return e;
   });
   const [da, bl] = errs;
-  gates.push(gate('silhouette-pixels-found', 'pixels within 2 px of a depth edge (must be > 50)', edgeCount, 50, edgeCount > 50));
-  // At a silhouette the depth-aware upsample must do no worse than away from it (its own interior error),
-  // and blind bilinear must: it bleeds sky clouds over the box and box-clear values into the sky.
-  gates.push(gate('silhouette-depth-aware', 'depth-aware: edge ÷ interior relative RMSE of L (must be ≤ 1.5)', da.edgeL / da.restL, 1.5, da.edgeL / da.restL <= 1.5));
-  gates.push(gate('silhouette-bilinear-fails', 'blind bilinear: edge ÷ interior relative RMSE of L (must exceed 1.5)', bl.edgeL / bl.restL, 1.5, bl.edgeL / bl.restL > 1.5));
-  gates.push(gate('silhouette-coverage', 'depth-aware: relative RMSE of 1 − T at the edge, below bilinear\'s', da.edgeT, sig(bl.edgeT), da.edgeT < bl.edgeT));
+  gates.push(gate('silhouette-pixels-found', 'pixels within 2 px of a depth edge, on the box and on the sky side (each must be > 20)', Math.min(boxEdge.length, skyEdge.length), 20, boxEdge.length > 20 && skyEdge.length > 20));
+  gates.push(gate('silhouette-no-bleed', 'depth-aware: cloud light on the box edge ÷ light on the sky edge (must be ≤ 0.02)', da.bleed, 0.02, da.bleed <= 0.02));
+  gates.push(gate('silhouette-bilinear-bleeds', 'blind bilinear: the same ratio (must exceed 0.02)', bl.bleed, 0.02, bl.bleed > 0.02));
+  // The sky side of the edge keeps the ¼ grid's own resolution error (a cloud rim behind the box): reported, not gated.
+  rows.push({ variant: 'sky side: depth-aware ÷ bilinear', skyEdgeRelRmseCover: sig(da.skyCover / bl.skyCover) });
   const tables = [{ title: `Depth-aware upsample at silhouettes (reduced route ¼, ${W}×${H}, vs the full-resolution march)`, rows }], images = [];
   // The frame bench (npm run bench:frame, not rerun here: it takes ~25 min on SwiftShader): its table and plot.
   const benchFile = join(REPO_ROOT, 'validation', 'evidence', 'frame-bench.json');

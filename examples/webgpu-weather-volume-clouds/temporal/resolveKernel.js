@@ -22,25 +22,25 @@ const R = { accepted: 0, offScreen: 1, disoccluded: 2, tooFast: 3, reset: 4, non
 /**
  * History fetch at image position p (pixels, top-left origin): Catmull–Rom over 4×4 texels, so that
  * resampling a moving history every frame does not blur it the way bilinear does (a bilinear fetch
- * at fraction f adds f(1 − f) px² of blur per frame). The overshoot is bounded by the caller's clip.
+ * at fraction f adds f(1 − f) px² of blur per frame). Each texel is also weighted by how well its ray
+ * end (aux.x) matches this pixel's, so history never bleeds across a silhouette (a box's clear air
+ * into the sky beside it). The overshoot is bounded by the caller's clip.
  */
-function catmullRomLoad(tex, p, size) {
+function historyLoad(tex, aux, p, size, lnEnd, tolerance) {
   const q = p.sub(0.5), q0 = floor(q), f = q.sub(q0);
   const weights = (t) => {
     const t2 = t.mul(t), t3 = t2.mul(t);
     return [t3.mul(-0.5).add(t2).sub(t.mul(0.5)), t3.mul(1.5).sub(t2.mul(2.5)).add(1), t3.mul(-1.5).add(t2.mul(2)).add(t.mul(0.5)), t3.mul(0.5).sub(t2.mul(0.5))];
   };
   const wx = weights(f.x), wy = weights(f.y);
-  let sum = vec4(0);
-  for (let j = 0; j < 4; j++) {
-    let row = vec4(0);
-    for (let i = 0; i < 4; i++) {
-      const texel = textureLoad(tex, ivec2(int(clamp(q0.x.add(i - 1), 0, size.x.sub(1))), int(clamp(q0.y.add(j - 1), 0, size.y.sub(1)))));
-      row = row.add(texel.mul(wx[i]));
-    }
-    sum = sum.add(row.mul(wy[j]));
+  const sum = vec4(0).toVar(), wSum = float(0).toVar();
+  for (let j = 0; j < 4; j++) for (let i = 0; i < 4; i++) {
+    const at = ivec2(int(clamp(q0.x.add(i - 1), 0, size.x.sub(1))), int(clamp(q0.y.add(j - 1), 0, size.y.sub(1))));
+    const match = exp(textureLoad(aux, at).x.sub(lnEnd).div(tolerance).pow(2).negate());
+    const w = wx[i].mul(wy[j]).mul(match);
+    sum.addAssign(textureLoad(tex, at).mul(w)); wSum.addAssign(w);
   }
-  return sum;
+  return { value: sum.div(select(abs(wSum).greaterThan(1e-3), wSum, float(1))), weight: wSum };
 }
 
 /**
@@ -86,12 +86,14 @@ export function buildResolveKernel({ state, temporal: t, u, textures, depthTextu
     const here = vec2(float(x).add(0.5), float(y).add(0.5));
     const p = t.reprojection ? reprojected : here;
     // #endregion
-    const previous = catmullRomLoad(textures.historyIn, p, su.size).toVar();
+    const fetched = historyLoad(textures.historyIn, textures.auxIn, p, su.size, lnEnd, u.depthTolerance);
+    const previous = fetched.value.toVar();
     const prevAux = textureLoad(textures.auxIn, ivec2(int(clamp(floor(p.x), 0, su.size.x.sub(1))), int(clamp(floor(p.y), 0, su.size.y.sub(1))))).toVar();
     const reason = float(R.accepted).toVar();
     // #region lesson-08-reject
     If(prevAux.y.lessThanEqual(0), () => { reason.assign(R.noHistory); });
-    If(abs(prevAux.x.sub(lnEnd)).greaterThan(u.depthTolerance), () => { reason.assign(R.disoccluded); });   // the ray's end moved: geometry came or went
+    // The ray's end moved (geometry came or went), or no history texel around p ends where this ray does.
+    If(abs(prevAux.x.sub(lnEnd)).greaterThan(u.depthTolerance).or(fetched.weight.lessThan(0.05)), () => { reason.assign(R.disoccluded); });
     If(length(p.sub(here)).greaterThan(u.maxVelocity), () => { reason.assign(R.tooFast); });
     if (t.reprojection) If(clip.w.lessThanEqual(0).or(p.x.lessThan(0)).or(p.y.lessThan(0)).or(p.x.greaterThan(su.size.x)).or(p.y.greaterThan(su.size.y)), () => { reason.assign(R.offScreen); });
     If(finite4(previous).not().or(finite4(prevAux).not()), () => { reason.assign(R.nonFinite); });
