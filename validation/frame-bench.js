@@ -6,9 +6,10 @@
 // pass), routes interleaved frame by frame in one run; fetchesPerOutputPixel: the march's density
 // fetches (the only kernel that reads density on these routes) ÷ output pixels, averaged over 16
 // frames; relRmseStatic / relRmseMotion: relative RMSE of L against the converged reference of the
-// default march (the "full" route averaged over 16 blue-noise offsets; naive, another estimator, has none),
-// after 96 still frames, and RMS over frames 30/60/90/120 of the motion path. SwiftShader timings are
-// relative work, not GPU times.
+// default march — the "full" route averaged over 16 blue-noise offsets, whose own noise (estimated from
+// its two half means) is taken out; *Raw keep it in — after 256 still frames, and RMS over frames
+// 30/60/90/120 of the motion path. naive is another estimator (fixed offset, 128 fixed steps): no error
+// row. SwiftShader timings are relative work, not GPU times.
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { openLab, REPO_ROOT } from './harness.js';
@@ -16,7 +17,7 @@ import { benchConfig, pathFrames, temporalError, rms, DT } from './gates/tempora
 import { percentile } from './metrics.js';
 
 const SIZES = process.argv.includes('--small') ? [[160, 90]] : [[320, 180], [640, 360]];
-const OFFSETS = 16, MOTION = { settle: 32, frames: 120, yawDeg: 0.25, dolly: 1 };
+const OFFSETS = 16, STILL = 256, MOTION = { settle: 32, frames: 120, yawDeg: 0.25, dolly: 1 };
 const ROUTES = [
   { route: 'naive', patch: () => ({ temporal: { route: 'full' }, march: { primarySteps: 128, adaptive: false, earlyExit: false, emptySpaceSkipping: 'none', offset: 'fixed', subpixel: 1 }, shadow: { mode: 'march' } }), history: false },
   { route: 'default/full', patch: () => ({ temporal: { route: 'full' } }), history: false },
@@ -38,24 +39,24 @@ async function bench(lab, W, H, log) {
   log(`  ${W}×${H}: static and motion errors`);
   const hist = ROUTES.map((r, i) => (r.history ? i : -1)).filter((i) => i >= 0);
   const once = ROUTES.map((r, i) => (!r.history && r.route !== 'naive' ? i : -1)).filter((i) => i >= 0);
-  const stillFrames = pathFrames(cfg[0], { settle: 96, clock: false, reads: [95] });
+  const stillFrames = pathFrames(cfg[0], { settle: STILL, clock: false, reads: [STILL - 1] });
   const motionReads = [29, 59, 89, 119].map((k) => MOTION.settle + k), motionFrames = pathFrames(cfg[0], { ...MOTION, reads: motionReads });
   const reference = { config: benchConfig(W, H, () => ({ temporal: { route: 'full' } })), offsets: OFFSETS };
   const sH = await seq(hist.map((i) => cfg[i]), stillFrames, reference), mH = await seq(hist.map((i) => cfg[i]), motionFrames, reference);
-  const staticRef = sH.runs[0].reads[0].ref, motionRefs = mH.runs[0].reads.map((r) => r.ref);
-  hist.forEach((i, v) => {
-    rows[i].relRmseStatic = +temporalError(sH.runs[v].reads[0].out, staticRef).L.toFixed(4);
-    rows[i].relRmseMotion = +rms(mH.runs[v].reads.map((x, k) => temporalError(x.out, motionRefs[k]).L)).toFixed(4);
-  });
+  const staticRef = sH.runs[0].reads[0], motionRefs = mH.runs[0].reads;
+  // relRmse*: against the converged reference, the 16-offset reference's own noise taken out (its two
+  // half means give it; temporal-common.js); *Raw: against the 16-offset mean as it is.
+  const put = (row, st, mo) => {
+    const s = temporalError(st.out, staticRef.ref, staticRef.refNoise), m = mo.map((x, k) => temporalError(x.out, motionRefs[k].ref, motionRefs[k].refNoise));
+    Object.assign(row, { relRmseStatic: +s.Lcorrected.toFixed(4), relRmseMotion: +rms(m.map((e) => e.Lcorrected)).toFixed(4),
+      relRmseStaticRaw: +s.L.toFixed(4), relRmseMotionRaw: +rms(m.map((e) => e.L)).toFixed(4), referenceNoise: +s.refNoiseL.toFixed(4) });
+  };
+  hist.forEach((i, v) => put(rows[i], sH.runs[v].reads[0], mH.runs[v].reads));
   // Routes without history: only the frames read matter (each frame stands alone); same references.
-  const alone = await seq(once.map((i) => cfg[i]), [stillFrames[95], ...motionFrames.filter((f) => f.read)], null);
-  once.forEach((i, v) => {
-    const [st, ...mo] = alone.runs[v].reads;
-    rows[i].relRmseStatic = +temporalError(st.out, staticRef).L.toFixed(4);
-    rows[i].relRmseMotion = +rms(mo.map((x, k) => temporalError(x.out, motionRefs[k]).L)).toFixed(4);
-  });
+  const alone = await seq(once.map((i) => cfg[i]), [stillFrames[STILL - 1], ...motionFrames.filter((f) => f.read)], null);
+  once.forEach((i, v) => { const [st, ...mo] = alone.runs[v].reads; put(rows[i], st, mo); });
   // naive marches a different estimator (fixed offset, 128 fixed steps): its own converged reference is itself.
-  rows[0].relRmseStatic = null; rows[0].relRmseMotion = null;
+  Object.assign(rows[0], { relRmseStatic: null, relRmseMotion: null, relRmseStaticRaw: null, relRmseMotionRaw: null, referenceNoise: null });
   return rows;
 }
 

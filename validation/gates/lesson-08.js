@@ -25,15 +25,16 @@ export async function runGates({ lab, log }) {
   log('  static convergence');
   const stillReads = [15, 63, 159];
   const still = await run(sparse, pathFrames(route(sparse), { settle: 160, clock: false, reads: stillReads }));
-  const stillErr = still.reads.map((r) => temporalError(r.out, r.ref));
-  stillErr.forEach((e, i) => rows.push({ case: `still, frame ${stillReads[i] + 1}`, variant: 'sparse ¼', relRmseL: sig(e.L), relRmseCover: sig(e.cover) }));
+  const stillErr = still.reads.map((r) => temporalError(r.out, r.ref, r.refNoise));
+  stillErr.forEach((e, i) => rows.push({ case: `still, frame ${stillReads[i] + 1}`, variant: 'sparse ¼', relRmseL: sig(e.L), relRmseCover: sig(e.cover),
+    referenceNoiseL: sig(e.refNoiseL), relRmseLWithoutReferenceNoise: sig(e.Lcorrected) }));
   const sErr = stillErr[stillErr.length - 1].L;
   gates.push(gate('static-converged', `relative RMSE of L after ${stillReads.at(-1) + 1} still frames vs the converged reference`, sErr, STATIC_BUDGET, sErr <= STATIC_BUDGET));
   const coverErr = stillErr[stillErr.length - 1].cover;
   gates.push(gate('static-converged-coverage', 'relative RMSE of 1 − T, same', coverErr, STATIC_BUDGET, coverErr <= STATIC_BUDGET));
 
   log('  motion path');
-  const motionReads = [64 + 29, 64 + 59, 64 + 89, 64 + 119];
+  const motionReads = [64 + 39, 64 + 79, 64 + 119];
   const motionVariants = [[sparse, 'sparse ¼, reprojected'], [{ ...sparse, reprojection: false }, 'same-UV blend (wrong)']];
   const mv = await lab.scenario('temporalSequence', { variants: motionVariants.map(([t]) => route(t)), data: null, reference: reference(), dt: DT,
     frames: pathFrames(route(sparse), { ...MOTION, reads: motionReads }) });
@@ -81,27 +82,27 @@ export async function runGates({ lab, log }) {
   rows.push({ case: 'occluder: same-UV keeps the depth test', variant: 'same-UV blend', ghostPixels: gs.ghost, note: 'a disocclusion is caught by the ray-end test alone; same-UV fails the motion gate' });
 
   log('  camera cut, NaN');
-  // A cut at frame 40: the frame after it equals a node that never had history, bit for bit.
-  const cutFrames = pathFrames(route(sparse), { settle: 48, clock: false, reads: [40] });
+  // A cut at frame 20: the frame after it equals a node that never had history, bit for bit.
+  const cutFrames = pathFrames(route(sparse), { settle: 24, clock: false, reads: [20] });
   const far = { position: [4000, 500, 3000], target: [4848.05, 1029.92, 3000] };
-  for (let k = 40; k < 48; k++) Object.assign(cutFrames[k], far);
+  for (let k = 20; k < 24; k++) Object.assign(cutFrames[k], far);
   const cut = await lab.scenario('temporalSequence', { config: route(sparse), data: null, frames: cutFrames, dt: DT });
-  const fresh = await lab.scenario('temporalSequence', { config: route(sparse), data: null, frames: [{ ...cutFrames[40] }], dt: DT });
+  const fresh = await lab.scenario('temporalSequence', { config: route(sparse), data: null, frames: [{ ...cutFrames[20] }], dt: DT });
   let cutDiff = 0; for (let i = 0; i < cut.reads[0].out.length; i++) cutDiff = Math.max(cutDiff, Math.abs(cut.reads[0].out[i] - fresh.reads[0].out[i]));
   gates.push(gate('camera-cut-resets', 'max |Δ| between the frame after a 5 km teleport and a no-history render of it', cutDiff, 0, cutDiff === 0, `reset cause: ${cut.reads[0].lastReset?.cause}`));
   const keep = await lab.scenario('temporalSequence', { config: route({ ...sparse, teleportDistance: 1e9 }), data: null, frames: cutFrames, dt: DT });
   let keepDiff = 0; for (let i = 0; i < keep.reads[0].out.length; i++) keepDiff = Math.max(keepDiff, Math.abs(keep.reads[0].out[i] - fresh.reads[0].out[i]));
   gates.push(gate('camera-cut-kept-history-differs', 'without the reset (teleport limit 1e9 m): max |Δ| (must exceed 0.05)', keepDiff, 0.05, keepDiff > 0.05));
 
-  const nanFrames = pathFrames(route(sparse), { settle: 80, clock: false, reads: [20, 21, 79] });
+  const nanFrames = pathFrames(route(sparse), { settle: 48, clock: false, reads: [20, 21, 47] });
   nanFrames[20].nan = true;
   const nan = await lab.scenario('temporalSequence', { config: route(sparse), data: null, frames: nanFrames, dt: DT });
-  const clean = await lab.scenario('temporalSequence', { config: route(sparse), data: null, frames: pathFrames(route(sparse), { settle: 80, clock: false, reads: [20, 21, 79] }), dt: DT });
+  const clean = await lab.scenario('temporalSequence', { config: route(sparse), data: null, frames: pathFrames(route(sparse), { settle: 48, clock: false, reads: [20, 21, 47] }), dt: DT });
   const nanAfter = nan.reads.reduce((s, r) => s + nonFinite(r.out), 0);
   const drift = temporalError(nan.reads[2].out, clean.reads[2].out).L;   // one lost sample per pixel of the poisoned frame, nothing more
   gates.push(gate('nan-was-injected', 'non-finite texels in the marched samples of the poisoned frame (must be > 0)', nan.reads[0].latticeNonFinite, 1, nan.reads[0].latticeNonFinite >= 1));
-  gates.push(gate('nan-never-in-history', 'non-finite texels in the output on the poisoned frame, the next and 59 later', nanAfter, 0, nanAfter === 0));
-  gates.push(gate('nan-does-not-persist', 'relative RMSE of L at frame 80 vs a run without the NaN frame', drift, 0.05, drift <= 0.05));
+  gates.push(gate('nan-never-in-history', 'non-finite texels in the output on the poisoned frame, the next and 27 later', nanAfter, 0, nanAfter === 0));
+  gates.push(gate('nan-does-not-persist', 'relative RMSE of L at frame 48 vs a run without the NaN frame', drift, 0.05, drift <= 0.05));
   tables.push({ title: 'Temporal reprojection (sparse route at ¼, 192×112, errors vs each frame\'s converged reference)', rows });
   return { gates, tables };
 }

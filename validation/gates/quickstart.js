@@ -23,7 +23,7 @@ export async function runGates({ lab, log }) {
       const { renderer, sky } = window.quickstart;
       await renderer.backend.device.queue.onSubmittedWorkDone();
       const w = sky.info.width, h = sky.info.height;
-      const raw = await renderer.readRenderTargetPixelsAsync({ textures: [sky.radianceTarget] }, 0, 0, w, h);
+      const raw = await renderer.readRenderTargetPixelsAsync({ textures: [sky.outputTarget] }, 0, 0, w, h);   // the full-resolution clouds the composite reads
       const row = (Math.ceil((w * 4 * 2) / 256) * 256) / 2;   // half floats, 256-byte rows
       const half = (v) => { const e = (v >> 10) & 31, f = v & 1023, s = v & 0x8000 ? -1 : 1; return e === 31 ? (f ? NaN : s * Infinity) : e === 0 ? s * 2 ** -14 * (f / 1024) : s * 2 ** (e - 15) * (1 + f / 1024); };
       let cloudy = 0, nonFinite = 0;

@@ -38,10 +38,23 @@ export function pathFrames(config, { settle = 0, frames = 0, yawDeg = 0, dolly =
   return out;
 }
 
-/** Relative RMSE of L and of 1 − T of an rgba (L, T) readback against a reference readback. */
-export function temporalError(out, ref) {
+/**
+ * Relative RMSE of L and of 1 − T of an rgba (L, T) readback against a reference readback. With
+ * `refNoise` (half the difference of the reference's two half means, which has the variance of the
+ * reference itself), also the error with the reference's own noise taken out: out and reference are
+ * independent, so E|out − ref|² = |out − truth|² + |ref − truth|² (`Lcorrected`).
+ */
+export function temporalError(out, ref, refNoise = null) {
   const A = splitRadianceT(out), B = splitRadianceT(ref);
-  return { L: relativeRmse(A.L, B.L), cover: relativeRmse(A.T.map((t) => 1 - t), B.T.map((t) => 1 - t)) };
+  const e = { L: relativeRmse(A.L, B.L), cover: relativeRmse(A.T.map((t) => 1 - t), B.T.map((t) => 1 - t)) };
+  if (refNoise) {
+    const N = splitRadianceT(refNoise);
+    let num = 0, den = 0, noise = 0;
+    for (let i = 0; i < B.L.length; i++) { num += (A.L[i] - B.L[i]) ** 2; den += B.L[i] ** 2; noise += N.L[i] ** 2; }
+    e.refNoiseL = Math.sqrt(noise / den);
+    e.Lcorrected = Math.sqrt(Math.max(0, num - noise) / den);
+  }
+  return e;
 }
 
 /** RMS over several frames' relative errors (the motion path's one number). */

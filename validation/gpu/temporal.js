@@ -24,6 +24,7 @@ function makeFrame(renderer, config, data, scene, counters) {
 /** GPU ms of the last submitted frame: every compute and render pass. */
 async function frameMs(renderer) {
   await gpuDone(renderer);
+  if (!renderer.backend.trackTimestamp) return null;        // a lesson page's renderer: no timestamps asked for
   return (await renderer.resolveTimestampsAsync('compute')) + (await renderer.resolveTimestampsAsync('render'));
 }
 
@@ -77,17 +78,21 @@ export const TEMPORAL_SCENARIOS = {
       }
       if (ref && f.read) {
         pose(ref.camera, f); ref.sky.time.value = f.time;
-        const sum = new Float64Array(W * H * 4);
+        // Two half sums (even and odd offsets): their half difference has the variance of the mean, so the
+        // reference's own noise can be told apart from the route's error (temporal-common.js).
+        const halves = [new Float64Array(W * H * 4), new Float64Array(W * H * 4)];
         for (let o = 0; o < reference.offsets; o++) {
           ref.sky.state.setFrameIndex(1000 + o);
           await nextFrame(); ref.render(out);
-          const v = await readTexture(renderer, ref.sky.outputTarget, W, H);
-          for (let i = 0; i < v.length; i++) sum[i] += v[i];
+          const v = await readTexture(renderer, ref.sky.outputTarget, W, H), h = halves[o % 2];
+          for (let i = 0; i < v.length; i++) h[i] += v[i];
         }
-        refs.push(Float32Array.from(sum, (x) => x / reference.offsets));
+        const n = reference.offsets, nA = Math.ceil(n / 2), nB = Math.max(1, Math.floor(n / 2));
+        refs.push({ mean: Float32Array.from(halves[0], (a, i) => (a + halves[1][i]) / n),
+          halfDiff: n > 1 ? Float32Array.from(halves[0], (a, i) => (a / nA - halves[1][i] / nB) / 2) : null });
       }
     }
-    runs.forEach((run, v) => { run.reads.forEach((r, i) => { if (refs[i]) r.ref = refs[i]; }); run.info = { resets: tests[v].sky.history?.info.resets ?? 0, builds: tests[v].sky.info.builds }; });
+    runs.forEach((run, v) => { run.reads.forEach((r, i) => { if (refs[i]) { r.ref = refs[i].mean; r.refNoise = refs[i].halfDiff; } }); run.info = { resets: tests[v].sky.history?.info.resets ?? 0, builds: tests[v].sky.info.builds }; });
     for (const t of tests) t.dispose();
     ref?.dispose(); out.dispose();
     if (mesh) { mesh.geometry.dispose(); mesh.material.dispose(); }

@@ -78,13 +78,18 @@ export function buildResolveKernel({ state, temporal: t, u, textures, depthTextu
     // #region lesson-08-reproject
     // The cloud's own point: this ray at its representative depth (never beyond the scene), moved back
     // along the wind over the clock step, relative to last frame's eye, in last frame's projection.
-    const lnDepth = select(freshOk, own.D.x, spatial.lnDepth);
+    const lnDepth = select(freshOk, own.D.x, spatial.lnDepth), spread = select(freshOk, own.D.y, float(0));
+    const project = (distance) => {
+      const c = u.previousViewProjection.mul(vec4(dir.mul(distance).add(u.eyeDelta).add(u.cloudShift), 1));
+      return { clip: c, p: vec2(c.x.div(c.w).add(1).mul(0.5).mul(su.size.x), float(1).sub(c.y.div(c.w)).mul(0.5).mul(su.size.y)) };
+    };
     const depth = min(exp(lnDepth), tEnd);
-    const clip = u.previousViewProjection.mul(vec4(dir.mul(depth).add(u.eyeDelta).add(u.cloudShift), 1)).toVar();
-    const ndc = clip.xy.div(clip.w);
-    const reprojected = vec2(ndc.x.add(1).mul(0.5).mul(su.size.x), float(1).sub(ndc.y).mul(0.5).mul(su.size.y));
+    const { clip, p: reprojected } = project(depth);
     const here = vec2(float(x).add(0.5), float(y).add(0.5));
     const p = t.reprojection ? reprojected : here;
+    // One depth stands for a spread of depths: where the spread moves the reprojection (parallax of a
+    // broad or two-layer contribution), that distance counts as motion (the history is trusted less).
+    const parallax = t.reprojection ? length(project(min(depth.mul(float(1).add(spread)), tEnd)).p.sub(reprojected)) : float(0);
     // #endregion
     const fetched = historyLoad(textures.historyIn, textures.auxIn, p, su.size, lnEnd, u.depthTolerance);
     const previous = fetched.value.toVar();
@@ -107,7 +112,7 @@ export function buildResolveKernel({ state, temporal: t, u, textures, depthTextu
     const boxLo = min(mean.sub(sigma.mul(u.clipGamma)), lo), boxHi = max(mean.add(sigma.mul(u.clipGamma)), hi);
     // The clip follows the motion: history that did not move (a still camera, slow clouds) is the pixel's
     // own past samples and is kept; a thin feature between the block samples would otherwise be eroded.
-    const moved = length(p.sub(here)), stillness = exp(moved.mul(moved).div(STILL_PIXELS * STILL_PIXELS).negate());
+    const moved = length(p.sub(here)).add(parallax), stillness = exp(moved.mul(moved).div(STILL_PIXELS * STILL_PIXELS).negate());
     const clipped = select(nOk.greaterThan(0), mix(clamp(previous, boxLo, boxHi), previous, stillness), previous).toVar();
     If(reason.equal(R.accepted).and(abs(clipped.sub(previous)).dot(vec4(1)).greaterThan(1e-4)), () => { reason.assign(R.clipped); });
     // #endregion
