@@ -218,6 +218,9 @@ describe('weather density: good configs', () => {
       emptyDensity: 1e-3,
       earlyExit: true,
       radianceBudget: 1e-4,
+      thickSteps: 'split',
+      maxStepOpticalDepth: 0.2,
+      maxSubsteps: 4,
       emptySpaceSkipping: 'none',
       maxLightDistance: 20000,
       maxDistance: n.camera.far,
@@ -235,6 +238,14 @@ describe('weather density: good configs', () => {
     expect(validateCloudConfig(c).normalized.lighting).toEqual(lighting);   // the tier lights with its preset
     expect(m).toEqual({ ...preset, frameIndex: 0, maxDistance: c.camera.far, macrocells: { texelsPerCell: 1, altitudeSlices: 8, windowTexels: 2 } });
     expect(m.primarySteps).toBe(64);
+  });
+
+  it('reference quality writes float32 radiance, so the half-float overflow refusal is the real-time tiers\' only', () => {
+    const c = weatherBaseline();
+    c.sun.irradiance = 1361; c.medium.phase = { kind: 'hg', g: 0.95 };
+    expect(validateCloudConfig(c).ok).toBe(true);
+    c.quality = 'default';
+    expect(validateCloudConfig(c).errors.map((e) => e.path)).toContain('sun.irradiance');
   });
 
   it('reference quality accepts a blue-noise offset (jitter gate)', () => {
@@ -320,7 +331,7 @@ describe('weather density: bad inputs give exact path + code', () => {
     ['powder strength 3 (a blend weight)', (c) => (c.lighting = { powder: { strength: 3 } }), 'lighting.powder.strength', 'out-of-range'],
     ['shadow map in reference quality', (c) => { c.quality = 'reference'; c.shadow = { mode: 'map' }; }, 'shadow.mode', 'approximation-in-reference'],
     ['shadow map with a sun on the horizon', (c) => { c.quality = 'high'; c.sun.directionToSun = [1, 0, 0.01]; c.shadow = { mode: 'map' }; }, 'sun.directionToSun', 'out-of-range'],
-    ['irradiance that overflows half floats', (c) => { c.sun.irradiance = 1361; c.medium.phase = { kind: 'hg', g: 0.95 }; }, 'sun.irradiance', 'out-of-range'],
+    ['irradiance that overflows half floats', (c) => { c.quality = 'high'; c.sun.irradiance = 1361; c.medium.phase = { kind: 'hg', g: 0.95 }; }, 'sun.irradiance', 'out-of-range'],
     ['lighting not object', (c) => (c.lighting = 3), 'lighting', 'not-object'],
     ['adaptive in reference', (c) => (c.march = { adaptive: true }), 'march.adaptive', 'out-of-range'],
     ['earlyExit in reference', (c) => (c.march = { earlyExit: true }), 'march.earlyExit', 'out-of-range'],

@@ -34,6 +34,9 @@ const REFERENCE_MARCH = {
   emptyDensity: 1e-3,
   earlyExit: false,
   radianceBudget: 1e-4,
+  thickSteps: 'split',
+  maxStepOpticalDepth: 0.1,
+  maxSubsteps: 32,
   emptySpaceSkipping: 'altitudeIntervals',
   maxLightDistance: 20000,
   maxDistance: 1e6, // the baseline camera's far plane
@@ -157,6 +160,8 @@ describe('validateCloudConfig: baseline', () => {
       offset: 'blueNoise',
       adaptive: true,
       earlyExit: true,
+      maxStepOpticalDepth: 0.2,
+      maxSubsteps: 4,
       lighting: fitted,
     });
     expect(QUALITY_PRESETS.default).toEqual({
@@ -167,6 +172,8 @@ describe('validateCloudConfig: baseline', () => {
       offset: 'blueNoise',
       adaptive: true,
       earlyExit: true,
+      maxStepOpticalDepth: 0.25,
+      maxSubsteps: 4,
       lighting: { ...fitted, columnSteps: 2 },
     });
     expect(Object.isFrozen(QUALITY_PRESETS.high)).toBe(true);

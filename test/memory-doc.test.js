@@ -3,17 +3,21 @@ import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { memoryDocument, memoryRows } from '../validation/memory.js';
 import { loadConfigFile } from '../validation/fixtures.js';
+import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 
 describe('memory and bandwidth table', () => {
   it('the committed document is what `npm run memory` generates', () => {
     const committed = readFileSync(new URL('../references/memory-and-bandwidth.md', import.meta.url), 'utf8');
     expect(committed).toBe(memoryDocument().md);
   });
-  it('bytes follow from formats and sizes (quarter-linear 1920×1080 rgba16float = 480·270·8)', () => {
+  it('reference radiance is float32, real-time radiance half float; the host depth is depth32float', () => {
     const { config } = loadConfigFile('validation/fixtures/weather-below.json');
     const m = memoryRows(config, 480, 270, 1920, 1080);
-    expect(m.rows.find((r) => r.name.startsWith('cloudRadiance')).bytes).toBe(480 * 270 * 8);
+    expect(config.quality).toBe('reference');
+    expect(m.rows.find((r) => r.name.startsWith('cloudRadiance'))).toMatchObject({ name: 'cloudRadianceReference', format: 'rgba32float', bytes: 480 * 270 * 16 });
     expect(m.rows.find((r) => r.name === 'scene pass depth').bytes).toBe(1920 * 1080 * 4);
+    const rt = memoryRows(validateCloudConfig({ ...structuredClone(config), quality: 'default', march: {}, lighting: {} }).normalized, 480, 270);
+    expect(rt.rows.find((r) => r.name.startsWith('cloudRadiance'))).toMatchObject({ name: 'cloudRadiance', format: 'rgba16float', bytes: 480 * 270 * 8 });
     // the rows are what the node allocates: a route with macrocells lists the grid, one without does not
     expect(m.rows.some((r) => r.name === 'macrocells')).toBe(false);
   });

@@ -84,7 +84,7 @@ export function makeBundle({ fixtureId, config, raw = null, gridBytes = null, ad
     fixture: { id: fixtureId, configSha256: configSha256(config, gridBytes) },
     route: resolvedRoute(config, raw),
     targets: [
-      targetEntry('cloudRadiance', 'rgba16float', width, height, render.radiance),
+      config.quality === 'reference' ? targetEntry('cloudRadianceReference', 'rgba32float', width, height, render.radiance) : targetEntry('cloudRadiance', 'rgba16float', width, height, render.radiance),
       targetEntry('cloudCounters.r (density fetches)', 'rgba32float', width, height, render.counters),
       targetEntry('composite', 'rgba32float', width, height, render.preview),
     ],

@@ -31,7 +31,7 @@ export function memoryRows(config, cloudW, cloudH, hostW = cloudW, hostH = cloud
   const t = config.temporal ?? { route: 'full' }, sc = t.route === 'full' ? 1 : t.scale;
   const px = Math.ceil(cloudW / sc) * Math.ceil(cloudH / sc), full = cloudW * cloudH;
   const perDispatch = [
-    { pass: `march: writes cloudRadiance${t.route === 'full' ? '' : ' + cloudSampleDepth'}${counters ? ' + cloudCounters' : ''} (${px} marched pixels)`, bytes: px * (BPT.rgba16float + (t.route === 'full' ? 0 : BPT.rgba16float) + (counters ? BPT.rgba32float : 0)) },
+    { pass: `march: writes ${config.quality === 'reference' ? 'cloudRadianceReference' : 'cloudRadiance'}${t.route === 'full' ? '' : ' + cloudSampleDepth'}${counters ? ' + cloudCounters' : ''} (${px} marched pixels)`, bytes: px * ((config.quality === 'reference' ? BPT.rgba32float : BPT.rgba16float) + (t.route === 'full' ? 0 : BPT.rgba16float) + (counters ? BPT.rgba32float : 0)) },
     { pass: 'march: reads host depth (one texel per marched pixel)', bytes: px * BPT.depth32float },
   ];
   if (t.route !== 'full') {

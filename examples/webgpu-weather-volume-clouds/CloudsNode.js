@@ -22,6 +22,7 @@ import { noiseVolumes } from './noise/noiseVolumes.js';
 import { blueNoiseTile } from './noise/blueNoise.js';
 import { proceduralWeatherMap } from './noise/weatherMap.js';
 import { MacrocellGrid } from './majorant/MacrocellGrid.js';
+import { gridMajorant } from './medium/gridMajorant.js';
 import { CloudShadowMap } from './shadow/CloudShadowMap.js';
 import { buildMarchKernel } from './march/marchKernel.js';
 import { compositeCloudOverScene } from './composite/cloudComposite.js';
@@ -53,7 +54,7 @@ export function structureKey(p) {
   // Wind enters only the CPU-side phases and the majorant window: a change is a uniform update.
   delete s.medium.density.advection;
   for (const L of s.medium.density.layers ?? []) delete L.motion;
-  for (const k of ['primarySteps', 'lightSteps', 'subpixel', 'radianceBudget', 'emptyDensity', 'maxStepStretch', 'frameIndex', 'maxDistance']) delete s.march[k];
+  for (const k of ['primarySteps', 'lightSteps', 'subpixel', 'radianceBudget', 'emptyDensity', 'maxStepStretch', 'maxStepOpticalDepth', 'maxSubsteps', 'frameIndex', 'maxDistance']) delete s.march[k];
   // The temporal route, block size and variants are compiled in; its tolerances and reset thresholds are uniforms or CPU-side.
   if (s.temporal) s.temporal = { route: s.temporal.route, ...(s.temporal.route === 'full' ? {} : { scale: s.temporal.scale, upsample: s.temporal.upsample, reprojection: s.temporal.reprojection }) };
   return canonicalJSON(s);
@@ -149,7 +150,10 @@ export class CloudsNode extends TempNode {
     const p = this.params, d = p.medium.density, state = this.state, old = this._parts;
     state.setStructure(p);
     const textures = {}, owned = [], noise = [];
-    if (d.kind === 'grid') owned.push(textures.densityGrid = createResource('densityGrid', d.dims, d.data));
+    if (d.kind === 'grid') {
+      owned.push(textures.densityGrid = createResource('densityGrid', d.dims, d.data));
+      if (p.march.adaptive) owned.push(textures.densityGridMajorant = createResource('densityGridMajorant', d.dims, gridMajorant(d.data, d.dims)));
+    }
     if (d.kind === 'weather') {
       const wm = d.weatherMap;
       if (wm.texture) textures.weatherMap = wm.texture;
@@ -174,6 +178,11 @@ export class CloudsNode extends TempNode {
     else { this.history.params = t; this.history.setParams(t); this.history.reset('tier-change'); }
     const W = Math.max(1, this.info.width), H = Math.max(1, this.info.height);
     const [mw, mh] = this.history ? latticeSize(W, H, this.history.scale) : [W, H];
+    // Reference quality is the offline verification route: its radiance is kept at float32 (a half
+    // float holds ~5e-4 relative and flushes small radiance to 0); the real-time tiers write half floats.
+    const radianceName = p.quality === 'reference' ? 'cloudRadianceReference' : 'cloudRadiance';
+    let retired = null;
+    if (this.radianceTarget.userData.resource !== radianceName) { retired = this.radianceTarget; this.radianceTarget = createResource(radianceName, [mw, mh]); }
     this.radianceTarget.setSize(mw, mh);
     const counters = p.debug.counters ? createResource('cloudCounters', [mw, mh]) : null;
     const kernel = buildMarchKernel({ params: p, state, field, textures, depthTexture: this.depthNode?.value ?? null,
@@ -182,6 +191,7 @@ export class CloudsNode extends TempNode {
     this.history?.build(this.radianceTarget, this.depthNode?.value ?? null);
     this.history?.setSize(W, H);
     if (old) this._disposeParts(shadow);
+    retired?.dispose();
     this.counterTarget = counters;
     this._parts = { textures, owned, noise, field, macro, shadow, kernel };
     this._builtKey = structureKey(p);
@@ -191,7 +201,7 @@ export class CloudsNode extends TempNode {
   /**
    * The sun for this frame: a DirectionalLight (direction from its target to it, E = colour ×
    * intensity) or the public uniforms (normalized here). Refuses irradiance that could overflow the
-   * half-float cloud target, naming the field, rather than writing Inf.
+   * half-float cloud target of the real-time tiers, naming the field, rather than writing Inf.
    */
   _followSun() {
     const u = this.state.uniforms, light = this.sunLight;
@@ -204,7 +214,7 @@ export class CloudsNode extends TempNode {
     if (this.skyLight) this.state.sky = lightAsSky(this.skyLight);
     this.state.updateSky();
     const E = u.irradiance.value.toArray();
-    if (irradianceBound(this.params.medium.phase, this.params.lighting, E) > 60000) {
+    if (this.params.quality !== 'reference' && irradianceBound(this.params.medium.phase, this.params.lighting, E) > 60000) {
       const field = light ? 'sun.intensity' : 'sunIrradiance';
       throw new CloudParamsError([issue(field, 'out-of-range', `irradiance ${Math.max(...E)} W m⁻² × the phase peak could overflow the rgba16float cloud target; lower ${light ? "the light's intensity" : 'sky.sunIrradiance'} and raise the exposure`)]);
     }

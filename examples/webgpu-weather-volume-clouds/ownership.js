@@ -23,8 +23,8 @@ export const UNALLOCATED = 'unallocated';
 export const OWNERSHIP = Object.freeze(Object.entries(RESOURCES).map(([resource, d]) => Object.freeze({ resource, owner: d.owner, module: d.module, note: d.note })));
 
 /** Resources every ownership table must describe. */
-export const REQUIRED_RESOURCES = Object.freeze(['toneMapping', 'outputColorTransform', 'cloudRadiance', 'cloudCounters', 'history', 'historyAux', 'cloudSampleDepth',
-  'shadowCascade', 'sceneDepth', 'shapeNoise', 'detailNoise', 'macrocellGrid', 'weatherMap', 'blueNoise', 'densityGrid', 'debugSlice']);
+export const REQUIRED_RESOURCES = Object.freeze(['toneMapping', 'outputColorTransform', 'cloudRadiance', 'cloudRadianceReference', 'cloudCounters', 'history', 'historyAux', 'cloudSampleDepth',
+  'shadowCascade', 'sceneDepth', 'shapeNoise', 'detailNoise', 'macrocellGrid', 'weatherMap', 'blueNoise', 'densityGrid', 'densityGridMajorant', 'debugSlice']);
 
 /**
  * Check live resources (a component's `resources()`) against the registry: every texture was made by

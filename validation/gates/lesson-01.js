@@ -4,6 +4,8 @@ import { renderReferenceParallel } from '../reference/parallel.js';
 import { relativeRmse, fluxBias, maxRelativeError, maxAbsError, splitRadianceT, stats, percentile } from '../metrics.js';
 import { loadConfigFile } from '../fixtures.js';
 import { makeBundle, validateBundle } from '../bundle.js';
+import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
+import { thickSlabConfig, thickSlabClosedForm, fluxError, THICK_BETAS, REALTIME_BETAS } from '../thick-slab.js';
 
 export const LESSON = '01-beer-lambert';
 
@@ -94,6 +96,8 @@ export async function runGates({ lab, log }) {
   tables.push({ title: 'Primary steps vs error and cost on the voxel blob (light steps 32, 4×4 sub-pixel rays; ms are SwiftShader relative work, one run, 5 frames each)',
     columns: ['primary steps', 'density fetches / pixel', 'relative RMSE vs CPU', 'march p50 ms', 'march p95 ms'], rows: sweep });
 
+  gates.push(...await thickStepGates(lab, log, tables));
+
   const ms = gpu.timings.samplesMs;
   const timings = { method: gpu.timings.method, samples: ms.length, p50: percentile(ms, 50), p95: percentile(ms, 95), unit: 'ms',
     note: 'SwiftShader (CPU) timings: relative work only, not GPU time' };
@@ -110,4 +114,48 @@ export async function runGates({ lab, log }) {
     rows: [['densityFetchesPerPixel', +blobBundle.counters.densityFetchesPerPixel.toFixed(1)],
       ['CPU reference fetches / pixel (256/64 steps)', +(cpuFetch / ref.fetches.length).toFixed(1)], ['GPU fetches / pixel (sum)', +(gpuFetch / ref.fetches.length).toFixed(1)]] });
   return { gates, bundles, tables, images };
+}
+
+/** Declared single-frame budgets of the thick-slab sweep (relative error of L vs the closed form). */
+export const THICK_BUDGETS = Object.freeze({ reference: 0.01, high: 0.02, default: 0.04 });
+
+/**
+ * Issue 11 §1: the thick slab (validation/thick-slab.js) on the GPU against its closed form. The
+ * reference tier over βt 0.01–10 m⁻¹ from above and below; the real-time tiers at their shipped march
+ * (blue-noise offset, adaptive steps, early exit; only the lighting approximations off) over 0.01–0.3;
+ * and the old midpoint source ("thickSteps": "midpoint"), which the same gate must reject.
+ */
+export async function thickStepGates(lab, log, tables) {
+  log('  thick slab (βt 0.01–10 m⁻¹, closed form)');
+  const gates = [], rows = [];
+  const errorOf = async (betaS, side, quality, march = {}) => {
+    const r = validateCloudConfig(thickSlabConfig(betaS, side, quality, march));
+    if (!r.ok) throw new Error(`thick slab config: ${r.errors.map((e) => e.message).join('; ')}`);
+    const g = await lab.render(r.normalized, null);
+    const st = stats(g.radiance);
+    return { err: fluxError(splitRadianceT(g.radiance).L, thickSlabClosedForm(r.normalized)), bad: st.nanCount + st.infCount + g.errors.length };
+  };
+  const pct = (v) => +(100 * v).toFixed(2);
+  for (const quality of ['reference', 'high', 'default']) {
+    const betas = quality === 'reference' ? THICK_BETAS : REALTIME_BETAS, budget = THICK_BUDGETS[quality];
+    for (const side of ['above', 'below']) {
+      const after = [], before = [];
+      for (const b of betas) {
+        const a = await errorOf(b, side, quality);
+        after.push(a.err);
+        gates.push(gate(`thick-slab-${quality}-${side}-${b}`, `|relative error of L| vs closed form, βt ${b} m⁻¹, camera ${side}`, Math.abs(a.err), budget,
+          Math.abs(a.err) <= budget && a.bad === 0, a.bad ? `${a.bad} non-finite texels or GPU errors` : undefined));
+        if (side === 'above') before.push((await errorOf(b, side, quality, { thickSteps: 'midpoint' })).err);
+      }
+      if (side === 'above') {
+        rows.push([quality, 'midpoint source (before)', ...before.map(pct)], [quality, 'split thick steps (after)', ...after.map(pct)]);
+        // The wrong variant must fail the same budget at βt = 0.3 m⁻¹, or the gate proves nothing.
+        const wrong = before[betas.indexOf(0.3)];
+        gates.push(gate(`thick-slab-${quality}-midpoint-is-caught`, `|relative error| of the midpoint source at βt 0.3 m⁻¹ (must exceed ${budget})`, Math.abs(wrong), budget, Math.abs(wrong) > budget));
+      }
+    }
+  }
+  tables.push({ title: 'Thick slab from above (1 km, μ0 = 0.5, g = 0.5, βa = 0): relative error of L (%) vs the closed form, GPU, one frame at the shipped march (real-time tiers: lighting approximations off)',
+    columns: ['tier', 'scheme', ...THICK_BETAS.map((b) => `βt ${b}`)], rows: rows.map((r) => [...r, ...Array(2 + THICK_BETAS.length - r.length).fill('–')]) });
+  return gates;
 }

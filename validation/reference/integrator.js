@@ -59,6 +59,11 @@ export function densitySampler(density, data) {
   };
 }
 
+/** Thick-step splitting when a config has no march section (the reference preset's). */
+const THICK_DEFAULTS = { split: true, maxStepOpticalDepth: 0.1, maxSubsteps: 32 };
+/** Below this transmittance a thick step is not split (march/scatteringStep.js THICK_MIN_T). */
+const THICK_MIN_T = 1e-6;
+
 /** (1 − e^{−x})/x without cancellation for small x (the σt → 0 limit of the energy-conserving step). */
 export function oneMinusExpOverX(x) {
   return x < 1e-4 ? 1 - x / 2 + (x * x) / 6 : -Math.expm1(-x) / x;
@@ -70,7 +75,8 @@ export function oneMinusExpOverX(x) {
  * steps (Δ = Σℓ/N, n_i = max(1, ⌈ℓ_i/Δ⌉)); samples at fraction ξ of each step (½ = midpoint);
  * energy-conserving update L += T·j·(1 − e^{−σtΔs})/σt, T *= e^{−σtΔs}.
  * Sun transmittance: M equal midpoint steps from the sample to where the sun ray leaves the medium
- * (zero when the planet blocks it).
+ * (zero when the planet blocks it). A step with σtΔs above march.maxStepOpticalDepth (while T > 1e-6)
+ * is split into m ≤ maxSubsteps substeps with τ☉ at both ends of each (march/scatteringStep.js).
  * @param {number} [xi] first-sample offset in [0, 1) (default ½)
  */
 export function integrateRay(model, o, d, tMin, tMax, xi = 0.5) {
@@ -86,7 +92,41 @@ export function integrateRay(model, o, d, tMin, tMax, xi = 0.5) {
   const octaves = model.octaves ?? [[1, 1, 1]], powder = model.powder ?? 0, sky = model.sky;
   const ph = octaves.map(([, , c]) => evaluatePhase(scalePhase(phase, c), cosTheta));
   const skyL = [0, 0, 0], kappa = model.kappa ?? Infinity, needColumn = !!sky || (kappa !== Infinity && octaves.length > 1);
-  const x = [0, 0, 0], y = [0, 0, 0];
+  const x = [0, 0, 0], y = [0, 0, 0], q = [0, 0, 0];
+  // τ☉ from a point: M midpoint steps to where the sun ray leaves the medium (0 when it leaves at once or the planet blocks it).
+  const tauSunAt = (p, tl) => {
+    if (!(tl > 0)) return 0;
+    const dl = tl / M;
+    let tau = 0;
+    for (let j = 0; j < M; j++) {
+      const s = (j + 0.5) * dl;
+      y[0] = p[0] + sunDir[0] * s; y[1] = p[1] + sunDir[1] * s; y[2] = p[2] + sunDir[2] * s;
+      tau += rho(y) * dl; fetches++;
+    }
+    return tau * betaT;
+  };
+  const thick = model.thick ?? THICK_DEFAULTS;
+  // One sample of constant σt over [step start, +ds]: the midpoint source, or (thick) τ☉ at both ends.
+  const addSample = (p, r, ds, tauSun, tl, tauB) => {
+    const col = needColumn ? columnDepths(model, p) : null;
+    const P = col ? escapeProbability(kappa, col.tauUp, col.tauDown) : 1;
+    const sigmaT = r * betaT, eT = oneMinusExpOverX(sigmaT * ds);
+    let source = 0;
+    if (tl >= 0) {
+      for (let o = 0, Pi = 1; o < octaves.length; o++, Pi *= P) {
+        const a = octaves[o][0];
+        // Midpoint: e^{−aτ☉}(1 − e^{−σt h})/(σt h). Thick: e^{−aτA − min(X,0)}(1 − e^{−|X|})/|X|, X = σt h + a(τB − τA).
+        const f = tauB === null ? Math.exp(-a * tauSun) * eT
+          : (() => { const X = sigmaT * ds + a * (tauB - tauSun); return Math.exp(-a * tauSun - Math.min(X, 0)) * oneMinusExpOverX(Math.abs(X)); })();
+        source += ph[o] * octaves[o][1] * f * Pi;
+      }
+      if (powder) source *= 1 - powder + powder * -Math.expm1(-2 * (tauB === null ? tauSun : (tauSun + tauB) / 2));
+    }
+    if (sky) skyInScatter(model, col, d, skyL);
+    const w = T * ds;
+    for (let c = 0; c < 3; c++) L[c] += w * r * betaS[c] * (E[c] * source + skyL[c] * eT);
+    T *= Math.exp(-sigmaT * ds);
+  };
   segments.forEach(([t0, t1], k) => {
     const n = counts[k], ds = (t1 - t0) / n;
     for (let i = 0; i < n; i++) {
@@ -94,30 +134,22 @@ export function integrateRay(model, o, d, tMin, tMax, xi = 0.5) {
       x[0] = o[0] + d[0] * t; x[1] = o[1] + d[1] * t; x[2] = o[2] + d[2] * t;
       const r = rho(x); fetches++;
       if (r <= 0) continue;
-      const tl = model.sunExit(x);
-      const col = needColumn ? columnDepths(model, x) : null;
-      let source = 0;
-      if (tl >= 0) {
-        let tauSun = 0;
-        if (tl > 0) {
-          const dl = tl / M;
-          for (let j = 0; j < M; j++) {
-            const s = (j + 0.5) * dl;
-            y[0] = x[0] + sunDir[0] * s; y[1] = x[1] + sunDir[1] * s; y[2] = x[2] + sunDir[2] * s;
-            tauSun += rho(y) * dl; fetches++;
-          }
-          tauSun *= betaT;
-        }
-        // Escape weighting (medium/shell.js): octave i ×P^i, P = (1 − e^{−κτ↑})(1 − e^{−κτ↓}).
-        const P = col ? escapeProbability(kappa, col.tauUp, col.tauDown) : 1;
-        for (let o = 0, Pi = 1; o < octaves.length; o++, Pi *= P) source += ph[o] * octaves[o][1] * Math.exp(-octaves[o][0] * tauSun) * Pi;
-        if (powder) source *= 1 - powder + powder * -Math.expm1(-2 * tauSun);
+      if (!(thick.split && r * betaT * ds > thick.maxStepOpticalDepth && T > THICK_MIN_T)) {
+        const tl = model.sunExit(x);
+        addSample(x, r, ds, tl >= 0 ? tauSunAt(x, tl) : 0, tl, null);
+        continue;
       }
-      if (sky) skyInScatter(model, col, d, skyL);
-      const sigmaT = r * betaT;
-      const w = T * ds * oneMinusExpOverX(sigmaT * ds);
-      for (let c = 0; c < 3; c++) L[c] += w * r * betaS[c] * (E[c] * source + skyL[c]);
-      T *= Math.exp(-sigmaT * ds);
+      // Thick step (march/scatteringStep.js): m substeps, each with its own sample and τ☉ at both ends.
+      const m = Math.min(Math.ceil(r * betaT * ds / thick.maxStepOpticalDepth), thick.maxSubsteps), hs = ds / m, start = t - xi * ds;
+      const at = (tt) => { q[0] = o[0] + d[0] * tt; q[1] = o[1] + d[1] * tt; q[2] = o[2] + d[2] * tt; return tauSunAt(q, model.sunExit(q)); };
+      let tauA = at(start);
+      for (let j = 0; j < m; j++) {
+        const ts = start + (j + xi) * hs, xs = [o[0] + d[0] * ts, o[1] + d[1] * ts, o[2] + d[2] * ts];
+        const rs = rho(xs); fetches++;
+        const tauB = at(start + (j + 1) * hs);
+        if (rs > 0) addSample(xs, rs, hs, tauA, model.sunExit(xs), tauB);
+        tauA = tauB;
+      }
     }
   });
   return { L, T, fetches };
@@ -187,6 +219,7 @@ export function opticalModel(config, data, steps) {
   const m = config.medium, dens = m.density, sunDir = config.sun.directionToSun;
   const base = { betaS: m.betaS, betaT: greyExtinction(m), sunDir, E: config.sun.irradiance, phase: m.phase,
     primarySteps: steps.primarySteps, lightSteps: steps.lightSteps,
+    thick: config.march ? { split: config.march.thickSteps === 'split', maxStepOpticalDepth: config.march.maxStepOpticalDepth, maxSubsteps: config.march.maxSubsteps } : THICK_DEFAULTS,
     octaves: scatteringOctaves(config.lighting), powder: powderWeight(config.lighting),
     kappa: escapeKappa(config.lighting), columnSteps: config.lighting?.columnSteps ?? 3 };
   if (dens.kind === 'weather') {

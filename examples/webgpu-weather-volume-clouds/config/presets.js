@@ -45,6 +45,9 @@ const REFERENCE_PRESET = {
   emptyDensity: 1e-3,
   earlyExit: false,
   radianceBudget: 1e-4,
+  thickSteps: 'split',
+  maxStepOpticalDepth: 0.1,
+  maxSubsteps: 32,
   emptySpaceSkipping: 'altitudeIntervals',
   maxLightDistance: 20000,
   lighting: SINGLE_SCATTERING,
@@ -65,6 +68,8 @@ export const QUALITY_PRESETS = deepFreeze({
     offset: 'blueNoise', // jittered first sample turns step banding into unstructured, filterable noise
     adaptive: true, // grow steps while density stays below emptyDensity
     earlyExit: true, // stop once the remaining contribution is below radianceBudget
+    maxStepOpticalDepth: 0.2, // a midpoint source is within 1.3 % up to this step optical depth (sun at 30°)
+    maxSubsteps: 4, // early exit ends a ray a few optical depths in, so a thick step needs few substeps
     lighting: FITTED_LIGHTING, // the fitted multiple-scattering and sky-light approximations (lesson 07)
   },
   default: {
@@ -75,6 +80,8 @@ export const QUALITY_PRESETS = deepFreeze({
     offset: 'blueNoise', // hides the coarser step banding as noise
     adaptive: true, // spend steps inside clouds, not in empty air
     earlyExit: true, // opaque cores end the ray early
+    maxStepOpticalDepth: 0.25, // a midpoint source is within 2 % up to this step optical depth (sun at 30°)
+    maxSubsteps: 4, // as high
     lighting: { ...FITTED_LIGHTING, columnSteps: 2 }, // two column samples each way: the diffuse and escape terms are smooth
   },
 });

@@ -171,7 +171,7 @@ export function march(R, m = {}, quality, maxDistanceDefault) {
   const { lighting: _lighting, ...preset } = QUALITY_PRESETS[quality];
   const out = { ...preset, frameIndex: 0, maxDistance: maxDistanceDefault, ...m, macrocells: { ...MACROCELL_DEFAULTS, ...(m.macrocells ?? {}) } };
   const keys = ['primarySteps', 'lightSteps', 'subpixel', 'offset', 'frameIndex', 'adaptive', 'maxStepStretch', 'emptyDensity', 'earlyExit',
-    'radianceBudget', 'emptySpaceSkipping', 'maxLightDistance', 'maxDistance', 'macrocells'];
+    'radianceBudget', 'thickSteps', 'maxStepOpticalDepth', 'maxSubsteps', 'emptySpaceSkipping', 'maxLightDistance', 'maxDistance', 'macrocells'];
   let ok = R.ok('march');
   if (quality === 'reference') {
     if (R.ok('march.subpixel') && out.subpixel < REFERENCE_MIN_SUBPIXEL) {
@@ -230,9 +230,10 @@ export function crossRules(R, { medium: med, march: mar, shadow: sh, sun: s, lig
       R.error('sun.directionToSun', 'out-of-range', `the sun must be at least 0.05 above the slab's horizon (up component ${s.directionToSun[up].toFixed(3)}) for shadow.mode "map": its columns shear by 1/up`);
     }
   }
-  // The radiance target is rgba16float (max 65504). Single scattering is bounded by E·max p (T ≤ 1,
-  // albedo ≤ 1): refuse inputs that could overflow rather than write Inf. Scale E and the exposure instead.
-  if (med && s) {
+  // The real-time tiers' radiance target is rgba16float (max 65504). Single scattering is bounded by E·max p
+  // (T ≤ 1, albedo ≤ 1): refuse inputs that could overflow rather than write Inf. Scale E and the exposure
+  // instead. Reference quality writes float32 radiance (cloudRadianceReference), so the bound does not apply.
+  if (med && s && quality !== 'reference') {
     const bound = irradianceBound(med.phase, lit, s.irradiance);
     if (bound > 60000) R.error('sun.irradiance', 'out-of-range', `E·max p = ${bound.toExponential(2)} W m⁻² sr⁻¹ could overflow the rgba16float radiance target (max 65504); scale irradiance down and the exposure up by the same factor`);
   }

@@ -9,7 +9,7 @@
 import { QUALITY_PRESETS, LAYER_PRESETS, LAYER_DEFAULTS, SHADOW_DEFAULTS, MACROCELL_DEFAULTS, WEATHER_MAP_RECIPE_DEFAULTS, MULTIPLE_SCATTERING_FIT, SKY_LIGHT_FIT, COLUMN_STEPS, TEMPORAL_DEFAULTS } from './presets.js';
 
 export const LIMITS = Object.freeze({
-  maxImageSize: 4096, maxGridDim: 1024, primarySteps: [1, 4096], lightSteps: [1, 1024], subpixel: [1, 16],
+  maxImageSize: 4096, maxGridDim: 1024, primarySteps: [1, 4096], lightSteps: [1, 1024], maxSubsteps: 256, subpixel: [1, 16],
   parallelEpsilon: 1e-6, fovRelativeTolerance: 1e-9, weightsSumTolerance: 1e-6, maxWeatherMapSize: 4096, maxLayers: 4,
   maxRelativeMotion: 50, maxAdvection: 200, bandMergeTolerance: 1e-9, noiseSize: [8, 256], noiseOctaves: [1, 6],
   maxSeed: 2 ** 31 - 1, multipleScatteringOctaves: [1, 8], maxStepStretch: [1, 16], maxCoverageScale: 10,
@@ -171,6 +171,9 @@ const march = object({
   offset: oneOfValues(['fixed', 'blueNoise']), frameIndex: integer(0, Number.MAX_SAFE_INTEGER, { default: 0 }),
   adaptive: { type: 'boolean' }, maxStepStretch: closed(LIMITS.maxStepStretch[0], LIMITS.maxStepStretch[1], ' (largest step as a multiple of the base step)'),
   emptyDensity: nonNegative(), earlyExit: { type: 'boolean' }, radianceBudget: positive(),
+  thickSteps: oneOfValues(['split', 'midpoint'], { description: '"split": a step thicker than maxStepOpticalDepth is split, with the sun optical depth at both ends of each substep (lesson 01); "midpoint": one source per step (a wrong variant, for teaching).' }),
+  maxStepOpticalDepth: positive(' (optical depth σt·h above which a step is split)'),
+  maxSubsteps: positiveInteger(LIMITS.maxSubsteps),
   emptySpaceSkipping: oneOfValues(['altitudeIntervals', 'macrocells', 'none']), maxLightDistance: positive(' (m)'),
   maxDistance: positive(' (m)', { description: 'Farthest a ray marches where no geometry is drawn (default: camera.far for configs, 100 km for clouds()).' }),
   macrocells: object({ texelsPerCell: integer(1, 64, { default: MACROCELL_DEFAULTS.texelsPerCell }), altitudeSlices: integer(1, 64, { default: MACROCELL_DEFAULTS.altitudeSlices }),

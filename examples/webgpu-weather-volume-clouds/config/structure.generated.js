@@ -5124,7 +5124,7 @@ return errors === 0;
 }
 validate63.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
-const schema26 = {"$id":"cloud-march","type":"object","additionalProperties":false,"properties":{"primarySteps":{"type":"integer","minimum":1,"maximum":4096,"x-kind":"positiveInteger"},"lightSteps":{"type":"integer","minimum":1,"maximum":1024,"x-kind":"positiveInteger"},"subpixel":{"type":"integer","minimum":1,"maximum":16,"x-kind":"positiveInteger"},"offset":{"enum":["fixed","blueNoise"],"x-kind":"enum"},"frameIndex":{"type":"integer","minimum":0,"maximum":9007199254740991,"x-kind":"integer","default":0},"adaptive":{"type":"boolean"},"maxStepStretch":{"type":"number","minimum":1,"maximum":16,"x-kind":"interval","x-why":" (largest step as a multiple of the base step)"},"emptyDensity":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"earlyExit":{"type":"boolean"},"radianceBudget":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""},"emptySpaceSkipping":{"enum":["altitudeIntervals","macrocells","none"],"x-kind":"enum"},"maxLightDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)"},"maxDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)"},"macrocells":{"type":"object","additionalProperties":false,"properties":{"texelsPerCell":{"type":"integer","minimum":1,"maximum":64,"x-kind":"integer","default":1},"altitudeSlices":{"type":"integer","minimum":1,"maximum":64,"x-kind":"integer","default":8},"windowTexels":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (weather-map texels the fastest layer may travel before the grid is rebuilt)","default":2}},"required":[]}},"required":[]};
+const schema26 = {"$id":"cloud-march","type":"object","additionalProperties":false,"properties":{"primarySteps":{"type":"integer","minimum":1,"maximum":4096,"x-kind":"positiveInteger"},"lightSteps":{"type":"integer","minimum":1,"maximum":1024,"x-kind":"positiveInteger"},"subpixel":{"type":"integer","minimum":1,"maximum":16,"x-kind":"positiveInteger"},"offset":{"enum":["fixed","blueNoise"],"x-kind":"enum"},"frameIndex":{"type":"integer","minimum":0,"maximum":9007199254740991,"x-kind":"integer","default":0},"adaptive":{"type":"boolean"},"maxStepStretch":{"type":"number","minimum":1,"maximum":16,"x-kind":"interval","x-why":" (largest step as a multiple of the base step)"},"emptyDensity":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"earlyExit":{"type":"boolean"},"radianceBudget":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""},"thickSteps":{"enum":["split","midpoint"],"x-kind":"enum"},"maxStepOpticalDepth":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (optical depth σt·h above which a step is split)"},"maxSubsteps":{"type":"integer","minimum":1,"maximum":256,"x-kind":"positiveInteger"},"emptySpaceSkipping":{"enum":["altitudeIntervals","macrocells","none"],"x-kind":"enum"},"maxLightDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)"},"maxDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)"},"macrocells":{"type":"object","additionalProperties":false,"properties":{"texelsPerCell":{"type":"integer","minimum":1,"maximum":64,"x-kind":"integer","default":1},"altitudeSlices":{"type":"integer","minimum":1,"maximum":64,"x-kind":"integer","default":8},"windowTexels":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (weather-map texels the fastest layer may travel before the grid is rebuilt)","default":2}},"required":[]}},"required":[]};
 
 function validate65(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
 /*# sourceURL="cloud-march" */;
@@ -5412,10 +5412,10 @@ vErrors.push(err22);
 errors++;
 }
 }
-if(data.emptySpaceSkipping !== undefined){
-let data10 = data.emptySpaceSkipping;
-if(!(((data10 === "altitudeIntervals") || (data10 === "macrocells")) || (data10 === "none"))){
-const err23 = {instancePath:instancePath+"/emptySpaceSkipping",schemaPath:"#/properties/emptySpaceSkipping/enum",keyword:"enum",params:{allowedValues: schema26.properties.emptySpaceSkipping.enum},message:"must be equal to one of the allowed values"};
+if(data.thickSteps !== undefined){
+let data10 = data.thickSteps;
+if(!((data10 === "split") || (data10 === "midpoint"))){
+const err23 = {instancePath:instancePath+"/thickSteps",schemaPath:"#/properties/thickSteps/enum",keyword:"enum",params:{allowedValues: schema26.properties.thickSteps.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err23];
 }
@@ -5425,11 +5425,11 @@ vErrors.push(err23);
 errors++;
 }
 }
-if(data.maxLightDistance !== undefined){
-let data11 = data.maxLightDistance;
+if(data.maxStepOpticalDepth !== undefined){
+let data11 = data.maxStepOpticalDepth;
 if((typeof data11 == "number") && (isFinite(data11))){
 if(data11 <= 0 || isNaN(data11)){
-const err24 = {instancePath:instancePath+"/maxLightDistance",schemaPath:"#/properties/maxLightDistance/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err24 = {instancePath:instancePath+"/maxStepOpticalDepth",schemaPath:"#/properties/maxStepOpticalDepth/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err24];
 }
@@ -5440,7 +5440,7 @@ errors++;
 }
 }
 else {
-const err25 = {instancePath:instancePath+"/maxLightDistance",schemaPath:"#/properties/maxLightDistance/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err25 = {instancePath:instancePath+"/maxStepOpticalDepth",schemaPath:"#/properties/maxStepOpticalDepth/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err25];
 }
@@ -5450,11 +5450,10 @@ vErrors.push(err25);
 errors++;
 }
 }
-if(data.maxDistance !== undefined){
-let data12 = data.maxDistance;
-if((typeof data12 == "number") && (isFinite(data12))){
-if(data12 <= 0 || isNaN(data12)){
-const err26 = {instancePath:instancePath+"/maxDistance",schemaPath:"#/properties/maxDistance/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data.maxSubsteps !== undefined){
+let data12 = data.maxSubsteps;
+if(!(((typeof data12 == "number") && (!(data12 % 1) && !isNaN(data12))) && (isFinite(data12)))){
+const err26 = {instancePath:instancePath+"/maxSubsteps",schemaPath:"#/properties/maxSubsteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err26];
 }
@@ -5463,9 +5462,9 @@ vErrors.push(err26);
 }
 errors++;
 }
-}
-else {
-const err27 = {instancePath:instancePath+"/maxDistance",schemaPath:"#/properties/maxDistance/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data12 == "number") && (isFinite(data12))){
+if(data12 > 256 || isNaN(data12)){
+const err27 = {instancePath:instancePath+"/maxSubsteps",schemaPath:"#/properties/maxSubsteps/maximum",keyword:"maximum",params:{comparison: "<=", limit: 256},message:"must be <= 256"};
 if(vErrors === null){
 vErrors = [err27];
 }
@@ -5474,13 +5473,8 @@ vErrors.push(err27);
 }
 errors++;
 }
-}
-if(data.macrocells !== undefined){
-let data13 = data.macrocells;
-if(data13 && typeof data13 == "object" && !Array.isArray(data13)){
-for(const key1 in data13){
-if(!(((key1 === "texelsPerCell") || (key1 === "altitudeSlices")) || (key1 === "windowTexels"))){
-const err28 = {instancePath:instancePath+"/macrocells",schemaPath:"#/properties/macrocells/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
+if(data12 < 1 || isNaN(data12)){
+const err28 = {instancePath:instancePath+"/maxSubsteps",schemaPath:"#/properties/maxSubsteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err28];
 }
@@ -5490,10 +5484,11 @@ vErrors.push(err28);
 errors++;
 }
 }
-if(data13.texelsPerCell !== undefined){
-let data14 = data13.texelsPerCell;
-if(!(((typeof data14 == "number") && (!(data14 % 1) && !isNaN(data14))) && (isFinite(data14)))){
-const err29 = {instancePath:instancePath+"/macrocells/texelsPerCell",schemaPath:"#/properties/macrocells/properties/texelsPerCell/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data.emptySpaceSkipping !== undefined){
+let data13 = data.emptySpaceSkipping;
+if(!(((data13 === "altitudeIntervals") || (data13 === "macrocells")) || (data13 === "none"))){
+const err29 = {instancePath:instancePath+"/emptySpaceSkipping",schemaPath:"#/properties/emptySpaceSkipping/enum",keyword:"enum",params:{allowedValues: schema26.properties.emptySpaceSkipping.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err29];
 }
@@ -5502,9 +5497,12 @@ vErrors.push(err29);
 }
 errors++;
 }
+}
+if(data.maxLightDistance !== undefined){
+let data14 = data.maxLightDistance;
 if((typeof data14 == "number") && (isFinite(data14))){
-if(data14 > 64 || isNaN(data14)){
-const err30 = {instancePath:instancePath+"/macrocells/texelsPerCell",schemaPath:"#/properties/macrocells/properties/texelsPerCell/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+if(data14 <= 0 || isNaN(data14)){
+const err30 = {instancePath:instancePath+"/maxLightDistance",schemaPath:"#/properties/maxLightDistance/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err30];
 }
@@ -5513,8 +5511,9 @@ vErrors.push(err30);
 }
 errors++;
 }
-if(data14 < 1 || isNaN(data14)){
-const err31 = {instancePath:instancePath+"/macrocells/texelsPerCell",schemaPath:"#/properties/macrocells/properties/texelsPerCell/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+else {
+const err31 = {instancePath:instancePath+"/maxLightDistance",schemaPath:"#/properties/maxLightDistance/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err31];
 }
@@ -5524,11 +5523,11 @@ vErrors.push(err31);
 errors++;
 }
 }
-}
-if(data13.altitudeSlices !== undefined){
-let data15 = data13.altitudeSlices;
-if(!(((typeof data15 == "number") && (!(data15 % 1) && !isNaN(data15))) && (isFinite(data15)))){
-const err32 = {instancePath:instancePath+"/macrocells/altitudeSlices",schemaPath:"#/properties/macrocells/properties/altitudeSlices/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data.maxDistance !== undefined){
+let data15 = data.maxDistance;
+if((typeof data15 == "number") && (isFinite(data15))){
+if(data15 <= 0 || isNaN(data15)){
+const err32 = {instancePath:instancePath+"/maxDistance",schemaPath:"#/properties/maxDistance/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err32];
 }
@@ -5537,9 +5536,9 @@ vErrors.push(err32);
 }
 errors++;
 }
-if((typeof data15 == "number") && (isFinite(data15))){
-if(data15 > 64 || isNaN(data15)){
-const err33 = {instancePath:instancePath+"/macrocells/altitudeSlices",schemaPath:"#/properties/macrocells/properties/altitudeSlices/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+}
+else {
+const err33 = {instancePath:instancePath+"/maxDistance",schemaPath:"#/properties/maxDistance/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err33];
 }
@@ -5548,8 +5547,13 @@ vErrors.push(err33);
 }
 errors++;
 }
-if(data15 < 1 || isNaN(data15)){
-const err34 = {instancePath:instancePath+"/macrocells/altitudeSlices",schemaPath:"#/properties/macrocells/properties/altitudeSlices/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data.macrocells !== undefined){
+let data16 = data.macrocells;
+if(data16 && typeof data16 == "object" && !Array.isArray(data16)){
+for(const key1 in data16){
+if(!(((key1 === "texelsPerCell") || (key1 === "altitudeSlices")) || (key1 === "windowTexels"))){
+const err34 = {instancePath:instancePath+"/macrocells",schemaPath:"#/properties/macrocells/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err34];
 }
@@ -5559,12 +5563,10 @@ vErrors.push(err34);
 errors++;
 }
 }
-}
-if(data13.windowTexels !== undefined){
-let data16 = data13.windowTexels;
-if((typeof data16 == "number") && (isFinite(data16))){
-if(data16 <= 0 || isNaN(data16)){
-const err35 = {instancePath:instancePath+"/macrocells/windowTexels",schemaPath:"#/properties/macrocells/properties/windowTexels/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data16.texelsPerCell !== undefined){
+let data17 = data16.texelsPerCell;
+if(!(((typeof data17 == "number") && (!(data17 % 1) && !isNaN(data17))) && (isFinite(data17)))){
+const err35 = {instancePath:instancePath+"/macrocells/texelsPerCell",schemaPath:"#/properties/macrocells/properties/texelsPerCell/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err35];
 }
@@ -5573,9 +5575,9 @@ vErrors.push(err35);
 }
 errors++;
 }
-}
-else {
-const err36 = {instancePath:instancePath+"/macrocells/windowTexels",schemaPath:"#/properties/macrocells/properties/windowTexels/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data17 == "number") && (isFinite(data17))){
+if(data17 > 64 || isNaN(data17)){
+const err36 = {instancePath:instancePath+"/macrocells/texelsPerCell",schemaPath:"#/properties/macrocells/properties/texelsPerCell/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
 if(vErrors === null){
 vErrors = [err36];
 }
@@ -5584,10 +5586,8 @@ vErrors.push(err36);
 }
 errors++;
 }
-}
-}
-else {
-const err37 = {instancePath:instancePath+"/macrocells",schemaPath:"#/properties/macrocells/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data17 < 1 || isNaN(data17)){
+const err37 = {instancePath:instancePath+"/macrocells/texelsPerCell",schemaPath:"#/properties/macrocells/properties/texelsPerCell/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err37];
 }
@@ -5598,13 +5598,86 @@ errors++;
 }
 }
 }
-else {
-const err38 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data16.altitudeSlices !== undefined){
+let data18 = data16.altitudeSlices;
+if(!(((typeof data18 == "number") && (!(data18 % 1) && !isNaN(data18))) && (isFinite(data18)))){
+const err38 = {instancePath:instancePath+"/macrocells/altitudeSlices",schemaPath:"#/properties/macrocells/properties/altitudeSlices/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err38];
 }
 else {
 vErrors.push(err38);
+}
+errors++;
+}
+if((typeof data18 == "number") && (isFinite(data18))){
+if(data18 > 64 || isNaN(data18)){
+const err39 = {instancePath:instancePath+"/macrocells/altitudeSlices",schemaPath:"#/properties/macrocells/properties/altitudeSlices/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+if(vErrors === null){
+vErrors = [err39];
+}
+else {
+vErrors.push(err39);
+}
+errors++;
+}
+if(data18 < 1 || isNaN(data18)){
+const err40 = {instancePath:instancePath+"/macrocells/altitudeSlices",schemaPath:"#/properties/macrocells/properties/altitudeSlices/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(vErrors === null){
+vErrors = [err40];
+}
+else {
+vErrors.push(err40);
+}
+errors++;
+}
+}
+}
+if(data16.windowTexels !== undefined){
+let data19 = data16.windowTexels;
+if((typeof data19 == "number") && (isFinite(data19))){
+if(data19 <= 0 || isNaN(data19)){
+const err41 = {instancePath:instancePath+"/macrocells/windowTexels",schemaPath:"#/properties/macrocells/properties/windowTexels/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err41];
+}
+else {
+vErrors.push(err41);
+}
+errors++;
+}
+}
+else {
+const err42 = {instancePath:instancePath+"/macrocells/windowTexels",schemaPath:"#/properties/macrocells/properties/windowTexels/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err42];
+}
+else {
+vErrors.push(err42);
+}
+errors++;
+}
+}
+}
+else {
+const err43 = {instancePath:instancePath+"/macrocells",schemaPath:"#/properties/macrocells/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err43];
+}
+else {
+vErrors.push(err43);
+}
+errors++;
+}
+}
+}
+else {
+const err44 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err44];
+}
+else {
+vErrors.push(err44);
 }
 errors++;
 }

@@ -34,12 +34,15 @@ export function buildMarchKernel({ params, state, field, textures, depthTexture,
     state, field, density, sun: u.directionToSun, macro, shadow,
     octaves, powder: powderWeight(params.lighting),
     cornette: params.medium.phase.kind === 'cornetteShanks', lightCap: march.maxLightDistance,
+    splitThickSteps: march.thickSteps === 'split',
     occupiedSkipCheck: counting && !!params.debug.occupiedSkipCheck,
     sky: params.lighting.skyLight.enabled ? {} : null,
     escapeKappa: octaves.length > 1 ? escapeKappa(params.lighting) : Infinity,
     column: params.lighting.skyLight.enabled || (octaves.length > 1 && escapeKappa(params.lighting) !== Infinity)
       ? { steps: params.lighting.columnSteps, always: octaves.length > 1 && escapeKappa(params.lighting) !== Infinity } : null,
-    maxGrownStep: float(d.kind === 'weather' ? Math.min(d.weatherMap.extent[0] / d.weatherMap.size[0], d.weatherMap.extent[1] / d.weatherMap.size[1]) : 1e30),
+    // Adaptive steps never grow past one weather texel or one grid voxel, so the majorant at a sample bounds the whole step.
+    maxGrownStep: float(d.kind === 'weather' ? Math.min(d.weatherMap.extent[0] / d.weatherMap.size[0], d.weatherMap.extent[1] / d.weatherMap.size[1])
+      : d.kind === 'grid' ? Math.min(...d.dims.map((n, k) => (d.boundsMax[k] - d.boundsMin[k]) / n)) : 1e30),
     count: () => {},
   };
   const walker = march.emptySpaceSkipping === 'macrocells' ? macrocellWalker : march.adaptive ? adaptiveWalker : fixedWalker;
@@ -71,7 +74,7 @@ export function buildMarchKernel({ params, state, field, textures, depthTexture,
       const segments = primarySegments(density, state, dir, u.near.div(cosF), viewDepth.div(cosF)).map((s) => ({ t0: s.t0.toVar(), t1: s.t1.toVar() }));
       const lens = segments.map((s) => max(s.t1.sub(s.t0), 0).toVar());
       const total = lens.reduce((a, b) => a.add(b), float(0)).toVar();
-      const ray = { L: vec3(0).toVar(), T: float(1).toVar(), phases: null, dir, depth: depthMoments };
+      const ray = { L: vec3(0).toVar(), T: float(1).toVar(), phases: null, dir, xi, depth: depthMoments };
       if (depthMoments) depthMoments.tMid.addAssign(select(total.greaterThan(0), segments[0].t0.add(segments[segments.length - 1].t1).mul(0.5), viewDepth.div(cosF).mul(0.5)).div(nf.mul(nf)));
       If(total.greaterThan(0), () => {
         const delta = total.div(float(u.primarySteps));

@@ -5,12 +5,24 @@
 // scattering, collimated sun of irradiance E; P the escape weight, 1 for classic octaves), times the powder factor when enabled, plus σs times
 // the sky and ground light (march/skyLight.js). The octaves, powder and sky light are declared
 // approximations (medium/shell.js, medium/skyLight.js); reference quality refuses them.
-import { float, exp, select, If, length } from 'three/tsl';
+//
+// Optically thick steps (lesson 01, "Thick steps"): across a step of optical depth σt h the sun's
+// transmittance changes by e^{−Δτ☉}, so a source taken at one point is wrong by a factor that grows
+// with σt h (cloud tops seen from above went dark). A step with σt h > maxStepOpticalDepth (while
+// T > THICK_MIN_T) is split into m = min(⌈σt h/maxStepOpticalDepth⌉, maxSubsteps) substeps, each with
+// its own density sample and τ☉ taken at both of its ends and varying linearly between them:
+//   ∫₀^h T e^{−σt s} σs E p e^{−a(τA + k s)} ds = T σs E p h · e^{−aτA − min(X,0)} (1 − e^{−|X|})/|X|,
+//   X = σt h + a(τB − τA),
+// which is exact for a homogeneous plane-parallel medium and second order otherwise.
+import { float, int, exp, select, If, length, abs, min, ceil, Loop } from 'three/tsl';
 import { sunExitNode } from './segments.js';
 import { sunOpticalDepth } from './sunTransmittance.js';
 import { phaseDualLobeNode, phaseCornetteShanksNode } from '../medium/phaseNode.js';
 import { skyInScatter } from './skyLight.js';
 import { columnDepths } from './column.js';
+
+/** Below this transmittance a thick step is not split: what is left of the ray adds < 1e-6 of its bound. */
+export const THICK_MIN_T = 1e-6;
 
 /** (1 − e^{−x})/x, by series below 1e-3 where float32 1 − e^{−x} loses its digits. */
 export const oneMinusExpOverX = (x) =>
@@ -26,43 +38,88 @@ export function octavePhases(ctx, cosTheta) {
 
 /**
  * @param {object} ctx march context
- * @param {{ L: Node, T: Node, phases: Node[], dir: Node }} ray accumulators of this ray, its phase values and direction
- * @returns {(x: Node, h: Node) => Node} take a step of length h at camera-relative x; returns ρ(x)
+ * @param {{ L: Node, T: Node, phases: Node[], dir: Node, xi: Node }} ray accumulators of this ray, its phase values, direction and sample offset
+ * @returns {(x: Node, h: Node) => Node} take a step of length h whose sample is at camera-relative x; returns ρ(x)
  */
 export function scatteringStep(ctx, ray) {
   const { state, field, sun, count, octaves, powder } = ctx, u = state.uniforms;
   const opticalDepthToSun = sunOpticalDepth(ctx), sky = skyInScatter(ctx);   // sky: null unless lighting.skyLight is compiled
   const column = columnDepths(ctx), kappa = ctx.escapeKappa;                   // column: null unless sky light or escape weighting is
+  const escape = (col) => (kappa === Infinity ? null
+    : float(1).sub(exp(col.tauUp.mul(-kappa))).mul(float(1).sub(exp(col.tauDown.mul(-kappa)))).toVar());
+  // Σ_i b^i p_i P^i · f_i(a^i): the octave sum with each octave's sun factor f.
+  const octaveSum = (P, f) => {
+    let s = float(0), Pi = null;
+    octaves.forEach(([a, b], i) => {
+      const term = ray.phases[i].mul(b).mul(f(a));
+      s = s.add(Pi ? term.mul(Pi) : term);
+      if (P) Pi = Pi ? Pi.mul(P) : P;
+    });
+    return s;
+  };
+  const powderFactor = (tauSun) => float(1).sub(exp(tauSun.mul(-2))).mul(powder).add(1 - powder);
+  const depthMoments = (x, sigmaT, h) => {
+    if (!ray.depth) return;
+    // Representative depth (lesson 08): moments of distance weighted by this step's opacity T(1 − e^{−σt h}).
+    const w = ray.T.mul(float(1).sub(exp(sigmaT.mul(h).negate()))), t = length(x);
+    ray.depth.w.addAssign(w); ray.depth.wt.addAssign(w.mul(t)); ray.depth.wt2.addAssign(w.mul(t).mul(t));
+  };
   // #region lesson-01-step
+  const midpointStep = (x, rho, h) => {
+    const exitSun = sunExitNode(ctx.density, state, x, sun, ctx.lightCap).toVar();
+    const tauSun = opticalDepthToSun(x, exitSun);
+    const col = column ? column(x) : null;
+    let source = octaveSum(col ? escape(col) : null, (a) => exp(tauSun.mul(-a)));
+    if (powder) source = source.mul(powderFactor(tauSun));
+    source = select(exitSun.lessThan(0), float(0), source);          // the planet blocks the sun
+    const sigmaT = rho.mul(u.betaT);
+    const weight = ray.T.mul(h).mul(oneMinusExpOverX(sigmaT.mul(h)));   // T (1 − e^{−σt h})/σt
+    const lit = sky ? u.irradiance.mul(source).add(sky(col, ray.dir)) : u.irradiance.mul(source);   // sun (per unit σs) + sky and ground
+    ray.L.addAssign(u.betaS.mul(lit).mul(rho.mul(weight)));
+    depthMoments(x, sigmaT, h);
+    ray.T.mulAssign(exp(sigmaT.mul(h).negate()));
+  };
+  // #endregion
+  // #region lesson-01-thick
+  const tauAt = (q) => opticalDepthToSun(q, sunExitNode(ctx.density, state, q, sun, ctx.lightCap));
+  const thickStep = (x, h, sigmaT0) => {
+    const m = int(min(ceil(sigmaT0.mul(h).div(u.maxStepOpticalDepth)), float(u.maxSubsteps))).toVar();
+    const hs = h.div(float(m)).toVar(), start = x.sub(ray.dir.mul(ray.xi.mul(h))).toVar();
+    const tauA = float(tauAt(start)).toVar();
+    Loop({ start: int(0), end: m, type: 'int', name: 'sub' }, ({ sub }) => {
+      const xs = start.add(ray.dir.mul(float(sub).add(ray.xi).mul(hs))).toVar();
+      const rho = float(field.sample(xs)).toVar();
+      count('fetches', 1);
+      const tauB = float(tauAt(start.add(ray.dir.mul(float(sub).add(1).mul(hs))))).toVar();
+      If(rho.greaterThan(0), () => {
+        const exitSun = sunExitNode(ctx.density, state, xs, sun, ctx.lightCap);
+        const col = column ? column(xs) : null, sigmaT = rho.mul(u.betaT).toVar();
+        // Octave a: h·e^{−aτA − min(X,0)}·(1 − e^{−|X|})/|X|, X = σt h + a(τB − τA) (stable for either sign of X).
+        let source = octaveSum(col ? escape(col) : null, (a) => {
+          const X = sigmaT.mul(hs).add(tauB.sub(tauA).mul(a)).toVar();
+          return exp(tauA.mul(-a).sub(min(X, 0))).mul(oneMinusExpOverX(abs(X)));
+        });
+        if (powder) source = source.mul(powderFactor(tauA.add(tauB).mul(0.5)));
+        source = select(exitSun.lessThan(0), float(0), source).mul(hs).mul(ray.T);
+        const skyPart = sky ? sky(col, ray.dir).mul(ray.T.mul(hs).mul(oneMinusExpOverX(sigmaT.mul(hs)))) : null;
+        const lit = skyPart ? u.irradiance.mul(source).add(skyPart) : u.irradiance.mul(source);
+        ray.L.addAssign(u.betaS.mul(lit).mul(rho));
+        depthMoments(xs, sigmaT, hs);
+        ray.T.mulAssign(exp(sigmaT.mul(hs).negate()));
+      });
+      tauA.assign(tauB);
+    });
+  };
+  // #endregion
   return (x, h) => {
     const rho = float(field.sample(x)).toVar();
     count('fetches', 1);
     If(rho.greaterThan(0), () => {
-      const exitSun = sunExitNode(ctx.density, state, x, sun, ctx.lightCap).toVar();
-      const tauSun = opticalDepthToSun(x, exitSun);
-      const col = column ? column(x) : null;
-      // Escape weighting (medium/shell.js escapeProbability): octave i ×P^i, P = (1 − e^{−κτ↑})(1 − e^{−κτ↓}).
-      const P = kappa === Infinity ? null : float(1).sub(exp(col.tauUp.mul(-kappa))).mul(float(1).sub(exp(col.tauDown.mul(-kappa)))).toVar();
-      let source = float(0), Pi = null;
-      octaves.forEach(([a, b], i) => {
-        const term = ray.phases[i].mul(b).mul(exp(tauSun.mul(-a)));
-        source = source.add(Pi ? term.mul(Pi) : term);
-        if (P) Pi = Pi ? Pi.mul(P) : P;
-      });
-      if (powder) source = source.mul(float(1).sub(exp(tauSun.mul(-2))).mul(powder).add(1 - powder));
-      source = select(exitSun.lessThan(0), float(0), source);          // the planet blocks the sun
-      const sigmaT = rho.mul(u.betaT);
-      const weight = ray.T.mul(h).mul(oneMinusExpOverX(sigmaT.mul(h)));   // T (1 − e^{−σt h})/σt
-      const lit = sky ? u.irradiance.mul(source).add(sky(col, ray.dir)) : u.irradiance.mul(source);   // sun (per unit σs) + sky and ground
-      ray.L.addAssign(u.betaS.mul(lit).mul(rho.mul(weight)));
-      if (ray.depth) {
-        // Representative depth (lesson 08): moments of distance weighted by this step's opacity T(1 − e^{−σt h}).
-        const w = ray.T.mul(float(1).sub(exp(sigmaT.mul(h).negate()))), t = length(x);
-        ray.depth.w.addAssign(w); ray.depth.wt.addAssign(w.mul(t)); ray.depth.wt2.addAssign(w.mul(t).mul(t));
-      }
-      ray.T.mulAssign(exp(sigmaT.mul(h).negate()));
+      if (!ctx.splitThickSteps) { midpointStep(x, rho, h); return; }
+      const sigmaT = rho.mul(u.betaT).toVar();
+      If(sigmaT.mul(h).greaterThan(u.maxStepOpticalDepth).and(ray.T.greaterThan(THICK_MIN_T)), () => { thickStep(x, h, sigmaT); })
+        .Else(() => { midpointStep(x, rho, h); });
     });
     return rho;
   };
-  // #endregion
 }

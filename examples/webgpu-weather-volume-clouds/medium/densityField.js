@@ -5,6 +5,7 @@
 import { texture3D } from 'three/tsl';
 import { weatherDensity } from './weatherDensity.js';
 import { weatherGlobalMajorant } from '../state/CloudState.js';
+import { dataMaximum } from './gridMajorant.js';
 
 /**
  * @param {object} density normalized medium.density
@@ -15,11 +16,11 @@ export function densityField(density, textures, state) {
   const g = state.geometry;
   if (density.kind === 'grid') {
     // Voxel centres at (i + ½)/n of the box; the sampler clamps to the edge value over the outer half voxel.
-    const sample = (x) => texture3D(textures.densityGrid, x.sub(g.boxMin).div(g.boxMax.sub(g.boxMin))).level(0).r;
-    // Trilinear interpolation never exceeds the largest voxel: the data's maximum bounds ρ everywhere.
-    let max = 0;
-    for (const v of density.data ?? [1]) if (v > max) max = v;
-    return { sample, majorant: sample, globalMajorant: max };
+    const uvw = (x) => x.sub(g.boxMin).div(g.boxMax.sub(g.boxMin));
+    const sample = (x) => texture3D(textures.densityGrid, uvw(x)).level(0).r;
+    // The majorant from the data (medium/gridMajorant.js, nearest): bounds ρ over one voxel around x, for any range of ρ.
+    const majorant = textures.densityGridMajorant ? (x) => texture3D(textures.densityGridMajorant, uvw(x)).level(0).r : sample;
+    return { sample, majorant, globalMajorant: dataMaximum(density.data ?? []) };
   }
   if (density.kind === 'box') {
     const u = state.uniforms.boxValue;

@@ -40,6 +40,7 @@ export class CloudState {
       // March numbers that change no structure.
       primarySteps: uniform(128, 'int'), lightSteps: uniform(32, 'int'), subpixel: uniform(1, 'int'),
       radianceBudget: uniform(1e-4), emptyDensity: uniform(1e-3), maxStepStretch: uniform(4),
+      maxStepOpticalDepth: uniform(0.1), maxSubsteps: uniform(32, 'int'),
       frameOffset: uniform(0),
       // Clock (s) and the coverage multiplier of every layer.
       time: uniform(0), coverageScale: uniform(1),
@@ -89,6 +90,7 @@ export class CloudState {
     } else { u.g1.value = m.phase.g; u.g2.value = 0; u.w1.value = 1; u.w2.value = 0; }
     u.primarySteps.value = march.primarySteps; u.lightSteps.value = march.lightSteps; u.subpixel.value = march.subpixel;
     u.radianceBudget.value = march.radianceBudget; u.emptyDensity.value = march.emptyDensity; u.maxStepStretch.value = march.maxStepStretch;
+    u.maxStepOpticalDepth.value = march.maxStepOpticalDepth; u.maxSubsteps.value = march.maxSubsteps;
     u.maxDistance.value = march.maxDistance;
     const sl = params.lighting.skyLight;
     u.skyDiffusion.value = sl.diffusion; u.skyG.value = sl.anisotropy * phaseMeanCosine(m.phase);
