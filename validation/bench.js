@@ -82,7 +82,7 @@ async function main() {
   const bench = {
     generatedAt: new Date().toISOString(), command: 'npm run bench', adapter: lab.adapter.description || lab.adapter.architecture,
     method: { steps: STEPS, lightSteps: LIGHT, subpixel: 1, frames: FRAMES, timingFrames: TIMING_FRAMES, reference: `CPU float64, ${REF_STEPS} primary steps, same light steps`,
-      note: 'jittered and adaptive errors are after an 8-frame blue-noise average; fixed is one frame (every frame is identical). Timings: GPU timestamp of the march dispatch, variants interleaved round-robin, SwiftShader relative work.' },
+      note: 'jittered and adaptive errors are of an 8-frame blue-noise average taken on the CPU from single-frame readbacks (what a converged history shows; route full shows one frame); the variants are the bench\'s own march overrides, not the shipped tiers; fixed is one frame (every frame is identical). Timings: GPU timestamp of the march dispatch, variants interleaved round-robin, SwiftShader relative work.' },
     results,
     table: { title: 'Run time against error (npm run bench; rel. RMSE vs converged CPU reference; ms are SwiftShader relative work, paired in one run)',
       columns: ['fixture', 'steps', 'variant', 'rel. RMSE', 'density fetches / px', 'probes / px', 'p50 ms', 'p95 ms'],

@@ -70,7 +70,7 @@ export default async function run(container) {
   renderer.dispose();
   return { gates: [
     { id: 'ground-shadow-finest-cascade', metric: `relative RMSE of ground radiance vs CPU sun-ray integral, ${err[0].n} pixels in the finest cascade`, value: fine, threshold: 0.1, pass: err[0].n > 0 && fine <= 0.1 },
-    { id: 'ground-shadow-coarser-cascade', metric: `the same, ${err[1].n} pixels in the coarser cascade`, value: coarse, threshold: 0.2, pass: coarse <= 0.2 },
+    { id: 'ground-shadow-coarser-cascade', metric: `the same, ${err[1].n} pixels in the coarser cascade (at least 20 must fall in it)`, value: coarse, threshold: 0.2, pass: err[1].n >= 20 && coarse <= 0.2 },
     { id: 'map-lit-vs-marched', metric: 'relative RMSE of cloud L, shadow product vs marched sun', value: litErr, threshold: 0.02, pass: litErr <= 0.02 },
   ] };
 }

@@ -97,6 +97,7 @@ export async function runGates({ lab, log }) {
     columns: ['primary steps', 'density fetches / pixel', 'relative RMSE vs CPU', 'march p50 ms', 'march p95 ms'], rows: sweep });
 
   gates.push(...await thickStepGates(lab, log, tables));
+  gates.push(...await outputTransformGates(lab, log, blob));
 
   const ms = gpu.timings.samplesMs;
   const timings = { method: gpu.timings.method, samples: ms.length, p50: percentile(ms, 50), p95: percentile(ms, 95), unit: 'ms',
@@ -157,5 +158,52 @@ export async function thickStepGates(lab, log, tables) {
   }
   tables.push({ title: 'Thick slab from above (1 km, μ0 = 0.5, g = 0.5, βa = 0): relative error of L (%) vs the closed form, GPU, one frame at the shipped march (real-time tiers: lighting approximations off)',
     columns: ['tier', 'scheme', ...THICK_BETAS.map((b) => `βt ${b}`)], rows: rows.map((r) => [...r, ...Array(2 + THICK_BETAS.length - r.length).fill('–')]) });
+  return gates;
+}
+
+/** sRGB transfer (IEC 61966-2-1), as three's sRGBTransferOETF. */
+const srgb = (c) => (c > 0.0031308 ? 1.055 * c ** (1 / 2.4) - 0.055 : 12.92 * c);
+/** Khronos PBR Neutral tone mapping (the published reference formula; three's NeutralToneMapping). */
+export function neutralToneMap([r, g, b]) {
+  const start = 0.8 - 0.04, desat = 0.15, x = Math.min(r, g, b), offset = x < 0.08 ? x - 6.25 * x * x : 0.04;
+  let c = [r - offset, g - offset, b - offset];
+  const peak = Math.max(...c);
+  if (peak < start) return c;
+  const d = 1 - start, newPeak = 1 - (d * d) / (peak + d - start);
+  c = c.map((v) => (v * newPeak) / peak);
+  const k = 1 - 1 / (desat * (peak - newPeak) + 1);
+  return c.map((v) => v * (1 - k) + newPeak * k);
+}
+
+/**
+ * The app's single output transform, checked numerically: the composite read back after the CLI's
+ * renderOutput() against exposure → tone map → sRGB applied on the CPU to the read-back cloud
+ * radiance and transmittance over the known background. A missing sRGB step or a doubled exposure
+ * must fail the same comparison.
+ */
+export async function outputTransformGates(lab, log, blob) {
+  log('  output transform (tone map + sRGB, numeric)');
+  const gates = [], background = [0.1, 0.2, 0.3], exposure = 1.7;
+  for (const toneMapping of ['none', 'neutral']) {
+    const c = structuredClone(blob.config);
+    c.output = { toneMapping, exposure }; c.background = background;
+    const g = await lab.render(c, blob.grid);
+    const tm = toneMapping === 'none' ? (v) => v : neutralToneMap;
+    const expect = (variant) => {
+      let worst = 0;
+      for (let i = 0; i < g.width * g.height; i++) {
+        const T = g.radiance[4 * i + 3], e = variant === 'double-exposure' ? exposure * exposure : exposure;
+        const mapped = tm([0, 1, 2].map((k) => e * (background[k] * T + g.radiance[4 * i + k])));
+        for (let k = 0; k < 3; k++) {
+          const want = variant === 'no-srgb' ? mapped[k] : srgb(mapped[k]);
+          worst = Math.max(worst, Math.abs(g.preview[4 * i + k] - want));
+        }
+      }
+      return worst;
+    };
+    const ok = expect('right'), noSrgb = expect('no-srgb'), twice = expect('double-exposure');
+    gates.push(gate(`output-transform-${toneMapping}`, `max |composite − sRGB(${toneMapping}(exposure·(background·T + L)))| (CPU from the readbacks)`, ok, 2e-3, ok <= 2e-3));
+    gates.push(gate(`output-transform-${toneMapping}-wrong-variants-caught`, 'smaller of the same error without the sRGB step and with the exposure applied twice (must exceed 2e-3)', Math.min(noSrgb, twice), 2e-3, Math.min(noSrgb, twice) > 2e-3));
+  }
   return gates;
 }

@@ -38,6 +38,19 @@ export async function runGates({ lab, log }) {
         caption: `${name}: reference quality, GPU readback (${c.gpu.width}×${c.gpu.height}; shown 6× nearest)` });
     }
   }
+  // 1b. Precipitation and anvil bias rendered: GPU vs the CPU oracle with both on, and the oracle
+  //     without them must not match the GPU image (so the comparison sees the two terms).
+  log('  precipitation + anvil bias (weather-below)');
+  {
+    const fx = below.fx;
+    const wet = renormalize(fx.config, (c) => { for (const L of c.medium.density.layers) { L.precipitation = 0.8; L.anvilBias = 0.7; } });
+    const cw = await compareWithReference(lab, fx, wet, steps(wet));
+    gates.push(...referenceGates('weather-below-precipitation-anvil', cw, { rmse: 0.01, bias: 0.005, label: 'CPU oracle' }));
+    const dry = compareImages(cw.gpu.radiance, below.c.ref);
+    gates.push(gate('weather-below-precipitation-anvil-seen', 'relative RMSE of the GPU image with precipitation 0.8 + anvil 0.7 vs the oracle without them (must exceed 0.01)', dry.rmse, 0.01, dry.rmse > 0.01));
+    rows.push(['weather-below, precipitation 0.8, anvil 0.7', wet.medium.density.shell.kind, wet.medium.density.layers.length, sig(cw.rmse), sig(cw.covRmse), Math.round(meanCounter(cw.gpu.counters))]);
+  }
+
   tables.push({ title: 'Weather-shaped density, GPU vs CPU oracle (reference quality)',
     columns: ['fixture', 'shell', 'layers', 'rel. RMSE of L', 'rel. RMSE of 1 − T', 'density fetches / pixel'], rows });
 

@@ -6,7 +6,7 @@ import {
   Scene, Color, LinearSRGBColorSpace, RenderTarget, FloatType, RenderPipeline, PerspectiveCamera, Vector3,
   AgXToneMapping, ACESFilmicToneMapping, NeutralToneMapping, NoToneMapping, SRGBColorSpace,
 } from 'three/webgpu';
-import { pass, renderOutput, toneMapping, uniform } from 'three/tsl';
+import { pass, renderOutput, toneMapping, uniform, vec4 } from 'three/tsl';
 import { clouds } from '../../examples/webgpu-weather-volume-clouds/CloudsNode.js';
 import { readTexture } from './readback.js';
 
@@ -51,7 +51,10 @@ export class CloudFrame {
     this.sky.advanceFrameIndex = false;                               // a still frame: config.march.frameIndex
     this.pipeline = new RenderPipeline(renderer);
     this.pipeline.outputColorTransform = false;                       // renderOutput() below is the single output transform
-    const mapped = toneMapping(TONE_MAPPINGS[config.output.toneMapping], uniform(config.output.exposure), this.sky.over(this.scenePass.getTextureNode()));
+    // three's ToneMappingNode returns its input unchanged for NoToneMapping, exposure included, so
+    // "none" applies the exposure here (the numeric output-transform gate of lesson 01 caught it).
+    const mode = TONE_MAPPINGS[config.output.toneMapping], exposure = uniform(config.output.exposure), composite = this.sky.over(this.scenePass.getTextureNode());
+    const mapped = mode === NoToneMapping ? vec4(composite.rgb.mul(exposure), composite.a) : toneMapping(mode, exposure, composite);
     this.pipeline.outputNode = renderOutput(mapped, NoToneMapping, SRGBColorSpace);
   }
 

@@ -3,8 +3,8 @@
 //   macrocells  — the same samples, but a sample in a cell whose majorant is 0 adds exactly nothing
 //                 to τ☉, so its fetch is skipped (lesson 05);
 //   shadow map  — short light steps near the sample (where the product is coarsest relative to the
-//                 detail), then the shadow product's optical depth from there on, marching the rest
-//                 when the point lies outside every cascade (lesson 06).
+//                 detail), then the shadow product's optical depth from there to maxLightDistance,
+//                 marching the rest when the point lies outside every cascade (lesson 06).
 // Sun transmittance is e^{−τ☉}; only attenuation by cloud is in it (no atmosphere).
 import { float, int, Loop, If, min, max } from 'three/tsl';
 
@@ -46,9 +46,14 @@ export function sunOpticalDepth(ctx) {
     }
     const rest = exitSun.sub(near);
     If(exitSun.greaterThan(0).and(rest.greaterThan(0)), () => {
-      const tauMap = shadow.opticalDepthNode(x.add(sun.mul(near)));
-      count('probes', 1);
-      If(tauMap.greaterThanEqual(0), () => { tau.addAssign(tauMap); })
+      // The product holds τ from the top of the medium down each sun column, so the capped path
+      // [near, exitSun] (exitSun ≤ maxLightDistance) is the difference of two lookups on the same
+      // column; uncapped, the second lies at the top, where τ = 0. Map-lit and marched sun integrate
+      // the same path.
+      const tauMap = shadow.opticalDepthNode(x.add(sun.mul(near))).toVar();
+      const tauEnd = shadow.opticalDepthNode(x.add(sun.mul(exitSun)));
+      count('probes', 2);
+      If(tauMap.greaterThanEqual(0), () => { tau.addAssign(max(tauMap.sub(max(tauEnd, 0)), 0)); })
         .Else(() => { tau.addAssign(marchLight(x, near, rest)); });   // outside every cascade: march the rest
     });
     return tau;
