@@ -10,10 +10,10 @@ import { mulberry32 } from '../../examples/webgpu-weather-volume-clouds/noise/bl
 
 export const LESSON = '06-cloud-shadows';
 
-export const shadowConfig = (config, mode, shadow = {}) => {
+export const shadowConfig = (config, mode, shadow = {}, march = {}) => {
   const c = structuredClone(config);
   c.quality = 'high';
-  c.march = { primarySteps: 64, lightSteps: 16, subpixel: 1, offset: 'fixed', adaptive: false, earlyExit: false };
+  c.march = { primarySteps: 64, lightSteps: 16, subpixel: 1, offset: 'fixed', adaptive: false, earlyExit: false, ...march };
   c.shadow = { ...shadow, mode };
   const r = validateCloudConfig(c);
   if (!r.ok) throw new Error(r.errors.map((e) => e.message).join('; '));
@@ -48,6 +48,16 @@ export async function runGates({ lab, log }) {
     const A = splitRadianceT(gMarch.radiance), B = splitRadianceT(gMap.radiance);
     const e = relativeRmse(B.L, A.L);
     gates.push(gate(`${name}-map-vs-marched-sun`, 'relative RMSE of L, shadow-map sun vs marched sun', e, 0.02, e <= 0.02));
+    // 2b. A short maxLightDistance: the product must integrate the same capped sun path as the march
+    //     (before issue 11 it read the whole column), and the cap must matter on this view.
+    if (name === 'weather-below') {
+      const cap = { maxLightDistance: 150 }, short = { shortDistance: 50 };   // the product carries 100 of the 150 m
+      const gMarchCap = await lab.render(shadowConfig(fx.config, 'march', {}, cap), fx.weatherMap), gMapCap = await lab.render(shadowConfig(fx.config, 'map', short, cap), fx.weatherMap);
+      const capErr = relativeRmse(splitRadianceT(gMapCap.radiance).L, splitRadianceT(gMarchCap.radiance).L);
+      const capMatters = relativeRmse(splitRadianceT(gMarchCap.radiance).L, A.L);
+      gates.push(gate(`${name}-map-vs-marched-sun-capped`, 'relative RMSE of L, shadow-map sun vs marched sun, maxLightDistance 150 m (short steps over the first 50 m)', capErr, 0.02, capErr <= 0.02));
+      gates.push(gate(`${name}-light-cap-matters`, 'relative RMSE of L, marched sun capped at 150 m vs 20 km (must exceed 0.02, or the capped gate cannot see a product that ignores the cap)', capMatters, 0.02, capMatters > 0.02));
+    }
     // 3. Cost, paired in one run: march with marched sun, march with the product, one cascade refresh.
     const [tMarch, tMap, tShadow] = await lab.timePaired([marched, mapped, mapped], fx.weatherMap, 7, ['march', 'march', 'shadow']);
     const perCascade = L.res ** 2 * (L.slices - 1) * L.substeps;
