@@ -46,3 +46,18 @@ describe('thick steps (CPU reference)', () => {
     expect(r.L[0]).toBeLessThan(1e-12);   // the sun is attenuated by τ = 1000 before it reaches the bottom
   });
 });
+
+describe('stress matrix closed form (validation/stress-cases.js)', async () => {
+  const { STRESS_CASES, stressConfig, stressClosedForm } = await import('../validation/stress-cases.js');
+  it('the CPU reference matches the per-ray closed form on every case within 0.5 %', () => {
+    for (const k of STRESS_CASES) {
+      const r = validateCloudConfig(stressConfig(k));
+      expect(r.ok, k.id).toBe(true);
+      const c = { ...r.normalized, march: { ...r.normalized.march, subpixel: 1 } };
+      const cf = stressClosedForm(c), ref = renderReference(c, null, { primarySteps: c.march.primarySteps, lightSteps: c.march.lightSteps, subpixel: 1 });
+      const a = ref.radiance.reduce((s, v) => s + v, 0), b = cf.L.reduce((s, v) => s + v, 0);
+      if (b > 1e-20) expect(Math.abs(a / b - 1), k.id).toBeLessThan(0.005); else expect(a, k.id).toBeLessThan(1e-12);
+      for (let i = 0; i < cf.T.length; i++) expect(Math.abs(ref.transmittance[i] - cf.T[i]), k.id).toBeLessThan(1e-3);
+    }
+  });
+});

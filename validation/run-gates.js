@@ -16,8 +16,9 @@ import * as lesson09 from './gates/lesson-09.js';
 import * as cloudsNode from './gates/clouds-node.js';
 import * as debugViews from './gates/debug-views.js';
 import * as quickstart from './gates/quickstart.js';
+import * as stress from './gates/stress.js';
 
-const LESSONS = [quickstart, cloudsNode, debugViews, lesson01, lesson02, lesson03, lesson04, lesson05, lesson06, lesson07, lesson08, lesson09];
+const LESSONS = [quickstart, cloudsNode, debugViews, lesson01, lesson02, lesson03, lesson04, lesson05, lesson06, lesson07, lesson08, lesson09, stress];
 const EVIDENCE = join(REPO_ROOT, 'validation', 'evidence');
 const log = (s) => console.log(s);
 

@@ -163,6 +163,27 @@ export const SCENARIOS = {
     return { resources, base, start, afterResize, afterSwitch, end: snapshot(), buildsStart, buildsAfterResize, buildsAfterSwitch, buildsAfterMotion, resizeCount };
   },
 
+  /**
+   * The capability gate on a renderer that is not WebGPU: three's WebGL2 fallback (forceWebGL) must be
+   * refused with a typed CloudCapabilityError naming what is missing, and a clouds() node must not build.
+   */
+  async capabilityRefusal() {
+    const { WebGPURenderer } = await import('three/webgpu');
+    const { assertWebGPUBackend, CloudCapabilityError } = await import('../../examples/webgpu-weather-volume-clouds/capability.js');
+    const gl = new WebGPURenderer({ forceWebGL: true, antialias: false });
+    await gl.init();
+    const out = { backendIsWebGPU: gl.backend?.isWebGPUBackend === true };
+    try { assertWebGPUBackend(gl); out.thrown = null; } catch (e) {
+      out.thrown = { name: e.name, typed: e instanceof CloudCapabilityError, capability: e.capability ?? null, message: e.message };
+    }
+    // No adapter: a renderer without a backend at all is refused the same way, before any GPU call.
+    try { assertWebGPUBackend({ backend: null, hasFeature: () => false }); out.noAdapter = null; } catch (e) {
+      out.noAdapter = { typed: e instanceof CloudCapabilityError, capability: e.capability ?? null };
+    }
+    gl.dispose();
+    return out;
+  },
+
   /** Export the config camera for Node-side ray tests (three's own camera model). */
   cameraMatrices(renderer, { config }) {
     const c = createConfigCamera(config.camera);
