@@ -28,11 +28,11 @@ describe('thick steps (CPU reference)', () => {
     for (const b of [0.01, 0.03, 0.1, 0.3]) expect(Math.abs(render(b, 'above', q).err), `βt ${b}`).toBeLessThan(0.01);
   });
 
-  it('a split step costs m density samples and m + 1 sun marches; substeps stop at maxSubsteps', () => {
+  it('a split step costs m density samples and 2 sun marches; substeps stop at maxSubsteps', () => {
     const model = { rho: () => 1, betaS: [1, 1, 1], betaT: 1, sunDir: [0, 0, 1], E: [1, 1, 1], phase: { kind: 'hg', g: 0 },
       primarySteps: 1, lightSteps: 2, segments: () => [[0, 1]], sunExit: () => 1, thick: { split: true, maxStepOpticalDepth: 0.25, maxSubsteps: 3 } };
-    // One step of optical depth 1: ⌈1/0.25⌉ = 4 substeps, capped at 3 → 1 + 3 density + 4 × 2 light fetches.
-    expect(integrateRay(model, [0, 0, 0], [0, 0, -1], 0, 1).fetches).toBe(1 + 3 + 4 * 2);
+    // One step of optical depth 1: ⌈1/0.25⌉ = 4 substeps, capped at 3 → 1 + 3 density + 2 × 2 light fetches.
+    expect(integrateRay(model, [0, 0, 0], [0, 0, -1], 0, 1).fetches).toBe(1 + 3 + 2 * 2);
     const mid = integrateRay({ ...model, thick: { ...model.thick, split: false } }, [0, 0, 0], [0, 0, -1], 0, 1);
     expect(mid.fetches).toBe(1 + 2);
   });

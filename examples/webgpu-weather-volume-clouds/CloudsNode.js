@@ -22,6 +22,7 @@ import { noiseVolumes } from './noise/noiseVolumes.js';
 import { blueNoiseTile } from './noise/blueNoise.js';
 import { proceduralWeatherMap } from './noise/weatherMap.js';
 import { MacrocellGrid } from './majorant/MacrocellGrid.js';
+import { decideAutoRoutes } from './majorant/selection.js';
 import { gridMajorant } from './medium/gridMajorant.js';
 import { CloudShadowMap } from './shadow/CloudShadowMap.js';
 import { buildMarchKernel } from './march/marchKernel.js';
@@ -81,7 +82,7 @@ export class CloudsNode extends TempNode {
     this.updateBeforeType = NodeUpdateType.FRAME;
     const r = validateCloudParams(params);
     if (!r.ok) throw new CloudParamsError(r.errors);
-    this.rawParams = params; this.params = r.normalized; this.sunLight = r.sunLight; this.skyLight = r.skyLight;
+    this.rawParams = params; this.params = this._decideRoutes(r.normalized); this.sunLight = r.sunLight; this.skyLight = r.skyLight;
     this.state = new CloudState(this.params);
     const u = this.state.uniforms;
     /** Public uniforms: change `.value` at run time, no rebuild. */
@@ -112,7 +113,7 @@ export class CloudsNode extends TempNode {
     const r = validateCloudParams(params);
     if (!r.ok) throw new CloudParamsError(r.errors);
     const before = this.params;
-    this.rawParams = params; this.params = r.normalized; this.sunLight = r.sunLight; this.skyLight = r.skyLight;
+    this.rawParams = params; this.params = this._decideRoutes(r.normalized); this.sunLight = r.sunLight; this.skyLight = r.skyLight;
     if (structureKey(this.params) === this._builtKey) { this.state.setParams(this.params); this._parts.macro?.setDensity(this.params.medium.density); this.history?.setParams(this.params.temporal); }
     else this._build();
     const d0 = before.medium.density, d1 = this.params.medium.density, u = this.state.uniforms;
@@ -123,6 +124,17 @@ export class CloudsNode extends TempNode {
     if (this.params.march.frameIndex !== before.march.frameIndex) this.state.setFrameIndex(this.params.march.frameIndex);
     this._parts.shadow?.refreshAll();          // coefficients may have changed: rebuild every cascade next frame
     return this;
+  }
+
+  /**
+   * Routes left to the node ("auto") decided from workload evidence, each logged in `lastDecision`
+   * with its evidence and reason (never from a device label).
+   */
+  _decideRoutes(p) {
+    const { params, decisions } = decideAutoRoutes(p);
+    /** The last route decisions ("auto" fields): { [field]: { choice, evidence, reason } }. */
+    this.lastDecision = decisions;
+    return params;
   }
 
   get quality() { return this.params.quality; }

@@ -5,11 +5,14 @@ import { gate, meanCounter, sig } from './common.js';
 import { splitRadianceT, relativeRmse, maxAbsError, percentile } from '../metrics.js';
 import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
 import { buildMacrocellsCPU, cellOf } from '../../examples/webgpu-weather-volume-clouds/majorant/macrocellLayout.js';
-import { chooseEmptySpaceSkipping, occupiedCellFraction } from '../../examples/webgpu-weather-volume-clouds/majorant/selection.js';
+import { chooseEmptySpaceSkipping, occupiedCellFraction, MACROCELL_OCCUPANCY_LIMIT } from '../../examples/webgpu-weather-volume-clouds/majorant/selection.js';
 import { weatherDensitySampler } from '../reference/weather.js';
 import { mulberry32 } from '../../examples/webgpu-weather-volume-clouds/noise/blueNoise.js';
 
 export const LESSON = '05-macrocells';
+
+/** Interleaved frame pairs of the A/B timing, and the sign-test count at which a pick is wrong (P(X ≥ 15 | n = 21, ½) = 0.039). */
+const PAIRS = 21, SIGN_LIMIT = 15;
 const COVERAGES = [10, 30, 60, 90];
 
 const withSkipping = (config, mode) => {
@@ -47,31 +50,29 @@ export async function runGates({ lab, log }) {
     gates.push(gate(`coverage-${cov}-no-occupied-sample-skipped`, 'skipped lattice samples with ρ > 0 (debug counter)', occSkipped, 0, occSkipped === 0));
     gates.push(gate(`coverage-${cov}-grid-gpu-equals-cpu`, 'max |bound_GPU − bound_CPU|', gridErr, 1e-5, gridErr <= 1e-5));
     gates.push(gate(`coverage-${cov}-bound-is-conservative`, 'random points with ρ above their cell bound (of 20000)', violations, 0, violations === 0));
-    if (cov === 30) gates.push(gate('coverage-30-fetch-reduction', 'densityFetchesPerPixel, altitudeIntervals ÷ macrocells (must be ≥ 3)', ratio, 3, ratio >= 3));
+    if (cov === 30) gates.push(gate('coverage-30-fetch-reduction', 'densityFetchesPerPixel, altitudeIntervals ÷ macrocells (must be ≥ 2.5; 3 before thick steps were split)', ratio, 2.5, ratio >= 2.5));
     const occ = occupiedCellFraction(cpu.majorants);
     rows.push([`${cov} %`, sig(occ), Math.round(meanCounter(a.counters)), Math.round(meanCounter(b.counters)), sig(ratio), Math.round(meanCounter(b.probes)), sig(dL)]);
     // Paired A/B timing: the two routes dispatched round-robin in one run.
-    const [tA, tB] = await lab.timePaired([plain, macro], fx.weatherMap, 11);
+    const [tA, tB] = await lab.timePaired([plain, macro], fx.weatherMap, PAIRS);
     const p50 = { altitudeIntervals: percentile(tA, 50), macrocells: percentile(tB, 50) };
     const faster = p50.macrocells < p50.altitudeIntervals ? 'macrocells' : 'altitudeIntervals';
     const chosen = chooseEmptySpaceSkipping({ occupiedCellFraction: occ });
-    const penalty = p50[chosen] / Math.min(p50.macrocells, p50.altitudeIntervals) - 1;   // 0 when the rule picked the faster
-    // A pick is wrong when the paired frames say so: the chosen route is slower in at least 80 % of
-    // the interleaved frame pairs and its p50 is more than 20 % above the other's. Near the crossover
-    // the routes differ by about ±12 % from run to run on SwiftShader, so neither pick is wrong there;
-    // a wrong pick at high occupancy costs far more than 20 %.
+    // A pick is wrong when its own paired frames say so: a sign test over the interleaved pairs. If the
+    // two routes cost the same, the picked one is slower in ≥ SIGN_LIMIT of PAIRS pairs with
+    // probability < 4 %; no margin on the size of the difference. Near the crossover the routes tie
+    // and the test cannot call either pick wrong; away from it the slower route loses nearly every pair.
     const mine = chosen === 'macrocells' ? tB : tA, other = chosen === 'macrocells' ? tA : tB;
-    const slowerPairs = mine.filter((v, k) => v > other[k]).length / mine.length;
-    const wrong = slowerPairs >= 0.8 && penalty > 0.2;
-    abRows.push([`${cov} %`, sig(occ), sig(percentile(tA, 50)), sig(percentile(tA, 95)), sig(percentile(tB, 50)), sig(percentile(tB, 95)), faster, chosen]);
-    gates.push(gate(`coverage-${cov}-selection-follows-measurement`, `share of paired frames where the picked route (${chosen}) is slower; wrong if ≥ 0.8 with p50 penalty > 20 % (penalty ${(100 * penalty).toFixed(1)} %)`, slowerPairs, 0.8, !wrong));
+    const slowerPairs = mine.filter((v, k) => v > other[k]).length;
+    abRows.push([`${cov} %`, sig(occ), sig(percentile(tA, 50)), sig(percentile(tA, 95)), sig(percentile(tB, 50)), sig(percentile(tB, 95)), faster, chosen, `${slowerPairs}/${PAIRS}`]);
+    gates.push(gate(`coverage-${cov}-selection-follows-measurement`, `paired frames (of ${PAIRS}) in which the picked route (${chosen}) is slower; wrong at ≥ ${SIGN_LIMIT} (sign test, p < 0.04 if they tied)`, slowerPairs, SIGN_LIMIT, slowerPairs < SIGN_LIMIT));
     if (cov === 30) images.push({ name: `${LESSON}-coverage-30.png`, rgba: b.preview, width: b.width, height: b.height, scale: 6, caption: 'weather-coverage-30 with macrocells (identical to the altitude-interval march)' });
   }
   const tables = [
     { title: 'Macrocells against altitude intervals, by coverage (weather-coverage-* fixtures; high tier: 128 steps, 6 light steps, 1 sub-pixel ray)',
       columns: ['coverage', 'occupied cells', 'fetches / px (intervals)', 'fetches / px (macrocells)', 'reduction', 'cell probes / px', 'rel. RMSE of L between them'], rows },
-    { title: 'Paired A/B march timings (11 frames round-robin, SwiftShader relative work) and the selection rule',
-      columns: ['coverage', 'occupied cells', 'intervals p50 ms', 'intervals p95 ms', 'macrocells p50 ms', 'macrocells p95 ms', 'measured faster', 'rule chooses'], rows: abRows },
+    { title: `Paired A/B march timings (${PAIRS} frames round-robin, SwiftShader relative work) and the selection rule (limit ${MACROCELL_OCCUPANCY_LIMIT}, the crossover of the recorded run)`,
+      columns: ['coverage', 'occupied cells', 'intervals p50 ms', 'intervals p95 ms', 'macrocells p50 ms', 'macrocells p95 ms', 'measured faster', 'rule chooses', 'pairs the pick lost'], rows: abRows },
   ];
   return { gates, tables, images, bundles: [] };
 }

@@ -76,7 +76,7 @@ export function oneMinusExpOverX(x) {
  * energy-conserving update L += T·j·(1 − e^{−σtΔs})/σt, T *= e^{−σtΔs}.
  * Sun transmittance: M equal midpoint steps from the sample to where the sun ray leaves the medium
  * (zero when the planet blocks it). A step with σtΔs above march.maxStepOpticalDepth (while T > 1e-6)
- * is split into m ≤ maxSubsteps substeps with τ☉ at both ends of each (march/scatteringStep.js).
+ * is split into m ≤ maxSubsteps substeps with τ☉ marched at the step's two ends, linear between (march/scatteringStep.js).
  * @param {number} [xi] first-sample offset in [0, 1) (default ½)
  */
 export function integrateRay(model, o, d, tMin, tMax, xi = 0.5) {
@@ -139,14 +139,15 @@ export function integrateRay(model, o, d, tMin, tMax, xi = 0.5) {
         addSample(x, r, ds, tl >= 0 ? tauSunAt(x, tl) : 0, tl, null);
         continue;
       }
-      // Thick step (march/scatteringStep.js): m substeps, each with its own sample and τ☉ at both ends.
+      // Thick step (march/scatteringStep.js): m substeps, each with its own sample; τ☉ marched at the step's ends, linear between.
       const m = Math.min(Math.ceil(r * betaT * ds / thick.maxStepOpticalDepth), thick.maxSubsteps), hs = ds / m, start = t - xi * ds;
       const at = (tt) => { q[0] = o[0] + d[0] * tt; q[1] = o[1] + d[1] * tt; q[2] = o[2] + d[2] * tt; return tauSunAt(q, model.sunExit(q)); };
-      let tauA = at(start);
+      const tauStart = at(start), tauEnd = at(start + ds), dTau = (tauEnd - tauStart) / m;
+      let tauA = tauStart;
       for (let j = 0; j < m; j++) {
         const ts = start + (j + xi) * hs, xs = [o[0] + d[0] * ts, o[1] + d[1] * ts, o[2] + d[2] * ts];
         const rs = rho(xs); fetches++;
-        const tauB = at(start + (j + 1) * hs);
+        const tauB = tauStart + (j + 1) * dTau;
         if (rs > 0) addSample(xs, rs, hs, tauA, model.sunExit(xs), tauB);
         tauA = tauB;
       }

@@ -174,7 +174,7 @@ const march = object({
   thickSteps: oneOfValues(['split', 'midpoint'], { description: '"split": a step thicker than maxStepOpticalDepth is split, with the sun optical depth at both ends of each substep (lesson 01); "midpoint": one source per step (a wrong variant, for teaching).' }),
   maxStepOpticalDepth: positive(' (optical depth σt·h above which a step is split)'),
   maxSubsteps: positiveInteger(LIMITS.maxSubsteps),
-  emptySpaceSkipping: oneOfValues(['altitudeIntervals', 'macrocells', 'none']), maxLightDistance: positive(' (m)'),
+  emptySpaceSkipping: oneOfValues(['altitudeIntervals', 'macrocells', 'none', 'auto'], { description: '"auto": the clouds() node picks macrocells or altitude intervals from the occupied-cell fraction of the weather map (majorant/selection.js) and logs why in sky.lastDecision.' }), maxLightDistance: positive(' (m)'),
   maxDistance: positive(' (m)', { description: 'Farthest a ray marches where no geometry is drawn (default: camera.far for configs, 100 km for clouds()).' }),
   macrocells: object({ texelsPerCell: integer(1, 64, { default: MACROCELL_DEFAULTS.texelsPerCell }), altitudeSlices: integer(1, 64, { default: MACROCELL_DEFAULTS.altitudeSlices }),
     windowTexels: positive(' (weather-map texels the fastest layer may travel before the grid is rebuilt)', { default: MACROCELL_DEFAULTS.windowTexels }) }),

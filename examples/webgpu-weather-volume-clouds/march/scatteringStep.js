@@ -10,7 +10,8 @@
 // transmittance changes by e^{−Δτ☉}, so a source taken at one point is wrong by a factor that grows
 // with σt h (cloud tops seen from above went dark). A step with σt h > maxStepOpticalDepth (while
 // T > THICK_MIN_T) is split into m = min(⌈σt h/maxStepOpticalDepth⌉, maxSubsteps) substeps, each with
-// its own density sample and τ☉ taken at both of its ends and varying linearly between them:
+// its own density sample; τ☉ is marched at the step's two ends and taken linear between them, so a
+// substep from τA to τB integrates as
 //   ∫₀^h T e^{−σt s} σs E p e^{−a(τA + k s)} ds = T σs E p h · e^{−aτA − min(X,0)} (1 − e^{−|X|})/|X|,
 //   X = σt h + a(τB − τA),
 // which is exact for a homogeneous plane-parallel medium and second order otherwise.
@@ -65,61 +66,50 @@ export function scatteringStep(ctx, ray) {
     ray.depth.w.addAssign(w); ray.depth.wt.addAssign(w.mul(t)); ray.depth.wt2.addAssign(w.mul(t).mul(t));
   };
   // #region lesson-01-step
-  const midpointStep = (x, rho, h) => {
-    const exitSun = sunExitNode(ctx.density, state, x, sun, ctx.lightCap).toVar();
-    const tauSun = opticalDepthToSun(x, exitSun);
-    const col = column ? column(x) : null;
-    let source = octaveSum(col ? escape(col) : null, (a) => exp(tauSun.mul(-a)));
-    if (powder) source = source.mul(powderFactor(tauSun));
-    source = select(exitSun.lessThan(0), float(0), source);          // the planet blocks the sun
-    const sigmaT = rho.mul(u.betaT);
-    const weight = ray.T.mul(h).mul(oneMinusExpOverX(sigmaT.mul(h)));   // T (1 − e^{−σt h})/σt
-    const lit = sky ? u.irradiance.mul(source).add(sky(col, ray.dir)) : u.irradiance.mul(source);   // sun (per unit σs) + sky and ground
-    ray.L.addAssign(u.betaS.mul(lit).mul(rho.mul(weight)));
-    depthMoments(x, sigmaT, h);
-    ray.T.mulAssign(exp(sigmaT.mul(h).negate()));
-  };
-  // #endregion
-  // #region lesson-01-thick
-  const tauAt = (q) => opticalDepthToSun(q, sunExitNode(ctx.density, state, q, sun, ctx.lightCap));
-  const thickStep = (x, h, sigmaT0) => {
-    const m = int(min(ceil(sigmaT0.mul(h).div(u.maxStepOpticalDepth)), float(u.maxSubsteps))).toVar();
-    const hs = h.div(float(m)).toVar(), start = x.sub(ray.dir.mul(ray.xi.mul(h))).toVar();
-    const tauA = float(tauAt(start)).toVar();
-    Loop({ start: int(0), end: m, type: 'int', name: 'sub' }, ({ sub }) => {
-      const xs = start.add(ray.dir.mul(float(sub).add(ray.xi).mul(hs))).toVar();
-      const rho = float(field.sample(xs)).toVar();
-      count('fetches', 1);
-      const tauB = float(tauAt(start.add(ray.dir.mul(float(sub).add(1).mul(hs))))).toVar();
-      If(rho.greaterThan(0), () => {
-        const exitSun = sunExitNode(ctx.density, state, xs, sun, ctx.lightCap);
-        const col = column ? column(xs) : null, sigmaT = rho.mul(u.betaT).toVar();
-        // Octave a: h·e^{−aτA − min(X,0)}·(1 − e^{−|X|})/|X|, X = σt h + a(τB − τA) (stable for either sign of X).
-        let source = octaveSum(col ? escape(col) : null, (a) => {
-          const X = sigmaT.mul(hs).add(tauB.sub(tauA).mul(a)).toVar();
-          return exp(tauA.mul(-a).sub(min(X, 0))).mul(oneMinusExpOverX(abs(X)));
-        });
-        if (powder) source = source.mul(powderFactor(tauA.add(tauB).mul(0.5)));
-        source = select(exitSun.lessThan(0), float(0), source).mul(hs).mul(ray.T);
-        const skyPart = sky ? sky(col, ray.dir).mul(ray.T.mul(hs).mul(oneMinusExpOverX(sigmaT.mul(hs)))) : null;
-        const lit = skyPart ? u.irradiance.mul(source).add(skyPart) : u.irradiance.mul(source);
-        ray.L.addAssign(u.betaS.mul(lit).mul(rho));
-        depthMoments(xs, sigmaT, hs);
-        ray.T.mulAssign(exp(sigmaT.mul(hs).negate()));
-      });
-      tauA.assign(tauB);
-    });
-  };
-  // #endregion
+  // One code path for thin and thick steps (one inlined sun march, one column): a thin step is one
+  // substep at the sample with τA = τB = τ☉(x), where the update below is exactly
+  // T·σs·E·p·e^{−aτ☉}(1 − e^{−σt h})/σt; a thick step has m substeps and τ☉ at the step's two ends.
   return (x, h) => {
-    const rho = float(field.sample(x)).toVar();
+    const rho0 = float(field.sample(x)).toVar();
     count('fetches', 1);
-    If(rho.greaterThan(0), () => {
-      if (!ctx.splitThickSteps) { midpointStep(x, rho, h); return; }
-      const sigmaT = rho.mul(u.betaT).toVar();
-      If(sigmaT.mul(h).greaterThan(u.maxStepOpticalDepth).and(ray.T.greaterThan(THICK_MIN_T)), () => { thickStep(x, h, sigmaT); })
-        .Else(() => { midpointStep(x, rho, h); });
+    If(rho0.greaterThan(0), () => {
+      const sigmaT0 = rho0.mul(u.betaT);
+      const thick = ctx.splitThickSteps
+        ? sigmaT0.mul(h).greaterThan(u.maxStepOpticalDepth).and(ray.T.greaterThan(THICK_MIN_T)).toVar() : null;
+      const m = thick ? int(select(thick, min(ceil(sigmaT0.mul(h).div(u.maxStepOpticalDepth)), float(u.maxSubsteps)), float(1))).toVar() : int(1);
+      const hs = h.div(float(m)).toVar(), start = x.sub(ray.dir.mul(ray.xi.mul(h))).toVar();
+      // τ☉ at the sample (thin), or at the step's start and end (thick), linear between them.
+      const tau0 = float(0).toVar(), tau1 = float(0).toVar();
+      Loop({ start: int(0), end: thick ? select(thick, int(2), int(1)) : int(1), type: 'int', name: 'sunEnd' }, ({ sunEnd }) => {
+        const q = thick ? select(thick, start.add(ray.dir.mul(h.mul(float(sunEnd)))), x) : x;
+        const tau = float(opticalDepthToSun(q, sunExitNode(ctx.density, state, q, sun, ctx.lightCap))).toVar();
+        If(sunEnd.equal(0), () => { tau0.assign(tau); tau1.assign(tau); }).Else(() => { tau1.assign(tau); });
+      });
+      const dTau = tau1.sub(tau0).div(float(m)).toVar();
+      Loop({ start: int(0), end: m, type: 'int', name: 'sub' }, ({ sub }) => {
+        const xs = (thick ? select(thick, start.add(ray.dir.mul(float(sub).add(ray.xi).mul(hs))), x) : x).toVar();
+        const rho = rho0.toVar();
+        if (thick) If(thick, () => { rho.assign(field.sample(xs)); count('fetches', 1); });   // a thin step reuses its sample
+        const tauA = tau0.add(dTau.mul(float(sub))).toVar(), tauB = tauA.add(dTau);
+        If(rho.greaterThan(0), () => {
+          const exitSun = sunExitNode(ctx.density, state, xs, sun, ctx.lightCap);
+          const col = column ? column(xs) : null, sigmaT = rho.mul(u.betaT).toVar();
+          // Octave a: h·e^{−aτA − min(X,0)}·(1 − e^{−|X|})/|X|, X = σt h + a(τB − τA) (stable for either sign of X).
+          let source = octaveSum(col ? escape(col) : null, (a) => {
+            const X = sigmaT.mul(hs).add(tauB.sub(tauA).mul(a)).toVar();
+            return exp(tauA.mul(-a).sub(min(X, 0))).mul(oneMinusExpOverX(abs(X)));
+          });
+          if (powder) source = source.mul(powderFactor(tauA.add(tauB).mul(0.5)));
+          source = select(exitSun.lessThan(0), float(0), source).mul(hs).mul(ray.T);        // the planet blocks the sun
+          const skyPart = sky ? sky(col, ray.dir).mul(ray.T.mul(hs).mul(oneMinusExpOverX(sigmaT.mul(hs)))) : null;
+          const lit = skyPart ? u.irradiance.mul(source).add(skyPart) : u.irradiance.mul(source);   // sun (per unit σs) + sky and ground
+          ray.L.addAssign(u.betaS.mul(lit).mul(rho));
+          depthMoments(xs, sigmaT, hs);
+          ray.T.mulAssign(exp(sigmaT.mul(hs).negate()));
+        });
+      });
     });
-    return rho;
+    return rho0;
   };
+  // #endregion
 }

@@ -1,0 +1,40 @@
+// The macrocell rule is re-derived from the committed paired A/B evidence, and "auto" is decided
+// from the occupied-cell fraction with a logged reason.
+import { describe, it, expect } from 'vitest';
+import { readFileSync } from 'node:fs';
+import { MACROCELL_AB_EVIDENCE, MACROCELL_OCCUPANCY_LIMIT, crossoverOccupancy, decideAutoRoutes, decideEmptySpaceSkipping } from '../examples/webgpu-weather-volume-clouds/majorant/selection.js';
+import { validateCloudParams } from '../examples/webgpu-weather-volume-clouds/config/index.js';
+
+describe('macrocell selection rule', () => {
+  it('the limit is the crossover of the recorded A/B ratios (to 0.01)', () => {
+    expect(Math.abs(crossoverOccupancy(MACROCELL_AB_EVIDENCE) - MACROCELL_OCCUPANCY_LIMIT)).toBeLessThan(0.01);
+  });
+  it('the recorded evidence is the committed lesson-05 run', () => {
+    const ev = JSON.parse(readFileSync(new URL('../validation/evidence/05-macrocells.json', import.meta.url), 'utf8'));
+    const ab = ev.tables.find((t) => t.title.startsWith('Paired A/B'));
+    const rows = ab.rows.map((r) => [r[1], r[4] / r[2]]);
+    for (const [f, ratio] of MACROCELL_AB_EVIDENCE) {
+      const row = rows.find(([g]) => Math.abs(g - f) < 0.01);
+      expect(row, `occupancy ${f}`).toBeTruthy();
+    }
+  });
+  it('crossover interpolates, and is 0 / 1 when the ratio never changes side', () => {
+    expect(crossoverOccupancy([[0, 0.5], [1, 1.5]])).toBeCloseTo(0.5, 12);
+    expect(crossoverOccupancy([[0, 1.2], [1, 2]])).toBe(0);
+    expect(crossoverOccupancy([[0, 0.2], [1, 0.9]])).toBe(1);
+  });
+  it('"auto" decides from the CPU-built grid and says why; no evidence falls back to altitude intervals', () => {
+    const r = validateCloudParams({ quality: 'high', march: { emptySpaceSkipping: 'auto' } });
+    expect(r.ok).toBe(true);
+    const { params, decisions } = decideAutoRoutes(r.normalized);
+    expect(['macrocells', 'altitudeIntervals']).toContain(params.march.emptySpaceSkipping);
+    const d = decisions.emptySpaceSkipping;
+    expect(d.evidence.occupiedCellFraction).toBeGreaterThan(0);
+    expect(d.choice).toBe(d.evidence.occupiedCellFraction < MACROCELL_OCCUPANCY_LIMIT ? 'macrocells' : 'altitudeIntervals');
+    expect(d.reason).toMatch(/occupied-cell fraction/);
+    expect(decideEmptySpaceSkipping(null, 'no map').choice).toBe('altitudeIntervals');
+    expect(Object.isFrozen(decisions)).toBe(true);
+    const fixed = decideAutoRoutes(validateCloudParams({ quality: 'high' }).normalized);
+    expect(fixed.decisions).toEqual({});
+  });
+});
