@@ -1,5 +1,8 @@
 // Lesson 06 gates: the cloud shadow product against the CPU integral along the sun ray, the
 // shadow-map-lit image against the marched-sun image, and what each costs, measured in one run.
+import { existsSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { REPO_ROOT } from '../harness.js';
 import { loadConfigFile } from '../fixtures.js';
 import { gate, meanCounter, sig } from './common.js';
 import { splitRadianceT, relativeRmse, percentile } from '../metrics.js';
@@ -77,5 +80,13 @@ export async function runGates({ lab, log }) {
   }
   tables.push({ title: 'Cost per frame (40×24 view, 64 primary steps; timings paired round-robin in one run, 7 frames, SwiftShader relative work)',
     columns: ['fixture', 'pass', 'density fetches / frame', 'fetches / px', 'p50 ms', 'p95 ms'], rows: costRows });
+  // At real viewport sizes (npm run bench:shadow, not rerun here: minutes on SwiftShader): its table.
+  const benchFile = join(REPO_ROOT, 'validation', 'evidence', 'shadow-bench.json');
+  if (existsSync(benchFile)) {
+    const b = JSON.parse(readFileSync(benchFile, 'utf8'));
+    tables.push({ title: `The product at viewport sizes (${b.command}, ${b.generatedAt.slice(0, 10)}; weather-below; ${b.adapter}; per frame: the march plus, for the product, one cascade refresh)`,
+      columns: ['size', 'fetches / px, sun marched', 'fetches / px, product', 'frame p50 ms, sun marched', 'frame p50 ms, product (march + refresh)', 'marched ÷ product', 'pairs the product won'],
+      rows: b.rows.map((r) => [`${r.width}×${r.height}`, r.marchedSun.fetchesPerPixel, r.shadowProduct.fetchesPerPixel, r.marchedSun.p50, `${r.shadowProduct.p50} (${r.shadowProduct.marchP50} + ${r.shadowProduct.refreshP50})`, r.frameRatio, `${r.pairsWon}/${r.pairs}`]) });
+  }
   return { gates, tables, images, bundles: [] };
 }
