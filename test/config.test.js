@@ -231,7 +231,7 @@ describe('validateCloudConfig: bad inputs give exact path + code', () => {
     ['grid dims', (c) => (c.medium.density = { kind: 'grid', file: 'a.f32', dims: [32, 0, 2000], boundsMin: [0, 0, 0], boundsMax: [1, 1, 1] }), 'medium.density.dims[1]', 'not-positive-integer'],
     ['grid dims too big', (c) => (c.medium.density = { kind: 'grid', file: 'a.f32', dims: [32, 1, 2000], boundsMin: [0, 0, 0], boundsMax: [1, 1, 1] }), 'medium.density.dims[2]', 'out-of-range'],
     ['grid file empty', (c) => (c.medium.density = { kind: 'grid', file: '', dims: [1, 1, 1], boundsMin: [0, 0, 0], boundsMax: [1, 1, 1] }), 'medium.density.file', 'empty'],
-    ['quality enum', (c) => (c.quality = 'ultra'), 'quality', 'bad-enum'],
+    ['quality enum', (c) => (c.quality = 'extreme'), 'quality', 'bad-enum'],
     ['toneMapping enum', (c) => (c.output = { toneMapping: 'reinhard' }), 'output.toneMapping', 'bad-enum'],
     ['exposure 0', (c) => (c.output = { exposure: 0 }), 'output.exposure', 'not-positive'],
     ['background negative', (c) => (c.background = [0, -1, 0]), 'background[1]', 'negative'],

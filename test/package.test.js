@@ -50,7 +50,7 @@ describe('npm package', () => {
         console.log(JSON.stringify({ clouds: typeof m.clouds, validateCloudConfig: typeof m.validateCloudConfig, presets: Object.keys(m.QUALITY_PRESETS),
           config: typeof c.validateCloudParams, over: typeof sky.over, quality: sky.params.quality }));`;
       const out = JSON.parse(run(process.execPath, ['--input-type=module', '-e', probe], app));
-      expect(out).toEqual({ clouds: 'function', validateCloudConfig: 'function', presets: ['reference', 'high', 'default'], config: 'function', over: 'function', quality: 'default' });
+      expect(out).toEqual({ clouds: 'function', validateCloudConfig: 'function', presets: ['reference', 'ultra', 'high', 'default', 'reduced'], config: 'function', over: 'function', quality: 'default' });
     } finally {
       rmSync(tmp, { recursive: true, force: true });
     }

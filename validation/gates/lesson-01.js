@@ -118,7 +118,7 @@ export async function runGates({ lab, log }) {
 }
 
 /** Declared single-frame budgets of the thick-slab sweep (relative error of L vs the closed form). */
-export const THICK_BUDGETS = Object.freeze({ reference: 0.01, high: 0.02, default: 0.04 });
+export const THICK_BUDGETS = Object.freeze({ reference: 0.01, ultra: 0.01, high: 0.02, default: 0.04, reduced: 0.08 });
 
 /**
  * Issue 11 §1: the thick slab (validation/thick-slab.js) on the GPU against its closed form. The
@@ -137,7 +137,7 @@ export async function thickStepGates(lab, log, tables) {
     return { err: fluxError(splitRadianceT(g.radiance).L, thickSlabClosedForm(r.normalized)), bad: st.nanCount + st.infCount + g.errors.length };
   };
   const pct = (v) => +(100 * v).toFixed(2);
-  for (const quality of ['reference', 'high', 'default']) {
+  for (const quality of Object.keys(THICK_BUDGETS)) {
     const betas = quality === 'reference' ? THICK_BETAS : REALTIME_BETAS, budget = THICK_BUDGETS[quality];
     for (const side of ['above', 'below']) {
       const after = [], before = [];

@@ -60,6 +60,18 @@ const REFERENCE_PRESET = {
  */
 export const QUALITY_PRESETS = deepFreeze({
   reference: { ...REFERENCE_PRESET },
+  ultra: {
+    ...REFERENCE_PRESET,
+    subpixel: 1, // one ray per pixel, as in high; temporal accumulation replaces supersampling
+    primarySteps: 160, // the specification's ultra cap: finer in-cloud spacing than high
+    lightSteps: 8, // the specification's ultra light cap
+    offset: 'blueNoise', // as high
+    adaptive: true, // as high
+    earlyExit: true, // as high
+    maxStepOpticalDepth: 0.15, // between reference (0.1) and high (0.2)
+    maxSubsteps: 4, // as high
+    lighting: FITTED_LIGHTING, // as high
+  },
   high: {
     ...REFERENCE_PRESET,
     subpixel: 1, // one ray per pixel: the blue-noise offset plus temporal accumulation replaces 4x4 supersampling
@@ -84,6 +96,31 @@ export const QUALITY_PRESETS = deepFreeze({
     maxSubsteps: 4, // as high
     lighting: { ...FITTED_LIGHTING, columnSteps: 2 }, // two column samples each way: the diffuse and escape terms are smooth
   },
+  reduced: {
+    ...REFERENCE_PRESET,
+    subpixel: 1, // as default
+    primarySteps: 32, // the specification's reduced cap: half of default's steps
+    lightSteps: 2, // the specification's reduced light cap
+    offset: 'blueNoise', // as default
+    adaptive: true, // as default
+    earlyExit: true, // as default
+    maxStepOpticalDepth: 0.3, // coarser steps: split from a little above default's threshold
+    maxSubsteps: 4, // as default
+    lighting: { ...FITTED_LIGHTING, columnSteps: 1 }, // one column sample each way
+  },
+});
+
+/**
+ * The temporal route each tier's clouds() node runs when the app gives no temporal section (the
+ * specification's tier table: ultra and high march ½ linear, default and reduced ¼); configs and
+ * reference quality keep route "full".
+ */
+export const TIER_TEMPORAL = deepFreeze({
+  reference: { route: 'full' },
+  ultra: { route: 'sparse', scale: 2 }, // ½ linear: a pixel of each 2×2 block per frame, 4-frame phase
+  high: { route: 'sparse', scale: 2 }, // as ultra
+  default: { route: 'sparse', scale: 4 }, // ¼ linear: 16-frame phase
+  reduced: { route: 'sparse', scale: 4 }, // as default
 });
 
 /** Minimum sub-pixel ray count per axis for the reference tier (4×4 stratified). */

@@ -4,7 +4,7 @@
 // between fields (ordering, disjoint layers, weights that sum to one, grey extinction, refusals in
 // reference quality, what the shadow product and macrocells support, half-float overflow).
 // Runs on structurally valid sections only (structure.js reported the rest).
-import { QUALITY_PRESETS, REFERENCE_MIN_SUBPIXEL, MACROCELL_DEFAULTS, SHADOW_DEFAULTS, NODE_DEFAULTS, TEMPORAL_DEFAULTS, NODE_TEMPORAL } from './presets.js';
+import { QUALITY_PRESETS, REFERENCE_MIN_SUBPIXEL, MACROCELL_DEFAULTS, SHADOW_DEFAULTS, NODE_DEFAULTS, TEMPORAL_DEFAULTS, NODE_TEMPORAL, TIER_TEMPORAL } from './presets.js';
 import { LIMITS } from './schema.js';
 import { describe } from './structure.js';
 import { filePath } from './paths.js';
@@ -268,7 +268,7 @@ export function withNodeDefaults(p) {
     ...p,
     quality: pick(p.quality, NODE_DEFAULTS.quality),
     sun: pick(p.sun, NODE_DEFAULTS.sun),
-    temporal: pick(p.temporal, (p.quality ?? NODE_DEFAULTS.quality) === 'reference' ? { route: 'full' } : NODE_TEMPORAL),
+    temporal: pick(p.temporal, TIER_TEMPORAL[p.quality ?? NODE_DEFAULTS.quality] ?? NODE_TEMPORAL),
     medium: med === undefined ? clone(NODE_DEFAULTS.medium) : !isObj(med) ? med : {
       ...med, density: pick(med.density, NODE_DEFAULTS.medium.density), betaS: pick(med.betaS, NODE_DEFAULTS.medium.betaS),
       betaA: pick(med.betaA, NODE_DEFAULTS.medium.betaA), phase: pick(med.phase, NODE_DEFAULTS.medium.phase) },

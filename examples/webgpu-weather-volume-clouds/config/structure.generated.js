@@ -2,7 +2,7 @@
 /* eslint-disable */
 "use strict";
 export const validateConfig = validate52;
-const schema19 = {"$id":"config","type":"object","additionalProperties":false,"properties":{"$schema":{"type":"string"},"$comment":{"type":"string"},"camera":{"$ref":"cloud-camera"},"sun":{"$ref":"cloud-sun"},"sky":{"$ref":"cloud-sky"},"medium":{"$ref":"cloud-medium"},"lighting":{"$ref":"cloud-lighting"},"shadow":{"$ref":"cloud-shadow"},"quality":{"enum":["reference","high","default"],"x-kind":"enum"},"march":{"$ref":"cloud-march"},"temporal":{"$ref":"cloud-temporal"},"output":{"$ref":"cloud-output"},"background":{"type":["number","array"],"minimum":0,"items":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"minItems":3,"maxItems":3,"x-kind":"rgb","x-what":"a finite number >= 0 or an [r, g, b] array of them"},"debug":{"$ref":"cloud-debug"}},"required":["camera","sun","medium"]};
+const schema19 = {"$id":"config","type":"object","additionalProperties":false,"properties":{"$schema":{"type":"string"},"$comment":{"type":"string"},"camera":{"$ref":"cloud-camera"},"sun":{"$ref":"cloud-sun"},"sky":{"$ref":"cloud-sky"},"medium":{"$ref":"cloud-medium"},"lighting":{"$ref":"cloud-lighting"},"shadow":{"$ref":"cloud-shadow"},"quality":{"enum":["reference","ultra","high","default","reduced"],"x-kind":"enum"},"march":{"$ref":"cloud-march"},"temporal":{"$ref":"cloud-temporal"},"output":{"$ref":"cloud-output"},"background":{"type":["number","array"],"minimum":0,"items":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"minItems":3,"maxItems":3,"x-kind":"rgb","x-what":"a finite number >= 0 or an [r, g, b] array of them"},"debug":{"$ref":"cloud-debug"}},"required":["camera","sun","medium"]};
 const func1 = Object.prototype.hasOwnProperty;
 const schema20 = {"$id":"cloud-camera","type":"object","additionalProperties":false,"properties":{"position":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"},"target":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers"},"up":{"type":"array","items":{"type":"number","x-kind":"finite","x-why":""},"minItems":3,"maxItems":3,"x-kind":"vector","x-what":"an array of 3 finite numbers","default":[0,0,1]},"fovXDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (horizontal field of view in degrees)"},"fovYDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (vertical field of view in degrees)"},"width":{"type":"integer","minimum":1,"maximum":4096,"x-kind":"positiveInteger"},"height":{"type":"integer","minimum":1,"maximum":4096,"x-kind":"positiveInteger"},"near":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""},"far":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""}},"required":["position","target","width","height","near","far"]};
 
@@ -6287,7 +6287,7 @@ errors = vErrors.length;
 }
 if(data.quality !== undefined){
 let data8 = data.quality;
-if(!(((data8 === "reference") || (data8 === "high")) || (data8 === "default"))){
+if(!(((((data8 === "reference") || (data8 === "ultra")) || (data8 === "high")) || (data8 === "default")) || (data8 === "reduced"))){
 const err6 = {instancePath:instancePath+"/quality",schemaPath:"#/properties/quality/enum",keyword:"enum",params:{allowedValues: schema19.properties.quality.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err6];
@@ -6412,7 +6412,7 @@ return errors === 0;
 validate52.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
 export const validateParams = validate73;
-const schema30 = {"$id":"params","type":"object","additionalProperties":false,"properties":{"$schema":{"type":"string"},"$comment":{"type":"string"},"sun":{"$ref":"cloud-sun"},"sky":{"$ref":"cloud-sky"},"medium":{"$ref":"cloud-medium"},"lighting":{"$ref":"cloud-lighting"},"shadow":{"$ref":"cloud-shadow"},"quality":{"enum":["reference","high","default"],"x-kind":"enum"},"march":{"$ref":"cloud-march"},"temporal":{"$ref":"cloud-temporal"},"debug":{"$ref":"cloud-debug"}},"required":[]};
+const schema30 = {"$id":"params","type":"object","additionalProperties":false,"properties":{"$schema":{"type":"string"},"$comment":{"type":"string"},"sun":{"$ref":"cloud-sun"},"sky":{"$ref":"cloud-sky"},"medium":{"$ref":"cloud-medium"},"lighting":{"$ref":"cloud-lighting"},"shadow":{"$ref":"cloud-shadow"},"quality":{"enum":["reference","ultra","high","default","reduced"],"x-kind":"enum"},"march":{"$ref":"cloud-march"},"temporal":{"$ref":"cloud-temporal"},"debug":{"$ref":"cloud-debug"}},"required":[]};
 
 function validate73(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
 /*# sourceURL="params" */;
@@ -6494,7 +6494,7 @@ errors = vErrors.length;
 }
 if(data.quality !== undefined){
 let data7 = data.quality;
-if(!(((data7 === "reference") || (data7 === "high")) || (data7 === "default"))){
+if(!(((((data7 === "reference") || (data7 === "ultra")) || (data7 === "high")) || (data7 === "default")) || (data7 === "reduced"))){
 const err3 = {instancePath:instancePath+"/quality",schemaPath:"#/properties/quality/enum",keyword:"enum",params:{allowedValues: schema30.properties.quality.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err3];
