@@ -23,3 +23,19 @@ describe('quality tiers', () => {
     expect(Object.keys(TIER_TEMPORAL).sort()).toEqual(Object.keys(QUALITY_PRESETS).sort());
   });
 });
+
+describe('production kernels', () => {
+  it('compile no debug counters unless asked: no cloudCounters target in any tier', async () => {
+    const { clouds } = await import('../examples/webgpu-weather-volume-clouds/index.js');
+    const { PerspectiveCamera } = await import('three/webgpu');
+    for (const quality of ['ultra', 'high', 'default', 'reduced']) {
+      const sky = clouds(null, new PerspectiveCamera(), { quality });
+      expect(sky.counterTarget, quality).toBe(null);
+      expect(sky.resources().some((r) => r.name === 'cloudCounters'), quality).toBe(false);
+      sky.dispose();
+    }
+    const debug = clouds(null, new PerspectiveCamera(), { debug: { counters: true } });
+    expect(debug.resources().some((r) => r.name === 'cloudCounters')).toBe(true);
+    debug.dispose();
+  });
+});

@@ -20,7 +20,8 @@ const t0 = Date.now(), rows = [];
 try {
   const fx = loadConfigFile('validation/fixtures/weather-below.json');
   for (const [W, H] of SIZES) {
-    const sized = { ...fx.config, camera: { ...fx.config.camera, width: W, height: H } };
+    const { fovYDeg: _fy, ...cam } = fx.config.camera;                  // keep the horizontal field of view; fovY follows the aspect
+    const sized = { ...fx.config, camera: { ...cam, width: W, height: H } };
     const marched = shadowConfig(sized, 'march'), mapped = shadowConfig(sized, 'map');
     console.log(`[shadow-bench] ${W}×${H}: counters`);
     const fm = meanCounter((await lab.render(marched, fx.weatherMap)).counters), fp = meanCounter((await lab.render(mapped, fx.weatherMap)).counters);

@@ -11,6 +11,7 @@ import { scatteringOctaves } from '../../examples/webgpu-weather-volume-clouds/m
 import { STRESS_CASES, stressConfig, stressClosedForm } from '../stress-cases.js';
 import { loadConfigFile } from '../fixtures.js';
 import { gate, compareWithReference, referenceGates, sig } from './common.js';
+import { benchConfig, DT } from './temporal-common.js';
 
 export const LESSON = 'stress';
 
@@ -104,6 +105,18 @@ export async function runGates({ lab, log }) {
   gates.push(gate('capability-webgl-refused', 'WebGL2 backend refused with CloudCapabilityError("webgpu-backend") (1 = yes)', cap.thrown?.typed && cap.thrown.capability === 'webgpu-backend' && !cap.backendIsWebGPU ? 1 : 0, 1,
     !!(cap.thrown?.typed && cap.thrown.capability === 'webgpu-backend' && !cap.backendIsWebGPU), cap.thrown?.message?.slice(0, 120)));
   gates.push(gate('capability-no-adapter-refused', 'a renderer without a backend refused with CloudCapabilityError (1 = yes)', cap.noAdapter?.typed ? 1 : 0, 1, !!cap.noAdapter?.typed));
+
+  // Soak: 1000 frames of a moving camera through the node's temporal route, random camera cuts,
+  // a tier switch every 100 frames, two NaN frames; history never poisoned, memory back where it was.
+  log('  soak (1000 frames, random cuts, tier switches, NaN frames)');
+  const soakConfig = benchConfig(48, 27, () => ({ quality: 'default', temporal: { route: 'sparse', scale: 4 } }));
+  const soak = await lab.scenario('soak', { config: soakConfig, frames: 1000, readEvery: 50, switchEvery: 100, qualities: ['default', 'high', 'reduced', 'ultra'],
+    cutProbability: 0.01, nanAt: [333, 777], dt: DT });
+  const KEYS = ['textures', 'texturesSize', 'renderTargets', 'uniformBuffers', 'storageAttributes', 'geometries', 'attributes'];
+  const drift = KEYS.filter((k) => soak.start[k] !== soak.end[k]).map((k) => `${k} ${soak.start[k]} → ${soak.end[k]}`);
+  gates.push(gate('soak-1000-history-never-poisoned', `output texels non-finite, T ∉ [0,1] or L < 0 in ${soak.reads} reads over 1000 frames (${soak.cuts} cuts, ${soak.switches} tier switches, 2 NaN frames, ${soak.resets} resets)`, soak.bad, 0, soak.bad === 0 && soak.reads === 20));
+  gates.push(gate('soak-1000-memory-stable', 'renderer.info.memory fields changed between frame 1 and frame 1000 (same tier at both ends)', drift.length, 0, drift.length === 0, drift.join('; ') || undefined));
+  gates.push(gate('soak-1000-cuts-reset', 'history resets ≥ camera cuts + tier switches (each must reset)', soak.resets, soak.cuts + soak.switches, soak.resets >= soak.cuts + soak.switches));
 
   const tables = [{ title: 'Stress matrix (4×4 px per case, GPU): |relative flux error| vs the closed form (reference ≤ 1 %, default tier with its lighting approximations off ≤ 4 %; "dark": no light reaches the camera, L ≤ 1e-6), and for the shipped default tier the largest L over its energy bound',
     columns: ['case', 'reference', 'default (single scattering)', 'default as shipped: max L / bound'], rows }];

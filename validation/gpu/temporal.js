@@ -28,7 +28,56 @@ async function frameMs(renderer) {
   return (await renderer.resolveTimestampsAsync('compute')) + (await renderer.resolveTimestampsAsync('render'));
 }
 
+/** A small deterministic generator for the soak's random cuts (mulberry32). */
+const rng = (seed) => () => { seed |= 0; seed = (seed + 0x6D2B79F5) | 0; let t = Math.imul(seed ^ (seed >>> 15), 1 | seed); t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t; return ((t ^ (t >>> 14)) >>> 0) / 4294967296; };
+
 export const TEMPORAL_SCENARIOS = {
+  /**
+   * Soak: `frames` frames of the scripted path through one node on a temporal route, with random
+   * camera cuts (teleports), tier switches every `switchEvery` frames and NaN frames injected at
+   * `nanAt`; every `readEvery` frames the output is read and counted (non-finite, T outside [0, 1],
+   * L < 0). renderer.info.memory after the first frame and at the end, and the reset causes seen.
+   */
+  async soak(renderer, { config, frames, readEvery, switchEvery, qualities, cutProbability, nanAt = [], seed = 7, dt }) {
+    const { width: W, height: H } = config.camera;
+    renderer.setSize(W, H, false);
+    const scene = new Scene();
+    scene.background = new Color().setRGB(...config.background, LinearSRGBColorSpace);
+    const test = makeFrame(renderer, config, null, scene, false);
+    test.sky.frameDeltaTime = dt;
+    const out = new RenderTarget(W, H, { type: FloatType, depthBuffer: false });
+    const rand = rng(seed), c = config.camera;
+    let bad = 0, reads = 0, cuts = 0, switches = 0, start = null, offset = [0, 0, 0];
+    for (let k = 0; k < frames; k++) {
+      if (k > 0 && rand() < cutProbability) { offset = [(rand() - 0.5) * 20000, 0, (rand() - 0.5) * 20000]; cuts++; }
+      if (k > 0 && k % switchEvery === 0) { test.sky.quality = qualities[(k / switchEvery) % qualities.length]; switches++; }
+      const yaw = 0.002 * k, pos = c.position.map((v, i) => v + offset[i] + (i === 0 ? k : 0));
+      const fwd = c.target.map((v, i) => v - c.position[i]), rot = [fwd[0] * Math.cos(yaw) + fwd[2] * Math.sin(yaw), fwd[1], -fwd[0] * Math.sin(yaw) + fwd[2] * Math.cos(yaw)];
+      pose(test.camera, { position: pos, target: pos.map((v, i) => v + rot[i]), up: c.up });
+      test.sky.time.value = k * dt;
+      test.sky.state.setFrameIndex(k);
+      const irradiance = test.sky.sunIrradiance.value.clone();
+      if (nanAt.includes(k)) test.sky.sunIrradiance.value.set(NaN, NaN, NaN);
+      await nextFrame();
+      test.render(out);
+      if (nanAt.includes(k)) test.sky.sunIrradiance.value.copy(irradiance);
+      if (k === 0) { await gpuDone(renderer); start = { ...renderer.info.memory }; }
+      if (k % readEvery === readEvery - 1) {
+        const v = await readTexture(renderer, test.sky.outputTarget, W, H);
+        reads++;
+        for (let i = 0; i < W * H; i++) {
+          const L = [v[4 * i], v[4 * i + 1], v[4 * i + 2]], T = v[4 * i + 3];
+          if (![...L, T].every(Number.isFinite) || T < 0 || T > 1 || L.some((x) => x < 0)) bad++;
+        }
+      }
+    }
+    if (test.sky.quality !== config.quality) { test.sky.quality = config.quality; await nextFrame(); test.render(out); }   // the start's tier, to compare memory
+    await gpuDone(renderer);
+    const end = { ...renderer.info.memory }, resets = test.sky.history?.info.resets ?? 0, builds = test.sky.info.builds;
+    test.dispose(); out.dispose();
+    return { bad, reads, cuts, switches, resets, builds, start, end };
+  },
+
   /**
    * @param {{ config, data, frames: Array<{ position, target, up?, time, frameIndex, read?, reset?, nan?, box? }>,
    *   reference?: { config, offsets: number }, box?: number[], dt: number, counters?: boolean }} a
