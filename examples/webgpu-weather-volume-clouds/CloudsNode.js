@@ -203,6 +203,7 @@ export class CloudsNode extends TempNode {
     this.history?.build(this.radianceTarget, this.depthNode?.value ?? null);
     this.history?.setSize(W, H);
     if (old) this._disposeParts(shadow);
+    this._pointLookups();
     retired?.dispose();
     this.counterTarget = counters;
     this._parts = { textures, owned, noise, field, macro, shadow, kernel };
@@ -261,7 +262,29 @@ export class CloudsNode extends TempNode {
     renderer.compute(kernel);
     this.info.dispatches++;
     if (this.history) this.history.resolve(renderer);
+    this._pointLookups();
+  }
+
+  /**
+   * Point the composite's and the debug views' lookups at live textures. Called every frame (ping-pong)
+   * and right after a build: a lookup left on a texture a rebuild disposed is re-created by three when
+   * the next material compiles (a leaked texture per route change).
+   */
+  _pointLookups() {
     this._outputNode.value = this.outputTarget;
+    if (this._auxNode) this._auxNode.value = this.history ? this.history.auxTexture : this.radianceTarget;
+  }
+
+  /**
+   * A screen-space lookup of this frame's history aux texture (ln ray end, samples, reason) for the
+   * history debug views. One node owned by the clouds node and pointed at the current history every
+   * frame, so it follows ping-pong and a history rebuilt by a route change (a lookup bound to one
+   * history kept its disposed textures alive: three re-created them on use, a texture per rebuild).
+   */
+  historyAuxLookup() {
+    if (!this.history) return null;
+    this._auxNode ??= texture(this.history.auxTexture, screenUV);
+    return this._auxNode;
   }
 
   /** The composited lookup: cloud radiance (rgb, linear) and transmittance (a) at this screen position. */

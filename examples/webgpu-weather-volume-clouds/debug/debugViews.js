@@ -58,15 +58,15 @@ export function debugView(sky, kind, o = {}) {
   }
   if (kind === 'historyReason' || kind === 'historyAge') {
     if (!sky.history) throw new CloudParamsError([{ path: 'temporal.route', code: 'unsupported', message: `temporal.route: the ${kind} view reads the temporal history: set temporal.route to "sparse" or "reduced"` }]);
-    const aux = sky.history.auxLookup();
+    const aux = sky.historyAuxLookup();
     let colour;
-    if (kind === 'historyAge') colour = ramp(aux.node.g.div(view.scale));
+    if (kind === 'historyAge') colour = ramp(aux.g.div(view.scale));
     else {
       colour = vec3(...REASON_COLOURS[0]);
-      REASON_COLOURS.forEach((c, i) => { if (i) colour = select(aux.node.b.equal(i), vec3(...c), colour); });
+      REASON_COLOURS.forEach((c, i) => { if (i) colour = select(aux.b.equal(i), vec3(...c), colour); });
     }
     view.node = new DebugViewNode(sky, vec4(colour, 1), null);
-    return Object.assign(view, { dispose() { aux.release(); view.node.dispose(); } });
+    return Object.assign(view, { dispose() { view.node.dispose(); } });
   }
   const d = sky.params.medium.density;
   if (d.kind !== 'weather') throw new CloudParamsError([{ path: 'medium.density.kind', code: 'unsupported', message: `medium.density.kind: the ${kind} view slices a weather density` }]);

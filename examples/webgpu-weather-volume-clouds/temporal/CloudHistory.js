@@ -30,7 +30,6 @@ export class CloudHistory {
     this.current = 0;                       // index of the history written last frame (read by the composite)
     /** The composite's lookup and the debug views' aux lookup: their textures follow the ping-pong. */
     this.outputNode = texture(this.histories[0], screenUV);
-    this._auxLookups = new Set();
     this.previous = null;                   // the previous frame's record (temporal/resetCauses.js)
     /** Why the history was last reset, and counts. */
     this.info = { lastReset: null, resets: 0, frames: 0 };
@@ -110,17 +109,8 @@ export class CloudHistory {
     renderer.compute(this.kernels[w]);
     this.current = w;
     this.outputNode.value = this.histories[w];
-    for (const n of this._auxLookups) n.value = this.auxes[w];
   }
 
-  /** A screen-space lookup of this frame's aux texture (ln ray end, samples, reason) for a debug view; release() it after. */
-  auxLookup() {
-    const n = texture(this.auxes[this.current], screenUV);
-    this._auxLookups.add(n);
-    return { node: n, release: () => this._auxLookups.delete(n) };
-  }
-
-  /** The texture the composite reads this frame (full resolution). */
   get outputTexture() { return this.histories[this.current]; }
   get auxTexture() { return this.auxes[this.current]; }
 
