@@ -9,14 +9,12 @@ describe('macrocell selection rule', () => {
   it('the limit is the crossover of the recorded A/B ratios (to 0.01)', () => {
     expect(Math.abs(crossoverOccupancy(MACROCELL_AB_EVIDENCE) - MACROCELL_OCCUPANCY_LIMIT)).toBeLessThan(0.01);
   });
-  it('the recorded evidence is the committed lesson-05 run', () => {
+  it('the committed lesson-05 run still crosses over within 0.05 of the limit (same fixtures, same occupancies)', () => {
     const ev = JSON.parse(readFileSync(new URL('../validation/evidence/05-macrocells.json', import.meta.url), 'utf8'));
     const ab = ev.tables.find((t) => t.title.startsWith('Paired A/B'));
-    const rows = ab.rows.map((r) => [r[1], r[4] / r[2]]);
-    for (const [f, ratio] of MACROCELL_AB_EVIDENCE) {
-      const row = rows.find(([g]) => Math.abs(g - f) < 0.01);
-      expect(row, `occupancy ${f}`).toBeTruthy();
-    }
+    const rows = ab.rows.map((r) => [r[1], r[4] / r[2]]);   // occupancy, macrocells p50 ÷ intervals p50
+    for (const [f] of MACROCELL_AB_EVIDENCE) expect(rows.some(([g]) => Math.abs(g - f) < 0.01), `occupancy ${f}`).toBe(true);
+    expect(Math.abs(crossoverOccupancy(rows) - MACROCELL_OCCUPANCY_LIMIT)).toBeLessThan(0.05);
   });
   it('crossover interpolates, and is 0 / 1 when the ratio never changes side', () => {
     expect(crossoverOccupancy([[0, 0.5], [1, 1.5]])).toBeCloseTo(0.5, 12);
