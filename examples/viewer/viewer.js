@@ -36,6 +36,7 @@ export const mergeParams = (a, b) => (isObj(a) && isObj(b) ? Object.fromEntries(
  * @param {(gui: GUI, viewer: object) => void} [o.controls] the lesson's own panel entries
  * @param {{ label: string, patch: (on: boolean) => object, on?: boolean }} [o.technique] the lesson's before/after switch
  * @param {(viewer: object) => void} [o.afterUpdate] after a params change (e.g. rebind a shadow receiver after a rebuild)
+ * @param {(viewer: object, dt: number) => void} [o.beforeRender] every frame before the render (e.g. an environment coordinator's tick)
  * @param {{ label: string, low: number, high: number, apply: (viewer: object, value: number) => void, expect: string }} [o.probe]
  *   one panel parameter and what the lesson says it does (checked by the viewer gates)
  */
@@ -159,6 +160,7 @@ export async function createViewer(container, o = {}) {
     if (!viewer.paused) viewer.simTime += dt * viewer.timeSpeed;
     sky.time.value = viewer.simTime;
     controls.update();
+    o.beforeRender?.(viewer, viewer.paused ? 0 : dt * viewer.timeSpeed);
     skyMesh.position.copy(camera.position);   // the sky box follows the camera (it is at infinity)
     pipeline.render();
     viewer.frames++;

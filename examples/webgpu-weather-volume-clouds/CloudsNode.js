@@ -29,6 +29,10 @@ import { buildMarchKernel } from './march/marchKernel.js';
 import { compositeCloudOverScene } from './composite/cloudComposite.js';
 import { CloudHistory } from './temporal/CloudHistory.js';
 import { latticeSize } from './temporal/jitter.js';
+import { CameraViewPublisher, checkCameraView } from './boundary/presentation.js';
+import { physicsInstant } from './boundary/time.js';
+import { followBoundary, standaloneSnapshots } from './boundary/nodeBinding.js';
+import { CloudBoundaryError } from './boundary/errors.js';
 
 const _size = /*@__PURE__*/ new Vector2();
 const _a = /*@__PURE__*/ new Vector3(), _b = /*@__PURE__*/ new Vector3();
@@ -101,8 +105,39 @@ export class CloudsNode extends TempNode {
     /** builds: structural (re)compiles; resizes: target reallocations; dispatches: march kernels run. */
     this.info = { builds: 0, resizes: 0, dispatches: 0, width: 0, height: 0 };
     this._parts = null;
+    /** Bound to an environment boundary (bindBoundary): wind, clock and sun come from its committed state. */
+    this.boundary = null;
+    /**
+     * The camera owner's CameraViewPublication for this frame, read by the temporal pass; null: the
+     * node publishes one from its camera (standalone). Set it every frame when the app publishes.
+     */
+    this.cameraView = null;
+    this._cameraPublisher = new CameraViewPublisher();
     this._build();
   }
+
+  /**
+   * Bind to a CloudBoundaryScheduler (boundary/scheduler.js): from then on the clock, the air
+   * displacement and velocity, the coverage scale and the sun come from its last presentation
+   * (`scheduler.present(instant)`, called by the coordinator before each render); the params' wind,
+   * time and sun are not used. `unbindBoundary()` returns to standalone.
+   */
+  bindBoundary(scheduler) {
+    if (this.params.medium.density.kind !== 'weather') throw new CloudBoundaryError('params.medium.density.kind', 'unsupported', 'only a weather density can be bound to an environment boundary');
+    this.boundary = scheduler; return this;
+  }
+
+  unbindBoundary() {
+    this.boundary = null; this.state.displacementOffset = [0, 0, 0]; this.setParams(this.rawParams); return this;
+  }
+
+  /**
+   * Standalone: the snapshots this node renders from, built from its params (wind = advection, the
+   * clock = sky.time, the sun as the node lights with it). Binding a scheduler fed with these
+   * reproduces the standalone image (lesson 11's gate).
+   * @param {object} context PhysicsContext
+   */
+  standaloneSnapshots(context, revision = 0) { this._followSun(); return standaloneSnapshots(this, context, revision); }
 
   /**
    * Change params. Numbers go to uniforms (and a changed `medium.density.time`, `coverageScale` or
@@ -225,10 +260,14 @@ export class CloudsNode extends TempNode {
     } else if (u.directionToSun.value.lengthSq() > 0) u.directionToSun.value.normalize();
     // The sky: a HemisphereLight read every frame, or the params' sky; a ground given by albedo follows the sun.
     if (this.skyLight) this.state.sky = lightAsSky(this.skyLight);
+    this._checkIrradiance(light);
+  }
+
+  _checkIrradiance(light) {
     this.state.updateSky();
-    const E = u.irradiance.value.toArray();
+    const E = this.state.uniforms.irradiance.value.toArray();
     if (this.params.quality !== 'reference' && irradianceBound(this.params.medium.phase, this.params.lighting, E) > 60000) {
-      const field = light ? 'sun.intensity' : 'sunIrradiance';
+      const field = this.boundary ? 'lighting.channels.solarIrradiance' : light ? 'sun.intensity' : 'sunIrradiance';
       throw new CloudParamsError([issue(field, 'out-of-range', `irradiance ${Math.max(...E)} W m⁻² × the phase peak could overflow the rgba16float cloud target; lower ${light ? "the light's intensity" : 'sky.sunIrradiance'} and raise the exposure`)]);
     }
   }
@@ -246,14 +285,15 @@ export class CloudsNode extends TempNode {
     this.setSize(Math.max(1, _size.x), Math.max(1, _size.y));
     if (this.depthNode) { const img = this.depthNode.value.image; this.state.uniforms.depthSize.value.set(img.width, img.height); }
     if (this.camera.parent === null && this.camera.matrixWorldAutoUpdate) this.camera.updateMatrixWorld();
-    this._followSun();
+    if (this.boundary) { followBoundary(this); this._checkIrradiance(null); } else this._followSun();
     this.state.setCamera(this.camera);
     if (this.advanceFrameIndex) this.state.setFrameIndex(frame.frameId);
     const { noise, macro, shadow, kernel } = this._parts;
     if (this.history) {
       const d = this.params.medium.density;
-      kernel.count = this.history.beginFrame({ camera: this.camera, width: this.info.width, height: this.info.height, frameIndex: this.state.frameIndex,
-        deltaTime: this.frameDeltaTime ?? frame.deltaTime ?? 0, advection: d.kind === 'weather' ? d.advection : null,
+      const view = this.cameraView ? checkCameraView(this.cameraView) : this._cameraPublisher.publish(this.camera, physicsInstant('render', this.state.uniforms.time.value));
+      kernel.count = this.history.beginFrame({ cameraView: view, width: this.info.width, height: this.info.height, frameIndex: this.state.frameIndex,
+        deltaTime: this.frameDeltaTime ?? frame.deltaTime ?? 0, displacement: this.state.airDisplacement(),
         structure: this._builtKey + canonicalJSON({ quality: this.params.quality, march: this.params.march, lighting: this.params.lighting }), weather: d.kind === 'weather' ? (d.weatherMap.texture?.version ?? 0) : 0 });
     }
     for (const e of noise) noiseVolumes.prepare(renderer, e);

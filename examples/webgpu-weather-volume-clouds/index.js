@@ -18,3 +18,13 @@ export { proceduralWeatherMap, makeWeatherMap } from './noise/weatherMap.js';
 export { RESOURCES } from './resources.js';
 export { noiseVolumes } from './noise/noiseVolumes.js';
 export { debugView, DEBUG_VIEWS } from './debug/debugViews.js';
+// The environment/lighting boundary (lesson 11): snapshots in, committed generations and causal precipitation out.
+export { CloudBoundaryError } from './boundary/errors.js';
+export { physicsInstant, physicsTimeInterval } from './boundary/time.js';
+export { physicsContext, sampledChannel } from './boundary/context.js';
+export { environmentForcingSnapshot, readForcing } from './boundary/forcing.js';
+export { lightingTransportSnapshot, readLighting, AttenuationLedger } from './boundary/lighting.js';
+export { CAUSAL_DEFAULTS } from './boundary/precipitation.js';
+export { CloudBoundaryScheduler } from './boundary/scheduler.js';
+export { qualityTransition, classifyChange, PHYSICS_ROOTS } from './boundary/qualityTransition.js';
+export { presentationCandidate, CameraViewPublisher, viewPreparationPublication, sealPresentationSnapshot, verifyClosure } from './boundary/presentation.js';

@@ -7,6 +7,7 @@ import { readTexture, readVolume } from './readback.js';
 import { noiseVolumes } from '../../examples/webgpu-weather-volume-clouds/noise/noiseVolumes.js';
 import { debugView } from '../../examples/webgpu-weather-volume-clouds/debug/debugViews.js';
 import { TEMPORAL_SCENARIOS } from './temporal.js';
+import { BOUNDARY_SCENARIOS } from './boundary.js';
 
 const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
 
@@ -37,6 +38,7 @@ const lerp = (a, b, s) => (s === 1 ? [...b] : a.map((v, i) => v + (b[i] - v) * s
 
 export const SCENARIOS = {
   ...TEMPORAL_SCENARIOS,
+  ...BOUNDARY_SCENARIOS,
   /** Render at the config pose, move the camera over `frames` frames to `to`, read; then a fresh render at `to`. */
   async cameraMotion(renderer, { config, data, to, frames }) {
     const a = open(renderer, config, data);

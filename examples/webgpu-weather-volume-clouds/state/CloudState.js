@@ -48,6 +48,12 @@ export class CloudState {
       skyRadiance: uniform(new Vector3()), groundRadiance: uniform(new Vector3()), skyDiffusion: uniform(1), skyG: uniform(0), skyOn: uniform(0), skyMax: uniform(0),
     };
     this.cameraWorld = [0, 0, 0];
+    /**
+     * Air displacement not carried by `advection·time` (m, world): 0 standalone; bound to the
+     * environment boundary, D(t) − v·t of the committed generation (boundary/scheduler.js), so the
+     * textures sit where ∫v dt put them while `advection` holds the latched velocity.
+     */
+    this.displacementOffset = [0, 0, 0];
     this.setStructure(params);
     // The clock and coverage start from the params; after that they belong to the app (sky.time, sky.coverage).
     if (density.kind === 'weather') { this.uniforms.time.value = density.time; this.uniforms.coverageScale.value = density.coverageScale; }
@@ -120,6 +126,12 @@ export class CloudState {
     u.skyOn.value = u.skyMax.value > 0 ? 1 : 0;
   }
 
+  /** The air displacement at the current time (m, world): offset + advection·time (the history's cloud shift is its difference). */
+  airDisplacement() {
+    const d = this.params.medium.density, t = this.uniforms.time.value;
+    return d.kind === 'weather' ? d.advection.map((a, i) => this.displacementOffset[i] + a * t) : [0, 0, 0];
+  }
+
   /** @param {number[]} directionToSun unit vector @param {number[]} irradiance rgb, W m⁻² */
   setSun(directionToSun, irradiance) {
     this.uniforms.directionToSun.value.fromArray(directionToSun);
@@ -154,7 +166,9 @@ export class CloudState {
       g.boxMax.value.set(d.boundsMax[0] - c[0], d.boundsMax[1] - c[1], d.boundsMax[2] - c[2]);
       return;
     }
-    const ax = shellAxes(d.shell), A = d.advection, o = d.weatherMap.origin, ext = d.weatherMap.extent;
+    const ax = shellAxes(d.shell), A = d.advection, ext = d.weatherMap.extent, off = this.displacementOffset;
+    // The offset enters as a shift of the weather origin (tile phase and weather alike, so the macrocell cells stay aligned) and of the noise phases.
+    const o = [d.weatherMap.origin[0] + off[ax.h[0]], d.weatherMap.origin[1] + off[ax.h[1]]];
     if (d.shell.kind === 'sphere') {
       const { planetRadius: R, planetCenter: C } = d.shell;
       const w = [c[0] - C[0], c[1] - C[1], c[2] - C[2]], hCam = Math.hypot(...w) - R;
@@ -169,7 +183,7 @@ export class CloudState {
     d.layers.forEach((L, k) => {
       const ph = this.layers[k], mw = L.motion.weather;
       ph.weather.value.set(fract((c[ax.h[0]] - o[0] - (A[ax.h[0]] + mw[0]) * t) / ext[0]), fract((c[ax.h[1]] - o[1] - (A[ax.h[1]] + mw[1]) * t) / ext[1]));
-      const vec = (motion, scale) => [0, 1, 2].map((i) => fract((c[i] - (A[i] + motion[i]) * t) / scale));
+      const vec = (motion, scale) => [0, 1, 2].map((i) => fract((c[i] - off[i] - (A[i] + motion[i]) * t) / scale));
       ph.shape.value.fromArray(vec(L.motion.shape, L.shapeScale));
       ph.detail.value.fromArray(vec(L.motion.detail, L.detailScale));
       ph.turbulence.value.fromArray(vec(L.motion.turbulence, L.turbulence.scale));

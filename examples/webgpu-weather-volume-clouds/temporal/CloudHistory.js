@@ -9,7 +9,7 @@ import { latticeOffset, blockCentre, latticeSize } from './jitter.js';
 import { resetCause } from './resetCauses.js';
 import { buildResolveKernel } from './resolveKernel.js';
 
-const _m = /*@__PURE__*/ new Matrix4();
+const _m = /*@__PURE__*/ new Matrix4(), _p = /*@__PURE__*/ new Matrix4();
 
 export class CloudHistory {
   /**
@@ -74,27 +74,31 @@ export class CloudHistory {
    * cloud's shift over the clock step, the response α and whether the history survives.
    * @returns {number} marched samples (the march kernel's dispatch count)
    */
-  beginFrame({ camera, width, height, frameIndex, deltaTime, advection, structure, weather }) {
+  beginFrame({ cameraView, width, height, frameIndex, deltaTime, displacement, structure, weather }) {
     const u = this.uniforms, st = this.state, t = this.params, s = this.scale;
     const samples = width === this.width && height === this.height ? u.lattice.value.x * u.lattice.value.y : this._resize(width, height);
     const [jx, jy] = t.route === 'sparse' ? latticeOffset(frameIndex, s) : blockCentre(s);
     u.jitter.value.set(jx, jy);
-    const e = camera.matrixWorld.elements;
-    const record = { eye: [e[12], e[13], e[14]], forward: st.uniforms.forward.value.toArray(), sun: st.uniforms.directionToSun.value.toArray(),
-      time: st.uniforms.time.value, coverage: st.uniforms.coverageScale.value, width, height, structure, weather,
-      // Last frame's view rotation and projection (camera-relative: no translation), for the reprojection.
-      viewProjection: new Matrix4().multiplyMatrices(camera.projectionMatrix, _m.copy(camera.matrixWorldInverse).setPosition(0, 0, 0)) };
+    // The previous and current views come from the camera owner's CameraViewPublication
+    // (boundary/presentation.js): view rotation and projection, camera-relative (no translation).
+    const vp = (view, proj) => new Matrix4().multiplyMatrices(_p.fromArray(proj), _m.fromArray(view).setPosition(0, 0, 0));
+    const eye = (g) => [-g.matrix[12], -g.matrix[13], -g.matrix[14]];
+    const record = { eye: eye(cameraView.globalToRenderCurrent), forward: st.uniforms.forward.value.toArray(), sun: st.uniforms.directionToSun.value.toArray(),
+      time: st.uniforms.time.value, coverage: st.uniforms.coverageScale.value, width, height, structure, weather, displacement: displacement ?? [0, 0, 0],
+      viewProjection: vp(cameraView.viewMatrixCurrent, cameraView.projectionMatrixCurrent) };
     // #region lesson-08-reset
     const cause = this._forceReset ?? resetCause(this.previous, record, t);
     this._forceReset = null;
     u.reset.value = cause ? 1 : 0;
     if (cause) { this.info.lastReset = { frame: this.info.frames, cause }; this.info.resets++; }
     const prev = this.previous ?? record;
-    u.previousViewProjection.value.copy(prev.viewProjection);
-    // Float64 on the CPU: this eye relative to the last, and where the cloud at a point now was then.
-    u.eyeDelta.value.set(record.eye[0] - prev.eye[0], record.eye[1] - prev.eye[1], record.eye[2] - prev.eye[2]);
-    const dtCloud = record.time - prev.time, A = advection ?? [0, 0, 0];
-    u.cloudShift.value.set(-A[0] * dtCloud, -A[1] * dtCloud, -A[2] * dtCloud);
+    u.previousViewProjection.value.copy(this.previous ? vp(cameraView.viewMatrixPrevious, cameraView.projectionMatrixPrevious) : record.viewProjection);
+    // Float64 on the CPU: this eye relative to the last, and where the cloud at a point now was then
+    // (the air displacement since the last frame: −∫v dt, which is −v·Δt for a constant wind).
+    const prevEye = this.previous ? eye(cameraView.globalToRenderPrevious) : record.eye;
+    u.eyeDelta.value.set(record.eye[0] - prevEye[0], record.eye[1] - prevEye[1], record.eye[2] - prevEye[2]);
+    const D = record.displacement, D0 = prev.displacement;
+    u.cloudShift.value.set(-(D[0] - D0[0]), -(D[1] - D0[1]), -(D[2] - D0[2]));
     // A pixel is marched once every s² frames: its fresh-sample weight covers that much time.
     u.alphaFresh.value = t.route === 'sparse' ? 1 - Math.exp(-(s * s * Math.max(deltaTime, 0)) / t.responseTime) : 1;
     // #endregion
