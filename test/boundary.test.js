@@ -192,6 +192,12 @@ describe('QualityTransition', () => {
     expect(ch.physics).toEqual([]);
     expect(ch.local.length).toBeGreaterThan(0);
   });
+  it('params holding a DirectionalLight and HemisphereLight (as a viewer passes them) classify without walking the scene graph', async () => {
+    const { DirectionalLight, HemisphereLight } = await import('three');
+    const withLights = () => ({ ...params(), sun: new DirectionalLight(), sky: new HemisphereLight() });
+    const s = new CloudBoundaryScheduler({ context: ctx, params: withLights(), mode: 'causal' });
+    expect(s.setParams({ ...withLights(), quality: 'high' }).physics).toEqual([]);
+  });
   it('a change of the emission model or cadence is physics-authoritative', () => {
     const s = new CloudBoundaryScheduler({ context: ctx, params: params(), mode: 'causal' });
     expect(fieldOf(() => s.setParams(params(), { precipitation: { rainTimescale: 300 } }))).toBe('transition');

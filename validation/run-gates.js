@@ -89,7 +89,9 @@ async function main() {
         if (!oneViewer) writeFileSync(join(EVIDENCE, 'viewers.json'), JSON.stringify({ lesson: 'viewers', generatedAt: new Date().toISOString(), command: 'npm run test:gates',
           durationS: +((Date.now() - t) / 1000).toFixed(1), gates: v.gates, tables: v.tables }, null, 1) + '\n');
       }
-      const res = await checkSite({ browser, baseUrl: srv.baseUrl, pages, listings, timeoutMs: 120000 });
+      // --page=<part of a path> opens only the matching pages (while developing).
+      const onePage = args.find((a) => a.startsWith('--page='))?.slice(7);
+      const res = await checkSite({ browser, baseUrl: srv.baseUrl, pages: onePage ? pages.filter((p) => (typeof p === 'string' ? p : p.path).includes(onePage)) : pages, listings, timeoutMs: 120000 });
       await srv.close();
       for (const p of res.pages) {
         const detail = [p.consoleErrors?.length ? `console errors: ${p.consoleErrors.join(' | ')}` : '',

@@ -141,7 +141,7 @@ export async function createViewer(container, o = {}) {
   sunFolder.add(sun, 'intensity', 0, 20, 0.1).name('irradiance (W m⁻²)');
   const look = gui.addFolder('Clouds');
   if (viewer.params.medium?.density?.kind !== 'box' && viewer.params.medium?.density?.kind !== 'grid') look.add(sky.coverage, 'value', 0, 3, 0.01).name('coverage ×');
-  look.add({ quality: sky.params.quality }, 'quality', ['reference', 'high', 'default']).name('tier').onChange((q) => viewer.update({ quality: q }));
+  look.add({ quality: sky.params.quality }, 'quality', ['reference', 'ultra', 'high', 'default', 'reduced']).name('tier').onChange((q) => viewer.update({ quality: q }));
   if (o.technique) gui.add({ on: o.technique.on ?? true }, 'on').name(o.technique.label).onChange((on) => viewer.update(o.technique.patch(on)));
   o.controls?.(gui.addFolder('This lesson'), viewer);
   viewer.gui = gui;

@@ -15,7 +15,7 @@ import { texture, screenUV } from 'three/tsl';
 import { validateCloudParams, CloudParamsError, canonicalJSON, lightAsSky } from './config/index.js';
 import { irradianceBound } from './config/rules.js';
 import { CloudState } from './state/CloudState.js';
-import { CloudCapabilityError } from './capability.js';
+import { CloudCapabilityError, watchDeviceLoss, deviceLostError } from './capability.js';
 import { createResource, describeTexture } from './resources.js';
 import { densityField } from './medium/densityField.js';
 import { noiseVolumes } from './noise/noiseVolumes.js';
@@ -278,6 +278,9 @@ export class CloudsNode extends TempNode {
     if (renderer.backend?.isWebGPUBackend !== true) {
       throw new CloudCapabilityError('webgpu-backend', 'clouds() needs the WebGPU backend (compute shaders and storage textures); this renderer runs on the WebGL fallback.');
     }
+    watchDeviceLoss(renderer);
+    const lost = deviceLostError(renderer);
+    if (lost) throw lost;                       // typed: the app re-creates the renderer and the node
     if (this.depthNode && (renderer.reversedDepthBuffer || renderer.logarithmicDepthBuffer)) {
       throw new CloudCapabilityError('depth-buffer', 'clouds() reads standard [0, 1] perspective depth; this renderer uses a reversed or logarithmic depth buffer.');
     }

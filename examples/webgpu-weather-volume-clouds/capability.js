@@ -28,11 +28,53 @@ export function assertWebGPUBackend(renderer) {
 }
 
 /**
- * Create and initialize the one renderer, then pass it through the capability gate.
+ * Create and initialize the one renderer, then pass it through the capability gate; a later device
+ * loss becomes a CloudDeviceLostError (thrown by the clouds node's next frame, and given to `onDeviceLost`).
  * @param {ConstructorParameters<typeof WebGPURenderer>[0]} [params]
+ * @param {{ onDeviceLost?: (e: CloudDeviceLostError) => void }} [o]
  */
-export async function createCloudRenderer(params = {}) {
+export async function createCloudRenderer(params = {}, { onDeviceLost = null } = {}) {
   const renderer = new WebGPURenderer({ antialias: false, ...params });
   await renderer.init();
-  return assertWebGPUBackend(renderer);
+  return watchDeviceLoss(assertWebGPUBackend(renderer), onDeviceLost);
 }
+
+/**
+ * The WebGPU device was lost (driver reset, `device.destroy()`, a GPU removed): typed, with three's
+ * loss info. Nothing of the lost device can be reused: dispose the clouds node and the renderer, then
+ * create new ones (the node's textures and kernels are rebuilt from its params).
+ */
+export class CloudDeviceLostError extends Error {
+  /** @param {{ api?: string, message?: string, reason?: string | null }} info three's device-loss info */
+  constructor(info = {}) {
+    super(`WebGPU device lost (${info.reason ?? 'unknown reason'}): ${info.message || 'no message'}; dispose the clouds node and the renderer and create new ones`);
+    this.name = 'CloudDeviceLostError';
+    this.reason = info.reason ?? null;
+    this.api = info.api ?? 'WebGPU';
+  }
+}
+
+const lostDevices = new WeakMap();
+
+/**
+ * Record a device loss of `renderer` as a CloudDeviceLostError (three calls `renderer.onDeviceLost`);
+ * the app's own handler, if any, still runs, then `onLost(error)`. Idempotent.
+ */
+export function watchDeviceLoss(renderer, onLost = null) {
+  if (renderer.__cloudLossWatched) return renderer;
+  const record = (info) => {
+    if (lostDevices.has(renderer)) return;
+    const error = new CloudDeviceLostError(info);
+    lostDevices.set(renderer, error);
+    onLost?.(error);
+  };
+  const previous = renderer.onDeviceLost?.bind(renderer);
+  renderer.onDeviceLost = (info) => { previous?.(info); record(info); };
+  // three skips losses with reason "destroyed" (device.destroy()); after one the clouds cannot render either.
+  renderer.backend?.device?.lost?.then((info) => record({ api: 'WebGPU', message: info.message, reason: info.reason ?? null }));
+  renderer.__cloudLossWatched = true;
+  return renderer;
+}
+
+/** The CloudDeviceLostError of a renderer whose device was lost, or null. */
+export const deviceLostError = (renderer) => lostDevices.get(renderer) ?? null;

@@ -13,7 +13,7 @@ export {
   validateCloudConfig, validateCloudParams, CloudParamsError, QUALITY_PRESETS, LAYER_PRESETS, CLOUD_PRESETS, LAYER_DEFAULTS, NODE_DEFAULTS,
   SHADOW_DEFAULTS, MACROCELL_DEFAULTS, CONFIG_SCHEMA, PARAMS_SCHEMA, canonicalJSON,
 } from './config/index.js';
-export { CloudCapabilityError, assertWebGPUBackend, createCloudRenderer } from './capability.js';
+export { CloudCapabilityError, CloudDeviceLostError, assertWebGPUBackend, createCloudRenderer, watchDeviceLoss, deviceLostError } from './capability.js';
 export { proceduralWeatherMap, makeWeatherMap } from './noise/weatherMap.js';
 export { RESOURCES } from './resources.js';
 export { noiseVolumes } from './noise/noiseVolumes.js';

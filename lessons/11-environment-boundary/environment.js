@@ -27,7 +27,7 @@ export class EnvironmentCoordinator {
 
   /** Advance the clock; on the cadence, publish new snapshots. @returns {null | { instant, forcing, lighting }} */
   tick(dt) {
-    this.time += dt;
+    this.time += Math.max(0, dt);                 // the clock never runs backwards (a frame's first dt can be < 0)
     if (this.time < this.nextStep) return null;
     this.nextStep = this.time + this.cadenceS;
     const instant = physicsInstant('sim', this.time);

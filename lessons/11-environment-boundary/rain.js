@@ -4,8 +4,9 @@
 // density over the ground follows the committed flux.
 import * as THREE from 'three/webgpu';
 
-/** Flux (kg m⁻² s⁻¹) that fills the streak budget: ~1 mm/h of rain. */
-const FULL_FLUX = 1 / 3600;
+/** Flux (kg m⁻² s⁻¹) that fills the streak budget: 0.1 mm/h (a drizzle already shows). */
+const FULL_FLUX = 0.1 / 3600;
+const STREAK = 40;    // m: long enough to read at a low render scale
 
 export class RainConsumer {
   constructor(scene, { count = 3000, radius = 900 } = {}) {
@@ -13,7 +14,10 @@ export class RainConsumer {
     this.positions = new Float32Array(count * 6);
     this.geometry = new THREE.BufferGeometry();
     this.geometry.setAttribute('position', new THREE.BufferAttribute(this.positions, 3));
-    this.lines = new THREE.LineSegments(this.geometry, new THREE.LineBasicNodeMaterial({ color: new THREE.Color().setRGB(0.55, 0.6, 0.7, THREE.LinearSRGBColorSpace), transparent: true, opacity: 0.6 }));
+    // No depth write: streaks thinner than the cloud target's 4×4 blocks would land in its depth-aware
+    // reconstruction as disocclusions every frame (holes in the clouds). The price: a streak in front
+    // of a cloud is dimmed by that cloud's transmittance, as if it were behind it.
+    this.lines = new THREE.LineSegments(this.geometry, new THREE.LineBasicNodeMaterial({ color: new THREE.Color().setRGB(0.85, 0.9, 1, THREE.LinearSRGBColorSpace), transparent: true, opacity: 0.9, depthWrite: false }));
     this.lines.frustumCulled = false;
     scene.add(this.lines);
     this.drops = Array.from({ length: count }, () => ({ x: 0, y: -1e4, z: 0 }));
@@ -57,7 +61,7 @@ export class RainConsumer {
         const p = Math.min(1, this.fluxAt(x, z) / FULL_FLUX);
         if (Math.random() < p) { d.x = x; d.z = z; d.y = base * Math.random(); } else d.y = -1e4;
       }
-      P.set([d.x, d.y, d.z, d.x, d.y + 15, d.z], 6 * k);
+      P.set([d.x, d.y, d.z, d.x, d.y + STREAK, d.z], 6 * k);
     });
     this.geometry.attributes.position.needsUpdate = true;
   }

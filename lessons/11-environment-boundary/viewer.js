@@ -14,7 +14,7 @@ export default async (container) => {
   const lesson = { atmosphere: 0.25, bound: true };
   const viewer = await createViewer(container, {
     title: '11 — The environment boundary',
-    params: { quality: 'default', medium: { density: { layers: [{ preset: 'cumulus' }] } } },
+    params: { quality: 'default' },   // the node's default sky: one cumulus layer (W_cap ≈ 0.13 kg m⁻² fully covered: it rains)
     view: { position: [0, 120, 0], target: [3000, 900, -4000] },
     sun: { elevation: 30, azimuth: 140 },
     wind: { speed: 12, direction: 20 },
@@ -34,10 +34,10 @@ export default async (container) => {
         + ` · delivered ${rain.ledger.delivered.toExponential(2)} kg`;
     },
     controls(gui, v) {
-      gui.add(lesson, 'atmosphere', 0, 1, 0.01).name('air optical depth τ');
+      gui.add(lesson, 'atmosphere', 0, 1, 0.01).name('air optical depth τ').onChange(() => { if (env) env.nextStep = 0; });   // publish at once
       gui.add(lesson, 'bound').name('bound (off: standalone)').onChange((on) => (on ? v.sky.bindBoundary(scheduler) : v.sky.unbindBoundary()));
     },
-    probe: { label: 'air optical depth τ (0.8 → 0)', low: 0.8, high: 0, expect: 'radiance-up', apply: (v, x) => { lesson.atmosphere = x; } },
+    probe: { label: 'air optical depth τ (0.8 → 0)', low: 0.8, high: 0, expect: 'radiance-up', apply: (v, x) => { lesson.atmosphere = x; env.nextStep = 0; } },
   });
   env = new EnvironmentCoordinator({ sun: viewer.sun, wind: viewer.wind });
   scheduler = new CloudBoundaryScheduler({ context: env.context, params: viewer.sky.rawParams, mode: 'causal' });

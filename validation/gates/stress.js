@@ -106,6 +106,14 @@ export async function runGates({ lab, log }) {
     !!(cap.thrown?.typed && cap.thrown.capability === 'webgpu-backend' && !cap.backendIsWebGPU), cap.thrown?.message?.slice(0, 120)));
   gates.push(gate('capability-no-adapter-refused', 'a renderer without a backend refused with CloudCapabilityError (1 = yes)', cap.noAdapter?.typed ? 1 : 0, 1, !!cap.noAdapter?.typed));
 
+  // A lost device is a typed error; a new renderer and node render the same frame again.
+  log('  device loss (a second renderer, device.destroy(), re-created)');
+  const lossFx = loadConfigFile('validation/fixtures/weather-coverage-30.json');
+  const loss = await lab.scenario('deviceLoss', { config: normalize(structuredClone(lossFx.config)), data: lossFx.weatherMap });
+  const typed = !!(loss.thrown?.typed && loss.thrown.reason === 'destroyed');
+  gates.push(gate('device-loss-typed-error', 'the frame after device loss throws CloudDeviceLostError (reason "destroyed") and onDeviceLost ran once (1 = yes)', typed && loss.lostEvents === 1 ? 1 : 0, 1, typed && loss.lostEvents === 1 && loss.finiteBefore, loss.thrown?.message?.slice(0, 140)));
+  gates.push(gate('device-loss-recreated', 'max |Δ| of the frame from a re-created renderer and node vs the frame before the loss', loss.maxDiffRecreated, 1e-6, loss.finiteAfter && loss.maxDiffRecreated <= 1e-6));
+
   // Soak: 1000 frames of a moving camera through the node's temporal route, random camera cuts,
   // a tier switch every 100 frames, two NaN frames; history never poisoned, memory back where it was.
   log('  soak (1000 frames, random cuts, tier switches, NaN frames)');

@@ -186,6 +186,47 @@ export const SCENARIOS = {
     return out;
   },
 
+  /**
+   * A lost device is a typed error and the node can be re-created: a second renderer (its own device)
+   * renders `config`, its device is destroyed, the next frame must throw CloudDeviceLostError; then a
+   * new renderer and node render the same config again (finite output).
+   */
+  async deviceLoss(renderer, { config, data }) {
+    const { createCloudRenderer, CloudDeviceLostError } = await import('../../examples/webgpu-weather-volume-clouds/capability.js');
+    const { width, height } = config.camera, out = {};
+    const once = async (r) => {
+      r.setSize(width, height, false);
+      const weather = config.medium.density.kind === 'weather';
+      const frame = new CloudFrame(r, config, { scene: sceneFor(config), densityData: weather ? null : data, weatherMapData: weather ? data : null });
+      const target = new RenderTarget(width, height, { type: FloatType, depthBuffer: false });
+      return { frame, target, render: () => frame.render(target), read: () => readTexture(r, frame.sky.radianceTarget, width, height), close() { frame.dispose(); target.dispose(); } };
+    };
+    let lostEvents = 0;
+    const r1 = await createCloudRenderer({}, { onDeviceLost: () => { lostEvents++; } });
+    const a = await once(r1);
+    await nextFrame(); a.render();
+    const before = await a.read();
+    out.finiteBefore = before.every(Number.isFinite);
+    r1.backend.device.destroy();
+    await r1.backend.device.lost;
+    await nextFrame();
+    try { a.render(); out.thrown = null; } catch (e) {
+      out.thrown = { name: e.name, typed: e instanceof CloudDeviceLostError, reason: e.reason, message: e.message };
+    }
+    out.lostEvents = lostEvents;
+    try { a.close(); r1.dispose(); } catch (e) { out.disposeError = String(e.message ?? e); }
+    const r2 = await createCloudRenderer();
+    const b = await once(r2);
+    await nextFrame(); b.render();
+    const after = await b.read();
+    out.finiteAfter = after.every(Number.isFinite);
+    let diff = 0; for (let i = 0; i < after.length; i++) diff = Math.max(diff, Math.abs(after[i] - before[i]));
+    out.maxDiffRecreated = diff;
+    b.close(); r2.dispose();
+    renderer.setSize(width, height, false);
+    return out;
+  },
+
   /** Export the config camera for Node-side ray tests (three's own camera model). */
   cameraMatrices(renderer, { config }) {
     const c = createConfigCamera(config.camera);

@@ -54,7 +54,8 @@ export class CloudBoundaryScheduler {
     this.precipitationOptions = this.mode === 'causal' ? causalOptions(precipitation, d.layers) : null;
     // The wind, clock and coverage scale in params are not the boundary's physics (they come from the snapshots and the coordinator).
     const { advection, time, coverageScale, ...densityPhysics } = d;
-    this.physicsKey = { ...r.normalized, medium: { ...r.normalized.medium, density: densityPhysics }, precipitation: this.mode === 'causal' ? { mode: 'causal', ...this.precipitationOptions } : { mode: 'appearance' }, cadence: cadenceS };
+    const { sun, sky, ...rest } = r.normalized;              // the sun and sky light are the lighting snapshot's / the app's
+    this.physicsKey = { ...rest, medium: { ...r.normalized.medium, density: densityPhysics }, precipitation: this.mode === 'causal' ? { mode: 'causal', ...this.precipitationOptions } : { mode: 'appearance' }, cadence: cadenceS };
     if (this.mode === 'causal') {
       const wm = d.weatherMap;
       require_(!wm.texture, 'params.medium.density.weatherMap', 'needs-data', 'causal precipitation reads the weather map on the CPU: give `data` or `procedural`, not a texture');
@@ -69,10 +70,11 @@ export class CloudBoundaryScheduler {
    * QualityTransition covering every changed field; rendering-only changes pass without one.
    */
   setParams(params, { precipitation = this.precipitationOptions ?? {}, cadenceS = this.cadenceS, transition = null } = {}) {
-    const before = this.physicsKey, beforeParams = this.params;
+    const KEYS = ['params', 'density', 'cadenceS', 'layerRange', 'precipitationOptions', 'physicsKey', 'map', 'cellArea'];
+    const saved = Object.fromEntries(KEYS.map((k) => [k, this[k]]));
     this._setParams(params, precipitation, cadenceS);
-    const change = classifyChange(before, this.physicsKey);
-    try { checkTransition(change, transition); } catch (e) { this._setParams(beforeParams, before.precipitation, before.cadence); throw e; }
+    const change = classifyChange(saved.physicsKey, this.physicsKey);
+    try { checkTransition(change, transition); } catch (e) { Object.assign(this, saved); throw e; }
     if (transition) this.transitions.push(transition);
     return change;
   }
