@@ -21,7 +21,7 @@ export class RainConsumer {
     this.lines.frustumCulled = false;
     scene.add(this.lines);
     this.drops = Array.from({ length: count }, () => ({ x: 0, y: -1e4, z: 0 }));
-    /** Delivered mass (kg over the tile), batch by batch: what reached the ground, when. */
+    /** The rain's SurfaceExchange batch ledger: delivered mass (kg over the tile), record by record. */
     this.ledger = { batches: [], delivered: 0, pending: [] };
     this.emission = null;
   }
@@ -35,16 +35,23 @@ export class RainConsumer {
     return e.channels.liquidMassFlux.value[i + n * j] + e.channels.iceMassFlux.value[i + n * j];
   }
 
-  /** Take a newly committed emission (by generation) and book its delivery after the fall delay. */
+  /**
+   * Take a newly committed emission (by generation) and book its delivery after the fall delay. The
+   * books are the rain's own SurfaceExchange: each delivered batch is a frozen InteractionRecord whose
+   * applicationInterval (the emission interval shifted by the fall delay) is contained in the ledger's.
+   */
   consume(emission, time) {
-    if (!emission || emission === this.emission) return;
-    this.emission = emission;
-    const iv = emission.emissionInterval, f = emission.phaseFractions;
-    this.ledger.pending.push({ generation: emission.generation, arrives: iv.end + emission.fallModel.delayS.liquid, mass: emission.totalMass * f.liquid, phase: 'liquid' },
-      { generation: emission.generation, arrives: iv.end + emission.fallModel.delayS.ice, mass: emission.totalMass * f.ice, phase: 'ice' });
-    const due = this.ledger.pending.filter((b) => b.arrives <= time);
-    this.ledger.pending = this.ledger.pending.filter((b) => b.arrives > time);
-    for (const b of due) { this.ledger.delivered += b.mass; this.ledger.batches.push(b); }
+    if (emission && emission !== this.emission) {
+      this.emission = emission;
+      const iv = emission.emissionInterval, f = emission.phaseFractions;
+      for (const phase of ['liquid', 'ice']) {
+        const d = emission.fallModel.delayS[phase], mass = emission.totalMass * f[phase];
+        if (mass > 0) this.ledger.pending.push({ generation: emission.generation, phase, mass, applicationInterval: { kind: 'PhysicsTimeInterval', clockId: iv.clockId, start: iv.start + d, end: iv.end + d } });
+      }
+    }
+    const due = this.ledger.pending.filter((b) => b.applicationInterval.end <= time);
+    this.ledger.pending = this.ledger.pending.filter((b) => b.applicationInterval.end > time);
+    for (const b of due) { this.ledger.delivered += b.mass; this.ledger.batches.push(Object.freeze({ kind: 'InteractionRecord', ...b })); }
     if (this.ledger.batches.length > 64) this.ledger.batches.splice(0, this.ledger.batches.length - 64);
   }
 
