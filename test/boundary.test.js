@@ -249,3 +249,36 @@ describe('presentation: candidate, camera view, seal and closure', () => {
     expect(w.globalToRenderPrevious).toEqual(w.globalToRenderCurrent);
   });
 });
+
+describe('the clouds() node at the boundary (no GPU)', () => {
+  it('bound, a physics change through sky.setParams needs a QualityTransition; the node and the scheduler move together', async () => {
+    const { PerspectiveCamera } = await import('three/webgpu');
+    const { clouds } = await import('../examples/webgpu-weather-volume-clouds/CloudsNode.js');
+    const sky = clouds(null, new PerspectiveCamera(60, 16 / 9, 1, 2e4), params());
+    const s = new CloudBoundaryScheduler({ context: ctx, params: sky.rawParams, mode: 'causal' });
+    sky.bindBoundary(s);
+    const denser = { ...params(), medium: { ...params().medium, betaS: 0.08 } };
+    expect(fieldOf(() => sky.setParams(denser))).toBe('transition');
+    expect(sky.params.medium.betaS[0]).toBe(0.04);
+    expect(s.params.medium.betaS[0]).toBe(0.04);
+    sky.setParams(denser, { transition: qualityTransition({ transitionId: 'storm', reason: 'denser cloud', fields: ['medium.betaS'], effectiveInstant: at(0) }) });
+    expect(sky.params.medium.betaS[0]).toBe(0.08);
+    expect(s.params.medium.betaS[0]).toBe(0.08);
+    sky.setParams({ ...denser, quality: 'high' });                 // a tier change stays local
+    expect(sky.params.quality).toBe('high');
+    sky.dispose();
+  });
+  it('standaloneSnapshots: the wind is the params\' advection, the sun the node\'s, no atmospheric factor', async () => {
+    const { PerspectiveCamera } = await import('three/webgpu');
+    const { clouds } = await import('../examples/webgpu-weather-volume-clouds/CloudsNode.js');
+    const sky = clouds(null, new PerspectiveCamera(60, 16 / 9, 1, 2e4), { ...params(), sun: { directionToSun: [0, 0.6, 0.8], irradiance: [2, 3, 4] } });
+    sky.time.value = 42;
+    const { forcing, lighting } = sky.standaloneSnapshots(ctx);
+    expect(readForcing(forcing, ctx, [1000, 2400]).airVelocity).toEqual(NODE_DEFAULTS.medium.density.advection);
+    expect(forcing.sampleInstant.seconds).toBe(42);
+    const l = readLighting(lighting, ctx);
+    expect(l.irradiance).toEqual([2, 3, 4]);
+    expect(l.appliedFactorIds).toEqual([]);
+    sky.dispose();
+  });
+});

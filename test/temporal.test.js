@@ -36,6 +36,8 @@ describe('history reset causes', () => {
     expect(resetCause(base, { ...base, eye: [501, 500, 0] }, t)).toBe('teleport');
     expect(resetCause(base, { ...base, forward: rot(31) }, t)).toBe('camera-cut');
     expect(resetCause(base, { ...base, sun: [Math.sin(0.1), Math.cos(0.1), 0] }, t)).toBe('sun-jump');
+    expect(resetCause({ ...base, irradiance: [3, 3, 3] }, { ...base, irradiance: [3, 3, 2] }, t)).toBe('sun-jump');   // a step of the light
+    expect(resetCause({ ...base, irradiance: [3, 3, 3] }, { ...base, irradiance: [3, 3, 2.9] }, t)).toBe(null);     // a slow change blends
     expect(resetCause(base, { ...base, time: 11 }, t)).toBe('weather-jump');
     expect(resetCause(base, { ...base, coverage: 1.1 }, t)).toBe('weather-jump');
     expect(resetCause(base, { ...base, weather: 1 }, t)).toBe('weather-jump');

@@ -142,11 +142,15 @@ export class CloudsNode extends TempNode {
   /**
    * Change params. Numbers go to uniforms (and a changed `medium.density.time`, `coverageScale` or
    * `march.frameIndex` is written to `sky.time`, `sky.coverage`, the frame offset); a structural change
-   * rebuilds the kernels once. Invalid params throw before anything changes.
+   * rebuilds the kernels once. Invalid params throw before anything changes. Bound to a boundary
+   * scheduler, a change of the medium needs `{ transition }` (a QualityTransition covering it).
    */
-  setParams(params) {
+  setParams(params, { transition = null } = {}) {
     const r = validateCloudParams(params);
     if (!r.ok) throw new CloudParamsError(r.errors);
+    // Bound: the scheduler holds the physics; a physics-authoritative change goes through its
+    // QualityTransition check first (a refusal leaves the node and the scheduler unchanged).
+    if (this.boundary) this.boundary.setParams(params, { transition });
     const before = this.params;
     this.rawParams = params; this.params = this._decideRoutes(r.normalized); this.sunLight = r.sunLight; this.skyLight = r.skyLight;
     if (structureKey(this.params) === this._builtKey) { this.state.setParams(this.params); this._parts.macro?.setDensity(this.params.medium.density); this.history?.setParams(this.params.temporal); }

@@ -83,7 +83,7 @@ export class CloudHistory {
     // (boundary/presentation.js): view rotation and projection, camera-relative (no translation).
     const vp = (view, proj) => new Matrix4().multiplyMatrices(_p.fromArray(proj), _m.fromArray(view).setPosition(0, 0, 0));
     const eye = (g) => [-g.matrix[12], -g.matrix[13], -g.matrix[14]];
-    const record = { eye: eye(cameraView.globalToRenderCurrent), forward: st.uniforms.forward.value.toArray(), sun: st.uniforms.directionToSun.value.toArray(),
+    const record = { eye: eye(cameraView.globalToRenderCurrent), forward: st.uniforms.forward.value.toArray(), sun: st.uniforms.directionToSun.value.toArray(), irradiance: st.uniforms.irradiance.value.toArray(),
       time: st.uniforms.time.value, coverage: st.uniforms.coverageScale.value, width, height, structure, weather, displacement: displacement ?? [0, 0, 0],
       viewProjection: vp(cameraView.viewMatrixCurrent, cameraView.projectionMatrixCurrent) };
     // #region lesson-08-reset

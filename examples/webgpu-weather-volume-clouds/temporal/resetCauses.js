@@ -1,9 +1,15 @@
 // Explicit reasons to drop the whole history (lesson 08). Ordinary motion is reprojected, never a
 // reset: only a change that reprojection cannot follow is one. Pure functions of two frame records.
 const DEG = Math.PI / 180;
+/**
+ * A jump of the sun's irradiance by more than this fraction in one frame is a sun jump: every history
+ * texel holds the old light, and blending it out takes the response time (a sparse route re-marches a
+ * pixel only every s² frames), so a step change of the light would ghost for seconds.
+ */
+export const IRRADIANCE_JUMP = 0.25;
 
 /**
- * @typedef {{ eye: number[], forward: number[], sun: number[], time: number, coverage: number,
+ * @typedef {{ eye: number[], forward: number[], sun: number[], irradiance?: number[], time: number, coverage: number,
  *   width: number, height: number, structure: string, weather: unknown }} FrameRecord
  */
 
@@ -23,6 +29,10 @@ export function resetCause(prev, cur, t) {
   const angle = (a, b) => Math.acos(Math.min(1, Math.max(-1, a[0] * b[0] + a[1] * b[1] + a[2] * b[2])));
   if (angle(prev.forward, cur.forward) > t.cutAngleDeg * DEG) return 'camera-cut';
   if (angle(prev.sun, cur.sun) > t.sunJumpDeg * DEG) return 'sun-jump';
+  if (prev.irradiance && cur.irradiance) {
+    const ref = Math.max(...prev.irradiance, 1e-30);
+    if (Math.max(...cur.irradiance.map((e, c) => Math.abs(e - prev.irradiance[c]))) > IRRADIANCE_JUMP * ref) return 'sun-jump';
+  }
   if (Math.abs(cur.time - prev.time) > t.timeJump || Math.abs(cur.coverage - prev.coverage) > 0.05 || cur.weather !== prev.weather) return 'weather-jump';
   return null;
 }
