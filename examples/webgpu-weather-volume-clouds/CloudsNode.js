@@ -298,7 +298,11 @@ export class CloudsNode extends TempNode {
     const { noise, macro, shadow, kernel } = this._parts;
     if (this.history) {
       const d = this.params.medium.density;
+      if (this.cameraView && this.cameraView === this._lastCameraView) {
+        throw new CloudBoundaryError('cameraView', 'stale', `publication ${this.cameraView.publicationId} was already used last frame: publish one per frame (CameraViewPublisher.publish), or set sky.cameraView = null`);
+      }
       const view = this.cameraView ? checkCameraView(this.cameraView) : this._cameraPublisher.publish(this.camera, physicsInstant('render', this.state.uniforms.time.value));
+      this._lastCameraView = this.cameraView;
       kernel.count = this.history.beginFrame({ cameraView: view, width: this.info.width, height: this.info.height, frameIndex: this.state.frameIndex,
         deltaTime: this.frameDeltaTime ?? frame.deltaTime ?? 0, displacement: this.state.airDisplacement(),
         structure: this._builtKey + canonicalJSON({ quality: this.params.quality, march: this.params.march, lighting: this.params.lighting }), weather: d.kind === 'weather' ? (d.weatherMap.texture?.version ?? 0) : 0 });

@@ -44,6 +44,7 @@ export async function runGates({ lab, log }) {
   const v = await lab.scenario('boundaryCameraView', { config: tcfg.normalized, data: fx.weatherMap, frames: 12, yawDeg: 1.5 });
   const vSame = maxAbs(v.app, v.own), vFrozen = relL(v.frozen, v.own);
   gates.push(gate('camera-view-app-published-equals-own', 'max |Δ|, 12 yawing frames of the sparse ½ route: app-published CameraViewPublication vs the node\'s own', vSame, 1e-6, vSame <= 1e-6));
+  gates.push(gate('camera-view-stale-refused', 'a CameraViewPublication reused for a second frame is refused with CloudBoundaryError at "cameraView" (1 = yes)', v.stale?.field === 'cameraView' && v.stale?.code === 'stale' ? 1 : 0, 1, v.stale?.field === 'cameraView' && v.stale?.code === 'stale'));
   gates.push(gate('camera-view-is-read', 'relative RMSE of L, a publication whose previous view is always the current (no motion) vs the true one (must exceed 0.002)', vFrozen, 0.002, vFrozen > 0.002));
 
   // The books of causal precipitation over a run (CPU): residual, emitted mass, steady rate.

@@ -107,6 +107,15 @@ export const BOUNDARY_SCENARIOS = {
       const img = await a.read(); a.close();
       return img;
     };
-    return { own: await run('own'), app: await run('app'), frozen: await run('frozen') };
+    const own = await run('own'), app = await run('app'), frozen = await run('frozen');
+    // A publication set once and reused: the next frame must refuse it (typed, naming the field). Last,
+    // since it throws out of a render.
+    const a = open(renderer, config, data), pub = new CameraViewPublisher();
+    a.frame.sky.cameraView = pub.publish(a.frame.camera, at(0));
+    await a.step();
+    let stale = null;
+    try { await a.step(); } catch (e) { stale = { name: e.name, field: e.field ?? null, code: e.code ?? null }; }
+    a.close();
+    return { own, app, frozen, stale };
   },
 };
