@@ -282,3 +282,40 @@ describe('the clouds() node at the boundary (no GPU)', () => {
     sky.dispose();
   });
 });
+
+describe('review fixes', () => {
+  it('a refused model option restores every scheduler field', () => {
+    const s = new CloudBoundaryScheduler({ context: ctx, params: params(), mode: 'causal' });
+    const before = { cells: s.precipitationOptions.cells, key: JSON.stringify(s.physicsKey.precipitation) };
+    expect(fieldOf(() => s.setParams(params(), { precipitation: { cells: 3 } }))).toBe('precipitation.cells');
+    expect(s.precipitationOptions.cells).toBe(before.cells);
+    expect(JSON.stringify(s.physicsKey.precipitation)).toBe(before.key);
+  });
+  it('a partial relativeUncertainty merges with the defaults; a NaN one is refused', () => {
+    const s = new CloudBoundaryScheduler({ context: ctx, params: params(), mode: 'causal', precipitation: { relativeUncertainty: { fill: 0.2 } } });
+    s.step({ instant: at(0), forcing: wind(0), lighting: light(0) }); s.step({ instant: at(60), forcing: wind(60), lighting: light(60) });
+    expect(s.committed.emission.uncertainty.relative).toBeCloseTo(Math.hypot(0.3, 0.2, 0.5, s.committed.emission.errorLedger.entries[3].value), 12);
+    expect(fieldOf(() => new CloudBoundaryScheduler({ context: ctx, params: params(), mode: 'causal', precipitation: { relativeUncertainty: { fill: NaN } } }))).toBe('precipitation.relativeUncertainty.fill');
+  });
+  it('a factor listed twice throws (not applied once silently); an undeclared applied id is refused', () => {
+    const f = { factorId: 'atmosphere.transmittance', version: 3, transmittance: [0.8, 0.7, 0.6] };
+    expect(() => readLighting(light(0, 0, { factors: [f, f] }), ctx)).toThrow(/exactly once/);
+    expect(fieldOf(() => readLighting(light(0, 0, { factors: [f], applied: ['nonexistent@9'] }), ctx))).toBe('lighting.channels.solarIrradiance.appliedAttenuationFactorIds');
+  });
+  it('present() refuses an instant before the commit and returns a frozen presentation', () => {
+    const s = new CloudBoundaryScheduler({ context: ctx, params: params(), mode: 'appearance' });
+    s.step({ instant: at(10), forcing: wind(10), lighting: light(10) });
+    expect(fieldOf(() => s.present(at(-100)))).toBe('instant');
+    expect(Object.isFrozen(s.present(at(11)).render)).toBe(true);
+  });
+  it('binding a scheduler built from other physics is refused', async () => {
+    const { PerspectiveCamera } = await import('three/webgpu');
+    const { clouds } = await import('../examples/webgpu-weather-volume-clouds/CloudsNode.js');
+    const sky = clouds(null, new PerspectiveCamera(60, 16 / 9, 1, 2e4), params());
+    const other = new CloudBoundaryScheduler({ context: ctx, params: { ...params(), medium: { ...params().medium, betaS: 0.09 } }, mode: 'appearance' });
+    expect(fieldOf(() => sky.bindBoundary(other))).toBe('boundary');
+    const windy = new CloudBoundaryScheduler({ context: ctx, params: { ...params(), medium: { ...params().medium, density: { ...params().medium.density, advection: [30, 0, 0] } } }, mode: 'appearance' });
+    expect(sky.bindBoundary(windy).boundary).toBe(windy);             // the wind is the forcing's: not a physics difference
+    sky.dispose();
+  });
+});

@@ -29,7 +29,7 @@ describe('device loss', () => {
     const seen = [], appHandler = [];
     const r = { backend: { device: { lost } }, onDeviceLost: (info) => appHandler.push(info) };
     watchDeviceLoss(r, (e) => seen.push(e));
-    watchDeviceLoss(r, (e) => seen.push(e));                    // idempotent: one handler
+    watchDeviceLoss(r, (e) => seen.push(e));                    // watched once; a second caller's callback is added
     expect(deviceLostError(r)).toBe(null);
     r.onDeviceLost({ api: 'WebGPU', message: 'GPU reset', reason: 'unknown' });
     resolveLost({ reason: 'unknown', message: 'GPU reset' });
@@ -38,7 +38,8 @@ describe('device loss', () => {
     expect(e).toBeInstanceOf(CloudDeviceLostError);
     expect(e.reason).toBe('unknown');
     expect(e.message).toMatch(/create new ones/);
-    expect(seen.length).toBe(1);
+    expect(seen.length).toBe(2);                                 // each caller told once, of the one loss
+    expect(seen[0]).toBe(seen[1]);
     expect(appHandler.length).toBe(1);                           // the app's own handler still ran
   });
   it('a destroyed device (three ignores that reason) is recorded from the lost promise', async () => {

@@ -31,7 +31,8 @@ import { CloudHistory } from './temporal/CloudHistory.js';
 import { latticeSize } from './temporal/jitter.js';
 import { CameraViewPublisher, checkCameraView } from './boundary/presentation.js';
 import { physicsInstant } from './boundary/time.js';
-import { followBoundary, standaloneSnapshots } from './boundary/nodeBinding.js';
+import { followBoundary, standaloneSnapshots, boundaryPhysics } from './boundary/nodeBinding.js';
+import { classifyChange } from './boundary/qualityTransition.js';
 import { CloudBoundaryError } from './boundary/errors.js';
 
 const _size = /*@__PURE__*/ new Vector2();
@@ -113,6 +114,10 @@ export class CloudsNode extends TempNode {
      */
     this.cameraView = null;
     this._cameraPublisher = new CameraViewPublisher();
+    this._usedCameraViews = new WeakSet();
+    this._lastCameraView = null;
+    /** Bound and with a shadow product: the scheduler's record of it (version, `cloud.shadow@v`, excluded atmospheric ids). */
+    this.shadowOutput = null;
     this._build();
   }
 
@@ -124,6 +129,8 @@ export class CloudsNode extends TempNode {
    */
   bindBoundary(scheduler) {
     if (this.params.medium.density.kind !== 'weather') throw new CloudBoundaryError('params.medium.density.kind', 'unsupported', 'only a weather density can be bound to an environment boundary');
+    const differ = classifyChange(boundaryPhysics(this.params), boundaryPhysics(scheduler.params)).physics;
+    if (differ.length) throw new CloudBoundaryError('boundary', 'physics-mismatch', `the scheduler's params differ from the node's in ${differ.join(', ')}: build both from the same params`);
     this.boundary = scheduler; return this;
   }
 
@@ -272,7 +279,7 @@ export class CloudsNode extends TempNode {
     const E = this.state.uniforms.irradiance.value.toArray();
     if (this.params.quality !== 'reference' && irradianceBound(this.params.medium.phase, this.params.lighting, E) > 60000) {
       const field = this.boundary ? 'lighting.channels.solarIrradiance' : light ? 'sun.intensity' : 'sunIrradiance';
-      throw new CloudParamsError([issue(field, 'out-of-range', `irradiance ${Math.max(...E)} W m⁻² × the phase peak could overflow the rgba16float cloud target; lower ${light ? "the light's intensity" : 'sky.sunIrradiance'} and raise the exposure`)]);
+      throw new CloudParamsError([issue(field, 'out-of-range', `irradiance ${Math.max(...E)} W m⁻² × the phase peak could overflow the rgba16float cloud target; lower ${this.boundary ? "the lighting snapshot's solarIrradiance" : light ? "the light's intensity" : 'sky.sunIrradiance'} and raise the exposure`)]);
     }
   }
 
@@ -298,11 +305,13 @@ export class CloudsNode extends TempNode {
     const { noise, macro, shadow, kernel } = this._parts;
     if (this.history) {
       const d = this.params.medium.density;
-      if (this.cameraView && this.cameraView === this._lastCameraView) {
-        throw new CloudBoundaryError('cameraView', 'stale', `publication ${this.cameraView.publicationId} was already used last frame: publish one per frame (CameraViewPublisher.publish), or set sky.cameraView = null`);
+      if (!this.cameraView && this._lastCameraView) this._cameraPublisher.cut();   // the app stopped publishing: no stale previous view
+      if (this.cameraView && this._usedCameraViews.has(this.cameraView)) {
+        throw new CloudBoundaryError('cameraView', 'stale', `publication ${this.cameraView.publicationId} was already used in an earlier frame: publish one per frame (CameraViewPublisher.publish), or set sky.cameraView = null`);
       }
       const view = this.cameraView ? checkCameraView(this.cameraView) : this._cameraPublisher.publish(this.camera, physicsInstant('render', this.state.uniforms.time.value));
       this._lastCameraView = this.cameraView;
+      if (this.cameraView) this._usedCameraViews.add(this.cameraView);
       kernel.count = this.history.beginFrame({ cameraView: view, width: this.info.width, height: this.info.height, frameIndex: this.state.frameIndex,
         deltaTime: this.frameDeltaTime ?? frame.deltaTime ?? 0, displacement: this.state.airDisplacement(),
         structure: this._builtKey + canonicalJSON({ quality: this.params.quality, march: this.params.march, lighting: this.params.lighting }), weather: d.kind === 'weather' ? (d.weatherMap.texture?.version ?? 0) : 0 });
@@ -310,6 +319,7 @@ export class CloudsNode extends TempNode {
     for (const e of noise) noiseVolumes.prepare(renderer, e);
     macro?.update(renderer);
     shadow?.update(renderer);
+    if (this.boundary && shadow) this.shadowOutput = this.boundary.noteShadowOutput();
     renderer.compute(kernel);
     this.info.dispatches++;
     if (this.history) this.history.resolve(renderer);

@@ -61,12 +61,13 @@ const lostDevices = new WeakMap();
  * the app's own handler, if any, still runs, then `onLost(error)`. Idempotent.
  */
 export function watchDeviceLoss(renderer, onLost = null) {
+  if (onLost) (renderer.__cloudLossListeners ??= []).push(onLost);   // every caller's callback, watched or not
   if (renderer.__cloudLossWatched) return renderer;
   const record = (info) => {
     if (lostDevices.has(renderer)) return;
     const error = new CloudDeviceLostError(info);
     lostDevices.set(renderer, error);
-    onLost?.(error);
+    for (const cb of renderer.__cloudLossListeners ?? []) cb(error);
   };
   const previous = renderer.onDeviceLost?.bind(renderer);
   renderer.onDeviceLost = (info) => { previous?.(info); record(info); };

@@ -1,6 +1,7 @@
 // A minimal environment coordinator for lesson 11 (app code, not the library): it owns the clock, the
 // wind and the sun, and publishes immutable EnvironmentForcingSnapshot / LightingTransportSnapshot on
 // its cadence. The sun's atmospheric attenuation is a versioned factor the clouds apply once.
+import * as THREE from 'three/webgpu';
 import { physicsContext, physicsInstant, environmentForcingSnapshot, lightingTransportSnapshot } from 'webgpu-volumetric-clouds';
 
 const DEG = Math.PI / 180;
@@ -39,7 +40,7 @@ export class EnvironmentCoordinator {
   /** A new lighting revision only when the sun or the air changed; otherwise the latest snapshot, re-sampled now. */
   lighting(instant) {
     const s = this.sun; s.updateMatrixWorld(); s.target.updateMatrixWorld();
-    const d = s.position.clone().sub(s.target.position).normalize();
+    const d = s.getWorldPosition(new THREE.Vector3()).sub(s.target.getWorldPosition(new THREE.Vector3())).normalize();
     const E = s.color.toArray().map((c) => c * s.intensity);
     const key = JSON.stringify([d.toArray().map((x) => x.toFixed(5)), E, this.atmosphereOpticalDepth]);
     if (key !== this._lightKey) { this._lightKey = key; this.revisions.lighting++; this.revisions.factor++; }

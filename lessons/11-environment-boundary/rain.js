@@ -37,8 +37,8 @@ export class RainConsumer {
 
   /**
    * Take a newly committed emission (by generation) and book its delivery after the fall delay. The
-   * books are the rain's own SurfaceExchange: each delivered batch is a frozen InteractionRecord whose
-   * applicationInterval (the emission interval shifted by the fall delay) is contained in the ledger's.
+   * books are the rain's own (a SurfaceExchange batch ledger): each delivered batch is a frozen record
+   * with its applicationInterval, the emission interval shifted by the fall delay.
    */
   consume(emission, time) {
     if (emission && emission !== this.emission) {

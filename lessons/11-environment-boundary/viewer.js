@@ -22,7 +22,9 @@ export default async (container) => {
     beforeRender(v, dt) {
       if (!env) return;
       env.atmosphereOpticalDepth = lesson.atmosphere;
-      scheduler.coverageScale = v.sky.coverage.value;          // the panel's coverage is an authored weather input
+      // The panel's coverage is an authored weather input. The bound node writes the committed value back
+      // into sky.coverage every frame, so a difference here is a panel edit: hand it over and step now.
+      if (v.sky.coverage.value !== scheduler.committed.density.coverageScale) { scheduler.coverageScale = v.sky.coverage.value; env.nextStep = 0; }
       const tick = env.tick(dt);
       if (tick) scheduler.step(tick);
       scheduler.present(physicsInstant('sim', env.time));

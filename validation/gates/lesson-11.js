@@ -20,6 +20,9 @@ export async function runGates({ lab, log }) {
   const fx = loadConfigFile('validation/fixtures/weather-coverage-30.json');
   const raw = structuredClone(fx.config);
   raw.medium.density.advection = [12, 0, 4];
+  // Macrocells on: a latched wind that differs from the params' must re-window the majorant grid, or
+  // the grid bounds the wrong place and skips cloud (the bound vs equivalent-standalone gate shows it).
+  raw.march = { ...raw.march, emptySpaceSkipping: 'macrocells' };
   const r = validateCloudConfig(raw);
   if (!r.ok) throw new Error(r.errors.map((e) => e.message).join('; '));
   const config = r.normalized, T = 400, transmittance = [0.8, 0.7, 0.55];

@@ -96,8 +96,9 @@ export const BOUNDARY_SCENARIOS = {
   async boundaryCameraView(renderer, { config, data, frames, yawDeg }) {
     const run = async (mode) => {
       const a = open(renderer, config, data), cam = a.frame.camera, pub = new CameraViewPublisher({ source: 'lab-camera' });
-      a.frame.sky.frameDeltaTime = 1 / 30; a.frame.sky.advanceFrameIndex = true;
+      a.frame.sky.frameDeltaTime = 1 / 30;
       for (let k = 0; k < frames; k++) {
+        a.frame.sky.state.setFrameIndex(k);             // the same lattice order in every run
         cam.rotateOnWorldAxis(new Vector3(0, 0, 1), (yawDeg * Math.PI) / 180); cam.updateMatrixWorld();
         a.frame.sky.time.value = k / 30;
         if (mode === 'app') a.frame.sky.cameraView = pub.publish(cam, at(k / 30));

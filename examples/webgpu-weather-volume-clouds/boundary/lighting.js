@@ -65,17 +65,18 @@ export function readLighting(s, context) {
   const ids = s.attenuationFactors.map((f) => `${f.factorId}@${f.version}`);
   require_(JSON.stringify(ids) === JSON.stringify(s.attenuationFactorIds), 'lighting.attenuationFactorIds', 'mismatch', 'must list exactly the versioned ids of attenuationFactors');
   // #region lesson-11-attenuation
-  const ledger = new AttenuationLedger(E.appliedAttenuationFactorIds ?? []);
+  const contained = new Set(E.appliedAttenuationFactorIds ?? []);
+  for (const id of contained) require_(ids.includes(id), 'lighting.channels.solarIrradiance.appliedAttenuationFactorIds', 'undeclared-factor', `${id} is not one of the snapshot's attenuationFactors`);
+  const ledger = new AttenuationLedger();
   const irradiance = [...E.value];
   s.attenuationFactors.forEach((f, i) => {
     const id = ids[i];
     require_(!f.factorId.startsWith(CLOUD_FACTOR_PREFIX), `lighting.attenuationFactors[${i}].factorId`, 'cloud-factor', `"${f.factorId}" is a cloud factor; cloud self-shadowing is the clouds' own, never an atmospheric input`);
     require_(f.value.length === 3 && f.value.every((x) => x >= 0 && x <= 1), `lighting.attenuationFactors[${i}].value`, 'out-of-range', 'a transmittance must be 3 numbers in [0, 1]');
-    if (ledger.applied.has(id)) return;                     // already in the channel's value: not again
-    ledger.apply(id, `lighting.attenuationFactors[${i}]`);
+    if (contained.has(id)) return;                          // already in the channel's value: not again
+    ledger.apply(id, `lighting.attenuationFactors[${i}]`);  // a factor listed twice throws here
     for (let c = 0; c < 3; c++) irradiance[c] *= f.value[c];
   });
   // #endregion
-  for (const id of E.appliedAttenuationFactorIds ?? []) require_(ids.includes(id) || !id.startsWith(CLOUD_FACTOR_PREFIX), 'lighting.channels.solarIrradiance.appliedAttenuationFactorIds', 'cloud-factor', `${id} is a cloud factor`);
-  return { directionToSun: dir.value.map((x) => x / n), irradiance, appliedFactorIds: ledger.ids, instant: s.sampleInstant, version: `${s.snapshotId}@${s.revision}` };
+  return { directionToSun: dir.value.map((x) => x / n), irradiance, appliedFactorIds: [...new Set([...contained, ...ledger.ids])].sort(), instant: s.sampleInstant, version: `${s.snapshotId}@${s.revision}` };
 }

@@ -7,6 +7,12 @@ import { physicsInstant } from './time.js';
 import { environmentForcingSnapshot } from './forcing.js';
 import { lightingTransportSnapshot } from './lighting.js';
 
+/** The part of normalized params the boundary treats as physics: the medium without the wind, clock and coverage it supplies. */
+export function boundaryPhysics(p) {
+  const { advection, time, coverageScale, ...density } = p.medium.density;
+  return { medium: { ...p.medium, density } };
+}
+
 /** Standalone snapshots of a node (its sun already followed for this frame). */
 export function standaloneSnapshots(node, context, revision = 0) {
   const u = node.state.uniforms, d = node.params.medium.density, t = physicsInstant(context.clockId, u.time.value);

@@ -30,13 +30,14 @@ export const CAUSAL_DEFAULTS = Object.freeze({
 
 /** Check causal-mode options (typed, naming the field). */
 export function causalOptions(o = {}, layers) {
-  const c = { ...CAUSAL_DEFAULTS, ...o, fallSpeed: { ...CAUSAL_DEFAULTS.fallSpeed, ...o.fallSpeed } };
+  const c = { ...CAUSAL_DEFAULTS, ...o, fallSpeed: { ...CAUSAL_DEFAULTS.fallSpeed, ...o.fallSpeed }, relativeUncertainty: { ...CAUSAL_DEFAULTS.relativeUncertainty, ...o.relativeUncertainty } };
   const pos = (k) => require_(Number.isFinite(c[k]) && c[k] > 0, `precipitation.${k}`, 'not-positive', `must be a finite number > 0, got ${c[k]}`);
   ['effectiveRadius', 'fill', 'autoconversionThreshold', 'rainTimescale', 'condensationTimescale'].forEach(pos);
   require_(Number.isInteger(c.cells) && c.cells >= 1 && c.cells <= 256, 'precipitation.cells', 'out-of-range', `must be an integer in 1…256, got ${c.cells}`);
   require_(Number.isInteger(c.layer) && c.layer >= 0 && c.layer < layers.length, 'precipitation.layer', 'out-of-range', `must index one of the ${layers.length} layers`);
   require_(Number.isFinite(c.freezingLevel), 'precipitation.freezingLevel', 'not-finite', 'must be finite metres');
   for (const k of ['liquid', 'ice']) require_(c.fallSpeed[k] > 0, `precipitation.fallSpeed.${k}`, 'not-positive', 'must be > 0 m/s');
+  for (const [k, v] of Object.entries(c.relativeUncertainty)) require_(Number.isFinite(v) && v >= 0, `precipitation.relativeUncertainty.${k}`, 'not-finite', `must be a finite number ≥ 0, got ${v}`);
   return c;
 }
 

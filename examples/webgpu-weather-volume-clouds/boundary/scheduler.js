@@ -14,6 +14,7 @@ import { readLighting } from './lighting.js';
 import { causalOptions, waterCapacity, evolveColumns, iceFraction, conservationGroup, checkConservation } from './precipitation.js';
 import { classifyChange, checkTransition } from './qualityTransition.js';
 import { presentationCandidate } from './presentation.js';
+import { boundaryPhysics } from './nodeBinding.js';
 
 const MODES = ['appearance', 'causal'];
 
@@ -53,9 +54,8 @@ export class CloudBoundaryScheduler {
     this.layerRange = [Math.min(...d.layers.map((L) => L.base)), Math.max(...d.layers.map((L) => L.top))];
     this.precipitationOptions = this.mode === 'causal' ? causalOptions(precipitation, d.layers) : null;
     // The wind, clock and coverage scale in params are not the boundary's physics (they come from the snapshots and the coordinator).
-    const { advection, time, coverageScale, ...densityPhysics } = d;
     const { sun, sky, ...rest } = r.normalized;              // the sun and sky light are the lighting snapshot's / the app's
-    this.physicsKey = { ...rest, medium: { ...r.normalized.medium, density: densityPhysics }, precipitation: this.mode === 'causal' ? { mode: 'causal', ...this.precipitationOptions } : { mode: 'appearance' }, cadence: cadenceS };
+    this.physicsKey = { ...rest, ...boundaryPhysics(r.normalized), precipitation: this.mode === 'causal' ? { mode: 'causal', ...this.precipitationOptions } : { mode: 'appearance' }, cadence: cadenceS };
     if (this.mode === 'causal') {
       const wm = d.weatherMap;
       require_(!wm.texture, 'params.medium.density.weatherMap', 'needs-data', 'causal precipitation reads the weather map on the CPU: give `data` or `procedural`, not a texture');
@@ -72,9 +72,12 @@ export class CloudBoundaryScheduler {
   setParams(params, { precipitation = this.precipitationOptions ?? {}, cadenceS = this.cadenceS, transition = null } = {}) {
     const KEYS = ['params', 'density', 'cadenceS', 'layerRange', 'precipitationOptions', 'physicsKey', 'map', 'cellArea'];
     const saved = Object.fromEntries(KEYS.map((k) => [k, this[k]]));
-    this._setParams(params, precipitation, cadenceS);
-    const change = classifyChange(saved.physicsKey, this.physicsKey);
-    try { checkTransition(change, transition); } catch (e) { Object.assign(this, saved); throw e; }
+    let change;
+    try {                                          // any refusal (params, model options, transition) restores everything
+      this._setParams(params, precipitation, cadenceS);
+      change = classifyChange(saved.physicsKey, this.physicsKey);
+      checkTransition(change, transition);
+    } catch (e) { Object.assign(this, saved); throw e; }
     if (transition) this.transitions.push(transition);
     return change;
   }
@@ -175,25 +178,28 @@ export class CloudBoundaryScheduler {
     if (!this.committed) return null;
     const key = `${this.committed.density.generation}/${this.committed.lightingInput.generation}`;
     if (key !== this._shadowInputs) { this._shadowInputs = key; this.versions.shadowOutput++; }
-    return { factorId: `cloud.shadow@${this.versions.shadowOutput}`, version: this.versions.shadowOutput, densityGeneration: this.committed.density.generation,
-      lightingInputGeneration: this.committed.lightingInput.generation, excludesFactorIds: this.committed.lightingInput.appliedFactorIds };
+    return deepFreeze({ factorId: `cloud.shadow@${this.versions.shadowOutput}`, version: this.versions.shadowOutput, densityGeneration: this.committed.density.generation,
+      lightingInputGeneration: this.committed.lightingInput.generation, excludesFactorIds: this.committed.lightingInput.appliedFactorIds });
   }
 
   /**
-   * What to render at `instant`: the committed state carried analytically to it (the air displacement
-   * at the latched velocity; the columns held), with the candidate that says so.
+   * What to render at `instant` (not before the commit): the committed state carried analytically to
+   * it (the air displacement at the latched velocity; the columns held), with the candidate that says
+   * so. Under a "linear" forcing the next commit averages the old and new velocity over its step, so
+   * the presented displacement moves by ½(v₁ − v₀)·Δt at that commit; "hold" has no such step.
    */
   present(instant) {
     require_(this.committed, 'boundary', 'not-committed', 'step() the scheduler once before presenting');
     checkInstant(instant, 'instant', this.context.clockId);
     const cur = this.committed, d = cur.density, dt = instant.seconds - d.instant.seconds;
+    require_(dt >= 0, 'instant', 'before-commit', `${instant.seconds} s is before the committed state's ${d.instant.seconds} s (present the committed state forward, never back)`);
     const displacement = d.airDisplacement.map((x, i) => x + d.airVelocity[i] * dt);
     const leases = [{ leaseId: `density/${d.generation}`, resource: 'cloud density generation', generation: d.generation }];
     if (cur.emission) leases.push({ leaseId: `emission/${cur.emission.generation}`, resource: 'precipitation emission generation', generation: cur.emission.generation });
     const candidate = presentationCandidate({ candidateId: `candidate/${d.generation}@${instant.seconds}`, requestedPresentationInstant: instant,
       previous: this.previousCommitted, current: cur, policy: 'analytic', leases });
-    this.lastPresentation = { candidate, render: { time: instant.seconds, airVelocity: d.airVelocity, airDisplacement: displacement, directionToSun: cur.lightingInput.directionToSun,
-      irradiance: cur.lightingInput.irradiance, coverageScale: d.coverageScale, densityGeneration: d.generation } };
+    this.lastPresentation = deepFreeze({ candidate, render: { time: instant.seconds, airVelocity: d.airVelocity, airDisplacement: displacement, directionToSun: cur.lightingInput.directionToSun,
+      irradiance: cur.lightingInput.irradiance, coverageScale: d.coverageScale, densityGeneration: d.generation } });
     return this.lastPresentation;
   }
 }
