@@ -69,7 +69,7 @@ export async function runGates({ lab, log }) {
   }
   const msPerStep = (performance.now() - t0) / steps;
   gates.push(gate('precipitation-conservation-residual', `|Σ residual| ÷ mass moved over 720 steps (emitted ${sig(emitted)} kg)`, Math.abs(residual) / through, 1e-9, Math.abs(residual) / through <= 1e-9 && emitted > 0));
-  tables.push({ title: 'Causal precipitation over the run (weather-coverage-30, 16×16 columns, coverage scale 1 → 2 → 0.5)', columns: ['t (s)', 'coverage ×', 'emission (kg/s over the tile)', 'ice fraction', 'declared relative uncertainty'], rows });
+  tables.push({ title: 'Causal precipitation over the run (weather-coverage-30, a 600 m layer: W_crit lowered to 0.02 kg m⁻² so it drizzles; 16×16 columns; coverage scale 1 → 2 → 0.5, where 2 changes little because coverage clamps at 1)', columns: ['t (s)', 'coverage ×', 'emission (kg/s over the tile)', 'ice fraction', 'declared relative uncertainty'], rows });
   tables.push({ title: 'Cost of the boundary (CPU, this machine)', columns: ['what', 'value'], rows: [['scheduler step (latch, evolve 256 columns, derive, validate, commit)', `${msPerStep.toFixed(3)} ms`], ['GPU cost of binding', 'none: the same kernels and uniforms (gate bound-to-own-snapshots-equals-standalone: max |Δ| = ' + same + ')']] });
   return { gates, tables };
 }
