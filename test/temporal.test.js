@@ -1,7 +1,7 @@
 // The CPU halves of the temporal route (lesson 08): the lattice order, the reset causes, the config.
 import { describe, it, expect } from 'vitest';
 import { PerspectiveCamera } from 'three/webgpu';
-import { latticeOffset, latticeSize, BAYER } from '../examples/webgpu-weather-volume-clouds/temporal/jitter.js';
+import { latticeOffset, latticeSize, BAYER, subpixelOffset, subpixelPeriod } from '../examples/webgpu-weather-volume-clouds/temporal/jitter.js';
 import { resetCause } from '../examples/webgpu-weather-volume-clouds/temporal/resetCauses.js';
 import { validateCloudParams, TEMPORAL_DEFAULTS } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 import { clouds, structureKey } from '../examples/webgpu-weather-volume-clouds/CloudsNode.js';
@@ -21,6 +21,41 @@ describe('lattice order', () => {
     expect(latticeSize(1920, 1080, 4)).toEqual([480, 270]);
     expect(latticeSize(321, 181, 4)).toEqual([81, 46]);
     expect(() => latticeOffset(0, 3)).toThrow(/scale/);
+  });
+});
+
+describe('sub-pixel ray positions (temporal.pixelJitter)', () => {
+  it('auto jitters the sparse route only, once per visit of a pixel', () => {
+    expect(subpixelPeriod({ route: 'sparse', scale: 4, pixelJitter: 'auto' })).toBe(16);
+    expect(subpixelPeriod({ route: 'sparse', scale: 2, pixelJitter: 'auto' })).toBe(4);
+    expect(subpixelPeriod({ route: 'full', pixelJitter: 'auto' })).toBeNull();
+    expect(subpixelPeriod({ route: 'reduced', scale: 4, pixelJitter: 'auto' })).toBeNull();
+    expect(subpixelPeriod({ route: 'full', pixelJitter: 'stratified' })).toBe(1);
+    expect(subpixelPeriod({ route: 'sparse', scale: 4, pixelJitter: 'centre' })).toBeNull();
+    expect(subpixelPeriod(undefined)).toBeNull();
+    // One pixel keeps its position for its block's s² frames, then moves.
+    expect(subpixelOffset(3, 16)).toEqual(subpixelOffset(15, 16));
+    expect(subpixelOffset(16, 16)).not.toEqual(subpixelOffset(15, 16));
+    expect(subpixelOffset(0, 1)).toEqual([0.125, 0.125]);
+  });
+  it("every 16 visits of a pixel are the 4×4 stratified rule: one in each cell, mean at the centre", () => {
+    const cells = new Set(); let mx = 0, my = 0;
+    for (let m = 0; m < 16; m++) {
+      const [x, y] = subpixelOffset(m * 16, 16);
+      expect(x).toBeGreaterThanOrEqual(0); expect(x).toBeLessThan(1); expect(y).toBeGreaterThanOrEqual(0); expect(y).toBeLessThan(1);
+      cells.add(`${Math.floor(x * 4)},${Math.floor(y * 4)}`); mx += x / 16; my += y / 16;
+    }
+    expect(cells.size).toBe(16);
+    expect(mx).toBeCloseTo(0.5, 12); expect(my).toBeCloseTo(0.5, 12);
+    // Consecutive visits land apart (Bayer order): the first two are ≥ √2 cells = 0.35 px apart.
+    const [a, b] = [subpixelOffset(0, 16), subpixelOffset(16, 16)];
+    expect(Math.hypot(a[0] - b[0], a[1] - b[1])).toBeGreaterThan(0.35);
+  });
+  it('is a validated temporal field: auto by default, a wrong value named', () => {
+    expect(TEMPORAL_DEFAULTS.pixelJitter).toBe('auto');
+    const bad = validateCloudParams({ temporal: { route: 'sparse', pixelJitter: 'halton' } });
+    expect(bad.ok).toBe(false);
+    expect(bad.errors.map((e) => e.path).join()).toMatch(/temporal\.pixelJitter/);
   });
 });
 

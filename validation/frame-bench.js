@@ -6,7 +6,8 @@
 // pass), routes interleaved frame by frame in one run; fetchesPerOutputPixel: the march's density
 // fetches (the only kernel that reads density on these routes) ÷ output pixels, averaged over 16
 // frames; relRmseStatic / relRmseMotion: relative RMSE of L against the converged reference of the
-// default march — the "full" route averaged over 16 blue-noise offsets, whose own noise (estimated from
+// default march — the "full" route with the sparse route's 4×4 stratified sub-pixel positions
+// (pixelJitter "stratified") averaged over 32 frames (two sub-pixel cycles), whose own noise (estimated from
 // its two half means) is taken out; *Raw keep it in — after 256 still frames, and RMS over frames
 // 30/60/90/120 of the motion path. naive is another estimator (fixed offset, 128 fixed steps): no error
 // row. SwiftShader timings are relative work, not GPU times.
@@ -17,7 +18,7 @@ import { benchConfig, pathFrames, temporalError, rms, DT } from './gates/tempora
 import { percentile } from './metrics.js';
 
 const SIZES = process.argv.includes('--small') ? [[160, 90]] : [[320, 180], [640, 360]];
-const OFFSETS = 16, STILL = 256, MOTION = { settle: 32, frames: 120, yawDeg: 0.25, dolly: 1 };
+const OFFSETS = 32, STILL = 256, MOTION = { settle: 32, frames: 120, yawDeg: 0.25, dolly: 1 };
 const ROUTES = [
   { route: 'naive', patch: () => ({ temporal: { route: 'full' }, march: { primarySteps: 128, adaptive: false, earlyExit: false, emptySpaceSkipping: 'none', offset: 'fixed', subpixel: 1 }, shadow: { mode: 'march' } }), history: false },
   { route: 'default/full', patch: () => ({ temporal: { route: 'full' } }), history: false },
@@ -41,7 +42,7 @@ async function bench(lab, W, H, log) {
   const once = ROUTES.map((r, i) => (!r.history && r.route !== 'naive' ? i : -1)).filter((i) => i >= 0);
   const stillFrames = pathFrames(cfg[0], { settle: STILL, clock: false, reads: [STILL - 1] });
   const motionReads = [29, 59, 89, 119].map((k) => MOTION.settle + k), motionFrames = pathFrames(cfg[0], { ...MOTION, reads: motionReads });
-  const reference = { config: benchConfig(W, H, () => ({ temporal: { route: 'full' } })), offsets: OFFSETS };
+  const reference = { config: benchConfig(W, H, () => ({ temporal: { route: 'full', pixelJitter: 'stratified' } })), offsets: OFFSETS };
   const sH = await seq(hist.map((i) => cfg[i]), stillFrames, reference), mH = await seq(hist.map((i) => cfg[i]), motionFrames, reference);
   const staticRef = sH.runs[0].reads[0], motionRefs = mH.runs[0].reads;
   // relRmse*: against the converged reference, the 16-offset reference's own noise taken out (its two

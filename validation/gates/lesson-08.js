@@ -11,10 +11,11 @@ export const LESSON = '08-temporal-reprojection';
 const W = 192, H = 112;
 /** The default route's declared budgets (issue 10): static after convergence, and over the motion path (2×). */
 export const STATIC_BUDGET = 0.04, MOTION_BUDGET = 0.08;
-const OFFSETS = 24;                         // blue-noise offsets averaged by the reference (its own noise ≈ 0.1/√24 ≈ 0.02)
+const OFFSETS = 32;                         // offsets averaged by the reference: two full 4×4 sub-pixel cycles (its own noise ≈ 0.1/√32 ≈ 0.02)
 
 const route = (temporal) => benchConfig(W, H, () => ({ temporal }));
-const reference = () => ({ config: benchConfig(W, H, () => ({ temporal: { route: 'full' } })), offsets: OFFSETS });
+// The converged reference integrates each pixel's area as the sparse route's jittered rays do (pixelJitter stratified).
+const reference = () => ({ config: benchConfig(W, H, () => ({ temporal: { route: 'full', pixelJitter: 'stratified' } })), offsets: OFFSETS });
 const MOTION = { settle: 64, frames: 120, yawDeg: 0.25, dolly: 1 };
 
 export async function runGates({ lab, log }) {
@@ -23,8 +24,9 @@ export async function runGates({ lab, log }) {
   const sparse = { route: 'sparse', scale: 4 };
 
   log('  static convergence');
-  const stillReads = [15, 63, 159];
-  const still = await run(sparse, pathFrames(route(sparse), { settle: 160, clock: false, reads: stillReads }));
+  // 256 frames: every pixel visited 16 times, one full cycle of its 4×4 sub-pixel positions.
+  const stillReads = [15, 63, 255];
+  const still = await run(sparse, pathFrames(route(sparse), { settle: 256, clock: false, reads: stillReads }));
   const stillErr = still.reads.map((r) => temporalError(r.out, r.ref, r.refNoise));
   stillErr.forEach((e, i) => rows.push({ case: `still, frame ${stillReads[i] + 1}`, variant: 'sparse ¼', relRmseL: sig(e.L), relRmseCover: sig(e.cover),
     referenceNoiseL: sig(e.refNoiseL), relRmseLWithoutReferenceNoise: sig(e.Lcorrected) }));
@@ -60,7 +62,7 @@ export async function runGates({ lab, log }) {
     return f;
   };
   const occVariants = [[sparse, 'sparse ¼, reprojected + depth rejection'], [{ ...sparse, reprojection: false }, 'same-UV blend (wrong)'], [{ ...sparse, depthTolerance: 1e6 }, 'no depth rejection (wrong)']];
-  const ov = await lab.scenario('temporalSequence', { variants: occVariants.map(([t]) => route(t)), data: null, reference: { ...reference(), offsets: 8 }, dt: DT, frames: occFrames(), box: [10, 60, 20] });
+  const ov = await lab.scenario('temporalSequence', { variants: occVariants.map(([t]) => route(t)), data: null, reference: { ...reference(), offsets: 16 }, dt: DT, frames: occFrames(), box: [10, 60, 20] });
   const onBox = ov.runs[0].reads.map((r) => r.lnEnd.map((v) => v < Math.log(1000)));   // the box a frame ago, and now
   const uncovered = onBox[0].map((was, i) => was && !onBox[1][i]);
   const uncoveredCount = uncovered.filter(Boolean).length;

@@ -127,16 +127,19 @@ export const TEMPORAL_SCENARIOS = {
       }
       if (ref && f.read) {
         pose(ref.camera, f); ref.sky.time.value = f.time;
-        // Two half sums (even and odd offsets): their half difference has the variance of the mean, so the
-        // reference's own noise can be told apart from the route's error (temporal-common.js).
-        const halves = [new Float64Array(W * H * 4), new Float64Array(W * H * 4)];
+        // Two half sums (the first and the second half of the offsets): their half difference has the variance
+        // of the mean, so the reference's own noise can be told apart from the route's error
+        // (temporal-common.js). Halves, not even/odd offsets: with pixelJitter "stratified" each run of 16
+        // consecutive frames is one full 4×4 sub-pixel cycle, and even/odd halves would hold different
+        // sub-pixel cells, whose real difference would be taken for noise. Use a multiple of 32 offsets there.
+        const halves = [new Float64Array(W * H * 4), new Float64Array(W * H * 4)], nA = Math.ceil(reference.offsets / 2);
         for (let o = 0; o < reference.offsets; o++) {
           ref.sky.state.setFrameIndex(1000 + o);
           await nextFrame(); ref.render(out);
-          const v = await readTexture(renderer, ref.sky.outputTarget, W, H), h = halves[o % 2];
+          const v = await readTexture(renderer, ref.sky.outputTarget, W, H), h = halves[o < nA ? 0 : 1];
           for (let i = 0; i < v.length; i++) h[i] += v[i];
         }
-        const n = reference.offsets, nA = Math.ceil(n / 2), nB = Math.max(1, Math.floor(n / 2));
+        const n = reference.offsets, nB = Math.max(1, n - nA);
         refs.push({ mean: Float32Array.from(halves[0], (a, i) => (a + halves[1][i]) / n),
           halfDiff: n > 1 ? Float32Array.from(halves[0], (a, i) => (a / nA - halves[1][i] / nB) / 2) : null });
       }

@@ -69,7 +69,8 @@ export function buildMarchKernel({ params, state, field, textures, depthTexture,
     const Lsum = vec3(0).toVar(), Tsum = float(0).toVar();
     const n = u.subpixel, nf = float(n);
     Loop({ start: int(0), end: n.mul(n), type: 'int' }, ({ i: k }) => {
-      const sx = float(k.mod(n)).add(0.5).div(nf), sy = float(k.div(n)).add(0.5).div(nf);
+      // n×n stratified rays, or one ray through this frame's sub-pixel position (the centre unless temporal.pixelJitter).
+      const sx = select(n.equal(1), u.pixelOffset.x, float(k.mod(n)).add(0.5).div(nf)), sy = select(n.equal(1), u.pixelOffset.y, float(k.div(n)).add(0.5).div(nf));
       const { dir, cosF } = pixelRay(state, float(x).add(sx), float(y).add(sy));
       const segments = primarySegments(density, state, dir, u.near.div(cosF), viewDepth.div(cosF)).map((s) => ({ t0: s.t0.toVar(), t1: s.t1.toVar() }));
       const lens = segments.map((s) => max(s.t1.sub(s.t0), 0).toVar());

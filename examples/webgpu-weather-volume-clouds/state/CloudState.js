@@ -12,6 +12,7 @@ import { uniform } from 'three/tsl';
 import { phaseLobes } from '../medium/phase.js';
 import { phaseMeanCosine, groundRadiance } from '../medium/skyLight.js';
 import { shellAxes } from '../majorant/axes.js';
+import { subpixelOffset, subpixelPeriod } from '../temporal/jitter.js';
 
 const GOLDEN = 0.6180339887498949;
 const fract = (v) => v - Math.floor(v);
@@ -41,7 +42,7 @@ export class CloudState {
       primarySteps: uniform(128, 'int'), lightSteps: uniform(32, 'int'), subpixel: uniform(1, 'int'),
       radianceBudget: uniform(1e-4), emptyDensity: uniform(1e-3), maxStepStretch: uniform(4),
       maxStepOpticalDepth: uniform(0.1), maxSubsteps: uniform(32, 'int'),
-      frameOffset: uniform(0),
+      frameOffset: uniform(0), pixelOffset: uniform(new Vector2(0.5, 0.5)),   // one ray per pixel goes through pixelOffset (temporal.pixelJitter)
       // Clock (s) and the coverage multiplier of every layer.
       time: uniform(0), coverageScale: uniform(1),
       // Sky light (medium/skyLight.js): radiances (W m⁻² sr⁻¹), k, γ·ḡ, whether any light comes, the largest radiance.
@@ -98,6 +99,8 @@ export class CloudState {
     u.radianceBudget.value = march.radianceBudget; u.emptyDensity.value = march.emptyDensity; u.maxStepStretch.value = march.maxStepStretch;
     u.maxStepOpticalDepth.value = march.maxStepOpticalDepth; u.maxSubsteps.value = march.maxSubsteps;
     u.maxDistance.value = march.maxDistance;
+    this.subpixelPeriod = subpixelPeriod(params.temporal);
+    this.setFrameIndex(this.frameIndex ?? march.frameIndex ?? 0);
     const sl = params.lighting.skyLight;
     u.skyDiffusion.value = sl.diffusion; u.skyG.value = sl.anisotropy * phaseMeanCosine(m.phase);
     if (params.sky) this.setSky(params.sky);
@@ -138,8 +141,13 @@ export class CloudState {
     this.uniforms.irradiance.value.fromArray(irradiance);
   }
 
-  /** Blue-noise offset of frame k: fract(k·φ⁻¹), in float64 so large frame ids stay exact. */
-  setFrameIndex(k) { this.uniforms.frameOffset.value = fract(k * GOLDEN); this.frameIndex = k; }
+  /** Blue-noise offset of frame k: fract(k·φ⁻¹), in float64 so large frame ids stay exact; with pixel jitter, the sub-pixel ray position. */
+  setFrameIndex(k) {
+    const u = this.uniforms;
+    u.frameOffset.value = fract(k * GOLDEN); this.frameIndex = k;
+    const [sx, sy] = this.subpixelPeriod ? subpixelOffset(k, this.subpixelPeriod) : [0.5, 0.5];
+    u.pixelOffset.value.set(sx, sy);
+  }
 
   /**
    * Follow a three camera: basis, projection (ray scale and offset, so view offsets and jitter are

@@ -25,6 +25,29 @@ export function latticeOffset(frameIndex, scale) {
 }
 // #endregion
 
+// #region lesson-08-subpixel
+/**
+ * Sub-pixel ray position of frame k (pixel units, in (0, 1)²) for a route that marches each pixel
+ * once every `period` frames: the centres of a 4×4 grid of sub-pixel cells, one per visit
+ * (m = ⌊k / period⌋) in Bayer order, so that any one pixel's visits land far apart and every 16 of
+ * them are the reference tier's 4×4 stratified rays. The history then converges to the pixel's area
+ * average instead of its centre, whose aliased thin features every sub-pixel resample of a moving
+ * history erodes.
+ * @param {number} frameIndex k ≥ 0 @param {number} period frames between visits of one pixel (scale²; 1 for every pixel)
+ * @returns {[number, number]}
+ */
+export function subpixelOffset(frameIndex, period) {
+  const [cx, cy] = latticeOffset(Math.floor(Math.max(0, frameIndex) / period), 4);
+  return [(cx + 0.5) / 4, (cy + 0.5) / 4];
+}
+// #endregion
+
+/** Frames between visits of one pixel when `temporal.pixelJitter` is on, else null (rays through pixel centres). */
+export function subpixelPeriod(temporal) {
+  const t = temporal ?? { route: 'full' }, on = t.pixelJitter === 'stratified' || (t.pixelJitter === 'auto' && t.route === 'sparse');
+  return on ? (t.route === 'sparse' ? t.scale * t.scale : 1) : null;
+}
+
 /** The block centre (the "reduced" route marches the same pixel every frame: no history to fill the rest). */
 export const blockCentre = (scale) => [Math.floor(scale / 2), Math.floor(scale / 2)];
 

@@ -33,14 +33,19 @@ function historyLoad(tex, aux, p, size, lnEnd, tolerance) {
     return [t3.mul(-0.5).add(t2).sub(t.mul(0.5)), t3.mul(1.5).sub(t2.mul(2.5)).add(1), t3.mul(-1.5).add(t2.mul(2)).add(t.mul(0.5)), t3.mul(0.5).sub(t2.mul(0.5))];
   };
   const wx = weights(f.x), wy = weights(f.y);
-  const sum = vec4(0).toVar(), wSum = float(0).toVar();
+  const sum = vec4(0).toVar(), wSum = float(0).toVar(), count = float(0).toVar();
   for (let j = 0; j < 4; j++) for (let i = 0; i < 4; i++) {
     const at = ivec2(int(clamp(q0.x.add(i - 1), 0, size.x.sub(1))), int(clamp(q0.y.add(j - 1), 0, size.y.sub(1))));
-    const match = exp(textureLoad(aux, at).x.sub(lnEnd).div(tolerance).pow(2).negate());
+    const a = textureLoad(aux, at);
+    const match = exp(a.x.sub(lnEnd).div(tolerance).pow(2).negate());
     const w = wx[i].mul(wy[j]).mul(match);
     sum.addAssign(textureLoad(tex, at).mul(w)); wSum.addAssign(w);
+    // The sample count travels with the value: bilinear over the 2×2 texels around p. A nearest-texel
+    // count aliases with the jitter under steady motion (the count map moves in whole pixels while the
+    // image moves by a fraction), leaving columns that never see their fresh sample counted.
+    if (i === 1 || i === 2) if (j === 1 || j === 2) count.addAssign(a.y.mul(i === 1 ? float(1).sub(f.x) : f.x).mul(j === 1 ? float(1).sub(f.y) : f.y));
   }
-  return { value: sum.div(select(abs(wSum).greaterThan(1e-3), wSum, float(1))), weight: wSum };
+  return { value: sum.div(select(abs(wSum).greaterThan(1e-3), wSum, float(1))), weight: wSum, count };
 }
 
 /**
@@ -96,17 +101,24 @@ export function buildResolveKernel({ state, temporal: t, u, textures, depthTextu
     const prevAux = textureLoad(textures.auxIn, ivec2(int(clamp(floor(p.x), 0, su.size.x.sub(1))), int(clamp(floor(p.y), 0, su.size.y.sub(1))))).toVar();
     const reason = float(R.accepted).toVar();
     // #region lesson-08-reject
-    If(prevAux.y.lessThanEqual(0), () => { reason.assign(R.noHistory); });
+    const prevCount = fetched.count;
+    If(prevCount.lessThanEqual(0), () => { reason.assign(R.noHistory); });
     // The ray's end moved (geometry came or went), or no history texel around p ends where this ray does.
     If(abs(prevAux.x.sub(lnEnd)).greaterThan(u.depthTolerance).or(fetched.weight.lessThan(0.05)), () => { reason.assign(R.disoccluded); });
     If(length(p.sub(here)).greaterThan(u.maxVelocity), () => { reason.assign(R.tooFast); });
     if (t.reprojection) If(clip.w.lessThanEqual(0).or(p.x.lessThan(0)).or(p.y.lessThan(0)).or(p.x.greaterThan(su.size.x)).or(p.y.greaterThan(su.size.y)), () => { reason.assign(R.offScreen); });
     If(finite4(previous).not().or(finite4(prevAux).not()), () => { reason.assign(R.nonFinite); });
     If(u.reset.greaterThan(0), () => { reason.assign(R.reset); });
-    // Variance clip against the current samples of the four blocks around this pixel.
+    // Variance clip against the current samples of the 3×3 blocks around this pixel: four samples alone
+    // give a box too noisy to trust (one sample of the default march is ~10 % noisy, far more at the horizon),
+    // so the clip would cut the history's well-averaged value towards a single noisy sample.
     const m1 = vec4(0).toVar(), m2 = vec4(0).toVar(), lo = vec4(1e30).toVar(), hi = vec4(-1e30).toVar(), nOk = float(0).toVar();
-    for (const c of spatial.corners) {
-      If(c.ok, () => { m1.addAssign(c.S); m2.addAssign(c.S.mul(c.S)); lo.assign(min(lo, c.S)); hi.assign(max(hi, c.S)); nOk.addAssign(1); });
+    const ic = int(floor(float(x).sub(u.jitter.x).div(s).add(0.5))), kc = int(floor(float(y).sub(u.jitter.y).div(s).add(0.5)));
+    for (let dk = -1; dk <= 1; dk++) for (let di = -1; di <= 1; di++) {
+      const at = ivec2(clamp(ic.add(di), 0, int(u.lattice.x).sub(1)), clamp(kc.add(dk), 0, int(u.lattice.y).sub(1)));
+      const S = textureLoad(textures.sample, at), D = textureLoad(textures.sampleDepth, at);
+      // Only samples that end where this ray does describe its neighbourhood (not the object beside it).
+      If(finite4(S).and(finite4(D)).and(abs(D.z.sub(lnEnd)).lessThan(u.depthTolerance)), () => { m1.addAssign(S); m2.addAssign(S.mul(S)); lo.assign(min(lo, S)); hi.assign(max(hi, S)); nOk.addAssign(1); });
     }
     const mean = m1.div(max(nOk, 1)), sigma = sqrt(max(m2.div(max(nOk, 1)).sub(mean.mul(mean)), vec4(0)));
     const boxLo = min(mean.sub(sigma.mul(u.clipGamma)), lo), boxHi = max(mean.add(sigma.mul(u.clipGamma)), hi);
@@ -121,13 +133,13 @@ export function buildResolveKernel({ state, temporal: t, u, textures, depthTextu
     // Fresh samples behind the history (0: an upsample only). Resampling a moved history blurs it, so its
     // count decays with the distance it moved: n·e^{−|Δp|/λ} (λ = temporal.motionPixels), and a moving
     // pixel's next fresh sample weighs more.
-    const n = select(accepted, prevAux.y.mul(exp(moved.div(u.motionPixels).negate())), float(0)).toVar();
+    const n = select(accepted, prevCount.mul(exp(moved.div(u.motionPixels).negate())), float(0)).toVar();
     const out = vec4(0).toVar();
     If(freshOk, () => {
       n.assign(min(n.add(1), 1024));
       const alpha = max(float(1).div(n), u.alphaFresh);
       out.assign(select(accepted.and(n.greaterThan(1)), mix(clipped, current, alpha), current));
-    }).ElseIf(accepted.and(prevAux.y.greaterThan(0)), () => { out.assign(clipped); n.assign(max(n, 1e-3)); })
+    }).ElseIf(accepted.and(prevCount.greaterThan(0)), () => { out.assign(clipped); n.assign(max(n, 1e-3)); })
       .Else(() => { out.assign(spatial.value); n.assign(0); });
     out.assign(vec4(max(out.xyz, vec3(0)), clamp(out.w, 0, 1)));   // L ≥ 0, T ∈ [0, 1] (the resampling may overshoot)
     // Nothing non-finite is ever written to history: an unusable pixel restarts from clear sky.
