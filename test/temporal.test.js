@@ -3,7 +3,7 @@ import { describe, it, expect } from 'vitest';
 import { PerspectiveCamera } from 'three/webgpu';
 import { latticeOffset, latticeSize, BAYER, subpixelOffset, subpixelPeriod } from '../examples/webgpu-weather-volume-clouds/temporal/jitter.js';
 import { resetCause } from '../examples/webgpu-weather-volume-clouds/temporal/resetCauses.js';
-import { validateCloudParams, TEMPORAL_DEFAULTS } from '../examples/webgpu-weather-volume-clouds/config/index.js';
+import { validateCloudParams, TEMPORAL_DEFAULTS, NODE_DEFAULTS } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 import { clouds, structureKey } from '../examples/webgpu-weather-volume-clouds/CloudsNode.js';
 
 describe('lattice order', () => {
@@ -114,6 +114,31 @@ describe('temporal params', () => {
     expect(sky.history).toBe(null);
     expect(sky.outputTarget).toBe(sky.radianceTarget);
     expect([sky.radianceTarget.image.width, sky.radianceTarget.image.height]).toEqual([64, 32]);
+    sky.dispose();
+  });
+});
+
+describe('per-layer motion in the reprojection (temporal.layerMotion)', () => {
+  const layered = (temporal = {}) => ({ temporal: { route: 'sparse', scale: 4, ...temporal }, medium: { density: { ...structuredClone(NODE_DEFAULTS.medium.density), advection: [20, 0, 0],
+    layers: [{ preset: 'cumulus', base: 800, top: 1600, motion: { weather: [30, -10] } }, { preset: 'stratocumulus', channel: 'g', base: 2600, top: 2900 }] } } });
+  it("each layer's band and its drift relative to the air over the clock step, on the shell's horizontal axes", () => {
+    const sky = clouds(null, new PerspectiveCamera(60, 2, 1, 1e5), layered());
+    const h = sky.history, u = h.uniforms;
+    h._setLayerShifts(0.5);
+    expect(u.layerBand[0].value.toArray()).toEqual([800, 1600]);
+    expect(u.layerShift[0].value.toArray()).toEqual([-15, 0, 5]);        // slab up y: map u → x, map v → z
+    expect(u.layerBand[1].value.toArray()).toEqual([2600, 2900]);
+    expect(u.layerShift[1].value.toArray()).toEqual([0, 0, 0]);
+    expect(u.layerBand[2].value.toArray()).toEqual([0, -1]);             // no third layer: an empty band
+    sky.dispose();
+  });
+  it('layerMotion false keeps the common advection only (the wrong variant); it is a uniform, not a rebuild', () => {
+    const sky = clouds(null, new PerspectiveCamera(60, 2, 1, 1e5), layered());
+    sky.setParams({ ...layered({ layerMotion: false }) });
+    expect(sky.info.builds).toBe(1);
+    sky.history._setLayerShifts(0.5);
+    expect(sky.history.uniforms.layerShift[0].value.toArray()).toEqual([0, 0, 0]);
+    expect(validateCloudParams({ temporal: { layerMotion: 'yes' } }).errors.map((e) => e.path)).toContain('temporal.layerMotion');
     sky.dispose();
   });
 });

@@ -37,7 +37,11 @@ export async function runGates({ lab, log }) {
 
   log('  motion path');
   const motionReads = [64 + 39, 64 + 79, 64 + 119];
-  const motionVariants = [[sparse, 'sparse ¼, reprojected'], [{ ...sparse, reprojection: false }, 'same-UV blend (wrong)']];
+  // The last two rows are the ablations of lesson 08's choices (reported, not gated): rays through pixel
+  // centres (their history converges to the point-sampled image, scored here against the area reference
+  // like the others) and the earlier clip width.
+  const motionVariants = [[sparse, 'sparse ¼, reprojected'], [{ ...sparse, reprojection: false }, 'same-UV blend (wrong)'],
+    [{ ...sparse, pixelJitter: 'centre' }, 'ablation: rays through pixel centres'], [{ ...sparse, clipGamma: 1.25 }, 'ablation: clip γ 1.25']];
   const mv = await lab.scenario('temporalSequence', { variants: motionVariants.map(([t]) => route(t)), data: null, reference: reference(), dt: DT,
     frames: pathFrames(route(sparse), { ...MOTION, reads: motionReads }) });
   const [m, sameUV] = mv.runs.map((r, i) => {
@@ -82,6 +86,24 @@ export async function runGates({ lab, log }) {
   gates.push(gate('occluder-no-depth-rejection-fails', 'no depth rejection: ghost pixels (must exceed the limit)', gd.ghost, GHOST_LIMIT, gd.ghost > GHOST_LIMIT));
   // Same-UV blending keeps the depth test, which alone catches a disocclusion: it fails the motion gate, not this one (reported).
   rows.push({ case: 'occluder: same-UV keeps the depth test', variant: 'same-UV blend', ghostPixels: gs.ghost, note: 'a disocclusion is caught by the ray-end test alone; same-UV fails the motion gate' });
+
+  log('  a layer drifting relative to the air');
+  // The cumulus layer's weather map drifts at 40 m/s on top of the 20 m/s wind (the stratocumulus
+  // rides the wind alone); camera still, a 15 fps clock, so the history must move each layer by its
+  // own speed. The wrong variant reprojects with the common advection only (temporal.layerMotion false).
+  const DRIFT_DT = 1 / 15, drifting = (temporal) => benchConfig(W, H, (raw) => { raw.medium.density.layers[0].motion = { weather: [40, 0] }; return { temporal }; });
+  const driftReads = [127, 159];
+  const driftFrames = pathFrames(drifting(sparse), { frames: 160, reads: driftReads }).map((f) => ({ ...f, time: f.time * (DRIFT_DT / DT) }));
+  const driftVariants = [[sparse, 'sparse ¼, each layer reprojected with its own drift'], [{ ...sparse, layerMotion: false }, 'common advection only (wrong)']];
+  const dv = await lab.scenario('temporalSequence', { variants: driftVariants.map(([t]) => drifting(t)), data: null, dt: DRIFT_DT, frames: driftFrames,
+    reference: { config: drifting({ route: 'full', pixelJitter: 'stratified' }), offsets: OFFSETS } });
+  const [dOwn, dCommon] = dv.runs.map((r, i) => {
+    const e = rms(r.reads.map((x) => temporalError(x.out, x.ref, x.refNoise).Lcorrected));
+    rows.push({ case: 'layer drift (cumulus +40 m/s relative to a 20 m/s wind, still camera, 15 fps; frames 128 and 160)', variant: driftVariants[i][1], relRmseLWithoutReferenceNoise: sig(e) });
+    return e;
+  });
+  gates.push(gate('layer-drift-within-budget', 'layer drifting relative to the air: relative RMSE of L (reference noise taken out) within the motion budget', dOwn, MOTION_BUDGET, dOwn <= MOTION_BUDGET));
+  gates.push(gate('layer-drift-common-advection-fails', 'common advection only: the same error (must be ≥ 1.5× the per-layer one)', dCommon / dOwn, 1.5, dCommon / dOwn >= 1.5));
 
   log('  camera cut, NaN');
   // A cut at frame 20: the frame after it equals a node that never had history, bit for bit.

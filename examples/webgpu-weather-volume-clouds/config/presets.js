@@ -269,12 +269,13 @@ export const TEMPORAL_DEFAULTS = deepFreeze({
   route: 'full',
   scale: 4, // ¼ linear: one of every 16 pixels marched per frame (the specification's default tier)
   responseTime: 2, // s: α = 1 − e^{−Δt/τ} per fresh sample (frame-rate independent); ~15 samples deep at ¼ and 60 fps, since one sample of the default march is ~11 % noisy
-  clipGamma: 3, // variance-clip box μ ± γσ of the 3×3 current samples that end where the pixel's ray does (widened to their min/max); 1.25 cut well-averaged history towards single noisy samples: motion error 0.082 → 0.074 at 320×180 (exp: issue 10 note)
+  clipGamma: 3, // variance-clip box μ ± γσ of the 3×3 current samples that end where the pixel's ray does (widened to their min/max); a tighter box cuts well-averaged history towards single noisy samples (lesson 08's gate table shows γ 1.25 beside it)
   depthTolerance: 0.1, // relative change of the ray's end (scene depth) that marks a disocclusion
   motionPixels: 4, // px: a history's sample count decays as e^{−|Δp|/λ} with the distance it was reprojected (resampling blurs it)
   maxVelocity: 64, // px per frame: a reprojection moving farther is rejected
   pixelJitter: 'auto', // sub-pixel ray position per visit (4×4 stratified, Bayer order) on the sparse route, so history converges to the pixel's area, not its centre
   reprojection: true, // false: same-UV blend (the wrong variant the gates show failing)
+  layerMotion: true, // each weather layer's own drift (motion.weather) moves its clouds' history; false: the common advection only (the wrong variant)
   upsample: 'depthAware', // "bilinear": the blind variant the gates show failing at silhouettes
   teleportDistance: 500, // m per frame: the eye moving farther is a camera cut
   cutAngleDeg: 30, // degrees per frame: the view turning farther is a camera cut

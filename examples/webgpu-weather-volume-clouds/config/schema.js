@@ -190,6 +190,7 @@ const temporal = object({
   maxVelocity: positive(' (pixels per frame)', { default: T.maxVelocity }),
   motionPixels: positive(' (pixels: the reprojection distance over which a history\'s sample count decays by e)', { default: T.motionPixels }),
   pixelJitter: oneOfValues(['auto', 'stratified', 'centre'], { default: T.pixelJitter, description: 'Where one ray per pixel goes: "stratified" one of 4×4 sub-pixel cell centres per visit of the pixel (Bayer order), so accumulated frames converge to the pixel\'s area average (the reference tier\'s 4×4 rule); "centre" the pixel centre; "auto" stratified on the sparse route (which has history), centre otherwise.' }),
+  layerMotion: bool(T.layerMotion, 'Reproject each weather layer\'s clouds with its own drift relative to the air (motion.weather) on top of the common advection; false uses the advection only (a wrong variant, for teaching).'),
   reprojection: bool(T.reprojection, 'Reproject history along the cloud\'s own motion; false blends the same UV (a wrong variant, for teaching).'),
   upsample: oneOfValues(['depthAware', 'bilinear'], { default: T.upsample, description: '"bilinear" ignores scene depth (a wrong variant, for teaching).' }),
   teleportDistance: positive(' (m per frame)', { default: T.teleportDistance }), cutAngleDeg: open(0, 180, ' (degrees per frame)', { default: T.cutAngleDeg }),

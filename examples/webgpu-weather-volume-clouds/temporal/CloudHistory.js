@@ -7,6 +7,10 @@ import { uniform, texture, screenUV } from 'three/tsl';
 import { createResource, describeTexture } from '../resources.js';
 import { latticeOffset, blockCentre, latticeSize } from './jitter.js';
 import { resetCause } from './resetCauses.js';
+import { shellAxes } from '../majorant/axes.js';
+
+/** Layers a weather density may have (config LIMITS): one relative shift and altitude band each. */
+const MAX_LAYERS = 4;
 import { buildResolveKernel } from './resolveKernel.js';
 
 const _m = /*@__PURE__*/ new Matrix4(), _p = /*@__PURE__*/ new Matrix4();
@@ -23,6 +27,10 @@ export class CloudHistory {
       lattice: uniform(new Vector2(1, 1)), jitter: uniform(new Vector2()),
       previousViewProjection: uniform(new Matrix4()), eyeDelta: uniform(new Vector3()), cloudShift: uniform(new Vector3()),
       depthTolerance: uniform(0.1), maxVelocity: uniform(64), clipGamma: uniform(1.25), alphaFresh: uniform(0.5), reset: uniform(1), motionPixels: uniform(2),
+      // Per weather layer: its altitude band (m) and its own drift relative to the air over the clock
+      // step (m, world; −motion.weather·Δt on the shell's horizontal axes), added to cloudShift for the
+      // pixels whose cloud point lies in that layer.
+      layerBand: Array.from({ length: MAX_LAYERS }, () => uniform(new Vector2(0, -1))), layerShift: Array.from({ length: MAX_LAYERS }, () => uniform(new Vector3())),
     };
     this.sampleDepth = createResource('cloudSampleDepth', [1, 1]);
     this.histories = [createResource('history', [1, 1], null, 'history.0'), createResource('history', [1, 1], null, 'history.1')];
@@ -99,12 +107,29 @@ export class CloudHistory {
     u.eyeDelta.value.set(record.eye[0] - prevEye[0], record.eye[1] - prevEye[1], record.eye[2] - prevEye[2]);
     const D = record.displacement, D0 = prev.displacement;
     u.cloudShift.value.set(-(D[0] - D0[0]), -(D[1] - D0[1]), -(D[2] - D0[2]));
+    this._setLayerShifts(record.time - prev.time);
     // A pixel is marched once every s² frames: its fresh-sample weight covers that much time.
     u.alphaFresh.value = t.route === 'sparse' ? 1 - Math.exp(-(s * s * Math.max(deltaTime, 0)) / t.responseTime) : 1;
     // #endregion
     this.previous = record;
     this.info.frames++;
     return samples;
+  }
+
+  /**
+   * Each layer's drift relative to the air over a clock step dt (s): −(e_h0·v0 + e_h1·v1)·dt with
+   * v = motion.weather (m/s) and e_h the shell's horizontal axes — the weather map moves the layer's
+   * clouds, so their history moves with it (temporal.layerMotion false: the common advection only).
+   */
+  _setLayerShifts(dt) {
+    const d = this.state.params.medium.density, u = this.uniforms, on = this.params.layerMotion !== false && d.kind === 'weather';
+    const ax = d.kind === 'weather' ? shellAxes(d.shell) : null;
+    for (let k = 0; k < MAX_LAYERS; k++) {
+      const L = on ? d.layers[k] : undefined;
+      if (!L) { u.layerBand[k].value.set(0, -1); u.layerShift[k].value.set(0, 0, 0); continue; }
+      const s = [0, 0, 0]; s[ax.h[0]] = 0 - L.motion.weather[0] * dt; s[ax.h[1]] = 0 - L.motion.weather[1] * dt;
+      u.layerBand[k].value.set(L.base, L.top); u.layerShift[k].value.fromArray(s);
+    }
   }
 
   /** After the march: the resolve kernel writes the other history, which the composite then reads. */

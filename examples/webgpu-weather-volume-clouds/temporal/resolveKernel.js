@@ -11,6 +11,7 @@
 // the other pixels keep the reprojected history, or the depth-aware upsample where there is none.
 import { Fn, instanceIndex, textureStore, textureLoad, uint, int, ivec2, uvec2, vec2, vec3, vec4, float, If, Return, log, exp, min, max, abs, floor, mix, clamp, select, sqrt, length } from 'three/tsl';
 import { pixelRay, opaqueViewDepth } from '../march/cameraRays.js';
+import { altitudeNode } from '../medium/shellNode.js';
 import { depthAwareUpsample, finite4 } from '../upsample/depthAwareUpsample.js';
 
 /** Reprojection distance (pixels) below which history counts as still and is not clipped. */
@@ -59,6 +60,7 @@ function historyLoad(tex, aux, p, size, lnEnd, tolerance) {
  */
 export function buildResolveKernel({ state, temporal: t, u, textures, depthTexture }) {
   const s = t.scale, withHistory = t.route === 'sparse', su = state.uniforms;
+  const density = state.params.medium.density, layers = density.kind === 'weather' ? density.layers.length : 0;
   const up = { sample: textures.sample, sampleDepth: textures.sampleDepth, u, scale: s, mode: t.upsample };
   return Fn(() => {
     const W = uint(su.size.x), H = uint(su.size.y);
@@ -84,11 +86,22 @@ export function buildResolveKernel({ state, temporal: t, u, textures, depthTextu
     // The cloud's own point: this ray at its representative depth (never beyond the scene), moved back
     // along the wind over the clock step, relative to last frame's eye, in last frame's projection.
     const lnDepth = select(freshOk, own.D.x, spatial.lnDepth), spread = select(freshOk, own.D.y, float(0));
+    const depth = min(exp(lnDepth), tEnd);
+    // A layer drifting relative to the air (motion.weather) moves its clouds on top of the wind: the
+    // layer whose altitude band holds the cloud point (the nearest band between layers) adds its shift.
+    const shift = u.cloudShift.toVar();
+    if (layers > 0) {
+      const h = altitudeNode(density.shell, state.geometry)(dir.mul(depth)), best = float(1e30).toVar(), own = vec3(0).toVar();
+      for (let k = 0; k < layers; k++) {
+        const band = u.layerBand[k], gap = max(band.x.sub(h), h.sub(band.y)).max(0);
+        If(gap.lessThan(best), () => { best.assign(gap); own.assign(u.layerShift[k]); });
+      }
+      shift.addAssign(own);
+    }
     const project = (distance) => {
-      const c = u.previousViewProjection.mul(vec4(dir.mul(distance).add(u.eyeDelta).add(u.cloudShift), 1));
+      const c = u.previousViewProjection.mul(vec4(dir.mul(distance).add(u.eyeDelta).add(shift), 1));
       return { clip: c, p: vec2(c.x.div(c.w).add(1).mul(0.5).mul(su.size.x), float(1).sub(c.y.div(c.w)).mul(0.5).mul(su.size.y)) };
     };
-    const depth = min(exp(lnDepth), tEnd);
     const { clip, p: reprojected } = project(depth);
     const here = vec2(float(x).add(0.5), float(y).add(0.5));
     const p = t.reprojection ? reprojected : here;
