@@ -8,10 +8,11 @@ import { createResource, describeTexture } from '../resources.js';
 import { latticeOffset, blockCentre, latticeSize } from './jitter.js';
 import { resetCause } from './resetCauses.js';
 import { shellAxes } from '../majorant/axes.js';
-
-/** Layers a weather density may have (config LIMITS): one relative shift and altitude band each. */
-const MAX_LAYERS = 4;
+import { LIMITS } from '../config/schema.js';
 import { buildResolveKernel } from './resolveKernel.js';
+
+/** Layers a weather density may have: one relative shift and altitude band each. */
+const MAX_LAYERS = LIMITS.maxLayers;
 
 const _m = /*@__PURE__*/ new Matrix4(), _p = /*@__PURE__*/ new Matrix4();
 
@@ -26,7 +27,7 @@ export class CloudHistory {
     this.uniforms = {
       lattice: uniform(new Vector2(1, 1)), jitter: uniform(new Vector2()),
       previousViewProjection: uniform(new Matrix4()), eyeDelta: uniform(new Vector3()), cloudShift: uniform(new Vector3()),
-      depthTolerance: uniform(0.1), maxVelocity: uniform(64), clipGamma: uniform(1.25), alphaFresh: uniform(0.5), reset: uniform(1), motionPixels: uniform(2),
+      depthTolerance: uniform(0.1), maxVelocity: uniform(64), clipGamma: uniform(3), alphaFresh: uniform(0.5), reset: uniform(1), motionPixels: uniform(2),
       // Per weather layer: its altitude band (m) and its own drift relative to the air over the clock
       // step (m, world; −motion.weather·Δt on the shell's horizontal axes), added to cloudShift for the
       // pixels whose cloud point lies in that layer.

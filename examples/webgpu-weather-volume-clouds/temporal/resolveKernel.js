@@ -91,12 +91,12 @@ export function buildResolveKernel({ state, temporal: t, u, textures, depthTextu
     // layer whose altitude band holds the cloud point (the nearest band between layers) adds its shift.
     const shift = u.cloudShift.toVar();
     if (layers > 0) {
-      const h = altitudeNode(density.shell, state.geometry)(dir.mul(depth)), best = float(1e30).toVar(), own = vec3(0).toVar();
+      const h = altitudeNode(density.shell, state.geometry)(dir.mul(depth)), best = float(1e30).toVar(), drift = vec3(0).toVar();
       for (let k = 0; k < layers; k++) {
         const band = u.layerBand[k], gap = max(band.x.sub(h), h.sub(band.y)).max(0);
-        If(gap.lessThan(best), () => { best.assign(gap); own.assign(u.layerShift[k]); });
+        If(gap.lessThan(best), () => { best.assign(gap); drift.assign(u.layerShift[k]); });
       }
-      shift.addAssign(own);
+      shift.addAssign(drift);
     }
     const project = (distance) => {
       const c = u.previousViewProjection.mul(vec4(dir.mul(distance).add(u.eyeDelta).add(shift), 1));
