@@ -245,3 +245,24 @@ describe('stepCounts', () => {
     expect(stepCounts([], 64)).toEqual([]);
   });
 });
+
+describe('columnStretchesWeather (the column samples of the sky term and escape weight)', async () => {
+  const { columnStretchesWeather } = await import('../validation/reference/intervals.js');
+  const slab = { kind: 'slab', up: 'y' }, bands = [[750, 1650], [2600, 2900]];
+  it('spends samples in each band the vertical crosses, none in the air between layers', () => {
+    const c = columnStretchesWeather(slab, bands, [5, 1000, -3]);
+    expect(c.up).toEqual([0, 1, 0]);
+    expect(c.upward).toEqual([[0, 650], [1600, 300]]);
+    expect(c.downward).toEqual([[0, 250], [0, 0]]);
+  });
+  it('from between the layers: both bands at their distances; above every band: nothing upward', () => {
+    expect(columnStretchesWeather(slab, bands, [0, 2000, 0])).toMatchObject({ upward: [[0, 0], [600, 300]], downward: [[350, 900], [0, 0]] });
+    expect(columnStretchesWeather(slab, bands, [0, 3100, 0])).toMatchObject({ upward: [[0, 0], [0, 0]], downward: [[1450, 900], [200, 300]] });
+  });
+  it('a sphere measures altitude radially', () => {
+    const sphere = { kind: 'sphere', planetRadius: 6e6, planetCenter: [0, 0, -6e6] };
+    const c = columnStretchesWeather(sphere, bands, [0, 0, 1000]);
+    expect(c.upward[0][1]).toBeCloseTo(650, 6);
+    expect(c.downward[0][1]).toBeCloseTo(250, 6);
+  });
+});

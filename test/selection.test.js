@@ -32,7 +32,32 @@ describe('macrocell selection rule', () => {
     expect(d.reason).toMatch(/occupied-cell fraction/);
     expect(decideEmptySpaceSkipping(null, 'no map').choice).toBe('altitudeIntervals');
     expect(Object.isFrozen(decisions)).toBe(true);
-    const fixed = decideAutoRoutes(validateCloudParams({ quality: 'high' }).normalized);
+    const fixed = decideAutoRoutes(validateCloudParams({ quality: 'high', shadow: { mode: 'march' } }).normalized);
     expect(fixed.decisions).toEqual({});
+  });
+});
+
+describe('shadow selection ("auto", the real-time tiers\' node default)', () => {
+  const decide = (params, opts) => decideAutoRoutes(validateCloudParams(params).normalized, opts);
+  it('every real-time tier asks for it; reference and an app\'s own shadow section do not', () => {
+    for (const q of ['ultra', 'high', 'default', 'reduced']) expect(validateCloudParams({ quality: q }).normalized.shadow.mode).toBe('auto');
+    expect(validateCloudParams({ quality: 'reference' }).normalized.shadow.mode).toBe('march');
+    expect(validateCloudParams({ quality: 'high', shadow: { mode: 'march' } }).normalized.shadow.mode).toBe('march');
+    expect(validateCloudParams({ quality: 'reference', shadow: { mode: 'auto' } }).errors[0]).toMatchObject({ path: 'shadow.mode', code: 'approximation-in-reference' });
+  });
+  it('slab weather and a sun above 0.05: the product, with the evidence and the reason', () => {
+    const { params, decisions } = decide({ quality: 'default' });
+    expect(params.shadow.mode).toBe('map');
+    expect(decisions.shadow).toMatchObject({ choice: 'map', evidence: { limit: 0.05 } });
+    expect(decisions.shadow.evidence.sunUp).toBeGreaterThan(0.05);
+    expect(decisions.shadow.reason).toMatch(/shadow product/);
+  });
+  it('a sun below 0.05 of the slab\'s horizon, or a sphere shell: the march, and why', () => {
+    const low = decide({ quality: 'default', sun: { directionToSun: [1, 0.02, 0], irradiance: 3 } });
+    expect(low.params.shadow.mode).toBe('march');
+    expect(low.decisions.shadow.reason).toMatch(/< 0.05/);
+    const sphere = decide({ quality: 'high', medium: { density: { kind: 'weather', shell: { kind: 'sphere', planetRadius: 6.36e6 }, weatherMap: { procedural: {}, size: [64, 64], extent: [24000, 24000] }, layers: [{ preset: 'cumulus' }] }, betaS: 0.04, betaA: 0 } });
+    expect(sphere.params.shadow.mode).toBe('march');
+    expect(sphere.decisions.shadow.reason).toMatch(/slab/);
   });
 });

@@ -1,7 +1,7 @@
 // The tier tuple (issue 11 §2): ultra / high / default / reduced spread the reference preset, with
 // the specification's caps, and the node's temporal route per tier (TIER_TEMPORAL).
 import { describe, it, expect } from 'vitest';
-import { QUALITY_PRESETS, TIER_TEMPORAL, validateCloudParams } from '../examples/webgpu-weather-volume-clouds/config/index.js';
+import { QUALITY_PRESETS, TIER_TEMPORAL, TIER_SHADOW, validateCloudParams } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 
 describe('quality tiers', () => {
   it('carry the specification\'s primary and light caps (ultra 160·8, high 96·6, default 64·4, reduced 32·2)', () => {
@@ -21,6 +21,19 @@ describe('quality tiers', () => {
     expect(scale('reference')).toMatchObject({ route: 'full' });
     expect(scale('ultra', { temporal: { route: 'full' } })).toMatchObject({ route: 'full' });
     expect(Object.keys(TIER_TEMPORAL).sort()).toEqual(Object.keys(QUALITY_PRESETS).sort());
+  });
+  it('column samples per band (lesson 10): ultra 4, high and default 3, reduced 2', () => {
+    expect(Object.fromEntries(['ultra', 'high', 'default', 'reduced'].map((t) => [t, QUALITY_PRESETS[t].lighting.columnSteps]))).toEqual({ ultra: 4, high: 3, default: 3, reduced: 2 });
+  });
+  it('the node\'s real-time tiers take the shadow product where it can be built ("auto"); configs and reference keep the marched sun; an app\'s shadow section wins', () => {
+    const shadow = (quality, extra = {}) => validateCloudParams({ quality, ...extra }).normalized.shadow;
+    for (const t of ['ultra', 'high', 'default', 'reduced']) expect(shadow(t).mode).toBe('auto');
+    expect(shadow('ultra')).toMatchObject({ cascades: 3, extents: [3000, 12000, 48000], shortSteps: 8 });
+    expect(shadow('high')).toMatchObject({ cascades: 3, extents: [3000, 12000, 48000], shortSteps: 4 });
+    expect(shadow('default')).toMatchObject({ cascades: 2, resolution: 128, slices: 32 });
+    expect(shadow('reference').mode).toBe('march');
+    expect(shadow('default', { shadow: { mode: 'march' } }).mode).toBe('march');
+    expect(Object.keys(TIER_SHADOW).sort()).toEqual(Object.keys(QUALITY_PRESETS).sort());
   });
 });
 

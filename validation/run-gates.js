@@ -13,13 +13,14 @@ import * as lesson07 from './gates/lesson-07.js';
 import * as lesson06 from './gates/lesson-06.js';
 import * as lesson08 from './gates/lesson-08.js';
 import * as lesson09 from './gates/lesson-09.js';
+import * as lesson10 from './gates/lesson-10.js';
 import * as lesson11 from './gates/lesson-11.js';
 import * as cloudsNode from './gates/clouds-node.js';
 import * as debugViews from './gates/debug-views.js';
 import * as quickstart from './gates/quickstart.js';
 import * as stress from './gates/stress.js';
 
-const LESSONS = [quickstart, cloudsNode, debugViews, lesson01, lesson02, lesson03, lesson04, lesson05, lesson06, lesson07, lesson08, lesson09, lesson11, stress];
+const LESSONS = [quickstart, cloudsNode, debugViews, lesson01, lesson02, lesson03, lesson04, lesson05, lesson06, lesson07, lesson08, lesson09, lesson10, lesson11, stress];
 const EVIDENCE = join(REPO_ROOT, 'validation', 'evidence');
 const log = (s) => console.log(s);
 

@@ -87,7 +87,7 @@ export class CloudsNode extends TempNode {
     this.updateBeforeType = NodeUpdateType.FRAME;
     const r = validateCloudParams(params);
     if (!r.ok) throw new CloudParamsError(r.errors);
-    this.rawParams = params; this.params = this._decideRoutes(r.normalized); this.sunLight = r.sunLight; this.skyLight = r.skyLight;
+    this.rawParams = params; this.params = this._decideRoutes(r.normalized, !!r.sunLight); this.sunLight = r.sunLight; this.skyLight = r.skyLight;
     this.state = new CloudState(this.params);
     const u = this.state.uniforms;
     /** Public uniforms: change `.value` at run time, no rebuild. */
@@ -159,7 +159,7 @@ export class CloudsNode extends TempNode {
     // QualityTransition check first (a refusal leaves the node and the scheduler unchanged).
     if (this.boundary) this.boundary.setParams(params, { transition });
     const before = this.params;
-    this.rawParams = params; this.params = this._decideRoutes(r.normalized); this.sunLight = r.sunLight; this.skyLight = r.skyLight;
+    this.rawParams = params; this.params = this._decideRoutes(r.normalized, !!r.sunLight); this.sunLight = r.sunLight; this.skyLight = r.skyLight;
     if (structureKey(this.params) === this._builtKey) { this.state.setParams(this.params); this._parts.macro?.setDensity(this.params.medium.density); this.history?.setParams(this.params.temporal); }
     else this._build();
     const d0 = before.medium.density, d1 = this.params.medium.density, u = this.state.uniforms;
@@ -176,8 +176,8 @@ export class CloudsNode extends TempNode {
    * Routes left to the node ("auto") decided from workload evidence, each logged in `lastDecision`
    * with its evidence and reason (never from a device label).
    */
-  _decideRoutes(p) {
-    const { params, decisions } = decideAutoRoutes(p);
+  _decideRoutes(p, sunIsLight) {
+    const { params, decisions } = decideAutoRoutes(p, { sunIsLight });
     /** The last route decisions ("auto" fields): { [field]: { choice, evidence, reason } }. */
     this.lastDecision = decisions;
     return params;

@@ -114,6 +114,8 @@ export const TEMPORAL_SCENARIOS = {
           const ct = test.sky.counterTarget, c = await readTexture(renderer, ct, ct.image.width, ct.image.height);
           let s = 0; for (let i = 0; i < c.length; i += 4) s += c[i];
           run.fetches.push(s / (W * H));
+          const sm = test.sky.shadowMap;        // the shadow product's refresh reads density too (its own kernel, no counter target)
+          (run.shadowFetches ??= []).push(sm ? (sm.lastRefreshed * sm.fetchesPerCascade) / (W * H) : 0);
         }
         if (!f.read) continue;
         const r = { index: k, out: await readTexture(renderer, test.sky.outputTarget, W, H), lastReset: test.sky.history?.info.lastReset ?? null };

@@ -7,7 +7,7 @@
 import { cameraBasis, rayDirection, stratifiedOffsets } from '../../examples/webgpu-weather-volume-clouds/camera-model.js';
 import { evaluatePhase } from '../../examples/webgpu-weather-volume-clouds/medium/phase.js';
 import { weatherDensitySampler } from './weather.js';
-import { shellSegments, sunExitDistance, stepCounts, skyColumnWeather } from './intervals.js';
+import { shellSegments, sunExitDistance, stepCounts, skyColumnWeather, columnStretchesWeather } from './intervals.js';
 import { hemisphereUp, diffuseTransmission, phaseMeanCosine, groundRadiance } from '../../examples/webgpu-weather-volume-clouds/medium/skyLight.js';
 import { marchedBands, scatteringOctaves, powderWeight, escapeKappa, escapeProbability } from '../../examples/webgpu-weather-volume-clouds/medium/shell.js';
 
@@ -158,22 +158,27 @@ export function integrateRay(model, o, d, tMin, tMax, xi = 0.5) {
 
 /**
  * Optical depths τ↑ / τ↓ straight up / down from x to the medium's bounds, `columnSteps` midpoint
- * samples each (shared by the sky term and the escape-weighted octaves), and the up vector.
+ * samples in each stretch of the medium the vertical crosses (each band; the box for grids), shared by
+ * the sky term and the escape-weighted octaves, and the up vector.
  */
 function columnDepths(model, x) {
   const { rho, betaT, columnSteps: n } = model, col = model.skyColumn(x), y = [0, 0, 0];
-  const tau = (dir, len) => {
-    if (!(len > 0)) return 0;
-    const dl = len / n;
-    let s = 0;
-    for (let j = 0; j < n; j++) {
-      const t = dir * (j + 0.5) * dl;
-      y[0] = x[0] + col.up[0] * t; y[1] = x[1] + col.up[1] * t; y[2] = x[2] + col.up[2] * t;
-      s += rho(y);
+  const tau = (dir, stretches) => {
+    let total = 0;
+    for (const [from, len] of stretches) {
+      if (!(len > 0)) continue;
+      const dl = len / n;
+      let s = 0;
+      for (let j = 0; j < n; j++) {
+        const t = dir * (from + (j + 0.5) * dl);
+        y[0] = x[0] + col.up[0] * t; y[1] = x[1] + col.up[1] * t; y[2] = x[2] + col.up[2] * t;
+        s += rho(y);
+      }
+      total += s * dl * betaT;
     }
-    return s * dl * betaT;
+    return total;
   };
-  return { up: col.up, tauUp: tau(1, col.lUp), tauDown: tau(-1, col.lDown) };
+  return { up: col.up, tauUp: tau(1, col.upward), tauDown: tau(-1, col.downward) };
 }
 
 /** Sky and ground light for a ray along d at a sample with column depths col (medium/skyLight.js): L_sky·H·t(τ↑) + L_gnd·(1 − H)·t(τ↓). Writes into out. */
@@ -229,13 +234,13 @@ export function opticalModel(config, data, steps) {
     return { ...base, rho: weatherDensitySampler(dens, data),
       segments: (o, d, a, b) => shellSegments(dens.shell, bands, o, d, a, b),
       sunExit: (x) => sunExitDistance(dens.shell, bands, x, sunDir, cap),
-      skyColumn: (x) => skyColumnWeather(dens.shell, dens.bands, x),
+      skyColumn: (x) => columnStretchesWeather(dens.shell, dens.bands, x),
       sky: skyModel(config, skyColumnWeather(dens.shell, dens.bands, cam).up) };
   }
   const bmin = dens.boundsMin, bmax = dens.boundsMax;
   return { ...base, rho: densitySampler(dens, data),
     // Grids and boxes: the sky term's up is +z, its column the box's.
-    skyColumn: (x) => ({ up: [0, 0, 1], lUp: Math.max(bmax[2] - x[2], 0), lDown: Math.max(x[2] - bmin[2], 0) }),
+    skyColumn: (x) => ({ up: [0, 0, 1], upward: [[0, Math.max(bmax[2] - x[2], 0)]], downward: [[0, Math.max(x[2] - bmin[2], 0)]] }),
     sky: skyModel(config, [0, 0, 1]),
     segments: (o, d, a, b) => {
       const [t0, t1] = rayBox(o, d, bmin, bmax), s = Math.max(t0, a), e = Math.min(t1, b);

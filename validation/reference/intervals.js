@@ -84,3 +84,16 @@ export function skyColumnWeather(shell, bands, x) {
   up[k] = 1;
   return { up, lUp: Math.max(top - x[k], 0), lDown: Math.max(x[k] - bottom, 0) };
 }
+
+/**
+ * The stretches of the vertical through x that lie in the bands, as [from, len] along +up (upward) and
+ * −up (downward): the column samples of the sky term and the escape weight are spent there only
+ * (march/column.js), since the air between layers holds no cloud.
+ */
+export function columnStretchesWeather(shell, bands, x) {
+  const { up } = skyColumnWeather(shell, bands, x);
+  const h = shell.kind === 'sphere' ? Math.hypot(x[0] - shell.planetCenter[0], x[1] - shell.planetCenter[1], x[2] - shell.planetCenter[2]) - shell.planetRadius : x[shell.up === 'y' ? 1 : 2];
+  const upward = bands.map(([b0, b1]) => { const from = Math.max(b0 - h, 0); return [from, Math.max(b1 - h - from, 0)]; });
+  const downward = bands.map(([b0, b1]) => { const from = Math.max(h - b1, 0); return [from, Math.max(h - b0 - from, 0)]; });
+  return { up, upward, downward };
+}

@@ -70,7 +70,7 @@ export const QUALITY_PRESETS = deepFreeze({
     earlyExit: true, // as high
     maxStepOpticalDepth: 0.15, // between reference (0.1) and high (0.2)
     maxSubsteps: 4, // as high
-    lighting: FITTED_LIGHTING, // as high
+    lighting: { ...FITTED_LIGHTING, columnSteps: 4 }, // one more column sample per band than high (chosen in lesson 10's development sweep on the horizon view)
   },
   high: {
     ...REFERENCE_PRESET,
@@ -94,7 +94,7 @@ export const QUALITY_PRESETS = deepFreeze({
     earlyExit: true, // opaque cores end the ray early
     maxStepOpticalDepth: 0.25, // a midpoint source is within 2 % up to this step optical depth (sun at 30°)
     maxSubsteps: 4, // as high
-    lighting: { ...FITTED_LIGHTING, columnSteps: 2 }, // two column samples each way: the diffuse and escape terms are smooth
+    lighting: { ...FITTED_LIGHTING }, // three column samples per band, as high: two were worse on the horizon view (lesson 10's development sweep)
   },
   reduced: {
     ...REFERENCE_PRESET,
@@ -106,7 +106,7 @@ export const QUALITY_PRESETS = deepFreeze({
     earlyExit: true, // as default
     maxStepOpticalDepth: 0.3, // coarser steps: split from a little above default's threshold
     maxSubsteps: 4, // as default
-    lighting: { ...FITTED_LIGHTING, columnSteps: 1 }, // one column sample each way
+    lighting: { ...FITTED_LIGHTING, columnSteps: 2 }, // two column samples per band: one was about twice the reduced budget on the horizon view (lesson 10's development sweep)
   },
 });
 
@@ -122,6 +122,22 @@ export const TIER_TEMPORAL = deepFreeze({
   default: { route: 'sparse', scale: 4 }, // ¼ linear: 16-frame phase
   reduced: { route: 'sparse', scale: 4 }, // as default
 });
+
+/**
+ * The cloud-shadow settings each tier's clouds() node runs when the app gives no shadow section
+ * (spreads of SHADOW_DEFAULTS); configs and reference quality keep the marched sun. "auto": the shadow
+ * product where it can be built (slab weather, sun above 0.05), else the march (majorant/selection.js
+ * decideShadowMode, logged in sky.lastDecision). Lesson 10 measures why.
+ */
+// #region lesson-10-tier-shadow
+export const TIER_SHADOW = deepFreeze({
+  reference: { mode: 'march' }, // reference marches the sun
+  ultra: { mode: 'auto', shortSteps: 8, cascades: 3, extents: [3000, 12000, 48000] }, // 8 short steps near the sample, and a third cascade to 48 km for horizon views (beyond the second the sun is marched in lightSteps)
+  high: { mode: 'auto', cascades: 3, extents: [3000, 12000, 48000] }, // the third cascade as ultra
+  default: { mode: 'auto' }, // the product as SHADOW_DEFAULTS builds it (128², 32 slices, ±3 and ±12 km) instead of 4 marched sun steps (tiers.json's wrong variant)
+  reduced: { mode: 'auto' }, // as default, instead of 2 marched sun steps
+});
+// #endregion
 
 /** Minimum sub-pixel ray count per axis for the reference tier (4×4 stratified). */
 export const REFERENCE_MIN_SUBPIXEL = 4;

@@ -4,7 +4,7 @@
 // between fields (ordering, disjoint layers, weights that sum to one, grey extinction, refusals in
 // reference quality, what the shadow product and macrocells support, half-float overflow).
 // Runs on structurally valid sections only (structure.js reported the rest).
-import { QUALITY_PRESETS, REFERENCE_MIN_SUBPIXEL, MACROCELL_DEFAULTS, SHADOW_DEFAULTS, NODE_DEFAULTS, TEMPORAL_DEFAULTS, NODE_TEMPORAL, TIER_TEMPORAL } from './presets.js';
+import { QUALITY_PRESETS, REFERENCE_MIN_SUBPIXEL, MACROCELL_DEFAULTS, SHADOW_DEFAULTS, NODE_DEFAULTS, TEMPORAL_DEFAULTS, NODE_TEMPORAL, TIER_TEMPORAL, TIER_SHADOW } from './presets.js';
 import { LIMITS } from './schema.js';
 import { describe } from './structure.js';
 import { filePath } from './paths.js';
@@ -219,8 +219,8 @@ export function crossRules(R, { medium: med, march: mar, shadow: sh, sun: s, lig
   if (med && mar && mar.emptySpaceSkipping === 'macrocells' && !slabWeather) {
     R.error('march.emptySpaceSkipping', 'unsupported', '"macrocells" needs a weather density in a slab shell (the grid is built over the weather map and altitude bands)');
   }
-  if (sh && sh.mode === 'map' && quality === 'reference') {
-    R.error('shadow.mode', 'approximation-in-reference', '"map" must not be used in reference quality: the shadow product is a discretization of the sun ray (reference marches the sun)');
+  if (sh && sh.mode !== 'march' && quality === 'reference') {
+    R.error('shadow.mode', 'approximation-in-reference', `"${sh.mode}" must not be used in reference quality: the shadow product is a discretization of the sun ray (reference marches the sun)`);
   }
   // A static sun too low for the product is refused; a light that moves there at run time is handled
   // by the product itself (it stops refreshing and the march takes the sun over).
@@ -269,6 +269,7 @@ export function withNodeDefaults(p) {
     quality: pick(p.quality, NODE_DEFAULTS.quality),
     sun: pick(p.sun, NODE_DEFAULTS.sun),
     temporal: pick(p.temporal, TIER_TEMPORAL[p.quality ?? NODE_DEFAULTS.quality] ?? NODE_TEMPORAL),
+    shadow: pick(p.shadow, TIER_SHADOW[p.quality ?? NODE_DEFAULTS.quality] ?? TIER_SHADOW[NODE_DEFAULTS.quality]),
     medium: med === undefined ? clone(NODE_DEFAULTS.medium) : !isObj(med) ? med : {
       ...med, density: pick(med.density, NODE_DEFAULTS.medium.density), betaS: pick(med.betaS, NODE_DEFAULTS.medium.betaS),
       betaA: pick(med.betaA, NODE_DEFAULTS.medium.betaA), phase: pick(med.phase, NODE_DEFAULTS.medium.phase) },

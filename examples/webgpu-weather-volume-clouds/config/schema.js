@@ -158,7 +158,7 @@ const lighting = object({
 }, [], { description: 'Declared lighting approximations, refused in reference quality; the real-time tiers turn on the fitted ones (lesson 07).' });
 
 const shadow = object({
-  mode: oneOfValues(['march', 'map'], { default: SHADOW_DEFAULTS.mode, description: '"march": sun rays marched per sample; "map": the cloud shadow product.' }),
+  mode: oneOfValues(['march', 'map', 'auto'], { default: SHADOW_DEFAULTS.mode, description: '"march": sun rays marched per sample; "map": the cloud shadow product; "auto" (the clouds() node\'s real-time tiers): the product where it can be built (slab weather, sun above 0.05), else the march, decided by the node and logged in sky.lastDecision.' }),
   cascades: integer(1, 4, { default: SHADOW_DEFAULTS.cascades }), resolution: integer(8, 2048, { default: SHADOW_DEFAULTS.resolution, description: 'Texels per cascade side (power of two).' }),
   slices: integer(2, 256, { default: SHADOW_DEFAULTS.slices }), extents: { type: 'array', items: positive(), 'x-kind': 'vector', 'x-what': 'an array of cascade half-widths in metres', default: [...SHADOW_DEFAULTS.extents] },
   substeps: integer(1, 16, { default: SHADOW_DEFAULTS.substeps }), shortSteps: integer(0, 8, { default: SHADOW_DEFAULTS.shortSteps }),

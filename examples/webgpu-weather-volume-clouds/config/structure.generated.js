@@ -4815,7 +4815,7 @@ return errors === 0;
 }
 validate61.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
-const schema25 = {"$id":"cloud-shadow","type":"object","additionalProperties":false,"properties":{"mode":{"enum":["march","map"],"x-kind":"enum","default":"march"},"cascades":{"type":"integer","minimum":1,"maximum":4,"x-kind":"integer","default":2},"resolution":{"type":"integer","minimum":8,"maximum":2048,"x-kind":"integer","default":128},"slices":{"type":"integer","minimum":2,"maximum":256,"x-kind":"integer","default":32},"extents":{"type":"array","items":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""},"x-kind":"vector","x-what":"an array of cascade half-widths in metres","default":[3000,12000]},"substeps":{"type":"integer","minimum":1,"maximum":16,"x-kind":"integer","default":4},"shortSteps":{"type":"integer","minimum":0,"maximum":8,"x-kind":"integer","default":4},"shortDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)","default":300},"update":{"enum":["all","roundRobin"],"x-kind":"enum","default":"roundRobin"}},"required":[]};
+const schema25 = {"$id":"cloud-shadow","type":"object","additionalProperties":false,"properties":{"mode":{"enum":["march","map","auto"],"x-kind":"enum","default":"march"},"cascades":{"type":"integer","minimum":1,"maximum":4,"x-kind":"integer","default":2},"resolution":{"type":"integer","minimum":8,"maximum":2048,"x-kind":"integer","default":128},"slices":{"type":"integer","minimum":2,"maximum":256,"x-kind":"integer","default":32},"extents":{"type":"array","items":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""},"x-kind":"vector","x-what":"an array of cascade half-widths in metres","default":[3000,12000]},"substeps":{"type":"integer","minimum":1,"maximum":16,"x-kind":"integer","default":4},"shortSteps":{"type":"integer","minimum":0,"maximum":8,"x-kind":"integer","default":4},"shortDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)","default":300},"update":{"enum":["all","roundRobin"],"x-kind":"enum","default":"roundRobin"}},"required":[]};
 
 function validate63(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
 /*# sourceURL="cloud-shadow" */;
@@ -4843,7 +4843,7 @@ errors++;
 }
 if(data.mode !== undefined){
 let data0 = data.mode;
-if(!((data0 === "march") || (data0 === "map"))){
+if(!(((data0 === "march") || (data0 === "map")) || (data0 === "auto"))){
 const err1 = {instancePath:instancePath+"/mode",schemaPath:"#/properties/mode/enum",keyword:"enum",params:{allowedValues: schema25.properties.mode.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err1];

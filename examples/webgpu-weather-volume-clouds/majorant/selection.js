@@ -57,12 +57,40 @@ export function decideEmptySpaceSkipping(f, why = '') {
     reason: `occupied-cell fraction ${f.toFixed(3)} ${choice === 'macrocells' ? '<' : '≥'} ${MACROCELL_OCCUPANCY_LIMIT} (the lesson-05 paired A/B crossover): ${choice === 'macrocells' ? 'cell lookups save more fetches than they cost' : 'nearly every cell is occupied, the lookups would be overhead'}` };
 }
 
+/** Up component of a static sun below which the shadow product's columns shear too far (config rule and CloudShadowMap's own cutoff). */
+export const SHADOW_MAP_MIN_SUN_UP = 0.05;
+
+/**
+ * The node's decision for `shadow.mode: "auto"` (the real-time tiers' default, TIER_SHADOW): the shadow
+ * product where it can be built — a weather density in a slab shell, the sun above 0.05 of the slab's
+ * horizon (a DirectionalLight sun is followed at run time and the product falls back to the march when
+ * it sinks) — else the marched sun. Lesson 10 measures why: the tiers' 2–8 marched sun steps alias
+ * through a two-layer sky (tiers.json's wrong variant), the product integrates each sun column finely.
+ * @returns {{ choice: 'map' | 'march', evidence: object, reason: string }}
+ */
+// #region lesson-10-shadow
+export function decideShadowMode(p, sunIsLight = false) {
+  const d = p.medium.density, slab = d.kind === 'weather' && d.shell.kind === 'slab';
+  if (!slab) return { choice: 'march', evidence: { density: d.kind, shell: d.shell?.kind ?? null }, reason: 'the shadow product needs a weather density in a slab shell: the sun is marched' };
+  const s = p.sun.directionToSun, up = d.shell.up === 'y' ? 1 : 2;
+  if (sunIsLight || !Array.isArray(s)) return { choice: 'map', evidence: { sunUp: null }, reason: 'slab weather, the sun from a light (followed at run time; the product hands low suns to the march): the shadow product' };
+  const sunUp = s[up] / Math.hypot(...s);
+  return sunUp >= SHADOW_MAP_MIN_SUN_UP
+    ? { choice: 'map', evidence: { sunUp, limit: SHADOW_MAP_MIN_SUN_UP }, reason: `slab weather, sun up component ${sunUp.toFixed(3)} ≥ ${SHADOW_MAP_MIN_SUN_UP}: the shadow product (its lookups replace the tier's few marched sun steps, lesson 10)` }
+    : { choice: 'march', evidence: { sunUp, limit: SHADOW_MAP_MIN_SUN_UP }, reason: `sun up component ${sunUp.toFixed(3)} < ${SHADOW_MAP_MIN_SUN_UP}: the product's columns would shear by 1/up, the sun is marched` };
+}
+// #endregion
+
 /**
  * Normalized params with every "auto" route decided from evidence, and the decisions.
  * @returns {{ params: object, decisions: Readonly<Record<string, { choice, evidence, reason }>> }}
  */
-export function decideAutoRoutes(p) {
+export function decideAutoRoutes(p, { sunIsLight = false } = {}) {
   const decisions = {};
+  if (p.shadow?.mode === 'auto') {
+    decisions.shadow = decideShadowMode(p, sunIsLight);
+    p = { ...p, shadow: { ...p.shadow, mode: decisions.shadow.choice } };
+  }
   if (p.march.emptySpaceSkipping === 'auto') {
     const d = p.medium.density;
     let f = null, why = '';

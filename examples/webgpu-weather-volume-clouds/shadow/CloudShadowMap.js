@@ -64,7 +64,10 @@ export class CloudShadowMap {
       c.valid.value = sunUp >= SHADOW_MIN_SUN_UP ? 1 : 0; c.builtAt = st.uniforms.time.value;
     }
     this.follow();
-    for (const i of which) if (this.cascades[i].valid.value) renderer.compute(this.cascades[i].kernel);
+    const built = which.filter((i) => this.cascades[i].valid.value);
+    for (const i of built) renderer.compute(this.cascades[i].kernel);
+    /** Cascades refreshed by the last update (their density fetches: lastRefreshed × fetchesPerCascade). */
+    this.lastRefreshed = built.length;
     this.updates++; this.frame++;
     return which;
   }

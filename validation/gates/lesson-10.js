@@ -1,0 +1,73 @@
+// Lesson 10 gates: every real-time tier at its shipped settings (validation/tier-measure.js) within its
+// declared budget — relative RMSE of L after convergence with a still camera, and 2× that over the
+// scripted motion path — against the converged reference, on the bench scene, an optically thick view
+// from above and a horizon view. The wrong variant: the default tier with its sun marched in its 4
+// steps (the shipped shadow until this lesson), which must miss the default budget. Writes
+// validation/evidence/tiers.json and the Pareto plot (error against cost, per tier and fixture).
+import { gate, sig } from './common.js';
+import { measureTiers, TIERS, TIER_BUDGETS, MOTION_FACTOR, TIER_FIXTURES } from '../tier-measure.js';
+import { scatterPlot } from '../plot.js';
+import { readFileSync, existsSync } from 'node:fs';
+import { join } from 'node:path';
+import { REPO_ROOT } from '../harness.js';
+
+export const LESSON = '10-error-bounded-tiers';
+export const SIZE = [64, 36];
+/**
+ * Two scopes. `npm run bench:tiers` (run-gates … --tiers-all): every tier on every fixture, written to
+ * validation/evidence/tiers.json with the Pareto plot (~30 min on SwiftShader: the converged references
+ * of the horizon and thick views dominate). npm test: the default and reduced tiers on the bench scene
+ * (a few minutes), the same gates; ultra's and high's 3-cascade products and the horizon reference cost
+ * too much SwiftShader time to rerun in every test, so their numbers are the bench's.
+ */
+const ALL = process.argv.includes('--tiers-all');
+export const FIXTURES = ALL ? Object.keys(TIER_FIXTURES) : ['bench'];
+export const GATED_TIERS = ALL ? TIERS : ['default', 'reduced'];
+export const RUN = { still: ALL ? 192 : 128, motion: 120, motionReads: [119], offsets: 16 };
+/** Plot colours per tier (the caption names them). */
+const COLOURS = { ultra: [0.55, 0.1, 0.75], high: [0.1, 0.35, 0.95], default: [0.05, 0.65, 0.2], reduced: [1, 0.55, 0], 'default, sun marched': [0.85, 0.1, 0.1] };
+const WRONG = { name: 'default, sun marched', tier: 'default', patch: (c) => { c.shadow = { ...c.shadow, mode: 'march' }; } };
+
+export async function runGates({ lab, log }) {
+  const [W, H] = SIZE, t0 = Date.now();
+  const rows = await measureTiers(lab, { width: W, height: H, fixtures: FIXTURES, tiers: GATED_TIERS, ...RUN, variants: [WRONG], log });
+  const gates = [];
+  for (const r of rows.filter((x) => GATED_TIERS.includes(x.name))) {
+    const b = TIER_BUDGETS[r.tier];
+    gates.push(gate(`${r.tier}-${r.fixture}-static`, `${r.tier} on ${r.fixture}: relative RMSE of L after ${RUN.still} still frames vs the converged reference (budget ${b})`, r.static.relRmse, b, r.static.relRmse <= b));
+    gates.push(gate(`${r.tier}-${r.fixture}-motion`, `${r.tier} on ${r.fixture}: RMS relative RMSE over the motion path (budget ${MOTION_FACTOR}× ${b})`, r.motion.relRmse, MOTION_FACTOR * b, r.motion.relRmse <= MOTION_FACTOR * b));
+  }
+  const wrong = rows.find((x) => x.name === WRONG.name && x.fixture === 'bench');
+  gates.push(gate('marched-sun-misses-default-budget', `wrong variant: the default tier with its sun marched in ${4} steps, bench scene, still (must exceed the default budget ${TIER_BUDGETS.default})`, wrong.static.relRmse, TIER_BUDGETS.default, wrong.static.relRmse > TIER_BUDGETS.default));
+  const worst = (name, k) => Math.max(...rows.filter((x) => x.name === name).map((x) => x[k].relRmse));
+  const mean = (name, f) => { const xs = rows.filter((x) => x.name === name).map(f); return xs.reduce((a, b) => a + b, 0) / xs.length; };
+  const tiers = GATED_TIERS.map((name) => ({ name, budget: TIER_BUDGETS[name], motionBudget: MOTION_FACTOR * TIER_BUDGETS[name],
+    static: { relRmse: worst(name, 'static') }, motion: { relRmse: worst(name, 'motion') },
+    fetchesPerOutputPixel: +mean(name, (x) => x.fetchesPerOutputPixel).toFixed(2),
+    frameMs: { p50: +mean(name, (x) => x.frameMs.p50).toFixed(2), p95: +mean(name, (x) => x.frameMs.p95).toFixed(2) },
+    met: worst(name, 'static') <= TIER_BUDGETS[name] && worst(name, 'motion') <= MOTION_FACTOR * TIER_BUDGETS[name],
+    fixtures: rows.filter((x) => x.name === name).map(({ name: _n, tier: _t, ...rest }) => rest) }));
+  const evidence = { command: 'npm run bench:tiers', generatedAt: new Date().toISOString(), size: { width: W, height: H }, run: RUN,
+    method: 'validation/tier-measure.js: each tier as a clouds() node at that quality runs it (QUALITY_PRESETS, TIER_TEMPORAL, TIER_SHADOW); relRmse: relative RMSE of L against the converged reference (256 fixed steps ending at a remaining contribution of 1e-5, sun marched in 64 steps, 16 column samples per band, 4×4 stratified sub-pixel positions and blue-noise offsets averaged over 16 frames), its own noise taken out; static: the worst fixture after the still frames; motion: the worst fixture\'s RMS over the motion path reads; cost: means over the fixtures, tiers interleaved frame by frame (SwiftShader: relative work, not GPU times).',
+    fixtures: Object.fromEntries(Object.entries(TIER_FIXTURES).map(([k, v]) => [k, v.what])),
+    tiers, variants: rows.filter((x) => !GATED_TIERS.includes(x.name)), durationS: Math.round((Date.now() - t0) / 1000) };
+  const tables = [{ title: `Tiers at their shipped settings (${W}×${H}; budgets: still ≤ budget, motion ≤ ${MOTION_FACTOR}× budget)`, rows: rows.map((r) => ({
+    tier: r.name, fixture: r.fixture, budget: TIER_BUDGETS[r.tier], static: sig(r.static.relRmse), staticRaw: sig(r.static.relRmseRaw), motion: sig(r.motion.relRmse),
+    fetchesPerOutputPixel: r.fetchesPerOutputPixel, marchFetches: r.marchFetchesPerOutputPixel, shadowFetchesPerFrame: r.shadowFetchesPerFrame, frameMsP50: r.frameMs.p50, frameMsP95: r.frameMs.p95 })) }];
+  const pts = rows.map((r) => ({ x: r.fetchesPerOutputPixel, y: r.static.relRmse, colour: COLOURS[r.name] ?? [0, 0, 0], size: { bench: 2, 'thick-above': 3, horizon: 4 }[r.fixture] ?? 3 }));
+  const xs = rows.map((r) => r.fetchesPerOutputPixel);
+  const plot = scatterPlot({ points: pts, xLog: true, xRange: [Math.min(...xs) / 2, Math.max(...xs) * 2], yRange: [0, 0.16], guides: Object.values(TIER_BUDGETS) });
+  const images = [{ name: 'tiers-pareto.png', ...plot, scale: 1, caption: `Tiers (${W}×${H}): still-camera relative RMSE of L against the converged reference (y, 0–0.16, clipped at the top; dashed: the budgets 0.01, 0.02, 0.04, 0.08) against density fetches per output pixel, march plus shadow-product refresh (x, log). Purple ultra, blue high, green default, orange reduced, red the default tier with its sun marched (the wrong variant); small squares the bench scene, medium the thick view from above, large the horizon.` }];
+  if (!ALL) {
+    // The bench's committed run (npm run bench:tiers, not rerun here): its table and plot.
+    const file = join(REPO_ROOT, 'validation', 'evidence', 'tiers.json');
+    if (!existsSync(file)) return { gates, tables, images: [] };
+    const bench = JSON.parse(readFileSync(file, 'utf8'));
+    tables.push({ title: `Every tier and fixture (${bench.command}, ${bench.generatedAt.slice(0, 10)}, ${bench.size.width}×${bench.size.height})`, rows: bench.tiers.flatMap((t) => t.fixtures.map((f) => ({
+      tier: t.name, fixture: f.fixture, budget: t.budget, static: f.static.relRmse, motion: f.motion.relRmse, met: f.static.relRmse <= t.budget && f.motion.relRmse <= t.motionBudget ? 'yes' : 'no',
+      fetchesPerOutputPixel: f.fetchesPerOutputPixel, frameMsP50: f.frameMs.p50, frameMsP95: f.frameMs.p95 }))).concat(bench.variants.map((f) => ({ tier: f.name, fixture: f.fixture, static: f.static.relRmse, motion: f.motion.relRmse, fetchesPerOutputPixel: f.fetchesPerOutputPixel }))) });
+    return { gates, tables, images: existsSync(join(REPO_ROOT, 'validation', 'evidence', 'tiers-pareto.png')) ? [{ name: 'tiers-pareto.png', existing: true, caption: bench.plotCaption ?? 'Tiers: error against cost (npm run bench:tiers).' }] : [] };
+  }
+  evidence.plotCaption = images[0].caption;
+  return { gates, tables, images, extraFiles: [{ name: 'tiers.json', json: evidence }] };
+}
