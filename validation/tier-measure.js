@@ -66,14 +66,14 @@ export async function measureTiers(lab, { width: W, height: H, fixtures = Object
     log(`  ${fx}: still (${still} frames) and motion (${motion} frames) against the ${offsets}-frame reference`);
     const sR = await seq(cfg, pathFrames(cfg[0], { settle: still, clock: false, reads: [still - 1] }), reference);
     const MOTION = { settle: 32, frames: motion, yawDeg: 0.25, dolly: 1 };
-    const mR = await seq(cfg, pathFrames(cfg[0], { ...MOTION, reads: motionReads.map((k) => MOTION.settle + k) }), reference);
+    const mR = motionReads.length ? await seq(cfg, pathFrames(cfg[0], { ...MOTION, reads: motionReads.map((k) => MOTION.settle + k) }), reference) : null;
     runs.forEach(({ name, tier }, v) => {
       const err = (r) => temporalError(r.out, r.ref, r.refNoise);
-      const s = err(sR.runs[v].reads[0]), m = mR.runs[v].reads.map(err);
+      const s = err(sR.runs[v].reads[0]), m = mR ? mR.runs[v].reads.map(err) : null;
       const ms = timed.runs[v].ms.slice(2), f = counted.runs[v].fetches, sf = counted.runs[v].shadowFetches ?? [0];
       const mean = (a) => a.reduce((x, y) => x + y, 0) / a.length;
       out.push({ name, tier, fixture: fx, static: { relRmse: +s.Lcorrected.toFixed(4), relRmseRaw: +s.L.toFixed(4), referenceNoise: +s.refNoiseL.toFixed(4) },
-        motion: { relRmse: +rms(m.map((e) => e.Lcorrected)).toFixed(4), relRmseRaw: +rms(m.map((e) => e.L)).toFixed(4) },
+        motion: m ? { relRmse: +rms(m.map((e) => e.Lcorrected)).toFixed(4), relRmseRaw: +rms(m.map((e) => e.L)).toFixed(4) } : null,
         // Fetches summed over the kernels that read density: the march and the shadow product's refresh
         // (whose cost per output pixel falls with the image size: the product is the same at any size).
         fetchesPerOutputPixel: +(mean(f) + mean(sf)).toFixed(2), marchFetchesPerOutputPixel: +mean(f).toFixed(2), shadowFetchesPerFrame: Math.round(mean(sf) * W * H),
