@@ -174,7 +174,7 @@ describe('validateCloudConfig: baseline', () => {
       earlyExit: true,
       maxStepOpticalDepth: 0.25,
       maxSubsteps: 4,
-      lighting: { ...fitted, columnSteps: 2 },
+      lighting: fitted, // three column samples per band, as high (lesson 10)
     });
     expect(Object.isFrozen(QUALITY_PRESETS.high)).toBe(true);
     expect(CLOUD_CONFIG_DEFAULTS.quality).toBe('reference');
