@@ -7,6 +7,7 @@
 import { QUALITY_PRESETS, REFERENCE_MIN_SUBPIXEL, MACROCELL_DEFAULTS, SHADOW_DEFAULTS, NODE_DEFAULTS, TEMPORAL_DEFAULTS, NODE_TEMPORAL, TIER_TEMPORAL, TIER_SHADOW } from './presets.js';
 import { LIMITS } from './schema.js';
 import { describe } from './structure.js';
+import { SHADOW_MIN_SUN_UP } from '../shadow/shadowLayout.js';
 import { filePath } from './paths.js';
 import { weatherDensity } from './weatherRules.js';
 import { worstSunFluxRatio } from '../medium/energy.js';
@@ -226,8 +227,8 @@ export function crossRules(R, { medium: med, march: mar, shadow: sh, sun: s, lig
   // by the product itself (it stops refreshing and the march takes the sun over).
   if (med && s && sh && sh.mode === 'map' && slabWeather && Array.isArray(s.directionToSun) && !sunIsLight) {
     const up = med.density.shell.up === 'y' ? 1 : 2;
-    if (s.directionToSun[up] < 0.05) {
-      R.error('sun.directionToSun', 'out-of-range', `the sun must be at least 0.05 above the slab's horizon (up component ${s.directionToSun[up].toFixed(3)}) for shadow.mode "map": its columns shear by 1/up`);
+    if (s.directionToSun[up] < SHADOW_MIN_SUN_UP) {
+      R.error('sun.directionToSun', 'out-of-range', `the sun must be at least ${SHADOW_MIN_SUN_UP} above the slab's horizon (up component ${s.directionToSun[up].toFixed(3)}) for shadow.mode "map": its columns shear by 1/up`);
     }
   }
   // The real-time tiers' radiance target is rgba16float (max 65504). Single scattering is bounded by E·max p

@@ -10,6 +10,7 @@
 // `lastDecision` records the choice, the evidence and the reason).
 import { buildMacrocellsCPU, majorantWindow } from './macrocellLayout.js';
 import { proceduralWeatherMap } from '../noise/weatherMap.js';
+import { SHADOW_MIN_SUN_UP } from '../shadow/shadowLayout.js';
 
 /**
  * [occupied-cell fraction, p50 macrocells ÷ p50 altitude intervals] of the lesson-05 run the limit was
@@ -57,8 +58,6 @@ export function decideEmptySpaceSkipping(f, why = '') {
     reason: `occupied-cell fraction ${f.toFixed(3)} ${choice === 'macrocells' ? '<' : '≥'} ${MACROCELL_OCCUPANCY_LIMIT} (the lesson-05 paired A/B crossover): ${choice === 'macrocells' ? 'cell lookups save more fetches than they cost' : 'nearly every cell is occupied, the lookups would be overhead'}` };
 }
 
-/** Up component of a static sun below which the shadow product's columns shear too far (config rule and CloudShadowMap's own cutoff). */
-export const SHADOW_MAP_MIN_SUN_UP = 0.05;
 
 /**
  * The node's decision for `shadow.mode: "auto"` (the real-time tiers' default, TIER_SHADOW): the shadow
@@ -75,9 +74,9 @@ export function decideShadowMode(p, sunIsLight = false) {
   const s = p.sun.directionToSun, up = d.shell.up === 'y' ? 1 : 2;
   if (sunIsLight || !Array.isArray(s)) return { choice: 'map', evidence: { sunUp: null }, reason: 'slab weather, the sun from a light (followed at run time; the product hands low suns to the march): the shadow product' };
   const sunUp = s[up] / Math.hypot(...s);
-  return sunUp >= SHADOW_MAP_MIN_SUN_UP
-    ? { choice: 'map', evidence: { sunUp, limit: SHADOW_MAP_MIN_SUN_UP }, reason: `slab weather, sun up component ${sunUp.toFixed(3)} ≥ ${SHADOW_MAP_MIN_SUN_UP}: the shadow product (its lookups replace the tier's few marched sun steps, lesson 10)` }
-    : { choice: 'march', evidence: { sunUp, limit: SHADOW_MAP_MIN_SUN_UP }, reason: `sun up component ${sunUp.toFixed(3)} < ${SHADOW_MAP_MIN_SUN_UP}: the product's columns would shear by 1/up, the sun is marched` };
+  return sunUp >= SHADOW_MIN_SUN_UP
+    ? { choice: 'map', evidence: { sunUp, limit: SHADOW_MIN_SUN_UP }, reason: `slab weather, sun up component ${sunUp.toFixed(3)} ≥ ${SHADOW_MIN_SUN_UP}: the shadow product (its lookups replace the tier's few marched sun steps, lesson 10)` }
+    : { choice: 'march', evidence: { sunUp, limit: SHADOW_MIN_SUN_UP }, reason: `sun up component ${sunUp.toFixed(3)} < ${SHADOW_MIN_SUN_UP}: the product's columns would shear by 1/up, the sun is marched` };
 }
 // #endregion
 

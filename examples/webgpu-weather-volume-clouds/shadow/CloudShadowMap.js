@@ -6,13 +6,12 @@
 // keeps them until its next refresh, and every lookup uses the sun it was built with.
 import { Vector2, Vector3 } from 'three/webgpu';
 import { Fn, instanceIndex, textureStore, texture3D, uvec3, vec3, vec4, float, int, uint, uniform, Loop, If, Return, exp, select, abs } from 'three/tsl';
-import { shadowGeometry, cascadeCentres, sunUpOf } from './shadowLayout.js';
+import { shadowGeometry, cascadeCentres, sunUpOf, SHADOW_MIN_SUN_UP } from './shadowLayout.js';
 import { altitudeNode } from '../medium/shellNode.js';
 import { axisNames } from '../majorant/axes.js';
 import { createResource, describeTexture } from '../resources.js';
 
-/** Below this up component of the sun the product is not refreshed (its columns shear by 1/up); lookups fall back to marching. */
-export const SHADOW_MIN_SUN_UP = 0.05;
+export { SHADOW_MIN_SUN_UP } from './shadowLayout.js';
 
 export class CloudShadowMap {
   /**

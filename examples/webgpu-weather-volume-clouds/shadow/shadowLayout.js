@@ -6,6 +6,9 @@
 // atmospheric attenuation is baked in. Cascades are re-centred on the camera whenever they refresh.
 import { shellAxes } from '../majorant/axes.js';
 
+/** Below this up component of the sun the product is not built (its columns shear by 1/up): the config rule, the node's "auto" decision and the refresh all use it. */
+export const SHADOW_MIN_SUN_UP = 0.05;
+
 /** The camera-independent part: axes, top/bottom planes, resolution and the cascades' half-widths. */
 export function shadowGeometry(params) {
   const d = params.medium.density, sh = params.shadow;
