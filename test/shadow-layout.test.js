@@ -209,31 +209,90 @@ describe('CloudShadowMap: cadence (fake renderer)', () => {
     }
   });
 
-  it('"roundRobin": the first update computes all cascades, then exactly one per update, cycling (frame mod count)', () => {
+  // The fixture's wind is [6, 2, 0] m/s (6.32 m/s); at res 16 the cascades' texels are 375 m (±3 km) and 1500 m (±12 km).
+  const WIND = Math.hypot(6, 2);
+  const tick = (map, seconds) => { map.state.uniforms.time.value += seconds; };
+
+  it('"roundRobin": the first update computes all cascades, then none while nothing moves', () => {
     const { map, calls, renderer, kernelIndex } = make({ update: 'roundRobin' });
     expect(map.update(renderer)).toEqual([0, 1]);
     expect(calls.map(kernelIndex)).toEqual([0, 1]);
+    for (let f = 0; f < 6; f++) { expect(map.update(renderer)).toEqual([]); expect(map.lastRefreshed).toBe(0); }
+    expect(calls.length).toBe(2);
+    expect(map.lag).toEqual([0, 0]);
+  });
+
+  it('"roundRobin" while every cascade is out of date: one per update, the one built longest ago (cycling)', () => {
+    const { map, calls, renderer, kernelIndex } = make({ update: 'roundRobin' });
+    map.update(renderer);
     const seq = [];
     for (let f = 1; f <= 8; f++) {
-      const before = calls.length;
-      const which = map.update(renderer);
+      tick(map, 1000);                    // 6.3 km of drift: both cascades lag by more than a texel
+      const before = calls.length, which = map.update(renderer);
       expect(which.length).toBe(1);
       expect(calls.length).toBe(before + 1);
       expect(kernelIndex(calls[before])).toBe(which[0]);
       seq.push(which[0]);
     }
-    // documented cadence: refresh cascade (frame mod count); frame 0 was the full refresh
-    expect(seq).toEqual([1, 0, 1, 0, 1, 0, 1, 0]);
-    // every cascade is refreshed at least once in any window of `count` updates
+    expect(seq).toEqual([0, 1, 0, 1, 0, 1, 0, 1]);
     for (let i = 0; i + 2 <= seq.length; i++) expect(new Set(seq.slice(i, i + 2)).size).toBe(2);
   });
 
-  it('"roundRobin" with 3 cascades visits every cascade once per 3 updates after the first full refresh', () => {
+  it('"roundRobin" with 3 cascades visits every cascade once per 3 updates while the clouds move fast', () => {
     const { map, renderer } = make({ update: 'roundRobin', cascades: 3, extents: [1000, 4000, 16000] });
     expect(map.update(renderer)).toEqual([0, 1, 2]);
     const seq = [];
-    for (let f = 0; f < 9; f++) seq.push(...map.update(renderer));
-    expect(seq).toEqual([1, 2, 0, 1, 2, 0, 1, 2, 0]);
+    for (let f = 0; f < 9; f++) { tick(map, 2000); seq.push(...map.update(renderer)); }
+    expect(seq).toEqual([0, 1, 2, 0, 1, 2, 0, 1, 2]);
+  });
+
+  it('"roundRobin" refreshes a cascade once the clouds drifted more than refreshTexels of its texels, not before', () => {
+    const { map, renderer } = make({ update: 'roundRobin' });
+    map.update(renderer);
+    const fine = 0.125 * 375 / WIND;      // seconds of wind to an eighth of the fine texel
+    tick(map, 0.9 * fine);
+    expect(map.update(renderer)).toEqual([]);
+    expect(map.lag[0]).toBeCloseTo(0.9 * 0.125, 9);
+    expect(map.lag[1]).toBeCloseTo(0.9 * 0.125 / 4, 9);
+    tick(map, 0.2 * fine);
+    expect(map.update(renderer)).toEqual([0]);     // the fine cascade is out of date; the coarse one (texel 4×) is not
+    expect(map.update(renderer)).toEqual([]);
+    expect(map.lag[0]).toBe(0);
+  });
+
+  it('"roundRobin": refreshTexels 0 rebuilds whenever anything moved (the cadence before refreshTexels)', () => {
+    const { map, renderer } = make({ update: 'roundRobin', refreshTexels: 0 });
+    map.update(renderer);
+    const seq = [];
+    for (let f = 0; f < 4; f++) { tick(map, 0.01); seq.push(...map.update(renderer)); }
+    expect(seq).toEqual([0, 1, 0, 1]);
+  });
+
+  it('"roundRobin": a turned sun, a coverage change and a displacement offset each make cascades out of date', () => {
+    const { map, renderer } = make({ update: 'roundRobin' });
+    map.update(renderer);
+    const st = map.state, s = st.uniforms.directionToSun.value.toArray(), up = s[2];
+    // the footprint shift at the bottom plane: |Δ(s_h/s_up)|·(top − bottom)
+    const depth = map.geometry.top - map.geometry.bottom, dx = 0.5 * 0.125 * 375 / depth;   // half the tolerance of the fine cascade
+    const turned = [s[0] + dx * up, s[1], up]; const n = Math.hypot(...turned);
+    st.setSun(turned.map((v) => v / n), [3, 3, 3]);
+    expect(map.update(renderer)).toEqual([]);
+    expect(map.lag[0]).toBeGreaterThan(0.05); expect(map.lag[0]).toBeLessThan(0.125);
+    st.setSun([0.6, 0.6, 0.52915], [3, 3, 3]);
+    expect(map.update(renderer)).toEqual([0]); expect(map.update(renderer)).toEqual([1]); expect(map.update(renderer)).toEqual([]);
+    st.uniforms.coverageScale.value = 1.1;
+    expect(map.lag).toEqual([0, 0]);
+    expect(map.update(renderer)).toEqual([0]); expect(map.lag).toEqual([Infinity, Infinity]);
+    expect(map.update(renderer)).toEqual([1]); expect(map.update(renderer)).toEqual([]);
+    st.displacementOffset = [500, 0, 0];
+    expect(map.update(renderer)).toEqual([0]); expect(map.update(renderer)).toEqual([1]); expect(map.update(renderer)).toEqual([]);
+  });
+
+  it('"roundRobin": refreshAll() rebuilds every cascade at the next update', () => {
+    const { map, renderer } = make({ update: 'roundRobin' });
+    map.update(renderer); map.update(renderer);
+    map.refreshAll();
+    expect(map.update(renderer)).toEqual([0, 1]);
   });
 
   it('fetchesPerCascade = res² × (slices − 1) × substeps', () => {

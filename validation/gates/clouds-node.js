@@ -134,6 +134,27 @@ export async function runGates({ lab, log }) {
   gates.push(noGpuErrors('clock-shadow', st));
   rows.push(['the clock runs (shadow product, round robin)', `${n} frames`, sig(eT), sig(eTStale)]);
 
+  // 3b. Nothing moves: the cadence dispatches no refresh (update "all", the wrong variant, refreshes
+  //     every cascade every frame); the clock moved by 95 % of the fine cascade's refreshTexels worth of
+  //     wind: still none, and what the lag costs is ≤ 0.5 % (one eighth of the default tier's 4 % budget).
+  log('  shadow cadence: still, then a drift below refreshTexels (weather-below)');
+  const wind = Math.hypot(...wb.config.medium.density.advection), fineTexel = (2 * mapConfig.shadow.extents[0]) / mapConfig.shadow.resolution;
+  const driftSeconds = (0.95 * mapConfig.shadow.refreshTexels * fineTexel) / wind, K = 6;   // the most lag the cadence lets the fine cascade keep
+  const allConfig = normalize(wb.config, (c) => { tier(c, 'map'); c.shadow.update = 'all'; });
+  const sc = await lab.scenario('shadowCadence', { mapConfig, allConfig, marchConfig: marchA, data: wb.weatherMap, frames: K, driftSeconds });
+  const stillRefreshes = sc.cadence.refreshes.reduce((a, b) => a + b, 0), allRefreshes = sc.every.refreshes.reduce((a, b) => a + b, 0);
+  const eStill = relativeRmse(splitRadianceT(sc.cadence.still).L, splitRadianceT(sc.every.still).L);
+  const eLag = relativeRmse(splitRadianceT(sc.cadence.drift.image).L, splitRadianceT(sc.every.drift.image).L);
+  const eLagMarched = relativeRmse(splitRadianceT(sc.cadence.drift.image).L, splitRadianceT(sc.marched).L);
+  gates.push(gate('shadow-still-no-refresh', `cascade refreshes over ${K} frames with nothing moving, after the first full refresh (roundRobin)`, stillRefreshes, 0, stillRefreshes === 0));
+  gates.push(gate('shadow-still-all-cadence-is-caught', `the same with update "all" (must be ${K} × ${n})`, allRefreshes, K * n, allRefreshes === K * n));
+  gates.push(gate('shadow-still-same-image', 'relative RMSE of L, roundRobin (no refresh) vs "all" (refreshed every frame), nothing moving', eStill, 1e-6, eStill <= 1e-6));
+  gates.push(gate('shadow-drift-below-tolerance-no-refresh', `cascades refreshed after the clock moved ${driftSeconds.toFixed(2)} s (fine cascade lag ${sc.cadence.drift.lag[0].toFixed(3)} texels < refreshTexels ${mapConfig.shadow.refreshTexels})`, sc.cadence.drift.refreshed, 0, sc.cadence.drift.refreshed === 0 && sc.cadence.drift.lag[0] > 0 && sc.cadence.drift.lag[0] < mapConfig.shadow.refreshTexels));
+  gates.push(gate('shadow-drift-lag-vs-fresh', 'relative RMSE of L, the lagging product vs one refreshed at the new time (≤ 1/8 of the default tier\'s budget)', eLag, 5e-3, eLag <= 5e-3));
+  gates.push(gate('shadow-drift-lag-vs-marched-sun', 'relative RMSE of L, the lagging product vs the marched sun at the new time (the fresh product\'s gate)', eLagMarched, 0.02, eLagMarched <= 0.02));
+  gates.push(noGpuErrors('shadow-cadence', sc));
+  rows.push(['the clock moves less than refreshTexels (shadow product, no refresh)', `${driftSeconds.toFixed(2)} s`, sig(eLagMarched), '—']);
+
   // 4. An occluder in the app's depth buffer hides the clouds behind it, in the frame it moves.
   log('  occluder (lesson 01 slab, a box moving in front of it)');
   gates.push(...await occluderGates(lab));

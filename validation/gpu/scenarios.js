@@ -110,6 +110,30 @@ export const SCENARIOS = {
   },
 
   /**
+   * The shadow cadence with nothing moving, then with the clock moved by `driftSeconds` (less than the
+   * fine cascade's refreshTexels): the refreshes each update dispatched, the lag, and the images; beside
+   * them `allConfig` (update "all") for the same frames, and a fresh product and the marched sun at the new time.
+   */
+  async shadowCadence(renderer, { mapConfig, allConfig, marchConfig, data, frames, driftSeconds }) {
+    const run = async (config) => {
+      const a = open(renderer, config, data), refreshes = [];
+      await a.step();
+      for (let k = 0; k < frames; k++) { await a.step(); refreshes.push(a.frame.sky.shadowMap.lastRefreshed); }
+      const still = await a.read();
+      a.frame.sky.time.value += driftSeconds;
+      await a.step();
+      const drift = { refreshed: a.frame.sky.shadowMap.lastRefreshed, lag: [...a.frame.sky.shadowMap.lag], image: await a.read() };
+      a.close();
+      return { refreshes, still, drift };
+    };
+    const cadence = await run(mapConfig), every = await run(allConfig);
+    const c = open(renderer, marchConfig, data);
+    c.frame.sky.time.value += driftSeconds; await c.step();
+    const marched = await c.read(); c.close();
+    return { cadence, every, marched };
+  },
+
+  /**
    * The lab's slice views after a frame: each view's slice kernel (as the pipeline runs it) read back,
    * plus the noise volumes for the CPU oracle and the camera the slice is centred on.
    */

@@ -274,7 +274,8 @@ export const SHADOW_DEFAULTS = deepFreeze({
   // detail the product's texels cannot (lesson 06 measures the error against the marched sun).
   mode: 'march', cascades: 2, resolution: 128, slices: 32, extents: [3000, 12000], substeps: 4,
   shortSteps: 4, shortDistance: 300,
-  update: 'roundRobin', // one cascade per frame after the first full refresh: the product is amortized, never every texel every frame
+  update: 'roundRobin', // after the first full refresh at most one cascade per frame, and only one that is out of date: never every texel every frame
+  refreshTexels: 0.125, // a cascade may lag the clouds by an eighth of its texel (5.9 m for ±3 km at 128²) before it is rebuilt: measured ≤ 0.5 % of L at the most lag it allows (clouds-node gate shadow-drift-lag-vs-fresh)
 });
 
 /**

@@ -163,7 +163,8 @@ const shadow = object({
   slices: integer(2, 256, { default: SHADOW_DEFAULTS.slices }), extents: { type: 'array', items: positive(), 'x-kind': 'vector', 'x-what': 'an array of cascade half-widths in metres', default: [...SHADOW_DEFAULTS.extents] },
   substeps: integer(1, 16, { default: SHADOW_DEFAULTS.substeps }), shortSteps: integer(0, 8, { default: SHADOW_DEFAULTS.shortSteps }),
   shortDistance: positive(' (m)', { default: SHADOW_DEFAULTS.shortDistance }),
-  update: oneOfValues(['all', 'roundRobin'], { default: SHADOW_DEFAULTS.update, description: 'Cadence: every cascade per frame, or one per frame after the first full refresh.' }),
+  update: oneOfValues(['all', 'roundRobin'], { default: SHADOW_DEFAULTS.update, description: 'Cadence: every cascade per frame, or after the first full refresh at most one per frame, and only one that is out of date (refreshTexels).' }),
+  refreshTexels: nonNegative(' (texels of the cascade)', { default: SHADOW_DEFAULTS.refreshTexels, description: 'roundRobin refreshes a cascade once the clouds or the sun\'s footprint moved it by more than this many of its texels (0: whenever anything moved).' }),
 });
 
 const march = object({

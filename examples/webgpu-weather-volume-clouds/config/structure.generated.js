@@ -4815,7 +4815,7 @@ return errors === 0;
 }
 validate61.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
-const schema25 = {"$id":"cloud-shadow","type":"object","additionalProperties":false,"properties":{"mode":{"enum":["march","map","auto"],"x-kind":"enum","default":"march"},"cascades":{"type":"integer","minimum":1,"maximum":4,"x-kind":"integer","default":2},"resolution":{"type":"integer","minimum":8,"maximum":2048,"x-kind":"integer","default":128},"slices":{"type":"integer","minimum":2,"maximum":256,"x-kind":"integer","default":32},"extents":{"type":"array","items":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""},"x-kind":"vector","x-what":"an array of cascade half-widths in metres","default":[3000,12000]},"substeps":{"type":"integer","minimum":1,"maximum":16,"x-kind":"integer","default":4},"shortSteps":{"type":"integer","minimum":0,"maximum":8,"x-kind":"integer","default":4},"shortDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)","default":300},"update":{"enum":["all","roundRobin"],"x-kind":"enum","default":"roundRobin"}},"required":[]};
+const schema25 = {"$id":"cloud-shadow","type":"object","additionalProperties":false,"properties":{"mode":{"enum":["march","map","auto"],"x-kind":"enum","default":"march"},"cascades":{"type":"integer","minimum":1,"maximum":4,"x-kind":"integer","default":2},"resolution":{"type":"integer","minimum":8,"maximum":2048,"x-kind":"integer","default":128},"slices":{"type":"integer","minimum":2,"maximum":256,"x-kind":"integer","default":32},"extents":{"type":"array","items":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""},"x-kind":"vector","x-what":"an array of cascade half-widths in metres","default":[3000,12000]},"substeps":{"type":"integer","minimum":1,"maximum":16,"x-kind":"integer","default":4},"shortSteps":{"type":"integer","minimum":0,"maximum":8,"x-kind":"integer","default":4},"shortDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)","default":300},"update":{"enum":["all","roundRobin"],"x-kind":"enum","default":"roundRobin"},"refreshTexels":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (texels of the cascade)","default":0.125}},"required":[]};
 
 function validate63(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
 /*# sourceURL="cloud-shadow" */;
@@ -5108,14 +5108,39 @@ vErrors.push(err22);
 errors++;
 }
 }
-}
-else {
-const err23 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data.refreshTexels !== undefined){
+let data10 = data.refreshTexels;
+if((typeof data10 == "number") && (isFinite(data10))){
+if(data10 < 0 || isNaN(data10)){
+const err23 = {instancePath:instancePath+"/refreshTexels",schemaPath:"#/properties/refreshTexels/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err23];
 }
 else {
 vErrors.push(err23);
+}
+errors++;
+}
+}
+else {
+const err24 = {instancePath:instancePath+"/refreshTexels",schemaPath:"#/properties/refreshTexels/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err24];
+}
+else {
+vErrors.push(err24);
+}
+errors++;
+}
+}
+}
+else {
+const err25 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err25];
+}
+else {
+vErrors.push(err25);
 }
 errors++;
 }

@@ -1,12 +1,15 @@
 // The cloud shadow product (lesson 06): its own compute kernel marches each sun-space column of each
 // cascade and stores cumulative cloud optical depth (r32float Storage3DTexture per cascade, linear,
 // clamp, no mips). It never reuses the beauty march. Cadence (shadow.update): "roundRobin" (default)
-// refreshes all cascades once, then cascade (frame mod count) per update; "all" refreshes every cascade
-// every update. A refreshed cascade re-centres on the camera and takes the current sun and time; it
-// keeps them until its next refresh, and every lookup uses the sun it was built with.
+// refreshes all cascades once, then at most one per update — the out-of-date one built longest ago
+// (cascadeLag: a cascade is out of date when the clouds, the sun's footprint or the coverage moved it
+// by more than shadow.refreshTexels of its texels, or the camera left its centre quarter) — and none
+// while nothing moved; "all" refreshes every cascade every update. A refreshed cascade re-centres on
+// the camera and takes the current sun and time; it keeps them until its next refresh, and every
+// lookup uses the sun it was built with.
 import { Vector2, Vector3 } from 'three/webgpu';
 import { Fn, instanceIndex, textureStore, texture3D, uvec3, vec3, vec4, float, int, uint, uniform, Loop, If, Return, exp, select, abs } from 'three/tsl';
-import { shadowGeometry, cascadeCentres, sunUpOf, SHADOW_MIN_SUN_UP } from './shadowLayout.js';
+import { shadowGeometry, cascadeCentres, sunUpOf, cascadeLag, SHADOW_MIN_SUN_UP } from './shadowLayout.js';
 import { altitudeNode } from '../medium/shellNode.js';
 import { axisNames } from '../majorant/axes.js';
 import { createResource, describeTexture } from '../resources.js';
@@ -27,7 +30,7 @@ export class CloudShadowMap {
     this.cascades = this.geometry.extents.map((halfWidth, index) => ({
       halfWidth, texture: createResource('shadowCascade', [res, res, slices], null, `cloudShadowCascade${index}`),
       centre: [0, 0], centreRel: uniform(new Vector2()), sun: uniform(new Vector3(0, 0, 1)), sunUp: uniform(1), valid: uniform(0),
-      builtAt: null, kernel: null,
+      builtAt: null, builtFrame: -1, inputs: null, kernel: null,
     }));
     for (const [i, c] of this.cascades.entries()) c.kernel = this._buildKernel(i, field);
     this.layoutKey = CloudShadowMap.layoutKey(params);
@@ -49,18 +52,37 @@ export class CloudShadowMap {
   }
 
   /** The next update refreshes every cascade (after a change of coefficients or density). */
-  refreshAll() { this.updates = 0; }
+  refreshAll() { this.updates = 0; for (const c of this.cascades) c.inputs = null; }
+
+  /** What a cascade is built from (float64, world metres): sun, coverage, and each moving pattern's displacement. */
+  _inputs(sun) {
+    const st = this.state, d = this.params.medium.density, t = st.uniforms.time.value, off = st.displacementOffset, A = d.advection, h = this.geometry.axes.h;
+    const drift = [], moved = (m, axes = [0, 1, 2]) => [0, 1, 2].map((i) => axes.includes(i) ? off[i] + (A[i] + m[i]) * t : 0);
+    for (const L of d.layers) {
+      const w = [0, 0, 0]; w[h[0]] = L.motion.weather[0]; w[h[1]] = L.motion.weather[1];
+      drift.push(moved(w, h), moved(L.motion.shape), moved(L.motion.detail), moved(L.motion.turbulence));   // the weather map moves only across
+    }
+    return { sun, coverage: st.uniforms.coverageScale.value, drift };
+  }
 
   /** Refresh cascades per the cadence (re-centred on the camera, current sun and time); returns the indices refreshed. */
   update(renderer) {
     const n = this.cascades.length, st = this.state;
-    const which = this.settings.update === 'roundRobin' && this.updates > 0 ? [this.frame % n] : [...Array(n).keys()];
     const sun = st.uniforms.directionToSun.value.toArray(), sunUp = sun[this.geometry.axes.up];
-    const centres = cascadeCentres(this.geometry, st.cameraWorld, sun);
+    const centres = cascadeCentres(this.geometry, st.cameraWorld, sun), inputs = this._inputs(sun);
+    /** Per cascade, how far it lags the current state (in its texels; Infinity: never built or must rebuild). */
+    this.lag = this.cascades.map((c, i) => c.inputs ? cascadeLag(this.geometry, c, centres[i].centre, inputs, (sunUp >= SHADOW_MIN_SUN_UP ? 1 : 0) !== c.valid.value) : Infinity);
+    let which = [...Array(n).keys()];
+    if (this.settings.update === 'roundRobin' && this.updates > 0) {
+      const stale = which.filter((i) => this.lag[i] > this.settings.refreshTexels);
+      // The one built longest ago first: round robin while every cascade is out of date.
+      which = stale.sort((a, b) => this.cascades[a].builtFrame - this.cascades[b].builtFrame || a - b).slice(0, 1);
+    }
     for (const i of which) {
       const c = this.cascades[i];
       c.centre = centres[i].centre; c.sun.value.fromArray(sun); c.sunUp.value = sunUpOf(this.geometry, sun);
       c.valid.value = sunUp >= SHADOW_MIN_SUN_UP ? 1 : 0; c.builtAt = st.uniforms.time.value;
+      c.builtFrame = this.frame; c.inputs = inputs;
     }
     this.follow();
     const built = which.filter((i) => this.cascades[i].valid.value);
