@@ -47,11 +47,14 @@ export function referenceConfig(fixture, W, H) {
 }
 // #endregion
 
+/** Frames the fetch counts average over (at 20 m/s and 60 fps the ±3 km cascade goes out of date about every 18 frames). */
+export const COUNTED_FRAMES = 96;
+
 /**
  * Measure every tier on every fixture: `still` still frames (read at the last), then the motion path of
  * the frame bench (after 32 still frames: yaw 0.25°/frame, dolly 1 m/frame, the clock running) read at
- * `motionReads`; cost from paired frames (tiers interleaved frame by frame) with the counters on
- * (fetches) and off (timestamps).
+ * `motionReads`; cost from paired frames (tiers interleaved frame by frame): fetches with the counters
+ * on over COUNTED_FRAMES of the motion path, timestamps with them off on still frames.
  */
 export async function measureTiers(lab, { width: W, height: H, fixtures = Object.keys(TIER_FIXTURES), tiers = TIERS, variants = [], still = 256, motion = 120, motionReads = [59, 119], offsets = 32, log = () => {} }) {
   const out = [];
@@ -61,7 +64,9 @@ export async function measureTiers(lab, { width: W, height: H, fixtures = Object
     const cfg = runs.map((r) => { const c = tierConfig(r.tier, fx, W, H); if (r.patch) r.patch(c); return c; }), reference = { config: referenceConfig(fx, W, H), offsets };
     const seq = (variants, frames, ref, extra = {}) => lab.scenario('temporalSequence', { variants, data: null, frames, reference: ref, dt: DT, ...extra });
     log(`  ${fx}: cost`);
-    const counted = await seq(cfg, pathFrames(cfg[0], { settle: 16, clock: false }).map((f) => ({ ...f, count: true })), null, { counters: true });
+    // Fetches over the motion path with the clock running (the shadow product refreshes only what the
+    // wind and the camera put out of date), after the first frame's one-off full refresh.
+    const counted = await seq(cfg, pathFrames(cfg[0], { frames: COUNTED_FRAMES + 1, yawDeg: 0.25, dolly: 1 }).map((f, k) => ({ ...f, count: k > 0 })), null, { counters: true });
     const timed = await seq(cfg.map((c) => ({ ...c, debug: { counters: false } })), pathFrames(cfg[0], { settle: 18, clock: false }), null);
     log(`  ${fx}: still (${still} frames) and motion (${motion} frames) against the ${offsets}-frame reference`);
     const sR = await seq(cfg, pathFrames(cfg[0], { settle: still, clock: false, reads: [still - 1] }), reference);
