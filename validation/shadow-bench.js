@@ -2,7 +2,7 @@
 // npm run bench:shadow — does the cloud shadow product pay for itself at real viewport sizes?
 // weather-below at 640×360 and 1280×720 (the fixture's camera and view, scaled): the march with the
 // sun marched (16 light steps) against the march with the product (4 short steps) plus one cascade
-// refresh per frame (its round-robin cadence), GPU timestamps of each dispatch, the three dispatches
+// refresh per frame (the most its cadence does: it refreshes only out-of-date cascades), GPU timestamps of each dispatch, the three dispatches
 // interleaved round-robin in one run, and density fetches per pixel counted in the kernel. Writes
 // validation/evidence/shadow-bench.json; lesson 06 shows it. SwiftShader ms are relative work.
 import { writeFileSync } from 'node:fs';
