@@ -1,0 +1,43 @@
+#!/usr/bin/env node
+// npm run bench:tier-motion — where the tiers' motion error comes from (lesson 10, "What is left").
+// The default tier on the bench scene (tier-measure.js: shipped settings, the converged reference),
+// read after 32 still frames + 120 frames of one part of lesson 08's motion path at a time: nothing,
+// the clock only (20 m/s of wind), the yaw only (0.25°/frame), the dolly only (1 m/frame), all three;
+// each with the shipped temporal settings and two variants run interleaved in the same frames:
+// no count decay with reprojection distance (motionPixels 1e6) and no variance clip (clipGamma 1e6).
+// Then the whole path at twice the size. Writes validation/evidence/tier-motion.json. SwiftShader: ≈ 15 min.
+import { writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { openLab, REPO_ROOT } from './harness.js';
+import { tierConfig, referenceConfig } from './tier-measure.js';
+import { pathFrames, temporalError, DT } from './gates/temporal-common.js';
+
+const TIER = 'default', FIXTURE = 'bench', OFFSETS = 16, SETTLE = 32, FRAMES = 120;
+const PATHS = { none: { clock: false }, clock: {}, yaw: { yawDeg: 0.25, clock: false }, dolly: { dolly: 1, clock: false }, all: { yawDeg: 0.25, dolly: 1 } };
+const VARIANTS = { shipped: {}, noCountDecay: { motionPixels: 1e6 }, noClip: { clipGamma: 1e6 } };
+const RUNS = [{ size: [64, 36], paths: Object.keys(PATHS), variants: Object.keys(VARIANTS) }, { size: [128, 72], paths: ['none', 'all'], variants: ['shipped'] }];
+
+const lab = await openLab();
+const t0 = Date.now(), rows = [];
+try {
+  for (const { size: [W, H], paths, variants } of RUNS) {
+    const base = tierConfig(TIER, FIXTURE, W, H), reference = { config: referenceConfig(FIXTURE, W, H), offsets: OFFSETS };
+    const configs = variants.map((v) => ({ ...structuredClone(base), temporal: { ...base.temporal, ...VARIANTS[v] } }));
+    for (const path of paths) {
+      console.log(`[tier-motion] ${W}×${H} ${path}: ${variants.join(', ')}`);
+      const frames = pathFrames(base, { settle: SETTLE, frames: FRAMES, ...PATHS[path], reads: [SETTLE + FRAMES - 1] });
+      const r = await lab.scenario('temporalSequence', { variants: configs, data: null, frames, reference, dt: DT });
+      r.runs.forEach((run, i) => {
+        const rd = run.reads[0], e = temporalError(rd.out, rd.ref, rd.refNoise);
+        const reasons = {}; for (const x of rd.reasons ?? []) reasons[x] = (reasons[x] ?? 0) + 1;
+        rows.push({ width: W, height: H, path, variant: variants[i], relRmse: +e.Lcorrected.toFixed(4), relRmseRaw: +e.L.toFixed(4), referenceNoise: +e.refNoiseL.toFixed(4), reasons });
+        console.log(JSON.stringify(rows.at(-1)));
+      });
+    }
+  }
+} finally { await lab.close(); }
+const out = { command: 'npm run bench:tier-motion', generatedAt: new Date().toISOString(), tier: TIER, fixture: FIXTURE,
+  method: `validation/tier-motion.js: the ${TIER} tier on the ${FIXTURE} scene read after ${SETTLE} still frames + ${FRAMES} frames of one part of the motion path (none, clock 20 m/s wind, yaw 0.25°/frame, dolly 1 m/frame, all), against the converged reference of that frame (${OFFSETS} offsets, its own noise taken out); variants run interleaved in the same frames. reasons: history reason codes per pixel at the read (0 accepted, 6 clipped; temporal/resetCauses.js).`,
+  paths: PATHS, variants: VARIANTS, rows, durationS: Math.round((Date.now() - t0) / 1000) };
+writeFileSync(join(REPO_ROOT, 'validation', 'evidence', 'tier-motion.json'), JSON.stringify(out, null, 1) + '\n');
+console.log(`[tier-motion] wrote validation/evidence/tier-motion.json (${out.durationS} s)`);
