@@ -79,6 +79,13 @@ export async function runGates({ lab, log }) {
     tables.push({ title: `Every tier and fixture (${bench.command}, ${bench.generatedAt.slice(0, 10)}, ${bench.size.width}×${bench.size.height})`, rows: bench.tiers.flatMap((t) => t.fixtures.map((f) => ({
       tier: t.name, fixture: f.fixture, budget: t.budget, static: f.static.relRmse, motion: f.motion.relRmse, met: f.static.relRmse <= t.budget && f.motion.relRmse <= t.motionBudget ? 'yes' : 'no',
       fetchesPerOutputPixel: f.fetchesPerOutputPixel, frameMsP50: f.frameMs.p50, frameMsP95: f.frameMs.p95 }))).concat(bench.variants.map((f) => ({ tier: f.name, fixture: f.fixture, static: f.static.relRmse, motion: f.motion.relRmse, fetchesPerOutputPixel: f.fetchesPerOutputPixel }))) });
+    // Where the motion error comes from (npm run bench:tier-motion, not rerun here).
+    const motionFile = join(REPO_ROOT, 'validation', 'evidence', 'tier-motion.json');
+    if (existsSync(motionFile)) {
+      const m = JSON.parse(readFileSync(motionFile, 'utf8'));
+      tables.push({ title: `The motion error by part of the path (${m.command}, ${m.generatedAt.slice(0, 10)}; the ${m.tier} tier on the ${m.fixture} scene, read at frame 120 of the part)`,
+        rows: m.rows.map((r) => ({ size: `${r.width}×${r.height}`, path: r.path, variant: r.variant, relRmse: r.relRmse, clippedPixels: r.reasons['6'] ?? 0 })) });
+    }
     return { gates, tables, images: existsSync(join(REPO_ROOT, 'validation', 'evidence', 'tiers-pareto.png')) ? [{ name: 'tiers-pareto.png', existing: true, caption: bench.plotCaption ?? 'Tiers: error against cost (npm run bench:tiers).' }] : [] };
   }
   evidence.plotCaption = images[0].caption;
