@@ -288,6 +288,17 @@ describe('CloudShadowMap: cadence (fake renderer)', () => {
     expect(map.update(renderer)).toEqual([0]); expect(map.update(renderer)).toEqual([1]); expect(map.update(renderer)).toEqual([]);
   });
 
+  it('"roundRobin": new weather-map data (its texture version) makes every cascade out of date', () => {
+    const cfg = config({ shadow: { resolution: 16, slices: 4, substeps: 2, update: 'roundRobin' } });
+    const weatherMap = { version: 0 };
+    const map = new CloudShadowMap(cfg, { sample: () => float(0) }, new CloudState(cfg), weatherMap), renderer = { compute() {} };
+    map.update(renderer);
+    expect(map.update(renderer)).toEqual([]);
+    weatherMap.version++;
+    expect(map.update(renderer)).toEqual([0]); expect(map.update(renderer)).toEqual([1]); expect(map.update(renderer)).toEqual([]);
+    map.dispose();
+  });
+
   it('"roundRobin": refreshAll() rebuilds every cascade at the next update', () => {
     const { map, renderer } = make({ update: 'roundRobin' });
     map.update(renderer); map.update(renderer);

@@ -227,7 +227,7 @@ export class CloudsNode extends TempNode {
     const macro = p.march.emptySpaceSkipping === 'macrocells' ? new MacrocellGrid(d, p.march, textures.weatherMap, state) : null;
     let shadow = null;
     if (d.kind === 'weather' && p.shadow.mode === 'map') {
-      shadow = old?.shadow && old.shadow.layoutKey === CloudShadowMap.layoutKey(p) ? old.shadow.rebuild(p, field) : new CloudShadowMap(p, field, state);
+      shadow = old?.shadow && old.shadow.layoutKey === CloudShadowMap.layoutKey(p) ? old.shadow.rebuild(p, field, textures.weatherMap) : new CloudShadowMap(p, field, state, textures.weatherMap);
     }
     // The temporal state: kept across rebuilds while its route and block size stay (its kernels are remade).
     const t = p.temporal ?? { route: 'full' };

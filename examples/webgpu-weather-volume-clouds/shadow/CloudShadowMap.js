@@ -21,9 +21,10 @@ export class CloudShadowMap {
    * @param {object} params normalized params (weather density in a slab shell)
    * @param {{ sample: (x: import('three/tsl').Node) => import('three/tsl').Node }} field density of a camera-relative position
    * @param {import('../state/CloudState.js').CloudState} state the shared physical state
+   * @param {import('three/webgpu').Texture | null} [weatherMap] the weather map the field reads: new data (its version) puts every cascade out of date
    */
-  constructor(params, field, state) {
-    this.params = params; this.state = state;
+  constructor(params, field, state, weatherMap = null) {
+    this.params = params; this.state = state; this.weatherMap = weatherMap;
     this.settings = params.shadow;
     this.geometry = shadowGeometry(params);
     const { res, slices } = this.geometry;
@@ -44,8 +45,8 @@ export class CloudShadowMap {
   }
 
   /** New kernels for new params and density (same layout): textures and uniforms stay, so receivers keep working. */
-  rebuild(params, field) {
-    this.params = params; this.settings = params.shadow;
+  rebuild(params, field, weatherMap = this.weatherMap) {
+    this.params = params; this.settings = params.shadow; this.weatherMap = weatherMap;
     for (const [i, c] of this.cascades.entries()) { c.kernel.dispose(); c.kernel = this._buildKernel(i, field); }
     this.refreshAll();
     return this;
@@ -54,7 +55,7 @@ export class CloudShadowMap {
   /** The next update refreshes every cascade (after a change of coefficients or density). */
   refreshAll() { this.updates = 0; for (const c of this.cascades) c.inputs = null; }
 
-  /** What a cascade is built from (float64, world metres): sun, coverage, and each moving pattern's displacement. */
+  /** What a cascade is built from (float64, world metres): sun, coverage, the weather map's version, and each moving pattern's displacement. */
   _inputs(sun) {
     const st = this.state, d = this.params.medium.density, t = st.uniforms.time.value, off = st.displacementOffset, A = d.advection, h = this.geometry.axes.h;
     const drift = [], moved = (m, axes = [0, 1, 2]) => [0, 1, 2].map((i) => axes.includes(i) ? off[i] + (A[i] + m[i]) * t : 0);
@@ -62,7 +63,7 @@ export class CloudShadowMap {
       const w = [0, 0, 0]; w[h[0]] = L.motion.weather[0]; w[h[1]] = L.motion.weather[1];
       drift.push(moved(w, h), moved(L.motion.shape), moved(L.motion.detail), moved(L.motion.turbulence));   // the weather map moves only across
     }
-    return { sun, coverage: st.uniforms.coverageScale.value, drift };
+    return { sun, coverage: st.uniforms.coverageScale.value, map: this.weatherMap?.version ?? 0, drift };
   }
 
   /** Refresh cascades per the cadence (re-centred on the camera, current sun and time); returns the indices refreshed. */

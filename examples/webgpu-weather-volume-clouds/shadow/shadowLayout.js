@@ -40,16 +40,16 @@ export function cascadeCentres(geometry, cam, sun) {
  *   displacement, world metres; wind and per-layer motion move them apart);
  * - the sun's footprint shift: a column enters the top plane at x + s_h·(top − h)/s_up, so a new sun
  *   moves it by |Δ(s_h/s_up)|·(top − h) ≤ |Δ(s_h/s_up)|·(top − bottom);
- * and Infinity when the coverage multiplier changed, the sun crossed SHADOW_MIN_SUN_UP (`validityFlip`),
+ * and Infinity when the coverage multiplier or the weather map's data (`map`: its version) changed, the sun crossed SHADOW_MIN_SUN_UP (`validityFlip`),
  * or the camera's centre left the cascade's centre quarter (its fine texels would no longer surround it).
  * @param {{ axes, top: number, bottom: number, res: number }} geometry shadowGeometry(params)
- * @param {{ halfWidth: number, centre: [number, number], inputs: { sun: number[], coverage: number, drift: number[][] } }} c
+ * @param {{ halfWidth: number, centre: [number, number], inputs: { sun: number[], coverage: number, map: number, drift: number[][] } }} c
  * @param {[number, number]} centre the snapped centre the cascade would take now
- * @param {{ sun: number[], coverage: number, drift: number[][] }} now
+ * @param {{ sun: number[], coverage: number, map: number, drift: number[][] }} now
  */
 export function cascadeLag(geometry, c, centre, now, validityFlip = false) {
   const was = c.inputs, texel = (2 * c.halfWidth) / geometry.res, ax = geometry.axes;
-  if (validityFlip || was.coverage !== now.coverage || was.drift.length !== now.drift.length) return Infinity;
+  if (validityFlip || was.coverage !== now.coverage || was.map !== now.map || was.drift.length !== now.drift.length) return Infinity;
   if (Math.max(Math.abs(centre[0] - c.centre[0]), Math.abs(centre[1] - c.centre[1])) > c.halfWidth / 4) return Infinity;
   let drift = 0;
   now.drift.forEach((d, k) => { drift = Math.max(drift, Math.hypot(d[0] - was.drift[k][0], d[1] - was.drift[k][1], d[2] - was.drift[k][2])); });
