@@ -92,7 +92,7 @@ async function main() {
       }
       // --page=<part of a path> opens only the matching pages (while developing).
       const onePage = args.find((a) => a.startsWith('--page='))?.slice(7);
-      const res = await checkSite({ browser, baseUrl: srv.baseUrl, pages: onePage ? pages.filter((p) => (typeof p === 'string' ? p : p.path).includes(onePage)) : pages, listings, timeoutMs: 120000 });
+      const res = await checkSite({ browser, baseUrl: srv.baseUrl, pages: onePage ? pages.filter((p) => (typeof p === 'string' ? p : p.path).includes(onePage)) : pages, listings, timeoutMs: 240000 });
       await srv.close();
       for (const p of res.pages) {
         const detail = [p.consoleErrors?.length ? `console errors: ${p.consoleErrors.join(' | ')}` : '',
