@@ -69,11 +69,12 @@ async function main() {
       const { pages, listings } = await buildSite({ root: REPO_ROOT, outDir });
       const srv = await startStaticServer(outDir);
       // The live viewers (phone width): frames, screenshot = readback, drag, the panel, memory; their screenshots are the thumbnails.
+      let v;
       if (!skipViewers) {
         log('viewers');
         const { checkViewers } = await import('./viewer-check.js');
         const manifest = JSON.parse(readFileSync(join(outDir, 'site-manifest.json'), 'utf8'));
-        const viewerPages = manifest.pages.filter((p) => p.hasViewer).map((p) => ({ path: p.path, id: p.lesson, handle: '__lessonViewer' }));
+        const viewerPages = manifest.pages.filter((p) => p.hasViewer).map((p) => ({ path: p.path, id: p.lesson, handle: '__lessonViewer', lesson: true }));
         for (const e of manifest.examples) viewerPages.push({ path: e.path, id: e.name, handle: e.name === 'quickstart' ? '__qsViewer' : '__viewer', quickstart: e.name === 'quickstart' });
         // --viewer=<id> checks one viewer (while developing); the evidence file is then left as it was.
         const oneViewer = args.find((a) => a.startsWith('--viewer='))?.slice(9);
@@ -81,7 +82,7 @@ async function main() {
         mkdirSync(join(EVIDENCE, 'thumbs'), { recursive: true }); mkdirSync(join(outDir, 'thumbs'), { recursive: true });
         const onThumb = (id, png) => { writeFileSync(join(EVIDENCE, 'thumbs', `${id}.png`), png); writeFileSync(join(outDir, 'thumbs', `${id}.png`), png); };
         const t = Date.now();
-        const v = await checkViewers({ browser, baseUrl: srv.baseUrl, pages: viewerPages, log, onThumb });
+        v = await checkViewers({ browser, baseUrl: srv.baseUrl, pages: viewerPages, log, onThumb });
         for (const g of v.gates) {
           const val = Number.isInteger(g.value) ? g.value : g.value.toExponential(3);
           log(`  ${g.pass ? 'PASS' : 'FAIL'}  ${g.id}  ${g.metric} = ${val} (threshold ${g.threshold})${g.note ? '  — ' + g.note : ''}`);
@@ -92,7 +93,7 @@ async function main() {
       }
       // --page=<part of a path> opens only the matching pages (while developing).
       const onePage = args.find((a) => a.startsWith('--page='))?.slice(7);
-      const res = await checkSite({ browser, baseUrl: srv.baseUrl, pages: onePage ? pages.filter((p) => (typeof p === 'string' ? p : p.path).includes(onePage)) : pages, listings, timeoutMs: 240000 });
+      const res = await checkSite({ browser, baseUrl: srv.baseUrl, pages: onePage ? pages.filter((p) => (typeof p === 'string' ? p : p.path).includes(onePage)) : pages, listings, timeoutMs: 240000, examples: v?.examples });
       await srv.close();
       for (const p of res.pages) {
         const detail = [p.consoleErrors?.length ? `console errors: ${p.consoleErrors.join(' | ')}` : '',

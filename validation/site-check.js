@@ -31,7 +31,45 @@ async function loadManifestPages(browser, baseUrl, timeoutMs) {
 	}
 }
 
-async function checkPage(context, baseUrl, pagePath, timeoutMs, expectedListings) {
+/**
+ * Await a lesson page's live example (`window.__lessonExample`: its self-checks) for at most `ms`;
+ * the result with every number made serialisable, `failedGates` and `ok` (no error, ≥ 1 gate, all pass).
+ * @param {import('playwright-core').Page} page
+ * @param {number} ms
+ */
+export async function settleLessonExample(page, ms) {
+	const started = Date.now(), remaining = () => Math.max(1000, ms - (Date.now() - started));
+	let example;
+	try {
+		await page.waitForFunction(() => window.__lessonExample !== undefined, null, { timeout: remaining() });
+		example = await page.evaluate(async (ms) => {
+			const timeout = Symbol('timeout');
+			const r = await Promise.race([
+				Promise.resolve(window.__lessonExample).catch((e) => ({ gates: [], error: String((e && e.message) || e) })),
+				new Promise((resolve) => setTimeout(() => resolve(timeout), ms)),
+			]);
+			if (r === timeout) return { gates: [], error: `live example did not settle within ${ms} ms`, timedOut: true };
+			const out = { gates: Array.isArray(r && r.gates) ? r.gates : [], error: r && r.error ? String(r.error) : undefined };
+			try {
+				return JSON.parse(JSON.stringify(out, (k, v) => {
+					if (typeof v === 'number' && !Number.isFinite(v)) return String(v);
+					if (typeof v === 'bigint') return String(v);
+					return v;
+				}));
+			} catch (e) {
+				return { gates: [], error: `example result not serialisable: ${e.message}` };
+			}
+		}, remaining());
+	} catch (e) {
+		example = { gates: [], error: `window.__lessonExample was never set: ${e.message.split('\n')[0]}`, timedOut: true };
+	}
+	const failedGates = example.gates.filter((g) => !g || g.pass !== true).map((g) => (g && g.id) ?? '?');
+	example.failedGates = failedGates;
+	example.ok = !example.error && example.gates.length > 0 && failedGates.length === 0;
+	return example;
+}
+
+async function checkPage(context, baseUrl, pagePath, timeoutMs, expectedListings, examples) {
 	const url = joinUrl(baseUrl, pagePath);
 	const consoleErrors = [];
 	const problems = [];
@@ -90,38 +128,12 @@ async function checkPage(context, baseUrl, pagePath, timeoutMs, expectedListings
 
 		const isLesson = info.kind === 'lesson' || (info.kind === null && info.hasExampleDiv);
 		if (isLesson) {
-			const remaining = () => Math.max(1000, timeoutMs - (Date.now() - started));
-			let example;
-			try {
-				await page.waitForFunction(() => window.__lessonExample !== undefined, null, { timeout: remaining() });
-				example = await page.evaluate(async (ms) => {
-					const timeout = Symbol('timeout');
-					const r = await Promise.race([
-						Promise.resolve(window.__lessonExample).catch((e) => ({ gates: [], error: String((e && e.message) || e) })),
-						new Promise((resolve) => setTimeout(() => resolve(timeout), ms)),
-					]);
-					if (r === timeout) return { gates: [], error: `live example did not settle within ${ms} ms`, timedOut: true };
-					const out = { gates: Array.isArray(r && r.gates) ? r.gates : [], error: r && r.error ? String(r.error) : undefined };
-					try {
-						return JSON.parse(JSON.stringify(out, (k, v) => {
-							if (typeof v === 'number' && !Number.isFinite(v)) return String(v);
-							if (typeof v === 'bigint') return String(v);
-							return v;
-						}));
-					} catch (e) {
-						return { gates: [], error: `example result not serialisable: ${e.message}` };
-					}
-				}, remaining());
-			} catch (e) {
-				example = { gates: [], error: `window.__lessonExample was never set: ${e.message.split('\n')[0]}`, timedOut: true };
-			}
-			const failedGates = example.gates.filter((g) => !g || g.pass !== true).map((g) => (g && g.id) ?? '?');
-			example.failedGates = failedGates;
-			example.ok = !example.error && example.gates.length > 0 && failedGates.length === 0;
+			// The viewer check already settled this page's live example (same page, same gates): use its result.
+			const example = examples?.[pagePath] ?? await settleLessonExample(page, Math.max(1000, timeoutMs - (Date.now() - started)));
 			result.example = example;
 			if (example.error) problems.push(`live example error: ${example.error}`);
 			else if (example.gates.length === 0) problems.push('live example reported no gates');
-			if (failedGates.length) problems.push(`live gates failed: ${failedGates.join(', ')}`);
+			if (example.failedGates.length) problems.push(`live gates failed: ${example.failedGates.join(', ')}`);
 		}
 		// Let late async errors (e.g. from a render loop) surface.
 		await page.waitForTimeout(100);
@@ -142,9 +154,10 @@ async function checkPage(context, baseUrl, pagePath, timeoutMs, expectedListings
  * @param {(string|{path:string})[]} [o.pages]  dist-relative page paths (default: site-manifest.json)
  * @param {{ dist: string }[]} [o.listings]  the build's code listings (page dist path each): the count each page must show
  * @param {number} [o.timeoutMs=60000]  per page (navigation + live example)
+ * @param {Record<string, object>} [o.examples]  live-example results already settled (by the viewer check), by page path: not awaited again
  * @returns {Promise<{ ok: boolean, pages: object[] }>}
  */
-export async function checkSite({ browser, baseUrl, pages, listings, timeoutMs = 60000 } = {}) {
+export async function checkSite({ browser, baseUrl, pages, listings, timeoutMs = 60000, examples } = {}) {
 	if (!browser) throw new Error('checkSite: pass an already-launched playwright Browser');
 	if (!baseUrl) throw new Error('checkSite: pass baseUrl');
 	const list = (pages ?? await loadManifestPages(browser, baseUrl, timeoutMs))
@@ -154,7 +167,7 @@ export async function checkSite({ browser, baseUrl, pages, listings, timeoutMs =
 	const context = await browser.newContext({ viewport: { width: 1100, height: 900 } });
 	const results = [];
 	try {
-		for (const p of list) results.push(await checkPage(context, baseUrl, p, timeoutMs, listingCount(p)));
+		for (const p of list) results.push(await checkPage(context, baseUrl, p, timeoutMs, listingCount(p), examples));
 	} finally {
 		await context.close().catch(() => {});
 	}

@@ -3,10 +3,12 @@
 // agrees with a RenderTarget readback of the same frame after the same output transform (and the
 // readback without the output transform — the wrong variant — does not); a drag orbits the camera
 // and changes the image; the lesson's panel parameter changes the image the way the lesson says;
-// 200 frames of toggling every panel control leave renderer.info.memory where it started. The
-// screenshots are the site's thumbnails.
+// toggling every panel control there and back leaves renderer.info.memory where it started. The
+// screenshots are the site's thumbnails. A lesson page's live example (its self-checks) is settled
+// here once and handed to the site check, which would otherwise run it again.
 import { PNG } from 'pngjs';
 import { gate } from './gates/common.js';
+import { settleLessonExample } from './site-check.js';
 
 const FRAMES = 30;
 const MEMORY_KEYS = ['textures', 'texturesSize', 'renderTargets', 'geometries', 'uniformBuffers', 'storageAttributes'];
@@ -30,11 +32,12 @@ const EXPECT = {
 };
 
 /**
- * @param {{ browser, baseUrl: string, pages: Array<{ path: string, id: string, handle: string }>, log: Function, onThumb?: (id: string, png: Buffer) => void }} o
+ * @param {{ browser, baseUrl: string, pages: Array<{ path: string, id: string, handle: string, lesson?: boolean }>, log: Function, onThumb?: (id: string, png: Buffer) => void }} o
+ *   lesson: the page has a live example to settle (returned in `examples`, by path, for the site check)
  *   handle: the page's global that resolves to the viewer (`__lessonViewer` on lessons, `__viewer` on the lab)
  */
 export async function checkViewers({ browser, baseUrl, pages, log, onThumb }) {
-  const gates = [], rows = [];
+  const gates = [], rows = [], examples = {};
   const context = await browser.newContext({ viewport: { width: 360, height: 740 } });
   for (const p of pages) {
     log(`  viewer ${p.path}`);
@@ -59,7 +62,9 @@ export async function checkViewers({ browser, baseUrl, pages, log, onThumb }) {
       }
       await page.waitForFunction((h) => window[h] !== undefined, p.handle, { timeout: 120000 });
       // Let the lesson's self-checks settle first: they hold the viewer while they run.
-      await page.evaluate(async (h) => { const v = await window[h]; v.setScale?.(0.25); if (window.__lessonExample) await window.__lessonExample; await v.waitFrames(30); }, p.handle);
+      await page.evaluate(async (h) => { const v = await window[h]; v.setScale?.(0.25); }, p.handle);
+      if (p.lesson) examples[p.path] = await settleLessonExample(page, 240000);
+      await page.evaluate(async (h) => { const v = await window[h]; await v.waitFrames(30); }, p.handle);
       lap('self-checks + 30 frames');
       const frames = await page.evaluate((h) => Promise.resolve(window[h]).then((v) => v.frames), p.handle);
       gates.push(gate(`${id}-presents-frames`, 'frames presented to the WebGPU canvas', frames, FRAMES, frames >= FRAMES));
@@ -109,11 +114,11 @@ export async function checkViewers({ browser, baseUrl, pages, log, onThumb }) {
       }
 
       lap('probe');
-      // 200 frames of toggling the panel leave the GPU memory where it started.
+      // Every panel control toggled there and back leaves the GPU memory where it started.
       if (!p.quickstart) {
-      const cyc = await page.evaluate((h) => Promise.resolve(window[h]).then((v) => v.cycle(200)), p.handle);
+      const cyc = await page.evaluate((h) => Promise.resolve(window[h]).then((v) => v.cycle(2)), p.handle);
       const diff = MEMORY_KEYS.filter((k) => cyc.before[k] !== cyc.after[k]).map((k) => `${k} ${cyc.before[k]} → ${cyc.after[k]}`);
-      gates.push(gate(`${id}-200-frames-of-toggles-memory`, `renderer.info.memory fields changed after 200 frames toggling ${cyc.controllers.length} controls (${cyc.rebuilds} rebuilds)`, diff.length, 0, diff.length === 0, diff.join('; ') || undefined));
+      gates.push(gate(`${id}-toggles-memory`, `renderer.info.memory fields changed after toggling each of ${cyc.controllers.length} controls twice (${cyc.frames} frames, ${cyc.rebuilds} rebuilds)`, diff.length, 0, diff.length === 0, diff.join('; ') || undefined));
       }
     } catch (e) {
       errors.push(`check failed: ${String(e.message ?? e).split('\n')[0]}`);
@@ -123,5 +128,5 @@ export async function checkViewers({ browser, baseUrl, pages, log, onThumb }) {
     await page.close();
   }
   await context.close();
-  return { gates, tables: rows.length ? [{ title: 'What each lesson\'s panel parameter does, measured in its viewer (phone-width viewport, render scale 1)', columns: ['viewer', 'parameter', 'the lesson says', 'measured'], rows }] : [] };
+  return { gates, examples, tables: rows.length ? [{ title: 'What each lesson\'s panel parameter does, measured in its viewer (phone-width viewport, render scale 1)', columns: ['viewer', 'parameter', 'the lesson says', 'measured'], rows }] : [] };
 }

@@ -1,4 +1,4 @@
-// What the viewer gates (validation/gates/viewers.js) ask a running viewer: a frame presented and
+// What the viewer gates (validation/viewer-check.js) ask a running viewer: a frame presented and
 // read back after the same output transform, the clouds' mean transmittance for a panel value, and a
 // run of parameter toggles with renderer.info.memory before and after. Plain functions of the viewer.
 import { RenderTarget, UnsignedByteType, RenderPipeline } from 'three/webgpu';
@@ -82,30 +82,29 @@ export function viewerTestHooks(v) {
     },
 
     /**
-     * Toggle the panel's controllers (booleans flip, numbers swing between their ends, options
-     * cycle) one per frame for `frames` frames, then restore them; renderer.info.memory before and
-     * after. A controller that rebuilds the kernels is toggled twice (there and back), the rest fill
-     * the frames: a rebuild costs seconds on a CPU rasteriser, a uniform nothing.
+     * Toggle each of the panel's controllers `rounds` times (booleans flip, numbers swing between
+     * their ends, options cycle), one per frame, then restore them; renderer.info.memory before and
+     * after. Two rounds take every control there and back, so a resource a rebuild or a uniform
+     * leaks shows as a changed count; more frames would only repeat the same toggles (a rebuild
+     * costs seconds on a CPU rasteriser).
      */
-    async cycle(frames) {
+    async cycle(rounds = 2) {
       const controllers = v.gui.controllersRecursive().filter((c) => c._name !== 'pause' && c._name !== 'tier');
-      const start = controllers.map((c) => c.getValue()), rebuilds = controllers.map(() => 0);
+      const start = controllers.map((c) => c.getValue());
       await v.waitFrames(2);
       const before = { ...v.renderer.info.memory }, buildsBefore = v.sky.info.builds;
-      for (let k = 0, i = 0; k < frames; i++) {
-        const j = i % controllers.length, c = controllers[j], x = c.getValue();
-        if (rebuilds[j] >= 2 && controllers.some((_, q) => rebuilds[q] < 2)) continue;
-        const b0 = v.sky.info.builds;
+      let frames = 0;
+      for (let k = 0; k < rounds; k++) for (const c of controllers) {
+        const x = c.getValue();
         if (typeof x === 'boolean') c.setValue(!x);
         else if (typeof x === 'number') c.setValue(k % 2 ? c._min ?? x * 0.5 : c._max ?? x * 1.5);
         else if (c._values) c.setValue(c._values[(c._values.indexOf(x) + 1) % c._values.length]);
         await v.waitFrames(1);
-        if (v.sky.info.builds > b0) rebuilds[j]++;
-        k++;
+        frames++;
       }
       controllers.forEach((c, i) => c.setValue(start[i]));
       await v.waitFrames(3);
-      return { before, after: { ...v.renderer.info.memory }, rebuilds: v.sky.info.builds - buildsBefore, controllers: controllers.map((c) => c._name) };
+      return { before, after: { ...v.renderer.info.memory }, frames, rebuilds: v.sky.info.builds - buildsBefore, controllers: controllers.map((c) => c._name) };
     },
   };
 }

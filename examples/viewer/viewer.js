@@ -20,9 +20,11 @@ import { viewerTestHooks } from './hooks.js';
 
 const DEG = Math.PI / 180;
 const isObj = (v) => v !== null && typeof v === 'object' && !Array.isArray(v) && !ArrayBuffer.isView(v) && !v.isTexture && !v.isObject3D;
-/** Deep merge for params patches (objects merge, arrays and values replace). */
+/** A patch value that removes the key, so the node's own default for it (e.g. the tier's) applies again. */
+export const UNSET = Symbol('unset');
+/** Deep merge for params patches (objects merge, arrays and values replace, UNSET removes). */
 export const mergeParams = (a, b) => (isObj(a) && isObj(b) ? Object.fromEntries([...new Set([...Object.keys(a), ...Object.keys(b)])]
-  .map((k) => [k, k in b ? mergeParams(a[k], b[k]) : a[k]])) : b === undefined ? a : b);
+  .filter((k) => b[k] !== UNSET).map((k) => [k, k in b ? mergeParams(a[k], b[k]) : a[k]])) : b === undefined ? a : b);
 
 /**
  * @param {HTMLElement} container

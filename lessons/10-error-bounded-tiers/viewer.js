@@ -2,9 +2,10 @@
 // ultra, high, default, reduced — each with its shipped march, temporal route and shadow), and the
 // technique switch between the tier's shadow product and its few marched sun steps. The probe: going
 // from ultra to reduced cuts the density fetches per pixel.
-import { createViewer } from '../../examples/viewer/viewer.js';
+import { createViewer, UNSET } from '../../examples/viewer/viewer.js';
 
-const sunRoute = (product) => ({ shadow: product ? { mode: 'auto' } : { mode: 'march' } });
+// On: no shadow params, so each tier keeps its own shadow (ultra/high: three cascades); off: marched sun steps.
+export const sunRoute = (product) => ({ shadow: product ? UNSET : { mode: 'march' } });
 
 export default async (container) => createViewer(container, {
   title: '10 — Error-bounded tiers',

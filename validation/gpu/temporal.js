@@ -127,7 +127,11 @@ export const TEMPORAL_SCENARIOS = {
         }
         run.reads.push(r);
       }
-      if (ref && f.read) {
+      // A read whose pose, clock and occluder equal the last reference's (a still camera, the clock held) has
+      // the same converged reference: reuse it rather than march its offsets again.
+      const refKey = JSON.stringify([f.position, f.target, f.up ?? null, f.time, f.box ?? null]);
+      if (ref && f.read && refs.length && refs.at(-1).key === refKey) refs.push(refs.at(-1));
+      else if (ref && f.read) {
         pose(ref.camera, f); ref.sky.time.value = f.time;
         // Two half sums (the first and the second half of the offsets): their half difference has the variance
         // of the mean, so the reference's own noise can be told apart from the route's error
@@ -142,7 +146,7 @@ export const TEMPORAL_SCENARIOS = {
           for (let i = 0; i < v.length; i++) h[i] += v[i];
         }
         const n = reference.offsets, nB = Math.max(1, n - nA);
-        refs.push({ mean: Float32Array.from(halves[0], (a, i) => (a + halves[1][i]) / n),
+        refs.push({ key: refKey, mean: Float32Array.from(halves[0], (a, i) => (a + halves[1][i]) / n),
           halfDiff: n > 1 ? Float32Array.from(halves[0], (a, i) => (a / nA - halves[1][i] / nB) / 2) : null });
       }
     }
