@@ -8,6 +8,7 @@ import { noiseVolumes } from '../../examples/webgpu-weather-volume-clouds/noise/
 import { debugView } from '../../examples/webgpu-weather-volume-clouds/debug/debugViews.js';
 import { TEMPORAL_SCENARIOS } from './temporal.js';
 import { BOUNDARY_SCENARIOS } from './boundary.js';
+import { MARGINAL_SCENARIOS } from './marginal.js';
 
 const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
 
@@ -38,6 +39,7 @@ const lerp = (a, b, s) => (s === 1 ? [...b] : a.map((v, i) => v + (b[i] - v) * s
 
 export const SCENARIOS = {
   ...TEMPORAL_SCENARIOS,
+  ...MARGINAL_SCENARIOS,
   ...BOUNDARY_SCENARIOS,
   /** Render at the config pose, move the camera over `frames` frames to `to`, read; then a fresh render at `to`. */
   async cameraMotion(renderer, { config, data, to, frames }) {
