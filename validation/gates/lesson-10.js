@@ -94,7 +94,7 @@ export async function runGates({ lab, log }) {
       const mc = JSON.parse(readFileSync(marginalFile, 'utf8'));
       tables.push({ title: `What the clouds add to a host frame, clouds on/off alternated in one run (${mc.command}, ${mc.generatedAt.slice(0, 10)}; SwiftShader ms: relative work)`,
         rows: mc.rows.map((r) => ({ case: r.sweep === 'tier' ? `tier ${r.x}` : `${r.sweep} ${r.x}`, tier: r.tier, size: `${r.width}×${r.height}`, far: r.far, pairs: r.pairs, withCloudsP50: r.withCloudsMs.p50, withoutCloudsP50: r.withoutCloudsMs.p50,
-          marginalP50: r.marginalMs.p50, marginalP95: r.marginalMs.p95, marginalNsPerPixel: r.marginalNsPerPixel })) });
+          marginalP50: r.marginalMs.p50, marginalP95: r.marginalMs.p95, marginalNsPerPixel: r.marginalNsPerPixel, fetchesPerOutputPixel: r.fetchesPerOutputPixel })) });
     }
     const images = existsSync(join(REPO_ROOT, 'validation', 'evidence', 'tiers-pareto.png')) ? [{ name: 'tiers-pareto.png', existing: true, caption: bench.plotCaption ?? 'Tiers: error against cost (npm run bench:tiers).' }] : [];
     if (existsSync(marginalFile) && existsSync(join(REPO_ROOT, 'validation', 'evidence', 'marginal-cost.png'))) images.push({ name: 'marginal-cost.png', existing: true, caption: JSON.parse(readFileSync(marginalFile, 'utf8')).plotCaption });
