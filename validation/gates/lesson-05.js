@@ -12,7 +12,7 @@ import { mulberry32 } from '../../examples/webgpu-weather-volume-clouds/noise/bl
 export const LESSON = '05-macrocells';
 
 /** Interleaved frame pairs of the A/B timing, and the sign-test count at which a pick is wrong (P(X ≥ 15 | n = 21, ½) = 0.039). */
-const PAIRS = 21, SIGN_LIMIT = 15;
+export const PAIRS = 21, SIGN_LIMIT = 15;
 const COVERAGES = [10, 30, 60, 90];
 
 const withSkipping = (config, mode) => {

@@ -15,8 +15,9 @@ import { SHADOW_MIN_SUN_UP } from '../shadow/shadowLayout.js';
 /**
  * [occupied-cell fraction, p50 macrocells ÷ p50 altitude intervals] of the lesson-05 run the limit was
  * derived from (2026-12-15, after thick steps were split: p50 ms 5.02/9.11, 7.89/10.2, 12.0/13.0,
- * 24.2/18.1). Every gate run rewrites validation/evidence/05-macrocells.json; a unit test requires the
- * committed run's crossover to stay within 0.05 of the limit.
+ * 24.2/18.1). Every gate run rewrites validation/evidence/05-macrocells.json; a unit test requires that
+ * run not to refute the limit by the gate's sign test (its crossover alone is noisy: the 0.73 fixture
+ * is a near tie, and later runs on a slower machine crossed at 0.64–0.74).
  */
 export const MACROCELL_AB_EVIDENCE = Object.freeze([[0.17, 0.551], [0.431, 0.774], [0.728, 0.923], [0.953, 1.337]]);
 
