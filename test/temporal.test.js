@@ -88,7 +88,7 @@ describe('temporal params', () => {
     expect(bad.errors[0]).toMatchObject({ path: 'temporal.route', code: 'approximation-in-reference' });
   });
   it('bad temporal fields are errors naming the field', () => {
-    for (const [t, path] of [[{ route: 'half' }, 'temporal.route'], [{ scale: 3 }, 'temporal.scale'], [{ responseTime: 0 }, 'temporal.responseTime'], [{ clipGamma: -1 }, 'temporal.clipGamma'], [{ upsample: 'nearest' }, 'temporal.upsample'], [{ bogus: 1 }, 'temporal.bogus']]) {
+    for (const [t, path] of [[{ route: 'half' }, 'temporal.route'], [{ scale: 3 }, 'temporal.scale'], [{ responseTime: 0 }, 'temporal.responseTime'], [{ clipGamma: -1 }, 'temporal.clipGamma'], [{ upsample: 'nearest' }, 'temporal.upsample'], [{ historyFilter: 'bilinear' }, 'temporal.historyFilter'], [{ clipPixels: 'none' }, 'temporal.clipPixels'], [{ bogus: 1 }, 'temporal.bogus']]) {
       const r = validateCloudParams({ temporal: t });
       expect(r.ok, JSON.stringify(t)).toBe(false);
       expect(r.errors.map((e) => e.path)).toContain(path);
@@ -97,7 +97,7 @@ describe('temporal params', () => {
   it('route, block size and variants are compiled in; tolerances and thresholds are not', () => {
     const p = validateCloudParams({}).normalized, key = structureKey(p);
     expect(structureKey({ ...p, temporal: { ...p.temporal, responseTime: 9, clipGamma: 3, depthTolerance: 0.3, teleportDistance: 1 } })).toBe(key);
-    for (const change of [{ route: 'reduced' }, { scale: 2 }, { upsample: 'bilinear' }, { reprojection: false }]) expect(structureKey({ ...p, temporal: { ...p.temporal, ...change } })).not.toBe(key);
+    for (const change of [{ route: 'reduced' }, { scale: 2 }, { upsample: 'bilinear' }, { reprojection: false }, { historyFilter: 'lanczos3' }, { clipPixels: 'fresh' }]) expect(structureKey({ ...p, temporal: { ...p.temporal, ...change } })).not.toBe(key);
   });
   it('a route change rebuilds once; tunables are uniforms; resetHistory names its cause', () => {
     const sky = clouds(null, new PerspectiveCamera(60, 2, 1, 1e5), {});

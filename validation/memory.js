@@ -17,7 +17,7 @@ import { resourcesOf, hostRows } from './resources-of.js';
 
 const BPT = BYTES_PER_TEXEL;
 /** The routes at 1920×1080 output: every pixel, and the sparse temporal route at ½ and ¼ (lesson 08). */
-export const ROUTES = [['full (every pixel, no history)', { route: 'full' }], ['sparse ½ (history)', { route: 'sparse', scale: 2 }], ['sparse ¼ (history; the clouds() default)', { route: 'sparse', scale: 4 }]];
+export const ROUTES = [['full (every pixel, no history)', { route: 'full' }], ['sparse ½ (history)', { route: 'sparse', scale: 2 }], ['sparse ¼ (history; the clouds() default)', { route: 'sparse', scale: 4 }], ['sparse ¼, Lanczos-3 history (temporal.historyFilter)', { route: 'sparse', scale: 4, historyFilter: 'lanczos3' }]];
 
 /**
  * Every texture and target of a config's route — what the library's node allocates for it
@@ -35,9 +35,12 @@ export function memoryRows(config, cloudW, cloudH, hostW = cloudW, hostH = cloud
     { pass: 'march: reads host depth (one texel per marched pixel)', bytes: px * BPT.depth32float },
   ];
   if (t.route !== 'full') {
-    // Texels the resolve reads per pixel: 4 block samples × (radiance + depth), one host depth texel, and
-    // for "sparse" 16 history texels (Catmull–Rom) + 1 aux texel; it writes history + aux.
-    const reads = 4 * 2 * BPT.rgba16float + BPT.depth32float + (t.route === 'sparse' ? 17 * BPT.rgba16float : 0);
+    // Texels the resolve reads per pixel (temporal/resolveKernel.js): 4 block samples × (radiance + depth)
+    // for the upsample and one host depth texel; for "sparse" also the history filter's taps × (history +
+    // aux) (4×4 Catmull–Rom, 6×6 Lanczos-3), the aux texel under p, and the clip's 3×3 block samples ×
+    // (radiance + depth). It writes history + aux.
+    const taps = (t.historyFilter ?? 'catmullRom') === 'lanczos3' ? 36 : 16;
+    const reads = 4 * 2 * BPT.rgba16float + BPT.depth32float + (t.route === 'sparse' ? (taps * 2 + 1 + 9 * 2) * BPT.rgba16float : 0);
     perDispatch.push({ pass: `resolve: reads (texels through the cache, ${reads} B per pixel)`, bytes: full * reads });
     perDispatch.push({ pass: 'resolve: writes history + historyAux', bytes: full * 2 * BPT.rgba16float });
   }

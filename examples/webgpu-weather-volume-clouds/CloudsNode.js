@@ -62,7 +62,7 @@ export function structureKey(p) {
   for (const L of s.medium.density.layers ?? []) delete L.motion;
   for (const k of ['primarySteps', 'lightSteps', 'subpixel', 'radianceBudget', 'emptyDensity', 'maxStepStretch', 'maxStepOpticalDepth', 'maxSubsteps', 'frameIndex', 'maxDistance']) delete s.march[k];
   // The temporal route, block size and variants are compiled in; its tolerances and reset thresholds are uniforms or CPU-side.
-  if (s.temporal) s.temporal = { route: s.temporal.route, ...(s.temporal.route === 'full' ? {} : { scale: s.temporal.scale, upsample: s.temporal.upsample, reprojection: s.temporal.reprojection }) };
+  if (s.temporal) s.temporal = { route: s.temporal.route, ...(s.temporal.route === 'full' ? {} : { scale: s.temporal.scale, upsample: s.temporal.upsample, reprojection: s.temporal.reprojection, historyFilter: s.temporal.historyFilter, clipPixels: s.temporal.clipPixels }) };
   return canonicalJSON(s);
 }
 

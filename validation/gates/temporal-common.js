@@ -5,6 +5,12 @@ import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds
 import { splitRadianceT, relativeRmse } from '../metrics.js';
 
 export const BENCH_FIXTURE = 'validation/fixtures/frame-bench.json';
+/**
+ * The candidate history measured beside the shipped one (lesson 08's tables, bench:tier-motion): the
+ * history resampled with Lanczos-3, and the variance clip on the pixels marched this frame only.
+ */
+export const CANDIDATE_HISTORY = Object.freeze({ historyFilter: 'lanczos3', clipPixels: 'fresh' });
+export const CANDIDATE_NAME = 'candidate: Lanczos-3 history, clip on fresh pixels only';
 export const DT = 1 / 60;                                   // s per frame of every script (the clock and the response)
 
 /** The bench scene at width×height with `patch(raw)` applied; normalized. */

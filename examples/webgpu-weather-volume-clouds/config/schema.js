@@ -190,6 +190,8 @@ const temporal = object({
   depthTolerance: positive(' (relative change of the ray end that is a disocclusion)', { default: T.depthTolerance }),
   maxVelocity: positive(' (pixels per frame)', { default: T.maxVelocity }),
   motionPixels: positive(' (pixels: the reprojection distance over which a history\'s sample count decays by e)', { default: T.motionPixels }),
+  historyFilter: oneOfValues(['catmullRom', 'lanczos3'], { default: T.historyFilter, description: 'How the reprojected history is resampled: "catmullRom" 4×4 taps, "lanczos3" 6×6 taps (sharper per resample, 2.25× the history loads).' }),
+  clipPixels: oneOfValues(['all', 'fresh'], { default: T.clipPixels, description: 'Which pixels the variance clip applies to: "all", or "fresh" (only the pixels marched this frame, whose own sample is evidence).' }),
   pixelJitter: oneOfValues(['auto', 'stratified', 'centre'], { default: T.pixelJitter, description: 'Where one ray per pixel goes: "stratified" one of 4×4 sub-pixel cell centres per visit of the pixel (Bayer order), so accumulated frames converge to the pixel\'s area average (the reference tier\'s 4×4 rule); "centre" the pixel centre; "auto" stratified on the sparse route (which has history), centre otherwise.' }),
   layerMotion: bool(T.layerMotion, 'Reproject each weather layer\'s clouds with its own drift relative to the air (motion.weather) on top of the common advection; false uses the advection only (a wrong variant, for teaching).'),
   reprojection: bool(T.reprojection, 'Reproject history along the cloud\'s own motion; false blends the same UV (a wrong variant, for teaching).'),

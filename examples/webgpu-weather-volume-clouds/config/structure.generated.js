@@ -5711,7 +5711,7 @@ return errors === 0;
 }
 validate65.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
-const schema27 = {"$id":"cloud-temporal","type":"object","additionalProperties":false,"properties":{"route":{"enum":["full","reduced","sparse"],"x-kind":"enum","default":"full"},"scale":{"enum":[2,4],"x-kind":"enum","default":4},"responseTime":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (s, the history time constant τ of α = 1 − e^{−Δt/τ})","default":2},"clipGamma":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (width of the variance-clip box in standard deviations)","default":3},"depthTolerance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (relative change of the ray end that is a disocclusion)","default":0.1},"maxVelocity":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (pixels per frame)","default":64},"motionPixels":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (pixels: the reprojection distance over which a history's sample count decays by e)","default":4},"pixelJitter":{"enum":["auto","stratified","centre"],"x-kind":"enum","default":"auto"},"layerMotion":{"type":"boolean","default":true},"reprojection":{"type":"boolean","default":true},"upsample":{"enum":["depthAware","bilinear"],"x-kind":"enum","default":"depthAware"},"teleportDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m per frame)","default":500},"cutAngleDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees per frame)","default":30},"sunJumpDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees per frame)","default":5},"timeJump":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (s per frame)","default":10}},"required":[]};
+const schema27 = {"$id":"cloud-temporal","type":"object","additionalProperties":false,"properties":{"route":{"enum":["full","reduced","sparse"],"x-kind":"enum","default":"full"},"scale":{"enum":[2,4],"x-kind":"enum","default":4},"responseTime":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (s, the history time constant τ of α = 1 − e^{−Δt/τ})","default":2},"clipGamma":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (width of the variance-clip box in standard deviations)","default":3},"depthTolerance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (relative change of the ray end that is a disocclusion)","default":0.1},"maxVelocity":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (pixels per frame)","default":64},"motionPixels":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (pixels: the reprojection distance over which a history's sample count decays by e)","default":4},"historyFilter":{"enum":["catmullRom","lanczos3"],"x-kind":"enum","default":"catmullRom"},"clipPixels":{"enum":["all","fresh"],"x-kind":"enum","default":"all"},"pixelJitter":{"enum":["auto","stratified","centre"],"x-kind":"enum","default":"auto"},"layerMotion":{"type":"boolean","default":true},"reprojection":{"type":"boolean","default":true},"upsample":{"enum":["depthAware","bilinear"],"x-kind":"enum","default":"depthAware"},"teleportDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m per frame)","default":500},"cutAngleDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees per frame)","default":30},"sunJumpDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees per frame)","default":5},"timeJump":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (s per frame)","default":10}},"required":[]};
 
 function validate67(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
 /*# sourceURL="cloud-temporal" */;
@@ -5888,10 +5888,10 @@ vErrors.push(err12);
 errors++;
 }
 }
-if(data.pixelJitter !== undefined){
-let data7 = data.pixelJitter;
-if(!(((data7 === "auto") || (data7 === "stratified")) || (data7 === "centre"))){
-const err13 = {instancePath:instancePath+"/pixelJitter",schemaPath:"#/properties/pixelJitter/enum",keyword:"enum",params:{allowedValues: schema27.properties.pixelJitter.enum},message:"must be equal to one of the allowed values"};
+if(data.historyFilter !== undefined){
+let data7 = data.historyFilter;
+if(!((data7 === "catmullRom") || (data7 === "lanczos3"))){
+const err13 = {instancePath:instancePath+"/historyFilter",schemaPath:"#/properties/historyFilter/enum",keyword:"enum",params:{allowedValues: schema27.properties.historyFilter.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err13];
 }
@@ -5901,9 +5901,10 @@ vErrors.push(err13);
 errors++;
 }
 }
-if(data.layerMotion !== undefined){
-if(typeof data.layerMotion !== "boolean"){
-const err14 = {instancePath:instancePath+"/layerMotion",schemaPath:"#/properties/layerMotion/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data.clipPixels !== undefined){
+let data8 = data.clipPixels;
+if(!((data8 === "all") || (data8 === "fresh"))){
+const err14 = {instancePath:instancePath+"/clipPixels",schemaPath:"#/properties/clipPixels/enum",keyword:"enum",params:{allowedValues: schema27.properties.clipPixels.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err14];
 }
@@ -5913,9 +5914,10 @@ vErrors.push(err14);
 errors++;
 }
 }
-if(data.reprojection !== undefined){
-if(typeof data.reprojection !== "boolean"){
-const err15 = {instancePath:instancePath+"/reprojection",schemaPath:"#/properties/reprojection/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data.pixelJitter !== undefined){
+let data9 = data.pixelJitter;
+if(!(((data9 === "auto") || (data9 === "stratified")) || (data9 === "centre"))){
+const err15 = {instancePath:instancePath+"/pixelJitter",schemaPath:"#/properties/pixelJitter/enum",keyword:"enum",params:{allowedValues: schema27.properties.pixelJitter.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err15];
 }
@@ -5925,10 +5927,9 @@ vErrors.push(err15);
 errors++;
 }
 }
-if(data.upsample !== undefined){
-let data10 = data.upsample;
-if(!((data10 === "depthAware") || (data10 === "bilinear"))){
-const err16 = {instancePath:instancePath+"/upsample",schemaPath:"#/properties/upsample/enum",keyword:"enum",params:{allowedValues: schema27.properties.upsample.enum},message:"must be equal to one of the allowed values"};
+if(data.layerMotion !== undefined){
+if(typeof data.layerMotion !== "boolean"){
+const err16 = {instancePath:instancePath+"/layerMotion",schemaPath:"#/properties/layerMotion/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err16];
 }
@@ -5938,11 +5939,9 @@ vErrors.push(err16);
 errors++;
 }
 }
-if(data.teleportDistance !== undefined){
-let data11 = data.teleportDistance;
-if((typeof data11 == "number") && (isFinite(data11))){
-if(data11 <= 0 || isNaN(data11)){
-const err17 = {instancePath:instancePath+"/teleportDistance",schemaPath:"#/properties/teleportDistance/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data.reprojection !== undefined){
+if(typeof data.reprojection !== "boolean"){
+const err17 = {instancePath:instancePath+"/reprojection",schemaPath:"#/properties/reprojection/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err17];
 }
@@ -5952,8 +5951,10 @@ vErrors.push(err17);
 errors++;
 }
 }
-else {
-const err18 = {instancePath:instancePath+"/teleportDistance",schemaPath:"#/properties/teleportDistance/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.upsample !== undefined){
+let data12 = data.upsample;
+if(!((data12 === "depthAware") || (data12 === "bilinear"))){
+const err18 = {instancePath:instancePath+"/upsample",schemaPath:"#/properties/upsample/enum",keyword:"enum",params:{allowedValues: schema27.properties.upsample.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err18];
 }
@@ -5963,11 +5964,11 @@ vErrors.push(err18);
 errors++;
 }
 }
-if(data.cutAngleDeg !== undefined){
-let data12 = data.cutAngleDeg;
-if((typeof data12 == "number") && (isFinite(data12))){
-if(data12 >= 180 || isNaN(data12)){
-const err19 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
+if(data.teleportDistance !== undefined){
+let data13 = data.teleportDistance;
+if((typeof data13 == "number") && (isFinite(data13))){
+if(data13 <= 0 || isNaN(data13)){
+const err19 = {instancePath:instancePath+"/teleportDistance",schemaPath:"#/properties/teleportDistance/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err19];
 }
@@ -5976,8 +5977,9 @@ vErrors.push(err19);
 }
 errors++;
 }
-if(data12 <= 0 || isNaN(data12)){
-const err20 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+else {
+const err20 = {instancePath:instancePath+"/teleportDistance",schemaPath:"#/properties/teleportDistance/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err20];
 }
@@ -5987,8 +5989,11 @@ vErrors.push(err20);
 errors++;
 }
 }
-else {
-const err21 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.cutAngleDeg !== undefined){
+let data14 = data.cutAngleDeg;
+if((typeof data14 == "number") && (isFinite(data14))){
+if(data14 >= 180 || isNaN(data14)){
+const err21 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
 if(vErrors === null){
 vErrors = [err21];
 }
@@ -5997,12 +6002,8 @@ vErrors.push(err21);
 }
 errors++;
 }
-}
-if(data.sunJumpDeg !== undefined){
-let data13 = data.sunJumpDeg;
-if((typeof data13 == "number") && (isFinite(data13))){
-if(data13 >= 180 || isNaN(data13)){
-const err22 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
+if(data14 <= 0 || isNaN(data14)){
+const err22 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err22];
 }
@@ -6011,8 +6012,9 @@ vErrors.push(err22);
 }
 errors++;
 }
-if(data13 <= 0 || isNaN(data13)){
-const err23 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+else {
+const err23 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err23];
 }
@@ -6022,8 +6024,11 @@ vErrors.push(err23);
 errors++;
 }
 }
-else {
-const err24 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.sunJumpDeg !== undefined){
+let data15 = data.sunJumpDeg;
+if((typeof data15 == "number") && (isFinite(data15))){
+if(data15 >= 180 || isNaN(data15)){
+const err24 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
 if(vErrors === null){
 vErrors = [err24];
 }
@@ -6032,12 +6037,8 @@ vErrors.push(err24);
 }
 errors++;
 }
-}
-if(data.timeJump !== undefined){
-let data14 = data.timeJump;
-if((typeof data14 == "number") && (isFinite(data14))){
-if(data14 <= 0 || isNaN(data14)){
-const err25 = {instancePath:instancePath+"/timeJump",schemaPath:"#/properties/timeJump/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data15 <= 0 || isNaN(data15)){
+const err25 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err25];
 }
@@ -6048,7 +6049,7 @@ errors++;
 }
 }
 else {
-const err26 = {instancePath:instancePath+"/timeJump",schemaPath:"#/properties/timeJump/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err26 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err26];
 }
@@ -6058,14 +6059,39 @@ vErrors.push(err26);
 errors++;
 }
 }
-}
-else {
-const err27 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data.timeJump !== undefined){
+let data16 = data.timeJump;
+if((typeof data16 == "number") && (isFinite(data16))){
+if(data16 <= 0 || isNaN(data16)){
+const err27 = {instancePath:instancePath+"/timeJump",schemaPath:"#/properties/timeJump/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err27];
 }
 else {
 vErrors.push(err27);
+}
+errors++;
+}
+}
+else {
+const err28 = {instancePath:instancePath+"/timeJump",schemaPath:"#/properties/timeJump/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err28];
+}
+else {
+vErrors.push(err28);
+}
+errors++;
+}
+}
+}
+else {
+const err29 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err29];
+}
+else {
+vErrors.push(err29);
 }
 errors++;
 }

@@ -9,7 +9,7 @@
 // anything non-finite is replaced before it is written. A pixel marched this frame blends with
 // α = max(1/n, 1 − e^{−s²Δt/τ}) (n its fresh samples since a reset, s²Δt the time since its last one);
 // the other pixels keep the reprojected history, or the depth-aware upsample where there is none.
-import { Fn, instanceIndex, textureStore, textureLoad, uint, int, ivec2, uvec2, vec2, vec3, vec4, float, If, Return, log, exp, min, max, abs, floor, mix, clamp, select, sqrt, length } from 'three/tsl';
+import { Fn, instanceIndex, textureStore, textureLoad, uint, int, ivec2, uvec2, vec2, vec3, vec4, float, If, Return, log, exp, sin, min, max, abs, floor, mix, clamp, select, sqrt, length } from 'three/tsl';
 import { pixelRay, opaqueViewDepth } from '../march/cameraRays.js';
 import { altitudeNode } from '../medium/shellNode.js';
 import { depthAwareUpsample, finite4 } from '../upsample/depthAwareUpsample.js';
@@ -20,23 +20,36 @@ const STILL_PIXELS = 0.1;
 /** Reason codes written to aux.b (temporal/resetCauses.js HISTORY_REASONS). */
 const R = { accepted: 0, offScreen: 1, disoccluded: 2, tooFast: 3, reset: 4, nonFinite: 5, clipped: 6, noHistory: 7 };
 
+/** Catmull–Rom weights of taps −1…2 at fraction t. */
+const catmullRom = (t) => {
+  const t2 = t.mul(t), t3 = t2.mul(t);
+  return [t3.mul(-0.5).add(t2).sub(t.mul(0.5)), t3.mul(1.5).sub(t2.mul(2.5)).add(1), t3.mul(-1.5).add(t2.mul(2)).add(t.mul(0.5)), t3.mul(0.5).sub(t2.mul(0.5))];
+};
+/** Lanczos-3 weights of taps −2…3 at fraction t: sinc(x)·sinc(x/3), x = k − t (Duchon 1979). */
+const lanczos3 = (t) => [-2, -1, 0, 1, 2, 3].map((k) => {
+  const x = float(k).sub(t), px = x.mul(Math.PI);
+  return select(abs(x).lessThan(1e-4), float(1), sin(px).mul(sin(px.div(3))).mul(3).div(px.mul(px)));
+});
+/** Taps of each history filter: the first tap's offset from ⌊p − ½⌋ and the weight function. */
+const HISTORY_FILTERS = { catmullRom: { first: -1, weights: catmullRom }, lanczos3: { first: -2, weights: lanczos3 } };
+
 /**
- * History fetch at image position p (pixels, top-left origin): Catmull–Rom over 4×4 texels, so that
- * resampling a moving history every frame does not blur it the way bilinear does (a bilinear fetch
- * at fraction f adds f(1 − f) px² of blur per frame). Each texel is also weighted by how well its ray
- * end (aux.x) matches this pixel's, so history never bleeds across a silhouette (a box's clear air
- * into the sky beside it). The overshoot is bounded by the caller's clip.
+ * History fetch at image position p (pixels, top-left origin) with a separable interpolating filter,
+ * so that resampling a moving history every frame does not blur it the way bilinear does (a bilinear
+ * fetch at fraction f adds f(1 − f) px² of blur per frame). Catmull–Rom (4×4 taps) still attenuates
+ * detail near the pixel scale a little at every resample, and a pixel's own samples are 16 frames
+ * apart at ¼, so it compounds; Lanczos-3 (6×6 taps) keeps more of it (`npm run bench:tier-motion`
+ * measures both). Each texel is also weighted by how well its ray end (aux.x) matches this
+ * pixel's, so history never bleeds across a silhouette (a box's clear air into the sky beside it).
+ * The overshoot is bounded by the caller's clip.
  */
-function historyLoad(tex, aux, p, size, lnEnd, tolerance) {
+function historyLoad(tex, aux, p, size, lnEnd, tolerance, filter) {
+  const { first, weights } = HISTORY_FILTERS[filter];
   const q = p.sub(0.5), q0 = floor(q), f = q.sub(q0);
-  const weights = (t) => {
-    const t2 = t.mul(t), t3 = t2.mul(t);
-    return [t3.mul(-0.5).add(t2).sub(t.mul(0.5)), t3.mul(1.5).sub(t2.mul(2.5)).add(1), t3.mul(-1.5).add(t2.mul(2)).add(t.mul(0.5)), t3.mul(0.5).sub(t2.mul(0.5))];
-  };
-  const wx = weights(f.x), wy = weights(f.y);
+  const wx = weights(f.x), wy = weights(f.y), taps = wx.length;
   const sum = vec4(0).toVar(), wSum = float(0).toVar(), count = float(0).toVar();
-  for (let j = 0; j < 4; j++) for (let i = 0; i < 4; i++) {
-    const at = ivec2(int(clamp(q0.x.add(i - 1), 0, size.x.sub(1))), int(clamp(q0.y.add(j - 1), 0, size.y.sub(1))));
+  for (let j = 0; j < taps; j++) for (let i = 0; i < taps; i++) {
+    const at = ivec2(int(clamp(q0.x.add(i + first), 0, size.x.sub(1))), int(clamp(q0.y.add(j + first), 0, size.y.sub(1))));
     const a = textureLoad(aux, at);
     const match = exp(a.x.sub(lnEnd).div(tolerance).pow(2).negate());
     const w = wx[i].mul(wy[j]).mul(match);
@@ -44,7 +57,8 @@ function historyLoad(tex, aux, p, size, lnEnd, tolerance) {
     // The sample count travels with the value: bilinear over the 2×2 texels around p. A nearest-texel
     // count aliases with the jitter under steady motion (the count map moves in whole pixels while the
     // image moves by a fraction), leaving columns that never see their fresh sample counted.
-    if (i === 1 || i === 2) if (j === 1 || j === 2) count.addAssign(a.y.mul(i === 1 ? float(1).sub(f.x) : f.x).mul(j === 1 ? float(1).sub(f.y) : f.y));
+    const ii = i + first, jj = j + first;
+    if (ii === 0 || ii === 1) if (jj === 0 || jj === 1) count.addAssign(a.y.mul(ii === 0 ? float(1).sub(f.x) : f.x).mul(jj === 0 ? float(1).sub(f.y) : f.y));
   }
   return { value: sum.div(select(abs(wSum).greaterThan(1e-3), wSum, float(1))), weight: wSum, count };
 }
@@ -52,7 +66,7 @@ function historyLoad(tex, aux, p, size, lnEnd, tolerance) {
 /**
  * @param {object} o
  * @param {import('../state/CloudState.js').CloudState} o.state
- * @param {object} o.temporal normalized temporal params (route, scale, reprojection, upsample compiled in)
+ * @param {object} o.temporal normalized temporal params (route, scale, reprojection, upsample, historyFilter compiled in)
  * @param {object} o.u the history's uniforms (CloudHistory)
  * @param {{ sample, sampleDepth, historyIn?, auxIn?, historyOut, auxOut }} o.textures
  * @param {import('three/webgpu').Texture | null} o.depthTexture the app's opaque depth (full resolution)
@@ -109,7 +123,7 @@ export function buildResolveKernel({ state, temporal: t, u, textures, depthTextu
     // broad or two-layer contribution), that distance counts as motion (the history is trusted less).
     const parallax = t.reprojection ? length(project(min(depth.mul(float(1).add(spread)), tEnd)).p.sub(reprojected)) : float(0);
     // #endregion
-    const fetched = historyLoad(textures.historyIn, textures.auxIn, p, su.size, lnEnd, u.depthTolerance);
+    const fetched = historyLoad(textures.historyIn, textures.auxIn, p, su.size, lnEnd, u.depthTolerance, t.historyFilter ?? 'catmullRom');
     const previous = fetched.value.toVar();
     const prevAux = textureLoad(textures.auxIn, ivec2(int(clamp(floor(p.x), 0, su.size.x.sub(1))), int(clamp(floor(p.y), 0, su.size.y.sub(1))))).toVar();
     const reason = float(R.accepted).toVar();
@@ -138,7 +152,11 @@ export function buildResolveKernel({ state, temporal: t, u, textures, depthTextu
     // The clip follows the motion: history that did not move (a still camera, slow clouds) is the pixel's
     // own past samples and is kept; a thin feature between the block samples would otherwise be eroded.
     const moved = length(p.sub(here)).add(parallax), stillness = exp(moved.mul(moved).div(STILL_PIXELS * STILL_PIXELS).negate());
-    const clipped = select(nOk.greaterThan(0), mix(clamp(previous, boxLo, boxHi), previous, stillness), previous).toVar();
+    // clipPixels "fresh": only a pixel marched this frame is clipped. Its own sample is evidence about
+    // it; a pixel between the samples has none, and clipping it every frame to samples 1–6 px away
+    // erodes the detail its history holds (tier-motion.json: the yaw's error is mostly this clip).
+    const clipHere = (t.clipPixels ?? 'all') === 'fresh' ? nOk.greaterThan(0).and(freshOk) : nOk.greaterThan(0);
+    const clipped = select(clipHere, mix(clamp(previous, boxLo, boxHi), previous, stillness), previous).toVar();
     If(reason.equal(R.accepted).and(abs(clipped.sub(previous)).dot(vec4(1)).greaterThan(1e-4)), () => { reason.assign(R.clipped); });
     // #endregion
     // #region lesson-08-blend
