@@ -37,12 +37,14 @@ export async function runGates({ lab, log }) {
 
   log('  motion path');
   const motionReads = [64 + 39, 64 + 79, 64 + 119];
-  // The last three rows are reported, not gated: the ablations of lesson 08's choices (rays through pixel
+  // The last five rows are reported, not gated: the ablations of lesson 08's choices (rays through pixel
   // centres, whose history converges to the point-sampled image, scored here against the area reference
-  // like the others; the earlier clip width) and the candidate history of bench:tier-motion.
+  // like the others; the earlier clip width), the candidate history of bench:tier-motion and each of its
+  // two parts alone.
   const motionVariants = [[sparse, 'sparse ¼, reprojected'], [{ ...sparse, reprojection: false }, 'same-UV blend (wrong)'],
     [{ ...sparse, pixelJitter: 'centre' }, 'ablation: rays through pixel centres'], [{ ...sparse, clipGamma: 1.25 }, 'ablation: clip γ 1.25'],
-    [{ ...sparse, ...CANDIDATE_HISTORY }, CANDIDATE_NAME]];
+    [{ ...sparse, ...CANDIDATE_HISTORY }, CANDIDATE_NAME], [{ ...sparse, historyFilter: CANDIDATE_HISTORY.historyFilter }, 'candidate part: Lanczos-3 history alone'],
+    [{ ...sparse, clipPixels: CANDIDATE_HISTORY.clipPixels }, 'candidate part: clip on fresh pixels alone']];
   const mv = await lab.scenario('temporalSequence', { variants: motionVariants.map(([t]) => route(t)), data: null, reference: reference(), dt: DT,
     frames: pathFrames(route(sparse), { ...MOTION, reads: motionReads }) });
   const [m, sameUV] = mv.runs.map((r, i) => {
