@@ -38,8 +38,9 @@ const HISTORY_FILTERS = { catmullRom: { first: -1, weights: catmullRom }, lanczo
  * so that resampling a moving history every frame does not blur it the way bilinear does (a bilinear
  * fetch at fraction f adds f(1 − f) px² of blur per frame). Catmull–Rom (4×4 taps) still attenuates
  * detail near the pixel scale a little at every resample, and a pixel's own samples are 16 frames
- * apart at ¼, so it compounds; Lanczos-3 (6×6 taps) keeps more of it (`npm run bench:tier-motion`
- * measures both). Each texel is also weighted by how well its ray end (aux.x) matches this
+ * apart at ¼, so it compounds. Lanczos-3 (6×6 taps) keeps more of it, but it is measured better only
+ * at 64×36 (`npm run bench:tier-motion`) and worse at 192×112 (lesson 08's table), so it is not the
+ * default. Each texel is also weighted by how well its ray end (aux.x) matches this
  * pixel's, so history never bleeds across a silhouette (a box's clear air into the sky beside it).
  * The overshoot is bounded by the caller's clip.
  */
@@ -66,7 +67,7 @@ function historyLoad(tex, aux, p, size, lnEnd, tolerance, filter) {
 /**
  * @param {object} o
  * @param {import('../state/CloudState.js').CloudState} o.state
- * @param {object} o.temporal normalized temporal params (route, scale, reprojection, upsample, historyFilter compiled in)
+ * @param {object} o.temporal normalized temporal params (route, scale, reprojection, upsample, historyFilter, clipPixels compiled in)
  * @param {object} o.u the history's uniforms (CloudHistory)
  * @param {{ sample, sampleDepth, historyIn?, auxIn?, historyOut, auxOut }} o.textures
  * @param {import('three/webgpu').Texture | null} o.depthTexture the app's opaque depth (full resolution)
