@@ -97,7 +97,7 @@ describe('temporal params', () => {
   it('route, block size and variants are compiled in; tolerances and thresholds are not', () => {
     const p = validateCloudParams({}).normalized, key = structureKey(p);
     expect(structureKey({ ...p, temporal: { ...p.temporal, responseTime: 9, clipGamma: 3, depthTolerance: 0.3, teleportDistance: 1 } })).toBe(key);
-    for (const change of [{ route: 'reduced' }, { scale: 2 }, { upsample: 'bilinear' }, { reprojection: false }, { historyFilter: 'lanczos3' }, { clipPixels: 'fresh' }]) expect(structureKey({ ...p, temporal: { ...p.temporal, ...change } })).not.toBe(key);
+    for (const change of [{ route: 'reduced' }, { scale: 2 }, { upsample: 'bilinear' }, { reprojection: false }, { historyFilter: 'lanczos3' }, { clipPixels: 'all' }]) expect(structureKey({ ...p, temporal: { ...p.temporal, ...change } })).not.toBe(key);
   });
   it('a route change rebuilds once; tunables are uniforms; resetHistory names its cause', () => {
     const sky = clouds(null, new PerspectiveCamera(60, 2, 1, 1e5), {});

@@ -4,19 +4,20 @@
 // read after 32 still frames + 120 frames of one part of lesson 08's motion path at a time: nothing,
 // the clock only (20 m/s of wind), the yaw only (0.25°/frame), the dolly only (1 m/frame), all three;
 // each with the shipped temporal settings and variants run interleaved in the same frames: no count
-// decay with reprojection distance (motionPixels 1e6), no variance clip (clipGamma 1e6), and the
-// candidate history: Lanczos-3 resampling (historyFilter), the clip on fresh pixels only (clipPixels),
-// and both. Then the whole path at twice the size, shipped and candidate. Writes validation/evidence/tier-motion.json. SwiftShader: ≈ 20 min.
+// decay with reprojection distance (motionPixels 1e6), no variance clip (clipGamma 1e6), the earlier
+// default's clip on every pixel (clipPixels "all"; shipped: only the pixels marched this frame),
+// Lanczos-3 resampling (historyFilter), and Lanczos-3 with the clip on every pixel. Then the whole path
+// at twice the size: shipped, the earlier default and Lanczos-3. Writes validation/evidence/tier-motion.json. SwiftShader: ≈ 15 min.
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { openLab, REPO_ROOT } from './harness.js';
 import { tierConfig, referenceConfig } from './tier-measure.js';
-import { pathFrames, temporalError, DT, CANDIDATE_HISTORY } from './gates/temporal-common.js';
+import { pathFrames, temporalError, DT, CLIP_ALL, LANCZOS_HISTORY } from './gates/temporal-common.js';
 
 const TIER = 'default', FIXTURE = 'bench', OFFSETS = 16, SETTLE = 32, FRAMES = 120;
 const PATHS = { none: { clock: false }, clock: {}, yaw: { yawDeg: 0.25, clock: false }, dolly: { dolly: 1, clock: false }, all: { yawDeg: 0.25, dolly: 1 } };
-const VARIANTS = { shipped: {}, noCountDecay: { motionPixels: 1e6 }, noClip: { clipGamma: 1e6 }, lanczos3: { historyFilter: 'lanczos3' }, clipFresh: { clipPixels: 'fresh' }, lanczos3ClipFresh: CANDIDATE_HISTORY };
-const RUNS = [{ size: [64, 36], paths: Object.keys(PATHS), variants: Object.keys(VARIANTS) }, { size: [128, 72], paths: ['none', 'all'], variants: ['shipped', 'lanczos3ClipFresh'] }];
+const VARIANTS = { shipped: {}, noCountDecay: { motionPixels: 1e6 }, noClip: { clipGamma: 1e6 }, clipAll: CLIP_ALL, lanczos3: LANCZOS_HISTORY, lanczos3ClipAll: { ...LANCZOS_HISTORY, ...CLIP_ALL } };
+const RUNS = [{ size: [64, 36], paths: Object.keys(PATHS), variants: Object.keys(VARIANTS) }, { size: [128, 72], paths: ['none', 'all'], variants: ['shipped', 'clipAll', 'lanczos3'] }];
 
 const lab = await openLab();
 const t0 = Date.now(), rows = [];

@@ -4,7 +4,7 @@
 // occluder moving across the clouds, a camera cut, an injected NaN; same-UV blending (no
 // reprojection) and no depth rejection are the wrong variants shown failing.
 import { gate, sig } from './common.js';
-import { benchConfig, pathFrames, temporalError, rms, nonFinite, DT, CANDIDATE_HISTORY, CANDIDATE_NAME } from './temporal-common.js';
+import { benchConfig, pathFrames, temporalError, rms, nonFinite, DT, CLIP_ALL, CLIP_ALL_NAME, LANCZOS_HISTORY, LANCZOS_NAME } from './temporal-common.js';
 import { HISTORY_REASONS } from '../../examples/webgpu-weather-volume-clouds/temporal/resetCauses.js';
 
 export const LESSON = '08-temporal-reprojection';
@@ -37,14 +37,13 @@ export async function runGates({ lab, log }) {
 
   log('  motion path');
   const motionReads = [64 + 39, 64 + 79, 64 + 119];
-  // The last five rows are reported, not gated: the ablations of lesson 08's choices (rays through pixel
+  // The last four rows are reported, not gated: the ablations of lesson 08's choices (rays through pixel
   // centres, whose history converges to the point-sampled image, scored here against the area reference
-  // like the others; the earlier clip width), the candidate history of bench:tier-motion and each of its
-  // two parts alone.
+  // like the others; the earlier clip width; the earlier clip on every pixel) and the Lanczos-3 history
+  // that bench:tier-motion measured better at 64×36.
   const motionVariants = [[sparse, 'sparse ¼, reprojected'], [{ ...sparse, reprojection: false }, 'same-UV blend (wrong)'],
     [{ ...sparse, pixelJitter: 'centre' }, 'ablation: rays through pixel centres'], [{ ...sparse, clipGamma: 1.25 }, 'ablation: clip γ 1.25'],
-    [{ ...sparse, ...CANDIDATE_HISTORY }, CANDIDATE_NAME], [{ ...sparse, historyFilter: CANDIDATE_HISTORY.historyFilter }, 'candidate part: Lanczos-3 history alone'],
-    [{ ...sparse, clipPixels: CANDIDATE_HISTORY.clipPixels }, 'candidate part: clip on fresh pixels alone']];
+    [{ ...sparse, ...CLIP_ALL }, `ablation: ${CLIP_ALL_NAME}`], [{ ...sparse, ...LANCZOS_HISTORY }, LANCZOS_NAME]];
   const mv = await lab.scenario('temporalSequence', { variants: motionVariants.map(([t]) => route(t)), data: null, reference: reference(), dt: DT,
     frames: pathFrames(route(sparse), { ...MOTION, reads: motionReads }) });
   const [m, sameUV] = mv.runs.map((r, i) => {
@@ -97,7 +96,7 @@ export async function runGates({ lab, log }) {
   const DRIFT_DT = 1 / 15, drifting = (temporal) => benchConfig(W, H, (raw) => { raw.medium.density.layers[0].motion = { weather: [40, 0] }; return { temporal }; });
   const driftReads = [127, 159];
   const driftFrames = pathFrames(drifting(sparse), { frames: 160, reads: driftReads }).map((f) => ({ ...f, time: f.time * (DRIFT_DT / DT) }));
-  const driftVariants = [[sparse, 'sparse ¼, each layer reprojected with its own drift'], [{ ...sparse, layerMotion: false }, 'common advection only (wrong)'], [{ ...sparse, ...CANDIDATE_HISTORY }, CANDIDATE_NAME]];
+  const driftVariants = [[sparse, 'sparse ¼, each layer reprojected with its own drift'], [{ ...sparse, layerMotion: false }, 'common advection only (wrong)'], [{ ...sparse, ...CLIP_ALL }, CLIP_ALL_NAME]];
   const dv = await lab.scenario('temporalSequence', { variants: driftVariants.map(([t]) => drifting(t)), data: null, dt: DRIFT_DT, frames: driftFrames,
     reference: { config: drifting({ route: 'full', pixelJitter: 'stratified' }), offsets: OFFSETS } });
   const [dOwn, dCommon] = dv.runs.map((r, i) => {

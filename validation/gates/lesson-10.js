@@ -5,7 +5,7 @@
 // steps (the shipped shadow until this lesson), which must miss the default budget. Writes
 // validation/evidence/tiers.json and the Pareto plot (error against cost, per tier and fixture).
 import { gate, sig } from './common.js';
-import { CANDIDATE_HISTORY } from './temporal-common.js';
+import { CLIP_ALL } from './temporal-common.js';
 import { measureTiers, TIERS, TIER_BUDGETS, MOTION_FACTOR, TIER_FIXTURES } from '../tier-measure.js';
 import { scatterPlot } from '../plot.js';
 import { readFileSync, existsSync } from 'node:fs';
@@ -16,7 +16,7 @@ export const LESSON = '10-error-bounded-tiers';
 export const SIZE = [64, 36];
 /**
  * Two scopes. `npm run bench:tiers` (run-gates … --tiers-all): every tier on every fixture against its
- * budgets, written to validation/evidence/tiers.json with the Pareto plot (~22 min on SwiftShader with the candidate-history rows; it
+ * budgets, written to validation/evidence/tiers.json with the Pareto plot (~22 min on SwiftShader with the earlier-default rows; it
  * exits 1 while any tier misses its budget). npm test: the default tier and its wrong variant on the
  * bench scene, still camera (about a minute) — the shadow product must be at least 3× closer to the
  * reference than the marched sun. The budgets are not npm test gates yet: the committed tiers.json
@@ -29,9 +29,9 @@ export const RUN = { still: ALL ? 192 : 128, motion: 120, motionReads: ALL ? [11
 /** Plot colours per tier (the caption names them). */
 const COLOURS = { ultra: [0.55, 0.1, 0.75], high: [0.1, 0.35, 0.95], default: [0.05, 0.65, 0.2], reduced: [1, 0.55, 0], 'default, sun marched': [0.85, 0.1, 0.1] };
 const WRONG = { name: 'default, sun marched', tier: 'default', patch: (c) => { c.shadow = { ...c.shadow, mode: 'march' }; } };
-/** bench:tiers only: each tier with the candidate history (Lanczos-3 resampling, clip on fresh pixels; not shipped yet), reported beside it. */
-const CANDIDATES = TIERS.map((tier) => ({ name: `${tier}, candidate history`, tier, patch: (c) => { c.temporal = { ...c.temporal, ...CANDIDATE_HISTORY }; } }));
-const isCandidate = (r) => r.name.endsWith('candidate history');
+/** bench:tiers only: each tier with the earlier default, the variance clip on every pixel (shipped: only on the pixels marched this frame), reported beside it. */
+const EARLIER = TIERS.map((tier) => ({ name: `${tier}, clip on every pixel (earlier default)`, tier, patch: (c) => { c.temporal = { ...c.temporal, ...CLIP_ALL }; } }));
+const isEarlier = (r) => r.name.endsWith('(earlier default)');
 
 /** Fetches per output pixel at 1280×720: the march's as measured (per pixel, nearly size-free) plus the shadow product's refresh spread over 1280×720 pixels. */
 export const fetchesAt720p = (r) => r.marchFetchesPerOutputPixel + r.shadowFetchesPerFrame / (1280 * 720);
@@ -46,7 +46,7 @@ export function paretoPlot(rows) {
 
 export async function runGates({ lab, log }) {
   const [W, H] = SIZE, t0 = Date.now();
-  const rows = await measureTiers(lab, { width: W, height: H, fixtures: FIXTURES, tiers: GATED_TIERS, ...RUN, variants: ALL ? [WRONG, ...CANDIDATES] : [WRONG], log });
+  const rows = await measureTiers(lab, { width: W, height: H, fixtures: FIXTURES, tiers: GATED_TIERS, ...RUN, variants: ALL ? [WRONG, ...EARLIER] : [WRONG], log });
   const gates = [];
   for (const r of ALL ? rows.filter((x) => GATED_TIERS.includes(x.name)) : []) {
     const b = TIER_BUDGETS[r.tier];
@@ -71,7 +71,7 @@ export async function runGates({ lab, log }) {
   const tables = [{ title: `Tiers at their shipped settings (${W}×${H}; budgets: still ≤ budget, motion ≤ ${MOTION_FACTOR}× budget)`, rows: rows.map((r) => ({
     tier: r.name, fixture: r.fixture, budget: TIER_BUDGETS[r.tier], static: sig(r.static.relRmse), staticRaw: sig(r.static.relRmseRaw), motion: r.motion ? sig(r.motion.relRmse) : null,
     fetchesPerOutputPixel: r.fetchesPerOutputPixel, marchFetches: r.marchFetchesPerOutputPixel, shadowFetchesPerFrame: r.shadowFetchesPerFrame, frameMsP50: r.frameMs.p50, frameMsP95: r.frameMs.p95 })) }];
-  const plot = paretoPlot(rows.filter((r) => !isCandidate(r)));   // a candidate's still error is its tier's (the change acts on moving history only)
+  const plot = paretoPlot(rows.filter((r) => !isEarlier(r)));   // its still error is its tier's (the clip acts on moving history only)
   const images = [{ name: 'tiers-pareto.png', ...plot, scale: 1, caption: PLOT_CAPTION(W, H) }];
   if (!ALL) {
     tables.push({ title: 'This run (npm test scope)', rows: rows.map((r) => ({ tier: r.name, fixture: r.fixture, static: sig(r.static.relRmse), staticRaw: sig(r.static.relRmseRaw), fetchesPerOutputPixel: r.fetchesPerOutputPixel, frameMsP50: r.frameMs.p50 })) });

@@ -6,11 +6,14 @@ import { splitRadianceT, relativeRmse } from '../metrics.js';
 
 export const BENCH_FIXTURE = 'validation/fixtures/frame-bench.json';
 /**
- * The candidate history measured beside the shipped one (lesson 08's tables, bench:tier-motion): the
- * history resampled with Lanczos-3, and the variance clip on the pixels marched this frame only.
+ * Measured beside the shipped history (lesson 08's tables, bench:tiers, bench:tier-motion): the earlier
+ * default, whose variance clip acts on every pixel (the shipped one clips only the pixels marched this
+ * frame), and the Lanczos-3 history, better at 64×36 and worse at 192×112.
  */
-export const CANDIDATE_HISTORY = Object.freeze({ historyFilter: 'lanczos3', clipPixels: 'fresh' });
-export const CANDIDATE_NAME = 'candidate: Lanczos-3 history, clip on fresh pixels only';
+export const CLIP_ALL = Object.freeze({ clipPixels: 'all' });
+export const CLIP_ALL_NAME = 'earlier default: clip on every pixel';
+export const LANCZOS_HISTORY = Object.freeze({ historyFilter: 'lanczos3' });
+export const LANCZOS_NAME = 'Lanczos-3 history (6×6)';
 export const DT = 1 / 60;                                   // s per frame of every script (the clock and the response)
 
 /** The bench scene at width×height with `patch(raw)` applied; normalized. */

@@ -291,7 +291,7 @@ export const TEMPORAL_DEFAULTS = deepFreeze({
   motionPixels: 4, // px: a history's sample count decays as e^{−|Δp|/λ} with the distance it was reprojected (resampling blurs it)
   maxVelocity: 64, // px per frame: a reprojection moving farther is rejected
   historyFilter: 'catmullRom', // separable 4×4 interpolation of the reprojected history; "lanczos3" (6×6) blurs less per resample, yet measured worse at 192×112 (lesson 08)
-  clipPixels: 'all', // which pixels the variance clip applies to: "all", or "fresh" (only those marched this frame; better at 64×36 and 192×112, not yet rerun through every bench)
+  clipPixels: 'fresh', // clip only the pixels marched this frame ("all": every pixel, the earlier default): a pixel between the samples keeps its history's detail (lesson 08: 7.61 → 6.48 % on the motion path at 192×112)
   pixelJitter: 'auto', // sub-pixel ray position per visit (4×4 stratified, Bayer order) on the sparse route, so history converges to the pixel's area, not its centre
   reprojection: true, // false: same-UV blend (the wrong variant the gates show failing)
   layerMotion: true, // each weather layer's own drift (motion.weather) moves its clouds' history; false: the common advection only (the wrong variant)

@@ -75,6 +75,8 @@ function historyLoad(tex, aux, p, size, lnEnd, tolerance, filter) {
  */
 export function buildResolveKernel({ state, temporal: t, u, textures, depthTexture }) {
   const s = t.scale, withHistory = t.route === 'sparse', su = state.uniforms;
+  // Compiled-in choices must come normalized (config/schema.js): never a silent fallback here.
+  for (const [k, ok] of [['historyFilter', HISTORY_FILTERS], ['clipPixels', { all: 1, fresh: 1 }]]) if (!(t[k] in ok)) throw new TypeError(`temporal.${k}: ${JSON.stringify(t[k])} is not one of ${Object.keys(ok).join(', ')}`);
   const density = state.params.medium.density, layers = density.kind === 'weather' ? density.layers.length : 0;
   const up = { sample: textures.sample, sampleDepth: textures.sampleDepth, u, scale: s, mode: t.upsample };
   return Fn(() => {
@@ -124,7 +126,7 @@ export function buildResolveKernel({ state, temporal: t, u, textures, depthTextu
     // broad or two-layer contribution), that distance counts as motion (the history is trusted less).
     const parallax = t.reprojection ? length(project(min(depth.mul(float(1).add(spread)), tEnd)).p.sub(reprojected)) : float(0);
     // #endregion
-    const fetched = historyLoad(textures.historyIn, textures.auxIn, p, su.size, lnEnd, u.depthTolerance, t.historyFilter ?? 'catmullRom');
+    const fetched = historyLoad(textures.historyIn, textures.auxIn, p, su.size, lnEnd, u.depthTolerance, t.historyFilter);
     const previous = fetched.value.toVar();
     const prevAux = textureLoad(textures.auxIn, ivec2(int(clamp(floor(p.x), 0, su.size.x.sub(1))), int(clamp(floor(p.y), 0, su.size.y.sub(1))))).toVar();
     const reason = float(R.accepted).toVar();
@@ -156,7 +158,7 @@ export function buildResolveKernel({ state, temporal: t, u, textures, depthTextu
     // clipPixels "fresh": only a pixel marched this frame is clipped. Its own sample is evidence about
     // it; a pixel between the samples has none, and clipping it every frame to samples 1–6 px away
     // erodes the detail its history holds (tier-motion.json: the yaw's error is mostly this clip).
-    const clipHere = (t.clipPixels ?? 'all') === 'fresh' ? nOk.greaterThan(0).and(freshOk) : nOk.greaterThan(0);
+    const clipHere = t.clipPixels === 'fresh' ? nOk.greaterThan(0).and(freshOk) : nOk.greaterThan(0);
     const clipped = select(clipHere, mix(clamp(previous, boxLo, boxHi), previous, stillness), previous).toVar();
     If(reason.equal(R.accepted).and(abs(clipped.sub(previous)).dot(vec4(1)).greaterThan(1e-4)), () => { reason.assign(R.clipped); });
     // #endregion
