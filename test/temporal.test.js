@@ -142,3 +142,14 @@ describe('per-layer motion in the reprojection (temporal.layerMotion)', () => {
     sky.dispose();
   });
 });
+
+describe('the resolve kernel takes only normalized compiled-in choices', async () => {
+  const { buildResolveKernel } = await import('../examples/webgpu-weather-volume-clouds/temporal/resolveKernel.js');
+  const t = validateCloudParams({ temporal: { route: 'sparse' } }).normalized.temporal;
+  it('the shipped clip is on the pixels marched this frame', () => expect(TEMPORAL_DEFAULTS.clipPixels).toBe('fresh'));
+  for (const [k, bad] of [['clipPixels', undefined], ['clipPixels', 'some'], ['historyFilter', undefined], ['historyFilter', 'bilinear']]) {
+    it(`temporal.${k} = ${bad} is refused with the field named`, () => {
+      expect(() => buildResolveKernel({ state: { uniforms: {} }, temporal: { ...t, [k]: bad }, u: {}, textures: {}, depthTexture: null })).toThrow(`temporal.${k}`);
+    });
+  }
+});
