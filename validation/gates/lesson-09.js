@@ -44,7 +44,7 @@ export async function runGates({ lab }) {
   // The sky side of the edge keeps the ¼ grid's own resolution error (a cloud rim behind the box): reported, not gated.
   rows.push({ variant: 'sky side: depth-aware ÷ bilinear', skyEdgeRelRmseCover: sig(da.skyCover / bl.skyCover) });
   const tables = [{ title: `Depth-aware upsample at silhouettes (reduced route ¼, ${W}×${H}, vs the full-resolution march)`, rows }], images = [];
-  // The frame bench (npm run bench:frame, not rerun here: it takes ~25 min on SwiftShader): its table and plot.
+  // The frame bench (npm run bench:frame, not rerun here: it takes 1–2 h on SwiftShader): its table and plot.
   const benchFile = join(REPO_ROOT, 'validation', 'evidence', 'frame-bench.json');
   if (existsSync(benchFile)) {
     const bench = JSON.parse(readFileSync(benchFile, 'utf8'));
