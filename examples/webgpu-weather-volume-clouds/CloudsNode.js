@@ -23,6 +23,7 @@ import { blueNoiseTile } from './noise/blueNoise.js';
 import { proceduralWeatherMap } from './noise/weatherMap.js';
 import { MacrocellGrid } from './majorant/MacrocellGrid.js';
 import { decideAutoRoutes } from './majorant/selection.js';
+import { marchedBound, projectedBoundFraction, decideTemporalRoute } from './temporal/routeSelection.js';
 import { gridMajorant } from './medium/gridMajorant.js';
 import { CloudShadowMap } from './shadow/CloudShadowMap.js';
 import { buildMarchKernel } from './march/marchKernel.js';
@@ -103,8 +104,8 @@ export class CloudsNode extends TempNode {
     this.frameDeltaTime = null;
     /** The composite's lookup: the march target (route "full") or the latest history. */
     this._outputNode = texture(this.radianceTarget, screenUV);
-    /** builds: structural (re)compiles; resizes: target reallocations; dispatches: march kernels run. */
-    this.info = { builds: 0, resizes: 0, dispatches: 0, width: 0, height: 0 };
+    /** builds: structural (re)compiles; resizes: target reallocations; dispatches: march kernels run; routeSwitches: temporal.route "auto" changes. */
+    this.info = { builds: 0, resizes: 0, dispatches: 0, routeSwitches: 0, width: 0, height: 0 };
     this._parts = null;
     /** Bound to an environment boundary (bindBoundary): wind, clock and sun come from its committed state. */
     this.boundary = null;
@@ -177,10 +178,35 @@ export class CloudsNode extends TempNode {
    * with its evidence and reason (never from a device label).
    */
   _decideRoutes(p, sunIsLight) {
-    const { params, decisions } = decideAutoRoutes(p, { sunIsLight });
+    let { params, decisions } = decideAutoRoutes(p, { sunIsLight });
+    // temporal.route "auto": decided now from the camera as it is, and again every frame (updateBefore).
+    this._autoRoute = params.temporal?.route === 'auto';
+    if (this._autoRoute) {
+      const W = this.info?.width || 1024, H = this.info?.height || Math.max(1, Math.round(1024 / (this.camera.aspect || 1)));
+      const d = this._routeDecision(params, W, H, this.params?.temporal?.route ?? null);
+      params = { ...params, temporal: { ...params.temporal, route: d.choice } };
+      decisions = Object.freeze({ ...decisions, temporalRoute: d });
+    }
     /** The last route decisions ("auto" fields): { [field]: { choice, evidence, reason } }. */
     this.lastDecision = decisions;
     return params;
+  }
+
+  /** The temporal route for this camera and size (temporal.route "auto"; temporal/routeSelection.js). */
+  _routeDecision(p, width, height, current) {
+    const box = marchedBound(p.medium.density, p.march, this.camera.getWorldPosition(_a).toArray());
+    const b = projectedBoundFraction(box, this.camera, width, height);
+    return decideTemporalRoute(b.fraction, current === 'full' || current === 'sparse' ? current : null, b.why);
+  }
+
+  /** Per frame, for temporal.route "auto": switch route (a rebuild, counted in info.routeSwitches) when the decision changes. */
+  _followRoute() {
+    const d = this._routeDecision(this.params, this.info.width, this.info.height, this.params.temporal.route);
+    if (d.reason !== this.lastDecision.temporalRoute?.reason) this.lastDecision = Object.freeze({ ...this.lastDecision, temporalRoute: d });
+    if (d.choice === this.params.temporal.route) return;
+    this.params = { ...this.params, temporal: { ...this.params.temporal, route: d.choice } };
+    this._build();
+    this.info.routeSwitches++;
   }
 
   get quality() { return this.params.quality; }
@@ -302,6 +328,7 @@ export class CloudsNode extends TempNode {
     if (this.boundary) { followBoundary(this); this._checkIrradiance(null); } else this._followSun();
     this.state.setCamera(this.camera);
     if (this.advanceFrameIndex) this.state.setFrameIndex(frame.frameId);
+    if (this._autoRoute) this._followRoute();
     const { noise, macro, shadow, kernel } = this._parts;
     if (this.history) {
       const d = this.params.medium.density;

@@ -6,6 +6,7 @@
 // validation/evidence/tiers.json and the Pareto plot (error against cost, per tier and fixture).
 import { gate, sig } from './common.js';
 import { CLIP_ALL } from './temporal-common.js';
+import { routeSelectionGates } from './route-selection.js';
 import { measureTiers, TIERS, TIER_BUDGETS, MOTION_FACTOR, TIER_FIXTURES } from '../tier-measure.js';
 import { scatterPlot } from '../plot.js';
 import { readFileSync, existsSync } from 'node:fs';
@@ -76,6 +77,9 @@ export async function runGates({ lab, log }) {
   if (!ALL) {
     tables.push({ title: 'This run (npm test scope)', rows: rows.map((r) => ({ tier: r.name, fixture: r.fixture, static: sig(r.static.relRmse), staticRaw: sig(r.static.relRmseRaw), fetchesPerOutputPixel: r.fetchesPerOutputPixel, frameMsP50: r.frameMs.p50 })) });
     tables.splice(0, 1);
+    // temporal.route "auto": the full route against sparse ¼ by projected bound (route-selection.js).
+    const route = await routeSelectionGates({ lab, log });
+    gates.push(...route.gates); tables.push(...route.tables);
     // The bench's committed run (npm run bench:tiers, not rerun here): its table and plot.
     const file = join(REPO_ROOT, 'validation', 'evidence', 'tiers.json');
     if (!existsSync(file)) return { gates, tables, images: [] };

@@ -150,7 +150,8 @@ export const TEMPORAL_SCENARIOS = {
           halfDiff: n > 1 ? Float32Array.from(halves[0], (a, i) => (a / nA - halves[1][i] / nB) / 2) : null });
       }
     }
-    runs.forEach((run, v) => { run.reads.forEach((r, i) => { if (refs[i]) { r.ref = refs[i].mean; r.refNoise = refs[i].halfDiff; } }); run.info = { resets: tests[v].sky.history?.info.resets ?? 0, builds: tests[v].sky.info.builds }; });
+    runs.forEach((run, v) => { run.reads.forEach((r, i) => { if (refs[i]) { r.ref = refs[i].mean; r.refNoise = refs[i].halfDiff; } }); run.info = { resets: tests[v].sky.history?.info.resets ?? 0, builds: tests[v].sky.info.builds,
+      route: tests[v].sky.params.temporal?.route ?? 'full', routeSwitches: tests[v].sky.info.routeSwitches, routeDecision: tests[v].sky.lastDecision?.temporalRoute ?? null }; });
     for (const t of tests) t.dispose();
     ref?.dispose(); out.dispose();
     if (mesh) { mesh.geometry.dispose(); mesh.material.dispose(); }

@@ -57,7 +57,7 @@ export function debugView(sky, kind, o = {}) {
     return Object.assign(view, { dispose() { view.node.dispose(); } });
   }
   if (kind === 'historyReason' || kind === 'historyAge') {
-    if (!sky.history) throw new CloudParamsError([{ path: 'temporal.route', code: 'unsupported', message: `temporal.route: the ${kind} view reads the temporal history: set temporal.route to "sparse" or "reduced"` }]);
+    if (!sky.history) throw new CloudParamsError([{ path: 'temporal.route', code: 'unsupported', message: `temporal.route: the ${kind} view reads the temporal history: set temporal.route to "sparse" or "reduced" (with "auto" the node is on the full route now, which has no history)` }]);
     const aux = sky.historyAuxLookup();
     let colour;
     if (kind === 'historyAge') colour = ramp(aux.g.div(view.scale));

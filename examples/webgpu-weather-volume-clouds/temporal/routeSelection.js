@@ -1,0 +1,96 @@
+// `temporal.route: "auto"` (lesson 10): full resolution without history when the clouds' bound covers
+// a small part of the image, the sparse route otherwise. The sparse route marches 1/s² of the pixels
+// but pays a resolve at every output pixel and a temporal error; the full route pays a march only
+// where a ray meets the bound (a ray that misses costs a depth load and a box test) and has no
+// temporal error. So below some projected fraction the full route is both cheaper and exact. The limit
+// is the crossover of paired A/B frame timings (ROUTE_AB_EVIDENCE), re-measured by every run of the
+// lesson-10 gates, which fail when the rule picks the route its own paired frames show slower.
+import { Vector3 } from 'three/webgpu';
+import { shellAxes } from '../majorant/axes.js';
+import { crossoverOccupancy } from '../majorant/selection.js';
+
+/**
+ * Per image size, [projected bound fraction, p50 full ÷ p50 sparse] of the lesson-10 route A/B run the
+ * limit was derived from (validation/gates/route-selection.js; its table in
+ * validation/evidence/10-error-bounded-tiers.json). The crossover moves with the size (per-pass costs
+ * weigh more in a small image), so the limit is the mean of the sizes' crossovers.
+ */
+export const ROUTE_AB_EVIDENCE = Object.freeze([
+  { width: 160, height: 90, points: [[0.02, 0.6], [0.0488, 0.685], [0.0975, 1.139], [0.2022, 1.416], [0.3957, 2.162], [0.8, 3.942]] },
+  { width: 320, height: 180, points: [[0.0161, 0.56], [0.0442, 0.844], [0.0898, 0.868], [0.1911, 1.308], [0.3853, 2.329], [0.7937, 3.613]] },
+]);
+
+/** The limit from A/B evidence: the mean over sizes of where p50 full ÷ p50 sparse first reaches 1 (piecewise linear in the fraction). */
+export const routeCrossover = (evidence) => evidence.reduce((a, e) => a + crossoverOccupancy(e.points), 0) / evidence.length;
+
+/** Projected bound fraction below which the full route is cheaper (routeCrossover of the evidence, to 0.01). */
+export const FULL_ROUTE_BOUND_LIMIT = 0.1;
+
+/** A decision is only reversed when the fraction moves this factor past the limit (no flicker between routes). */
+export const ROUTE_HYSTERESIS = 1.25;
+
+/**
+ * World-space box that holds every point a primary ray can march: the density's bounds (box, grid),
+ * or for a slab the occupied altitude range within maxDistance of the eye. Null for a planet shell
+ * (no finite screen bound is worth computing: its rays reach the shell in every direction above the horizon).
+ * @param {object} density normalized density
+ * @param {{ maxDistance: number }} march
+ * @param {number[]} eye camera position (m, world)
+ * @returns {{ min: number[], max: number[] } | null}
+ */
+export function marchedBound(density, march, eye) {
+  if (density.kind === 'box' || density.kind === 'grid') return { min: [...density.boundsMin], max: [...density.boundsMax] };
+  if (density.kind !== 'weather' || density.shell.kind !== 'slab') return null;
+  const a = shellAxes(density.shell), R = march.maxDistance, lo = [...eye].map((v) => v - R), hi = [...eye].map((v) => v + R);
+  lo[a.up] = Math.max(lo[a.up], density.bands[0][0]); hi[a.up] = Math.min(hi[a.up], density.bands[density.bands.length - 1][1]);
+  return lo[a.up] < hi[a.up] ? { min: lo, max: hi } : { min: [0, 0, 0], max: [0, 0, 0], empty: true };
+}
+
+const _p = /*@__PURE__*/ new Vector3();
+
+/**
+ * Fraction of the W×H image a box can cover, from its 8 projected corners (the box is convex: its
+ * image lies in their hull). Conservative: a corner at or behind the near plane gives the whole image;
+ * all corners there, nothing (the march starts at the near plane). The pixel rectangle is padded by
+ * one pixel for sub-pixel ray offsets.
+ * @param {{ min: number[], max: number[], empty?: boolean } | null} box world-space bound (null: the whole image)
+ * @param {import('three/webgpu').PerspectiveCamera} camera with current matrixWorldInverse and projectionMatrix
+ * @returns {{ fraction: number, rect: number[] | null, why: string }}
+ */
+export function projectedBoundFraction(box, camera, width, height) {
+  if (!box) return { fraction: 1, rect: null, why: 'no finite bound' };
+  if (box.empty) return { fraction: 0, rect: null, why: 'no occupied altitude within maxDistance' };
+  let behind = 0, x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  for (let k = 0; k < 8; k++) {
+    _p.set(k & 1 ? box.max[0] : box.min[0], k & 2 ? box.max[1] : box.min[1], k & 4 ? box.max[2] : box.min[2]).applyMatrix4(camera.matrixWorldInverse);
+    if (_p.z >= -camera.near) { behind++; continue; }
+    _p.applyMatrix4(camera.projectionMatrix);
+    const px = ((_p.x + 1) / 2) * width, py = ((1 - _p.y) / 2) * height;     // pixel (0, 0) is the top-left (march/cameraRays.js)
+    x0 = Math.min(x0, px); x1 = Math.max(x1, px); y0 = Math.min(y0, py); y1 = Math.max(y1, py);
+  }
+  if (behind === 8) return { fraction: 0, rect: null, why: 'the bound is behind the near plane' };
+  if (behind > 0) return { fraction: 1, rect: null, why: 'the bound reaches behind the near plane' };
+  const rx0 = Math.max(0, Math.floor(x0) - 1), ry0 = Math.max(0, Math.floor(y0) - 1), rx1 = Math.min(width, Math.ceil(x1) + 1), ry1 = Math.min(height, Math.ceil(y1) + 1);
+  if (rx1 <= rx0 || ry1 <= ry0) return { fraction: 0, rect: null, why: 'the bound is outside the view' };
+  return { fraction: ((rx1 - rx0) * (ry1 - ry0)) / (width * height), rect: [rx0, ry0, rx1, ry1], why: 'projected corners' };
+}
+
+/**
+ * The node's per-frame decision for `temporal.route: "auto"`, with its evidence and reason.
+ * @param {number} fraction projected bound fraction (projectedBoundFraction)
+ * @param {'full' | 'sparse' | null} current the route running now (null: first decision)
+ * @param {string} why how the fraction was found
+ * @returns {{ choice: 'full' | 'sparse', evidence: object, reason: string }}
+ */
+export function decideTemporalRoute(fraction, current = null, why = '', limit = FULL_ROUTE_BOUND_LIMIT) {
+  const toFull = current === 'full' ? limit * ROUTE_HYSTERESIS : current === 'sparse' ? limit / ROUTE_HYSTERESIS : limit;
+  const choice = fraction < toFull ? 'full' : 'sparse';
+  const kept = current !== null && choice === current && (fraction < limit) !== (choice === 'full');
+  return {
+    choice, evidence: { projectedBoundFraction: +fraction.toFixed(4), limit, hysteresis: ROUTE_HYSTERESIS, boundBy: why },
+    reason: `projected bound ${(fraction * 100).toFixed(1)} % of the image ${choice === 'full' ? '<' : '≥'} ${(toFull * 100).toFixed(1)} %`
+      + (kept ? ` (kept: within the ×${ROUTE_HYSTERESIS} hysteresis of the ${(limit * 100).toFixed(1)} % limit)` : '')
+      + (choice === 'full' ? ': full resolution, no history (the lesson-10 A/B: the sparse route\'s resolve at every pixel costs more than marching so few)'
+        : ': the sparse route (a pixel of each block per frame, with history)'),
+  };
+}

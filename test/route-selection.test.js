@@ -1,0 +1,126 @@
+// temporal.route "auto" (temporal/routeSelection.js): the projected bound is conservative, the limit is
+// the crossover of its recorded A/B evidence, the hysteresis holds a decision near the limit, and the
+// node decides, logs why and switches route as its camera moves.
+import { describe, it, expect } from 'vitest';
+import fc from 'fast-check';
+import { PerspectiveCamera, Vector3 } from 'three/webgpu';
+import {
+  marchedBound, projectedBoundFraction, decideTemporalRoute, routeCrossover, ROUTE_AB_EVIDENCE, FULL_ROUTE_BOUND_LIMIT, ROUTE_HYSTERESIS,
+} from '../examples/webgpu-weather-volume-clouds/temporal/routeSelection.js';
+import { clouds } from '../examples/webgpu-weather-volume-clouds/CloudsNode.js';
+import { validateCloudParams } from '../examples/webgpu-weather-volume-clouds/config/index.js';
+
+const BOX = { min: [-500, 1000, -500], max: [500, 2000, 500] };
+const look = (position, target, fov = 60, aspect = 16 / 9) => {
+  const c = new PerspectiveCamera(fov, aspect, 1, 2e5);
+  c.position.fromArray(position); c.lookAt(new Vector3().fromArray(target)); c.updateMatrixWorld();
+  return c;
+};
+const boxParams = (route = 'auto') => ({ medium: { density: { kind: 'box', boundsMin: BOX.min, boundsMax: BOX.max, value: 1 } }, temporal: { route, scale: 4 } });
+
+describe('projected bound', () => {
+  it('holds the image of every point of the box (random boxes, views and points)', () => {
+    const W = 160, H = 90;
+    fc.assert(fc.property(
+      fc.tuple(fc.double({ min: -3000, max: 3000, noNaN: true }), fc.double({ min: -3000, max: 3000, noNaN: true }), fc.double({ min: 2000, max: 20000, noNaN: true })),
+      fc.array(fc.tuple(fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true })), { minLength: 1, maxLength: 20 }),
+      ([x, y, z], pts) => {
+        const cam = look([x, 1500 + y / 4, z], [0, 1500, 0]), b = projectedBoundFraction(BOX, cam, W, H);
+        for (const [u, v, w] of pts) {
+          const p = new Vector3(BOX.min[0] + u * 1000, BOX.min[1] + v * 1000, BOX.min[2] + w * 1000), view = p.clone().applyMatrix4(cam.matrixWorldInverse);
+          if (view.z >= -cam.near) continue;
+          p.project(cam);
+          const px = ((p.x + 1) / 2) * W, py = ((1 - p.y) / 2) * H;
+          if (px < 0 || px > W || py < 0 || py > H) continue;            // off screen: nothing to march there
+          if (b.fraction === 1) continue;
+          if (!b.rect || px < b.rect[0] || px > b.rect[2] || py < b.rect[1] || py > b.rect[3]) return false;
+        }
+        return b.fraction >= 0 && b.fraction <= 1;
+      }), { numRuns: 200, seed: 11 });
+  });
+
+  it('a box reaching behind the near plane covers the whole image; one wholly behind, none', () => {
+    expect(projectedBoundFraction(BOX, look([0, 1500, 0], [0, 1500, -10]), 160, 90).fraction).toBe(1);
+    expect(projectedBoundFraction(BOX, look([0, 1500, 5000], [0, 1500, 10000]), 160, 90)).toMatchObject({ fraction: 0, why: 'the bound is behind the near plane' });
+    expect(projectedBoundFraction(null, look([0, 0, 0], [0, 0, -1]), 160, 90).fraction).toBe(1);
+  });
+
+  it('a slab is bounded by its occupied altitudes within maxDistance; a planet shell has no bound', () => {
+    const p = validateCloudParams({}).normalized, d = p.medium.density;
+    const b = marchedBound(d, p.march, [100, 50, -200]);
+    expect(b.min[1]).toBe(d.bands[0][0]); expect(b.max[1]).toBe(d.bands.at(-1)[1]);
+    expect(b.min[0]).toBe(100 - p.march.maxDistance); expect(b.max[2]).toBe(-200 + p.march.maxDistance);
+    // From the ground, the slab's bound reaches behind the eye: the whole image.
+    expect(projectedBoundFraction(b, look([0, 50, 0], [0, 600, -1000]), 160, 90).fraction).toBe(1);
+    const sphere = validateCloudParams({ medium: { density: { kind: 'weather', shell: { kind: 'sphere', planetRadius: 6.371e6 }, weatherMap: { procedural: {}, size: [64, 64], extent: [8000, 8000] }, layers: [{ preset: 'cumulus' }] } } }).normalized;
+    expect(marchedBound(sphere.medium.density, sphere.march, [0, 0, 0])).toBeNull();
+  });
+});
+
+describe('the decision', () => {
+  it('the limit is the crossover of the recorded A/B ratios (to 0.01), and that crossover is inside the measured range', () => {
+    expect(Math.abs(routeCrossover(ROUTE_AB_EVIDENCE) - FULL_ROUTE_BOUND_LIMIT)).toBeLessThan(0.01);
+    for (const e of ROUTE_AB_EVIDENCE) {
+      expect(FULL_ROUTE_BOUND_LIMIT).toBeGreaterThan(e.points[0][0]);
+      expect(FULL_ROUTE_BOUND_LIMIT).toBeLessThan(e.points.at(-1)[0]);
+    }
+  });
+
+  it('below the limit full, above sparse; within the hysteresis the running route is kept, and the reason says so', () => {
+    const L = FULL_ROUTE_BOUND_LIMIT;
+    expect(decideTemporalRoute(L * 0.5).choice).toBe('full');
+    expect(decideTemporalRoute(L * 1.5).choice).toBe('sparse');
+    const keptFull = decideTemporalRoute(L * 1.1, 'full');
+    expect(keptFull.choice).toBe('full'); expect(keptFull.reason).toMatch(/kept/);
+    const keptSparse = decideTemporalRoute(L * 0.9, 'sparse');
+    expect(keptSparse.choice).toBe('sparse'); expect(keptSparse.reason).toMatch(/kept/);
+    expect(decideTemporalRoute(L * ROUTE_HYSTERESIS * 1.01, 'full').choice).toBe('sparse');
+    expect(decideTemporalRoute(L / ROUTE_HYSTERESIS / 1.01, 'sparse').choice).toBe('full');
+    expect(decideTemporalRoute(L * 1.1, null).reason).not.toMatch(/kept/);
+  });
+});
+
+describe('clouds() with temporal.route "auto"', () => {
+  it('a small far box: full, no history; the decision is logged with its evidence', () => {
+    const sky = clouds(null, look([0, 1500, 30000], [0, 1500, 0]), boxParams());
+    expect(sky.params.temporal.route).toBe('full');
+    expect(sky.history).toBeNull();
+    const d = sky.lastDecision.temporalRoute;
+    expect(d.choice).toBe('full');
+    expect(d.evidence.projectedBoundFraction).toBeLessThan(FULL_ROUTE_BOUND_LIMIT);
+    expect(d.reason).toMatch(/projected bound/);
+    sky.dispose();
+  });
+
+  it('the default sky (a slab over the eye): sparse with history', () => {
+    const sky = clouds(null, look([0, 50, 0], [0, 600, -1000]), { temporal: { route: 'auto' } });
+    expect(sky.params.temporal.route).toBe('sparse');
+    expect(sky.history).not.toBeNull();
+    expect(sky.lastDecision.temporalRoute.evidence.projectedBoundFraction).toBe(1);
+    sky.dispose();
+  });
+
+  it('follows the camera: moving close switches to sparse once (a rebuild), moving away back to full', () => {
+    const cam = look([0, 1500, 30000], [0, 1500, 0]), sky = clouds(null, cam, boxParams());
+    sky.setSize(160, 90);
+    const builds = sky.info.builds;
+    sky._followRoute();
+    expect(sky.info.routeSwitches).toBe(0);
+    cam.position.set(0, 1500, 1500); cam.updateMatrixWorld();
+    sky._followRoute(); sky._followRoute();
+    expect(sky.params.temporal.route).toBe('sparse');
+    expect(sky.info.routeSwitches).toBe(1); expect(sky.info.builds).toBe(builds + 1);
+    expect(sky.history).not.toBeNull();
+    cam.position.set(0, 1500, 30000); cam.updateMatrixWorld();
+    sky._followRoute();
+    expect(sky.params.temporal.route).toBe('full'); expect(sky.history).toBeNull();
+    expect(sky.info.routeSwitches).toBe(2);
+    sky.dispose();
+  });
+
+  it('"auto" is refused in reference quality, naming the field', () => {
+    const r = validateCloudParams({ quality: 'reference', temporal: { route: 'auto' } });
+    expect(r.ok).toBe(false);
+    expect(r.errors.map((e) => e.path)).toContain('temporal.route');
+  });
+});

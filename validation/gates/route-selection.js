@@ -1,0 +1,96 @@
+// Lesson 10 gates for `temporal.route: "auto"` (temporal/routeSelection.js): the full route (no
+// history) against the sparse ¼ route on a bounded cloud (the blob grid, default tier) seen from
+// distances that make its projected bound cover 2–80 % of the image. Paired frames (the routes
+// dispatched in turn, frame by frame, in one run) give the cost ratio at each fraction; the rule's
+// pick must not be the route its own pairs show slower (a sign test, as lesson 05's), the node's own
+// decision must be the rule's, its image must be the chosen route's, and a dolly through the limit
+// must switch once, an oscillation about it not at all.
+import { PerspectiveCamera, Vector3 } from 'three/webgpu';
+import { loadConfigFile } from '../fixtures.js';
+import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
+import { marchedBound, projectedBoundFraction, decideTemporalRoute, routeCrossover, FULL_ROUTE_BOUND_LIMIT, ROUTE_HYSTERESIS } from '../../examples/webgpu-weather-volume-clouds/temporal/routeSelection.js';
+import { gate, sig } from './common.js';
+import { percentile, maxAbsError } from '../metrics.js';
+import { PAIRS, SIGN_LIMIT } from './lesson-05.js';
+import { DT, nonFinite } from './temporal-common.js';
+
+export const ROUTE_SIZE = [160, 90];
+/** The A/B runs at two sizes: the crossover moves with the image size (lesson 10). */
+export const ROUTE_SIZES = [[160, 90], [320, 180]];
+export const ROUTE_FRACTIONS = [0.02, 0.05, 0.1, 0.2, 0.4, 0.8];
+const WARM = 8, FIXTURE = 'validation/fixtures/blob.json';
+const CENTRE = [500, 500, 1500], AWAY = new Vector3(-0.55, -0.8, 0.24).normalize().toArray();   // from the blob's centre to the eye
+const ROUTES = { full: { route: 'full' }, sparse: { route: 'sparse', scale: 4 }, auto: { route: 'auto', scale: 4 } };
+
+/** The eye at `distance` m from the blob's centre. */
+const eyeAt = (distance) => CENTRE.map((c, i) => c + AWAY[i] * distance);
+
+/** The blob (1 km cube of a 32³ grid) at the default tier, `route` of ROUTES, seen from `distance` m. */
+export function routeConfig(route, distance, [W, H] = ROUTE_SIZE) {
+  const raw = structuredClone(loadConfigFile(FIXTURE).raw);
+  const { fovXDeg: _f, ...cam } = raw.camera;
+  raw.camera = { ...cam, width: W, height: H, fovYDeg: 50, position: eyeAt(distance), target: CENTRE, near: 1 };
+  raw.quality = 'default'; raw.temporal = { ...ROUTES[route] };
+  const r = validateCloudConfig(raw, { baseDir: 'validation/fixtures' });
+  if (!r.ok) throw new Error(r.errors.map((e) => e.message).join('; '));
+  return r.normalized;
+}
+
+/** The projected bound fraction of a config's view, as the node computes it. */
+export function configFraction(config) {
+  const c = config.camera, cam = new PerspectiveCamera(c.fovYDeg, c.width / c.height, c.near, c.far);
+  cam.up.fromArray(c.up); cam.position.fromArray(c.position); cam.lookAt(new Vector3().fromArray(c.target)); cam.updateMatrixWorld();
+  return projectedBoundFraction(marchedBound(config.medium.density, config.march, c.position), cam, c.width, c.height);
+}
+
+/** The distance at which the projected bound covers `fraction` of the image (bisection; the fraction falls with distance). */
+export function distanceFor(fraction, size = ROUTE_SIZE) {
+  let lo = 900, hi = 200000;
+  for (let k = 0; k < 60; k++) { const m = Math.sqrt(lo * hi); if (configFraction(routeConfig('full', m, size)).fraction > fraction) lo = m; else hi = m; }
+  return Math.sqrt(lo * hi);
+}
+
+const still = (config, n, reads = []) => Array.from({ length: n }, (_, k) => ({ position: config.camera.position, target: config.camera.target, up: config.camera.up, time: 0, frameIndex: k, read: reads.includes(k) }));
+
+export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
+  const grid = loadConfigFile(FIXTURE).grid, gates = [], tables = [], evidence = [];
+  const seq = (variants, frames) => lab.scenario('temporalSequence', { variants, data: grid, frames, reference: null, dt: DT });
+  for (const size of sizes) {
+    const rows = [], points = [], at = size.join('x');
+    for (const target of ROUTE_FRACTIONS) {
+      const distance = distanceFor(target, size), cfg = ['full', 'sparse', 'auto'].map((r) => routeConfig(r, distance, size));
+      const { fraction } = configFraction(cfg[0]), rule = decideTemporalRoute(fraction, null, 'projected corners').choice;
+      log(`  route A/B ${size.join('×')}: bound ${(100 * fraction).toFixed(1)} % of the image (${Math.round(distance)} m)`);
+      const n = WARM + PAIRS, { runs } = await seq(cfg, still(cfg[0], n, [n - 1]));
+      const [full, sparse] = [runs[0].ms.slice(WARM), runs[1].ms.slice(WARM)];
+      const p50 = { full: percentile(full, 50), sparse: percentile(sparse, 50) }, ratio = p50.full / p50.sparse;
+      points.push([+fraction.toFixed(4), +ratio.toFixed(3)]);
+      const mine = rule === 'full' ? full : sparse, other = rule === 'full' ? sparse : full;
+      const slowerPairs = mine.filter((v, k) => v > other[k]).length;
+      const tag = `${at}-bound-${Math.round(100 * target)}`;
+      gates.push(gate(`${tag}-selection-follows-measurement`, `paired frames (of ${PAIRS}) in which the picked route (${rule}) is slower; wrong at ≥ ${SIGN_LIMIT} (sign test)`, slowerPairs, SIGN_LIMIT, slowerPairs < SIGN_LIMIT));
+      // The node decides itself (its camera in the browser): the same route as the rule here, and the image of that route.
+      const auto = runs[2], chosen = auto.info.route, same = rule === 'full' ? 0 : 1, nodeF = auto.info.routeDecision?.evidence.projectedBoundFraction ?? NaN;
+      gates.push(gate(`${tag}-node-decides-as-rule`, `the node's route (${chosen}) is the rule's (${rule}); |fraction_node − fraction_rule|`, Math.abs(nodeF - fraction), 1e-3, chosen === rule && Math.abs(nodeF - fraction) <= 1e-3));
+      const dSame = maxAbsError(auto.reads[0].out, runs[same].reads[0].out), dOther = maxAbsError(auto.reads[0].out, runs[1 - same].reads[0].out);
+      gates.push(gate(`${tag}-auto-image-is-chosen-route`, `max |auto − ${rule}| of the read frame (rgba); against the other route it is ${sig(dOther)}`, dSame, 1e-6, dSame <= 1e-6));
+      rows.push({ bound: `${(100 * fraction).toFixed(1)} %`, distanceM: Math.round(distance), fullP50: sig(p50.full), fullP95: sig(percentile(full, 95)), sparseP50: sig(p50.sparse), sparseP95: sig(percentile(sparse, 95)),
+        ratio: sig(ratio), faster: ratio < 1 ? 'full' : 'sparse', ruleChooses: rule, pairsThePickLost: `${slowerPairs}/${PAIRS}`, autoVsOtherRoute: sig(dOther) });
+    }
+    const crossover = routeCrossover([{ points }]);
+    evidence.push({ width: size[0], height: size[1], points, crossover: +crossover.toFixed(4) });
+    tables.push({ title: `temporal.route "auto": full route against sparse ¼ by projected bound (blob grid, default tier, ${size.join('×')}; ${PAIRS} paired frames after ${WARM}; limit ${sig(FULL_ROUTE_BOUND_LIMIT)}, this run's crossover ${sig(crossover)})`, rows });
+  }
+  // A dolly from 2 % to 80 % crosses the limit once: one switch; an oscillation of ±10 % about the limit: none (the hysteresis).
+  const size = sizes[0], d0 = distanceFor(0.02, size), d1 = distanceFor(0.8, size), DOLLY = 24, base = routeConfig('auto', d0, size);
+  const dolly = Array.from({ length: DOLLY }, (_, k) => ({ position: eyeAt(d0 * (d1 / d0) ** (k / (DOLLY - 1))), target: CENTRE, up: base.camera.up, time: 0, frameIndex: k, read: k === DOLLY - 1 }));
+  const dl = (await seq([base], dolly)).runs[0];
+  gates.push(gate('dolly-switches-once', `route switches of the auto node over a ${DOLLY}-frame dolly from 2 % to 80 % of the image (must be 1); then non-finite values in its image`, dl.info.routeSwitches, 1, dl.info.routeSwitches === 1 && nonFinite(dl.reads[0].out) === 0));
+  const lim = FULL_ROUTE_BOUND_LIMIT, dA = distanceFor(lim * 0.9, size), dB = distanceFor(lim * 1.1, size);
+  const osc = Array.from({ length: 16 }, (_, k) => ({ position: eyeAt(k % 2 ? dB : dA), target: CENTRE, up: base.camera.up, time: 0, frameIndex: k, read: false }));
+  const os = (await seq([routeConfig('auto', dA, size)], osc)).runs[0];
+  gates.push(gate('oscillation-does-not-switch', `route switches over 16 frames alternating between 0.9× and 1.1× the limit (${sig(lim)}; hysteresis ×${ROUTE_HYSTERESIS}; must be 0)`, os.info.routeSwitches, 0, os.info.routeSwitches === 0));
+  tables.push({ title: 'temporal.route "auto": the A/B evidence by size (ROUTE_AB_EVIDENCE holds a run of these; the limit is the mean of the sizes\' crossovers)',
+    rows: evidence.map((e) => ({ size: `${e.width}×${e.height}`, crossover: e.crossover, points: JSON.stringify(e.points) })) });
+  return { gates, tables, evidence };
+}
