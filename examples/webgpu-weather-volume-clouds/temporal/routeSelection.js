@@ -75,6 +75,7 @@ export function projectedBoundFraction(box, camera, width, height) {
   return { fraction: ((rx1 - rx0) * (ry1 - ry0)) / (width * height), rect: [rx0, ry0, rx1, ry1], why: 'projected corners' };
 }
 
+// #region lesson-10-route
 /**
  * The node's per-frame decision for `temporal.route: "auto"`, with its evidence and reason.
  * @param {number} fraction projected bound fraction (projectedBoundFraction)
@@ -94,3 +95,4 @@ export function decideTemporalRoute(fraction, current = null, why = '', limit = 
         : ': the sparse route (a pixel of each block per frame, with history)'),
   };
 }
+// #endregion
