@@ -2,6 +2,7 @@
 // the crossover of its recorded A/B evidence, the hysteresis holds a decision near the limit, and the
 // node decides, logs why and switches route as its camera moves.
 import { describe, it, expect } from 'vitest';
+import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { PerspectiveCamera, Vector3 } from 'three/webgpu';
 import {
@@ -9,6 +10,7 @@ import {
 } from '../examples/webgpu-weather-volume-clouds/temporal/routeSelection.js';
 import { clouds } from '../examples/webgpu-weather-volume-clouds/CloudsNode.js';
 import { validateCloudParams } from '../examples/webgpu-weather-volume-clouds/config/index.js';
+import { PAIRS, SIGN_LIMIT } from '../validation/gates/lesson-05.js';
 
 const BOX = { min: [-500, 1000, -500], max: [500, 2000, 500] };
 const look = (position, target, fov = 60, aspect = 16 / 9) => {
@@ -64,6 +66,32 @@ describe('the decision', () => {
       expect(FULL_ROUTE_BOUND_LIMIT).toBeGreaterThan(e.points[0][0]);
       expect(FULL_ROUTE_BOUND_LIMIT).toBeLessThan(e.points.at(-1)[0]);
     }
+  });
+
+  // The committed lesson-10 run: per size and bound, the pairs the rule's pick lost. A limit is refuted
+  // when, at some bound, the route it would pick lost ≥ SIGN_LIMIT of PAIRS pairs (the gate's sign test).
+  const committedAB = () => {
+    const ev = JSON.parse(readFileSync(new URL('../validation/evidence/10-error-bounded-tiers.json', import.meta.url), 'utf8'));
+    return ev.tables.filter((t) => t.title.startsWith('temporal.route "auto": full route against sparse')).flatMap((t) => t.rows.map((r) => {
+      const [lost, pairs] = r.pairsThePickLost.split('/').map(Number);
+      return { fraction: parseFloat(r.bound) / 100, chosen: r.ruleChooses, lost, pairs, ratio: r.ratio };
+    }));
+  };
+  const lostUnder = (limit, row) => ((row.fraction < limit ? 'full' : 'sparse') === row.chosen ? row.lost : row.pairs - row.lost);
+  const refuted = (limit, rows) => rows.filter((row) => lostUnder(limit, row) >= SIGN_LIMIT).map((row) => row.fraction);
+
+  it('the committed run holds the recorded evidence and does not refute the limit', () => {
+    const rows = committedAB();
+    expect(rows).toHaveLength(ROUTE_AB_EVIDENCE.reduce((n, e) => n + e.points.length, 0));
+    for (const e of ROUTE_AB_EVIDENCE) for (const [f, ratio] of e.points) expect(rows.some((r) => Math.abs(r.fraction - f) < 0.001 && Math.abs(r.ratio - ratio) < 0.01), `bound ${f}`).toBe(true);
+    for (const r of rows) expect(r.pairs).toBe(PAIRS);
+    expect(refuted(FULL_ROUTE_BOUND_LIMIT, rows)).toEqual([]);
+  });
+
+  it('the same test refutes the routes as they were (always sparse) and always full', () => {
+    const rows = committedAB();
+    expect(refuted(0, rows)).toContain(0.02);     // sparse where full wins every pair
+    expect(refuted(1.01, rows)).toContain(0.8);   // full where sparse wins every pair
   });
 
   it('below the limit full, above sparse; within the hysteresis the running route is kept, and the reason says so', () => {

@@ -48,7 +48,9 @@ export async function runGates({ lab }) {
   const benchFile = join(REPO_ROOT, 'validation', 'evidence', 'frame-bench.json');
   if (existsSync(benchFile)) {
     const bench = JSON.parse(readFileSync(benchFile, 'utf8'));
-    tables.push({ title: `Frame bench (${bench.command}, ${bench.generatedAt.slice(0, 10)}; ${bench.adapter})`, rows: bench.rows.map((r) => ({ route: r.route, size: `${r.width}×${r.height}`,
+    // A size may come from another run (bench:frame --size=…): the title names each size's run.
+    const runs = (bench.runs ?? [{ width: null, generatedAt: bench.generatedAt, commit: null }]).map((r) => `${r.width ? `${r.width}×${r.height}: ` : ''}${r.generatedAt.slice(0, 10)}${r.commit ? ` at ${r.commit}` : ''}`).join(', ');
+    tables.push({ title: `Frame bench (${bench.command}; ${runs}; ${bench.adapter})`, rows: bench.rows.map((r) => ({ route: r.route, size: `${r.width}×${r.height}`,
       frameMsP50: r.frameMs.p50, frameMsP95: r.frameMs.p95, fetchesPerOutputPixel: r.fetchesPerOutputPixel, relRmseStatic: r.relRmseStatic, relRmseMotion: r.relRmseMotion,
       relRmseStaticRaw: r.relRmseStaticRaw ?? null, relRmseMotionRaw: r.relRmseMotionRaw ?? null, referenceNoise: r.referenceNoise ?? null })) });
     tables.push({ title: 'The default route against naive (issue 10\'s requirements)', rows: bench.checks.map((c) => ({ size: `${c.width}×${c.height}`,

@@ -11,13 +11,13 @@ import { crossoverOccupancy } from '../majorant/selection.js';
 
 /**
  * Per image size, [projected bound fraction, p50 full ÷ p50 sparse] of the lesson-10 route A/B run the
- * limit was derived from (validation/gates/route-selection.js; its table in
- * validation/evidence/10-error-bounded-tiers.json). The crossover moves with the size (per-pass costs
- * weigh more in a small image), so the limit is the mean of the sizes' crossovers.
+ * limit was derived from (validation/gates/route-selection.js, 2026-12-17; its table in
+ * validation/evidence/10-error-bounded-tiers.json): crossovers 0.103 at 160×90 and 0.102 at 320×180.
+ * Runs made while another browser job shared the machine crossed at 0.083 and 0.12: measure alone.
  */
 export const ROUTE_AB_EVIDENCE = Object.freeze([
-  { width: 160, height: 90, points: [[0.02, 0.6], [0.0488, 0.685], [0.0975, 1.139], [0.2022, 1.416], [0.3957, 2.162], [0.8, 3.942]] },
-  { width: 320, height: 180, points: [[0.0161, 0.56], [0.0442, 0.844], [0.0898, 0.868], [0.1911, 1.308], [0.3853, 2.329], [0.7937, 3.613]] },
+  { width: 160, height: 90, points: [[0.02, 0.577], [0.0488, 0.718], [0.0975, 0.977], [0.2022, 1.402], [0.3957, 2.168], [0.8, 4.155]] },
+  { width: 320, height: 180, points: [[0.0194, 0.603], [0.0506, 0.758], [0.0989, 0.984], [0.2004, 1.443], [0.4008, 2.282], [0.8, 4.268]] },
 ]);
 
 /** The limit from A/B evidence: the mean over sizes of where p50 full ÷ p50 sparse first reaches 1 (piecewise linear in the fraction). */
