@@ -77,7 +77,8 @@ async function bench(lab, W, H, log) {
 
 const t0 = Date.now(), stamp = () => `${Math.round((Date.now() - t0) / 1000)} s`;
 const git = (...a) => execFileSync('git', a, { cwd: REPO_ROOT, encoding: 'utf8' }).trim();
-const commit = git('rev-parse', '--short', 'HEAD') + (git('status', '--porcelain', '--untracked-files=no') ? '+dirty' : '');
+// Dirty: tracked files changed outside the evidence (a first --size run rewrites this bench's own file).
+const commit = git('rev-parse', '--short', 'HEAD') + (git('status', '--porcelain', '--untracked-files=no', '--', '.', ':(exclude)validation/evidence') ? '+dirty' : '');
 const evidence = join(REPO_ROOT, 'validation', 'evidence', 'frame-bench.json');
 const lab = await openLab();
 const fresh = [], runs = [];
