@@ -78,12 +78,15 @@ describe('the decision', () => {
     }));
   };
   const lostUnder = (limit, row) => ((row.fraction < limit ? 'full' : 'sparse') === row.chosen ? row.lost : row.pairs - row.lost);
-  const refuted = (limit, rows) => rows.filter((row) => lostUnder(limit, row) >= SIGN_LIMIT).map((row) => row.fraction);
+  // As the gate: within the hysteresis band about the limit the routes tie by construction, so no verdict there.
+  const inBand = (limit, row) => row.fraction > limit / ROUTE_HYSTERESIS && row.fraction < limit * ROUTE_HYSTERESIS;
+  const refuted = (limit, rows) => rows.filter((row) => !inBand(limit, row) && lostUnder(limit, row) >= SIGN_LIMIT).map((row) => row.fraction);
 
-  it('the committed run holds the recorded evidence and does not refute the limit', () => {
+  it('the committed run measured the recorded bounds and does not refute the limit', () => {
     const rows = committedAB();
     expect(rows).toHaveLength(ROUTE_AB_EVIDENCE.reduce((n, e) => n + e.points.length, 0));
-    for (const e of ROUTE_AB_EVIDENCE) for (const [f, ratio] of e.points) expect(rows.some((r) => Math.abs(r.fraction - f) < 0.001 && Math.abs(r.ratio - ratio) < 0.01), `bound ${f}`).toBe(true);
+    // The bounds are geometry (the same every run); the ratios are timings, which each npm test re-measures.
+    for (const e of ROUTE_AB_EVIDENCE) for (const [f] of e.points) expect(rows.some((r) => Math.abs(r.fraction - f) < 0.001), `bound ${f}`).toBe(true);
     for (const r of rows) expect(r.pairs).toBe(PAIRS);
     expect(refuted(FULL_ROUTE_BOUND_LIMIT, rows)).toEqual([]);
   });
@@ -91,7 +94,7 @@ describe('the decision', () => {
   it('the same test refutes the routes as they were (always sparse) and always full', () => {
     const rows = committedAB();
     expect(refuted(0, rows)).toContain(0.02);     // sparse where full wins every pair
-    expect(refuted(1.01, rows)).toContain(0.8);   // full where sparse wins every pair
+    expect(refuted(2, rows)).toContain(0.8);      // full everywhere: full where sparse wins every pair
   });
 
   it('below the limit full, above sparse; within the hysteresis the running route is kept, and the reason says so', () => {

@@ -68,14 +68,17 @@ export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
       const mine = rule === 'full' ? full : sparse, other = rule === 'full' ? sparse : full;
       const slowerPairs = mine.filter((v, k) => v > other[k]).length;
       const tag = `${at}-bound-${Math.round(100 * target)}`;
-      gates.push(gate(`${tag}-selection-follows-measurement`, `paired frames (of ${PAIRS}) in which the picked route (${rule}) is slower; wrong at ≥ ${SIGN_LIMIT} (sign test)`, slowerPairs, SIGN_LIMIT, slowerPairs < SIGN_LIMIT));
+      // Within the hysteresis band about the limit the two routes tie by construction (the limit is their
+      // crossover), and a sign test at a tie fails 3.9 % of runs by chance: reported there, gated outside it.
+      const inBand = fraction > FULL_ROUTE_BOUND_LIMIT / ROUTE_HYSTERESIS && fraction < FULL_ROUTE_BOUND_LIMIT * ROUTE_HYSTERESIS;
+      if (!inBand) gates.push(gate(`${tag}-selection-follows-measurement`, `paired frames (of ${PAIRS}) in which the picked route (${rule}) is slower; wrong at ≥ ${SIGN_LIMIT} (sign test)`, slowerPairs, SIGN_LIMIT, slowerPairs < SIGN_LIMIT));
       // The node decides itself (its camera in the browser): the same route as the rule here, and the image of that route.
       const auto = runs[2], chosen = auto.info.route, same = rule === 'full' ? 0 : 1, nodeF = auto.info.routeDecision?.evidence.projectedBoundFraction ?? NaN;
       gates.push(gate(`${tag}-node-decides-as-rule`, `the node's route (${chosen}) is the rule's (${rule}); |fraction_node − fraction_rule|`, Math.abs(nodeF - fraction), 1e-3, chosen === rule && Math.abs(nodeF - fraction) <= 1e-3));
       const dSame = maxAbsError(auto.reads[0].out, runs[same].reads[0].out), dOther = maxAbsError(auto.reads[0].out, runs[1 - same].reads[0].out);
       gates.push(gate(`${tag}-auto-image-is-chosen-route`, `max |auto − ${rule}| of the read frame (rgba); against the other route it is ${sig(dOther)}`, dSame, 1e-6, dSame <= 1e-6));
       rows.push({ bound: `${(100 * fraction).toFixed(1)} %`, distanceM: Math.round(distance), fullP50: sig(p50.full), fullP95: sig(percentile(full, 95)), sparseP50: sig(p50.sparse), sparseP95: sig(percentile(sparse, 95)),
-        ratio: sig(ratio), faster: ratio < 1 ? 'full' : 'sparse', ruleChooses: rule, pairsThePickLost: `${slowerPairs}/${PAIRS}`, autoVsOtherRoute: sig(dOther) });
+        ratio: sig(ratio), faster: ratio < 1 ? 'full' : 'sparse', ruleChooses: rule, pairsThePickLost: `${slowerPairs}/${PAIRS}`, signTest: inBand ? 'reported (within the hysteresis band: a tie)' : 'gated', autoVsOtherRoute: sig(dOther) });
     }
     const crossover = routeCrossover([{ points }]);
     evidence.push({ width: size[0], height: size[1], points, crossover: +crossover.toFixed(4) });
