@@ -4,15 +4,16 @@
 // where a ray meets the bound (a ray that misses costs a depth load and a box test) and has no
 // temporal error. So below some projected fraction the full route is both cheaper and exact. The limit
 // is the crossover of paired A/B frame timings (ROUTE_AB_EVIDENCE), re-measured by every run of the
-// lesson-10 gates, which fail when the rule picks the route its own paired frames show slower.
+// lesson-10 gates, which fail when the rule picks the route its own paired frames show slower (outside
+// the hysteresis band about the limit, where the routes tie by construction).
 import { Vector3 } from 'three/webgpu';
 import { shellAxes } from '../majorant/axes.js';
 import { crossoverOccupancy } from '../majorant/selection.js';
 
 /**
  * Per image size, [projected bound fraction, p50 full ÷ p50 sparse] of the lesson-10 route A/B run the
- * limit was derived from (validation/gates/route-selection.js, 2026-12-17; its table in
- * validation/evidence/10-error-bounded-tiers.json): crossovers 0.103 at 160×90 and 0.102 at 320×180.
+ * limit was derived from (validation/gates/route-selection.js, 2026-12-17; every gate run rewrites the
+ * table in validation/evidence/10-error-bounded-tiers.json): crossovers 0.103 at 160×90 and 0.102 at 320×180.
  * Runs made while another browser job shared the machine crossed at 0.083 and 0.12: measure alone.
  */
 export const ROUTE_AB_EVIDENCE = Object.freeze([
