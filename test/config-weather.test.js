@@ -212,6 +212,7 @@ describe('weather density: good configs', () => {
       lightSteps: 6,
       subpixel: 1,
       offset: 'blueNoise',
+      lightOffset: 'blueNoise',
       frameIndex: 7,
       adaptive: true,
       maxStepStretch: 8,

@@ -28,6 +28,7 @@ const REFERENCE_MARCH = {
   lightSteps: 32,
   subpixel: 4,
   offset: 'fixed',
+  lightOffset: 'fixed',
   frameIndex: 0,
   adaptive: false,
   maxStepStretch: 4,
@@ -141,7 +142,8 @@ describe('validateCloudConfig: baseline', () => {
   });
 
   it('exports presets and defaults', () => {
-    const { frameIndex, macrocells, maxDistance, ...presetMarch } = REFERENCE_MARCH;
+    const { frameIndex, macrocells, maxDistance, lightOffset, ...presetMarch } = REFERENCE_MARCH;
+    expect(lightOffset).toBe('fixed');   // follows offset (the preset sets none)
     expect(macrocells).toEqual({ texelsPerCell: 1, altitudeSlices: 8, windowTexels: 2 });
     expect(maxDistance).toBe(1e6);
     expect(frameIndex).toBe(0);
@@ -170,6 +172,7 @@ describe('validateCloudConfig: baseline', () => {
       primarySteps: 64,
       lightSteps: 4,
       offset: 'blueNoise',
+      lightOffset: 'fixed', // the frame bench measured it with midpoint light samples
       adaptive: true,
       earlyExit: true,
       maxStepOpticalDepth: 0.25,

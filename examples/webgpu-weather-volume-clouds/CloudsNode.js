@@ -245,7 +245,7 @@ export class CloudsNode extends TempNode {
       noise.push(noiseVolumes.acquire({ kind: 'shape', ...d.noise.shape }), noiseVolumes.acquire({ kind: 'detail', ...d.noise.detail }));
       [textures.shape, textures.detail] = noise.map((e) => e.texture);
     }
-    if (p.march.offset === 'blueNoise') {
+    if (p.march.offset === 'blueNoise' || p.march.lightOffset === 'blueNoise') {
       const bn = blueNoiseTile();
       owned.push(textures.blueNoise = createResource('blueNoise', [bn.size, bn.size], bn.values));
     }

@@ -5,8 +5,8 @@
 // steps (the shipped shadow until this lesson), which must miss the default budget. Writes
 // validation/evidence/tiers.json and the Pareto plot (error against cost, per tier and fixture).
 import { gate, sig } from './common.js';
-import { CLIP_ALL } from './temporal-common.js';
 import { routeSelectionGates } from './route-selection.js';
+import { lightJitterGates } from './light-jitter.js';
 import { measureTiers, TIERS, TIER_BUDGETS, MOTION_FACTOR, TIER_FIXTURES } from '../tier-measure.js';
 import { scatterPlot } from '../plot.js';
 import { readFileSync, existsSync } from 'node:fs';
@@ -30,9 +30,18 @@ export const RUN = { still: ALL ? 192 : 128, motion: 120, motionReads: ALL ? [11
 /** Plot colours per tier (the caption names them). */
 const COLOURS = { ultra: [0.55, 0.1, 0.75], high: [0.1, 0.35, 0.95], default: [0.05, 0.65, 0.2], reduced: [1, 0.55, 0], 'default, sun marched': [0.85, 0.1, 0.1] };
 const WRONG = { name: 'default, sun marched', tier: 'default', patch: (c) => { c.shadow = { ...c.shadow, mode: 'march' }; } };
-/** bench:tiers only: each tier with the earlier default, the variance clip on every pixel (shipped: only on the pixels marched this frame), reported beside it. */
-const EARLIER = TIERS.map((tier) => ({ name: `${tier}, clip on every pixel (earlier default)`, tier, patch: (c) => { c.temporal = { ...c.temporal, ...CLIP_ALL }; } }));
-const isEarlier = (r) => r.name.endsWith('(earlier default)');
+/**
+ * bench:tiers only, reported beside the tiers (lesson 10, "The still floor"): ultra and high with their
+ * sun and column samples at the midpoints (the earlier default; shipped: jittered, march.lightOffset
+ * "blueNoise"), and with the earlier shadow product (128² texels, short steps reaching 300 m); default
+ * and reduced with jittered light samples (a candidate: their route is the one bench:frame measures).
+ */
+const EARLIER_PRODUCT = { resolution: 128, shortDistance: 300 };
+const LIGHT_ROWS = TIERS.flatMap((tier) => (['ultra', 'high'].includes(tier)
+  ? [{ name: `${tier}, light samples at midpoints (earlier default)`, tier, patch: (c) => { c.march = { ...c.march, lightOffset: 'fixed' }; } },
+    { name: `${tier}, product 128², short steps to 300 m (earlier default)`, tier, patch: (c) => { c.shadow = { ...c.shadow, ...EARLIER_PRODUCT }; } }]
+  : [{ name: `${tier}, jittered light samples (candidate)`, tier, patch: (c) => { c.march = { ...c.march, lightOffset: 'blueNoise' }; } }]));
+const isVariantRow = (r) => LIGHT_ROWS.some((v) => v.name === r.name);
 
 /** Fetches per output pixel at 1280×720: the march's as measured (per pixel, nearly size-free) plus the shadow product's refresh spread over 1280×720 pixels. */
 export const fetchesAt720p = (r) => r.marchFetchesPerOutputPixel + r.shadowFetchesPerFrame / (1280 * 720);
@@ -47,7 +56,7 @@ export function paretoPlot(rows) {
 
 export async function runGates({ lab, log }) {
   const [W, H] = SIZE, t0 = Date.now();
-  const rows = await measureTiers(lab, { width: W, height: H, fixtures: FIXTURES, tiers: GATED_TIERS, ...RUN, variants: ALL ? [WRONG, ...EARLIER] : [WRONG], log });
+  const rows = await measureTiers(lab, { width: W, height: H, fixtures: FIXTURES, tiers: GATED_TIERS, ...RUN, variants: ALL ? [WRONG, ...LIGHT_ROWS] : [WRONG], log });
   const gates = [];
   for (const r of ALL ? rows.filter((x) => GATED_TIERS.includes(x.name)) : []) {
     const b = TIER_BUDGETS[r.tier];
@@ -72,7 +81,7 @@ export async function runGates({ lab, log }) {
   const tables = [{ title: `Tiers at their shipped settings (${W}×${H}; budgets: still ≤ budget, motion ≤ ${MOTION_FACTOR}× budget)`, rows: rows.map((r) => ({
     tier: r.name, fixture: r.fixture, budget: TIER_BUDGETS[r.tier], static: sig(r.static.relRmse), staticRaw: sig(r.static.relRmseRaw), motion: r.motion ? sig(r.motion.relRmse) : null,
     fetchesPerOutputPixel: r.fetchesPerOutputPixel, marchFetches: r.marchFetchesPerOutputPixel, shadowFetchesPerFrame: r.shadowFetchesPerFrame, frameMsP50: r.frameMs.p50, frameMsP95: r.frameMs.p95 })) }];
-  const plot = paretoPlot(rows.filter((r) => !isEarlier(r)));   // its still error is its tier's (the clip acts on moving history only)
+  const plot = paretoPlot(rows.filter((r) => !isVariantRow(r)));   // the tiers and the wrong variant only
   const images = [{ name: 'tiers-pareto.png', ...plot, scale: 1, caption: PLOT_CAPTION(W, H) }];
   if (!ALL) {
     tables.push({ title: 'This run (npm test scope)', rows: rows.map((r) => ({ tier: r.name, fixture: r.fixture, static: sig(r.static.relRmse), staticRaw: sig(r.static.relRmseRaw), fetchesPerOutputPixel: r.fetchesPerOutputPixel, frameMsP50: r.frameMs.p50 })) });
@@ -80,6 +89,9 @@ export async function runGates({ lab, log }) {
     // temporal.route "auto": the full route against sparse ¼ by projected bound (route-selection.js).
     const route = await routeSelectionGates({ lab, log });
     gates.push(...route.gates); tables.push(...route.tables);
+    // march.lightOffset "blueNoise": the GPU's jittered sun and column samples against the CPU integrator (light-jitter.js).
+    const light = await lightJitterGates({ lab, log });
+    gates.push(...light.gates); tables.push(...light.tables);
     // The bench's committed run (npm run bench:tiers, not rerun here): its table and plot.
     const file = join(REPO_ROOT, 'validation', 'evidence', 'tiers.json');
     if (!existsSync(file)) return { gates, tables, images: [] };

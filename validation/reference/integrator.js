@@ -78,8 +78,9 @@ export function oneMinusExpOverX(x) {
  * (zero when the planet blocks it). A step with σtΔs above march.maxStepOpticalDepth (while T > 1e-6)
  * is split into m ≤ maxSubsteps substeps with τ☉ marched at the step's two ends, linear between (march/scatteringStep.js).
  * @param {number} [xi] first-sample offset in [0, 1) (default ½)
+ * @param {number} [xiLight] offset of the sun and column samples in their intervals, [0, 1) (default ½: midpoints; march/sunTransmittance.js)
  */
-export function integrateRay(model, o, d, tMin, tMax, xi = 0.5) {
+export function integrateRay(model, o, d, tMin, tMax, xi = 0.5, xiLight = 0.5) {
   const { rho, betaS, betaT, sunDir, E, phase, primarySteps: N, lightSteps: M } = model;
   const segments = model.segments(o, d, tMin, tMax);
   const L = [0, 0, 0];
@@ -93,13 +94,13 @@ export function integrateRay(model, o, d, tMin, tMax, xi = 0.5) {
   const ph = octaves.map(([, , c]) => evaluatePhase(scalePhase(phase, c), cosTheta));
   const skyL = [0, 0, 0], kappa = model.kappa ?? Infinity, needColumn = !!sky || (kappa !== Infinity && octaves.length > 1);
   const x = [0, 0, 0], y = [0, 0, 0], q = [0, 0, 0];
-  // τ☉ from a point: M midpoint steps to where the sun ray leaves the medium (0 when it leaves at once or the planet blocks it).
+  // τ☉ from a point: M steps (at (j + ξ☉)Δ) to where the sun ray leaves the medium (0 when it leaves at once or the planet blocks it).
   const tauSunAt = (p, tl) => {
     if (!(tl > 0)) return 0;
     const dl = tl / M;
     let tau = 0;
     for (let j = 0; j < M; j++) {
-      const s = (j + 0.5) * dl;
+      const s = (j + xiLight) * dl;
       y[0] = p[0] + sunDir[0] * s; y[1] = p[1] + sunDir[1] * s; y[2] = p[2] + sunDir[2] * s;
       tau += rho(y) * dl; fetches++;
     }
@@ -108,7 +109,7 @@ export function integrateRay(model, o, d, tMin, tMax, xi = 0.5) {
   const thick = model.thick ?? THICK_DEFAULTS;
   // One sample of constant σt over [step start, +ds]: the midpoint source, or (thick) τ☉ at both ends.
   const addSample = (p, r, ds, tauSun, tl, tauB) => {
-    const col = needColumn ? columnDepths(model, p) : null;
+    const col = needColumn ? columnDepths(model, p, xiLight) : null;
     const P = col ? escapeProbability(kappa, col.tauUp, col.tauDown) : 1;
     const sigmaT = r * betaT, eT = oneMinusExpOverX(sigmaT * ds);
     let source = 0;
@@ -157,11 +158,11 @@ export function integrateRay(model, o, d, tMin, tMax, xi = 0.5) {
 }
 
 /**
- * Optical depths τ↑ / τ↓ straight up / down from x to the medium's bounds, `columnSteps` midpoint
- * samples in each stretch of the medium the vertical crosses (each band; the box for grids), shared by
+ * Optical depths τ↑ / τ↓ straight up / down from x to the medium's bounds, `columnSteps`
+ * samples (at (j + ξ☉)Δ, midpoints by default) in each stretch of the medium the vertical crosses (each band; the box for grids), shared by
  * the sky term and the escape-weighted octaves, and the up vector.
  */
-function columnDepths(model, x) {
+function columnDepths(model, x, xiLight = 0.5) {
   const { rho, betaT, columnSteps: n } = model, col = model.skyColumn(x), y = [0, 0, 0];
   const tau = (dir, stretches) => {
     let total = 0;
@@ -170,7 +171,7 @@ function columnDepths(model, x) {
       const dl = len / n;
       let s = 0;
       for (let j = 0; j < n; j++) {
-        const t = dir * (from + (j + 0.5) * dl);
+        const t = dir * (from + (j + xiLight) * dl);
         y[0] = x[0] + col.up[0] * t; y[1] = x[1] + col.up[1] * t; y[2] = x[2] + col.up[2] * t;
         s += rho(y);
       }
@@ -254,6 +255,8 @@ export function opticalModel(config, data, steps) {
  * opts.opaqueViewDepth(px, py), optional: view-space depth (m, along the camera forward axis) of the
  * opaque scene at the pixel centre, or Infinity; rays stop there.
  * opts.firstSampleOffset(px, py), optional: first-sample offset ξ ∈ [0, 1) of the pixel (default ½, midpoints).
+ * opts.firstSampleOffsets / opts.lightSampleOffsets, optional: ξ and ξ☉ per pixel (row-major arrays, so they
+ *   cross to worker threads), e.g. the GPU's blue-noise offsets of one frame (validation/gates/light-jitter.js).
  * @returns {{ width, height, rowStart, rowEnd, radiance: Float64Array, transmittance: Float64Array, fetches: Float64Array }}
  *   radiance is rgb per pixel, row-major from the top-left, only the requested rows.
  */
@@ -275,7 +278,8 @@ export function renderReference(config, data, opts) {
     for (const [ox, oy] of offsets) {
       const d = rayDirection(basis, px + ox, py + oy, W, H);
       const cosF = d[0] * basis.forward[0] + d[1] * basis.forward[1] + d[2] * basis.forward[2];
-      const r = integrateRay(model, basis.origin, d, cam.near / cosF, Math.min(cam.far, depth) / cosF, opts.firstSampleOffset ? opts.firstSampleOffset(px, py) : 0.5);
+      const xi = opts.firstSampleOffsets ? opts.firstSampleOffsets[py * W + px] : opts.firstSampleOffset ? opts.firstSampleOffset(px, py) : 0.5;
+      const r = integrateRay(model, basis.origin, d, cam.near / cosF, Math.min(cam.far, depth) / cosF, xi, opts.lightSampleOffsets ? opts.lightSampleOffsets[py * W + px] : 0.5);
       L[0] += r.L[0]; L[1] += r.L[1]; L[2] += r.L[2]; T += r.T; F += r.fetches;
     }
     const inv = 1 / offsets.length;

@@ -39,7 +39,7 @@ const REFERENCE_PRESET = {
   primarySteps: 128,
   lightSteps: 32,
   subpixel: 4,
-  offset: 'fixed',
+  offset: 'fixed', // the sun and column samples follow it unless a tier sets march.lightOffset
   adaptive: false,
   maxStepStretch: 4,
   emptyDensity: 1e-3,
@@ -65,7 +65,7 @@ export const QUALITY_PRESETS = deepFreeze({
     subpixel: 1, // one ray per pixel, as in high; temporal accumulation replaces supersampling
     primarySteps: 160, // the specification's ultra cap: finer in-cloud spacing than high
     lightSteps: 8, // the specification's ultra light cap
-    offset: 'blueNoise', // as high
+    offset: 'blueNoise', // as high (the sun and column samples jittered too)
     adaptive: true, // as high
     earlyExit: true, // as high
     maxStepOpticalDepth: 0.15, // between reference (0.1) and high (0.2)
@@ -77,7 +77,7 @@ export const QUALITY_PRESETS = deepFreeze({
     subpixel: 1, // one ray per pixel: the blue-noise offset plus temporal accumulation replaces 4x4 supersampling
     primarySteps: 96, // adaptive steps stretch over empty air, so fewer are needed for the same in-cloud spacing
     lightSteps: 6, // short sun march: the shadow term is low-frequency and clamped to maxLightDistance
-    offset: 'blueNoise', // jittered first sample turns step banding into unstructured, filterable noise
+    offset: 'blueNoise', // jittered first sample turns step banding into unstructured, filterable noise; the sun and column samples follow it, so their midpoint bias averages out in history (lesson 10)
     adaptive: true, // grow steps while density stays below emptyDensity
     earlyExit: true, // stop once the remaining contribution is below radianceBudget
     maxStepOpticalDepth: 0.2, // a midpoint source is within 1.3 % up to this step optical depth (sun at 30°)
@@ -90,6 +90,7 @@ export const QUALITY_PRESETS = deepFreeze({
     primarySteps: 64, // real-time budget: two thirds of high's primary steps
     lightSteps: 4, // real-time budget: the fewest sun steps that still resolve self-shadowing of a layer
     offset: 'blueNoise', // hides the coarser step banding as noise
+    lightOffset: 'fixed', // midpoint sun and column samples: the tier npm run bench:frame measured (tiers.json's jittered row is a candidate, not yet rerun there)
     adaptive: true, // spend steps inside clouds, not in empty air
     earlyExit: true, // opaque cores end the ray early
     maxStepOpticalDepth: 0.25, // a midpoint source is within 2 % up to this step optical depth (sun at 30°)
@@ -102,6 +103,7 @@ export const QUALITY_PRESETS = deepFreeze({
     primarySteps: 32, // the specification's reduced cap: half of default's steps
     lightSteps: 2, // the specification's reduced light cap
     offset: 'blueNoise', // as default
+    lightOffset: 'fixed', // as default
     adaptive: true, // as default
     earlyExit: true, // as default
     maxStepOpticalDepth: 0.3, // coarser steps: split from a little above default's threshold
@@ -132,8 +134,9 @@ export const TIER_TEMPORAL = deepFreeze({
 // #region lesson-10-tier-shadow
 export const TIER_SHADOW = deepFreeze({
   reference: { mode: 'march' }, // reference marches the sun
-  ultra: { mode: 'auto', shortSteps: 8, cascades: 3, extents: [3000, 12000, 48000] }, // 8 short steps near the sample, and a third cascade to 48 km for horizon views (beyond the second the sun is marched in lightSteps)
-  high: { mode: 'auto', cascades: 3, extents: [3000, 12000, 48000] }, // the third cascade as ultra
+  // ultra: 8 short steps near the sample, reaching 1200 m (jittered with the light samples), 256² texels (23 m at ±3 km), and a third cascade to 48 km for horizon views (beyond the second the sun is marched in lightSteps); what the finer product and the longer reach buy: tiers.json's "product 128², short steps to 300 m (earlier default)" rows (lesson 10, "The still floor")
+  ultra: { mode: 'auto', shortSteps: 8, shortDistance: 1200, resolution: 256, cascades: 3, extents: [3000, 12000, 48000] },
+  high: { mode: 'auto', shortDistance: 600, resolution: 256, cascades: 3, extents: [3000, 12000, 48000] }, // the third cascade and 256² as ultra, its 4 short steps reaching 600 m (against the earlier 128², 300 m: tiers.json's rows, lesson 10)
   default: { mode: 'auto' }, // the product as SHADOW_DEFAULTS builds it (128², 32 slices, ±3 and ±12 km) instead of 4 marched sun steps (tiers.json's wrong variant)
   reduced: { mode: 'auto' }, // as default, instead of 2 marched sun steps
 });

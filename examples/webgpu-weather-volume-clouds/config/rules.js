@@ -171,7 +171,9 @@ export function sky(R, s = {}) {
 export function march(R, m = {}, quality, maxDistanceDefault) {
   const { lighting: _lighting, ...preset } = QUALITY_PRESETS[quality];
   const out = { ...preset, frameIndex: 0, maxDistance: maxDistanceDefault, ...m, macrocells: { ...MACROCELL_DEFAULTS, ...(m.macrocells ?? {}) } };
-  const keys = ['primarySteps', 'lightSteps', 'subpixel', 'offset', 'frameIndex', 'adaptive', 'maxStepStretch', 'emptyDensity', 'earlyExit',
+  // The sun and column samples follow the first-sample offset unless the config or the tier sets their own.
+  out.lightOffset ??= out.offset;
+  const keys = ['primarySteps', 'lightSteps', 'subpixel', 'offset', 'lightOffset', 'frameIndex', 'adaptive', 'maxStepStretch', 'emptyDensity', 'earlyExit',
     'radianceBudget', 'thickSteps', 'maxStepOpticalDepth', 'maxSubsteps', 'emptySpaceSkipping', 'maxLightDistance', 'maxDistance', 'macrocells'];
   let ok = R.ok('march');
   if (quality === 'reference') {

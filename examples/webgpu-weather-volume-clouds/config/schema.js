@@ -169,7 +169,9 @@ const shadow = object({
 
 const march = object({
   primarySteps: positiveInteger(LIMITS.primarySteps[1]), lightSteps: positiveInteger(LIMITS.lightSteps[1]), subpixel: positiveInteger(LIMITS.subpixel[1]),
-  offset: oneOfValues(['fixed', 'blueNoise']), frameIndex: integer(0, Number.MAX_SAFE_INTEGER, { default: 0 }),
+  offset: oneOfValues(['fixed', 'blueNoise']),
+  lightOffset: oneOfValues(['fixed', 'blueNoise'], { description: 'Where the sun and column samples sit in their intervals: "fixed" at the midpoints; "blueNoise" at a per-pixel offset advanced every frame by its own sequence, so temporal accumulation averages their bias out (lesson 10, "Jittered light samples"). Default: as march.offset (the default and reduced tiers keep "fixed").' }),
+  frameIndex: integer(0, Number.MAX_SAFE_INTEGER, { default: 0 }),
   adaptive: { type: 'boolean' }, maxStepStretch: closed(LIMITS.maxStepStretch[0], LIMITS.maxStepStretch[1], ' (largest step as a multiple of the base step)'),
   emptyDensity: nonNegative(), earlyExit: { type: 'boolean' }, radianceBudget: positive(),
   thickSteps: oneOfValues(['split', 'midpoint'], { description: '"split": a step thicker than maxStepOpticalDepth is split, with the sun optical depth at both ends of each substep (lesson 01); "midpoint": one source per step (a wrong variant, for teaching).' }),

@@ -5149,7 +5149,7 @@ return errors === 0;
 }
 validate63.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
-const schema26 = {"$id":"cloud-march","type":"object","additionalProperties":false,"properties":{"primarySteps":{"type":"integer","minimum":1,"maximum":4096,"x-kind":"positiveInteger"},"lightSteps":{"type":"integer","minimum":1,"maximum":1024,"x-kind":"positiveInteger"},"subpixel":{"type":"integer","minimum":1,"maximum":16,"x-kind":"positiveInteger"},"offset":{"enum":["fixed","blueNoise"],"x-kind":"enum"},"frameIndex":{"type":"integer","minimum":0,"maximum":9007199254740991,"x-kind":"integer","default":0},"adaptive":{"type":"boolean"},"maxStepStretch":{"type":"number","minimum":1,"maximum":16,"x-kind":"interval","x-why":" (largest step as a multiple of the base step)"},"emptyDensity":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"earlyExit":{"type":"boolean"},"radianceBudget":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""},"thickSteps":{"enum":["split","midpoint"],"x-kind":"enum"},"maxStepOpticalDepth":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (optical depth σt·h above which a step is split)"},"maxSubsteps":{"type":"integer","minimum":1,"maximum":256,"x-kind":"positiveInteger"},"emptySpaceSkipping":{"enum":["altitudeIntervals","macrocells","none","auto"],"x-kind":"enum"},"maxLightDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)"},"maxDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)"},"macrocells":{"type":"object","additionalProperties":false,"properties":{"texelsPerCell":{"type":"integer","minimum":1,"maximum":64,"x-kind":"integer","default":1},"altitudeSlices":{"type":"integer","minimum":1,"maximum":64,"x-kind":"integer","default":8},"windowTexels":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (weather-map texels the fastest layer may travel before the grid is rebuilt)","default":2}},"required":[]}},"required":[]};
+const schema26 = {"$id":"cloud-march","type":"object","additionalProperties":false,"properties":{"primarySteps":{"type":"integer","minimum":1,"maximum":4096,"x-kind":"positiveInteger"},"lightSteps":{"type":"integer","minimum":1,"maximum":1024,"x-kind":"positiveInteger"},"subpixel":{"type":"integer","minimum":1,"maximum":16,"x-kind":"positiveInteger"},"offset":{"enum":["fixed","blueNoise"],"x-kind":"enum"},"lightOffset":{"enum":["fixed","blueNoise"],"x-kind":"enum"},"frameIndex":{"type":"integer","minimum":0,"maximum":9007199254740991,"x-kind":"integer","default":0},"adaptive":{"type":"boolean"},"maxStepStretch":{"type":"number","minimum":1,"maximum":16,"x-kind":"interval","x-why":" (largest step as a multiple of the base step)"},"emptyDensity":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":""},"earlyExit":{"type":"boolean"},"radianceBudget":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":""},"thickSteps":{"enum":["split","midpoint"],"x-kind":"enum"},"maxStepOpticalDepth":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (optical depth σt·h above which a step is split)"},"maxSubsteps":{"type":"integer","minimum":1,"maximum":256,"x-kind":"positiveInteger"},"emptySpaceSkipping":{"enum":["altitudeIntervals","macrocells","none","auto"],"x-kind":"enum"},"maxLightDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)"},"maxDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m)"},"macrocells":{"type":"object","additionalProperties":false,"properties":{"texelsPerCell":{"type":"integer","minimum":1,"maximum":64,"x-kind":"integer","default":1},"altitudeSlices":{"type":"integer","minimum":1,"maximum":64,"x-kind":"integer","default":8},"windowTexels":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (weather-map texels the fastest layer may travel before the grid is rebuilt)","default":2}},"required":[]}},"required":[]};
 
 function validate65(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
 /*# sourceURL="cloud-march" */;
@@ -5293,10 +5293,10 @@ vErrors.push(err10);
 errors++;
 }
 }
-if(data.frameIndex !== undefined){
-let data4 = data.frameIndex;
-if(!(((typeof data4 == "number") && (!(data4 % 1) && !isNaN(data4))) && (isFinite(data4)))){
-const err11 = {instancePath:instancePath+"/frameIndex",schemaPath:"#/properties/frameIndex/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data.lightOffset !== undefined){
+let data4 = data.lightOffset;
+if(!((data4 === "fixed") || (data4 === "blueNoise"))){
+const err11 = {instancePath:instancePath+"/lightOffset",schemaPath:"#/properties/lightOffset/enum",keyword:"enum",params:{allowedValues: schema26.properties.lightOffset.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err11];
 }
@@ -5305,9 +5305,11 @@ vErrors.push(err11);
 }
 errors++;
 }
-if((typeof data4 == "number") && (isFinite(data4))){
-if(data4 > 9007199254740991 || isNaN(data4)){
-const err12 = {instancePath:instancePath+"/frameIndex",schemaPath:"#/properties/frameIndex/maximum",keyword:"maximum",params:{comparison: "<=", limit: 9007199254740991},message:"must be <= 9007199254740991"};
+}
+if(data.frameIndex !== undefined){
+let data5 = data.frameIndex;
+if(!(((typeof data5 == "number") && (!(data5 % 1) && !isNaN(data5))) && (isFinite(data5)))){
+const err12 = {instancePath:instancePath+"/frameIndex",schemaPath:"#/properties/frameIndex/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err12];
 }
@@ -5316,8 +5318,9 @@ vErrors.push(err12);
 }
 errors++;
 }
-if(data4 < 0 || isNaN(data4)){
-const err13 = {instancePath:instancePath+"/frameIndex",schemaPath:"#/properties/frameIndex/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data5 == "number") && (isFinite(data5))){
+if(data5 > 9007199254740991 || isNaN(data5)){
+const err13 = {instancePath:instancePath+"/frameIndex",schemaPath:"#/properties/frameIndex/maximum",keyword:"maximum",params:{comparison: "<=", limit: 9007199254740991},message:"must be <= 9007199254740991"};
 if(vErrors === null){
 vErrors = [err13];
 }
@@ -5326,11 +5329,8 @@ vErrors.push(err13);
 }
 errors++;
 }
-}
-}
-if(data.adaptive !== undefined){
-if(typeof data.adaptive !== "boolean"){
-const err14 = {instancePath:instancePath+"/adaptive",schemaPath:"#/properties/adaptive/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data5 < 0 || isNaN(data5)){
+const err14 = {instancePath:instancePath+"/frameIndex",schemaPath:"#/properties/frameIndex/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err14];
 }
@@ -5340,11 +5340,10 @@ vErrors.push(err14);
 errors++;
 }
 }
-if(data.maxStepStretch !== undefined){
-let data6 = data.maxStepStretch;
-if((typeof data6 == "number") && (isFinite(data6))){
-if(data6 > 16 || isNaN(data6)){
-const err15 = {instancePath:instancePath+"/maxStepStretch",schemaPath:"#/properties/maxStepStretch/maximum",keyword:"maximum",params:{comparison: "<=", limit: 16},message:"must be <= 16"};
+}
+if(data.adaptive !== undefined){
+if(typeof data.adaptive !== "boolean"){
+const err15 = {instancePath:instancePath+"/adaptive",schemaPath:"#/properties/adaptive/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err15];
 }
@@ -5353,8 +5352,12 @@ vErrors.push(err15);
 }
 errors++;
 }
-if(data6 < 1 || isNaN(data6)){
-const err16 = {instancePath:instancePath+"/maxStepStretch",schemaPath:"#/properties/maxStepStretch/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data.maxStepStretch !== undefined){
+let data7 = data.maxStepStretch;
+if((typeof data7 == "number") && (isFinite(data7))){
+if(data7 > 16 || isNaN(data7)){
+const err16 = {instancePath:instancePath+"/maxStepStretch",schemaPath:"#/properties/maxStepStretch/maximum",keyword:"maximum",params:{comparison: "<=", limit: 16},message:"must be <= 16"};
 if(vErrors === null){
 vErrors = [err16];
 }
@@ -5363,9 +5366,8 @@ vErrors.push(err16);
 }
 errors++;
 }
-}
-else {
-const err17 = {instancePath:instancePath+"/maxStepStretch",schemaPath:"#/properties/maxStepStretch/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data7 < 1 || isNaN(data7)){
+const err17 = {instancePath:instancePath+"/maxStepStretch",schemaPath:"#/properties/maxStepStretch/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err17];
 }
@@ -5375,11 +5377,8 @@ vErrors.push(err17);
 errors++;
 }
 }
-if(data.emptyDensity !== undefined){
-let data7 = data.emptyDensity;
-if((typeof data7 == "number") && (isFinite(data7))){
-if(data7 < 0 || isNaN(data7)){
-const err18 = {instancePath:instancePath+"/emptyDensity",schemaPath:"#/properties/emptyDensity/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err18 = {instancePath:instancePath+"/maxStepStretch",schemaPath:"#/properties/maxStepStretch/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err18];
 }
@@ -5389,8 +5388,11 @@ vErrors.push(err18);
 errors++;
 }
 }
-else {
-const err19 = {instancePath:instancePath+"/emptyDensity",schemaPath:"#/properties/emptyDensity/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.emptyDensity !== undefined){
+let data8 = data.emptyDensity;
+if((typeof data8 == "number") && (isFinite(data8))){
+if(data8 < 0 || isNaN(data8)){
+const err19 = {instancePath:instancePath+"/emptyDensity",schemaPath:"#/properties/emptyDensity/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err19];
 }
@@ -5400,9 +5402,8 @@ vErrors.push(err19);
 errors++;
 }
 }
-if(data.earlyExit !== undefined){
-if(typeof data.earlyExit !== "boolean"){
-const err20 = {instancePath:instancePath+"/earlyExit",schemaPath:"#/properties/earlyExit/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err20 = {instancePath:instancePath+"/emptyDensity",schemaPath:"#/properties/emptyDensity/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err20];
 }
@@ -5412,11 +5413,9 @@ vErrors.push(err20);
 errors++;
 }
 }
-if(data.radianceBudget !== undefined){
-let data9 = data.radianceBudget;
-if((typeof data9 == "number") && (isFinite(data9))){
-if(data9 <= 0 || isNaN(data9)){
-const err21 = {instancePath:instancePath+"/radianceBudget",schemaPath:"#/properties/radianceBudget/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data.earlyExit !== undefined){
+if(typeof data.earlyExit !== "boolean"){
+const err21 = {instancePath:instancePath+"/earlyExit",schemaPath:"#/properties/earlyExit/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err21];
 }
@@ -5426,8 +5425,11 @@ vErrors.push(err21);
 errors++;
 }
 }
-else {
-const err22 = {instancePath:instancePath+"/radianceBudget",schemaPath:"#/properties/radianceBudget/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.radianceBudget !== undefined){
+let data10 = data.radianceBudget;
+if((typeof data10 == "number") && (isFinite(data10))){
+if(data10 <= 0 || isNaN(data10)){
+const err22 = {instancePath:instancePath+"/radianceBudget",schemaPath:"#/properties/radianceBudget/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err22];
 }
@@ -5437,10 +5439,8 @@ vErrors.push(err22);
 errors++;
 }
 }
-if(data.thickSteps !== undefined){
-let data10 = data.thickSteps;
-if(!((data10 === "split") || (data10 === "midpoint"))){
-const err23 = {instancePath:instancePath+"/thickSteps",schemaPath:"#/properties/thickSteps/enum",keyword:"enum",params:{allowedValues: schema26.properties.thickSteps.enum},message:"must be equal to one of the allowed values"};
+else {
+const err23 = {instancePath:instancePath+"/radianceBudget",schemaPath:"#/properties/radianceBudget/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err23];
 }
@@ -5450,11 +5450,10 @@ vErrors.push(err23);
 errors++;
 }
 }
-if(data.maxStepOpticalDepth !== undefined){
-let data11 = data.maxStepOpticalDepth;
-if((typeof data11 == "number") && (isFinite(data11))){
-if(data11 <= 0 || isNaN(data11)){
-const err24 = {instancePath:instancePath+"/maxStepOpticalDepth",schemaPath:"#/properties/maxStepOpticalDepth/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data.thickSteps !== undefined){
+let data11 = data.thickSteps;
+if(!((data11 === "split") || (data11 === "midpoint"))){
+const err24 = {instancePath:instancePath+"/thickSteps",schemaPath:"#/properties/thickSteps/enum",keyword:"enum",params:{allowedValues: schema26.properties.thickSteps.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err24];
 }
@@ -5464,8 +5463,11 @@ vErrors.push(err24);
 errors++;
 }
 }
-else {
-const err25 = {instancePath:instancePath+"/maxStepOpticalDepth",schemaPath:"#/properties/maxStepOpticalDepth/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.maxStepOpticalDepth !== undefined){
+let data12 = data.maxStepOpticalDepth;
+if((typeof data12 == "number") && (isFinite(data12))){
+if(data12 <= 0 || isNaN(data12)){
+const err25 = {instancePath:instancePath+"/maxStepOpticalDepth",schemaPath:"#/properties/maxStepOpticalDepth/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err25];
 }
@@ -5475,10 +5477,8 @@ vErrors.push(err25);
 errors++;
 }
 }
-if(data.maxSubsteps !== undefined){
-let data12 = data.maxSubsteps;
-if(!(((typeof data12 == "number") && (!(data12 % 1) && !isNaN(data12))) && (isFinite(data12)))){
-const err26 = {instancePath:instancePath+"/maxSubsteps",schemaPath:"#/properties/maxSubsteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err26 = {instancePath:instancePath+"/maxStepOpticalDepth",schemaPath:"#/properties/maxStepOpticalDepth/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err26];
 }
@@ -5487,9 +5487,11 @@ vErrors.push(err26);
 }
 errors++;
 }
-if((typeof data12 == "number") && (isFinite(data12))){
-if(data12 > 256 || isNaN(data12)){
-const err27 = {instancePath:instancePath+"/maxSubsteps",schemaPath:"#/properties/maxSubsteps/maximum",keyword:"maximum",params:{comparison: "<=", limit: 256},message:"must be <= 256"};
+}
+if(data.maxSubsteps !== undefined){
+let data13 = data.maxSubsteps;
+if(!(((typeof data13 == "number") && (!(data13 % 1) && !isNaN(data13))) && (isFinite(data13)))){
+const err27 = {instancePath:instancePath+"/maxSubsteps",schemaPath:"#/properties/maxSubsteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err27];
 }
@@ -5498,8 +5500,9 @@ vErrors.push(err27);
 }
 errors++;
 }
-if(data12 < 1 || isNaN(data12)){
-const err28 = {instancePath:instancePath+"/maxSubsteps",schemaPath:"#/properties/maxSubsteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data13 == "number") && (isFinite(data13))){
+if(data13 > 256 || isNaN(data13)){
+const err28 = {instancePath:instancePath+"/maxSubsteps",schemaPath:"#/properties/maxSubsteps/maximum",keyword:"maximum",params:{comparison: "<=", limit: 256},message:"must be <= 256"};
 if(vErrors === null){
 vErrors = [err28];
 }
@@ -5508,12 +5511,8 @@ vErrors.push(err28);
 }
 errors++;
 }
-}
-}
-if(data.emptySpaceSkipping !== undefined){
-let data13 = data.emptySpaceSkipping;
-if(!((((data13 === "altitudeIntervals") || (data13 === "macrocells")) || (data13 === "none")) || (data13 === "auto"))){
-const err29 = {instancePath:instancePath+"/emptySpaceSkipping",schemaPath:"#/properties/emptySpaceSkipping/enum",keyword:"enum",params:{allowedValues: schema26.properties.emptySpaceSkipping.enum},message:"must be equal to one of the allowed values"};
+if(data13 < 1 || isNaN(data13)){
+const err29 = {instancePath:instancePath+"/maxSubsteps",schemaPath:"#/properties/maxSubsteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err29];
 }
@@ -5523,11 +5522,11 @@ vErrors.push(err29);
 errors++;
 }
 }
-if(data.maxLightDistance !== undefined){
-let data14 = data.maxLightDistance;
-if((typeof data14 == "number") && (isFinite(data14))){
-if(data14 <= 0 || isNaN(data14)){
-const err30 = {instancePath:instancePath+"/maxLightDistance",schemaPath:"#/properties/maxLightDistance/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data.emptySpaceSkipping !== undefined){
+let data14 = data.emptySpaceSkipping;
+if(!((((data14 === "altitudeIntervals") || (data14 === "macrocells")) || (data14 === "none")) || (data14 === "auto"))){
+const err30 = {instancePath:instancePath+"/emptySpaceSkipping",schemaPath:"#/properties/emptySpaceSkipping/enum",keyword:"enum",params:{allowedValues: schema26.properties.emptySpaceSkipping.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err30];
 }
@@ -5537,8 +5536,11 @@ vErrors.push(err30);
 errors++;
 }
 }
-else {
-const err31 = {instancePath:instancePath+"/maxLightDistance",schemaPath:"#/properties/maxLightDistance/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.maxLightDistance !== undefined){
+let data15 = data.maxLightDistance;
+if((typeof data15 == "number") && (isFinite(data15))){
+if(data15 <= 0 || isNaN(data15)){
+const err31 = {instancePath:instancePath+"/maxLightDistance",schemaPath:"#/properties/maxLightDistance/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err31];
 }
@@ -5548,11 +5550,8 @@ vErrors.push(err31);
 errors++;
 }
 }
-if(data.maxDistance !== undefined){
-let data15 = data.maxDistance;
-if((typeof data15 == "number") && (isFinite(data15))){
-if(data15 <= 0 || isNaN(data15)){
-const err32 = {instancePath:instancePath+"/maxDistance",schemaPath:"#/properties/maxDistance/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err32 = {instancePath:instancePath+"/maxLightDistance",schemaPath:"#/properties/maxLightDistance/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err32];
 }
@@ -5562,8 +5561,11 @@ vErrors.push(err32);
 errors++;
 }
 }
-else {
-const err33 = {instancePath:instancePath+"/maxDistance",schemaPath:"#/properties/maxDistance/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.maxDistance !== undefined){
+let data16 = data.maxDistance;
+if((typeof data16 == "number") && (isFinite(data16))){
+if(data16 <= 0 || isNaN(data16)){
+const err33 = {instancePath:instancePath+"/maxDistance",schemaPath:"#/properties/maxDistance/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err33];
 }
@@ -5573,12 +5575,8 @@ vErrors.push(err33);
 errors++;
 }
 }
-if(data.macrocells !== undefined){
-let data16 = data.macrocells;
-if(data16 && typeof data16 == "object" && !Array.isArray(data16)){
-for(const key1 in data16){
-if(!(((key1 === "texelsPerCell") || (key1 === "altitudeSlices")) || (key1 === "windowTexels"))){
-const err34 = {instancePath:instancePath+"/macrocells",schemaPath:"#/properties/macrocells/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
+else {
+const err34 = {instancePath:instancePath+"/maxDistance",schemaPath:"#/properties/maxDistance/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err34];
 }
@@ -5588,10 +5586,12 @@ vErrors.push(err34);
 errors++;
 }
 }
-if(data16.texelsPerCell !== undefined){
-let data17 = data16.texelsPerCell;
-if(!(((typeof data17 == "number") && (!(data17 % 1) && !isNaN(data17))) && (isFinite(data17)))){
-const err35 = {instancePath:instancePath+"/macrocells/texelsPerCell",schemaPath:"#/properties/macrocells/properties/texelsPerCell/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data.macrocells !== undefined){
+let data17 = data.macrocells;
+if(data17 && typeof data17 == "object" && !Array.isArray(data17)){
+for(const key1 in data17){
+if(!(((key1 === "texelsPerCell") || (key1 === "altitudeSlices")) || (key1 === "windowTexels"))){
+const err35 = {instancePath:instancePath+"/macrocells",schemaPath:"#/properties/macrocells/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err35];
 }
@@ -5600,9 +5600,11 @@ vErrors.push(err35);
 }
 errors++;
 }
-if((typeof data17 == "number") && (isFinite(data17))){
-if(data17 > 64 || isNaN(data17)){
-const err36 = {instancePath:instancePath+"/macrocells/texelsPerCell",schemaPath:"#/properties/macrocells/properties/texelsPerCell/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+}
+if(data17.texelsPerCell !== undefined){
+let data18 = data17.texelsPerCell;
+if(!(((typeof data18 == "number") && (!(data18 % 1) && !isNaN(data18))) && (isFinite(data18)))){
+const err36 = {instancePath:instancePath+"/macrocells/texelsPerCell",schemaPath:"#/properties/macrocells/properties/texelsPerCell/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err36];
 }
@@ -5611,8 +5613,9 @@ vErrors.push(err36);
 }
 errors++;
 }
-if(data17 < 1 || isNaN(data17)){
-const err37 = {instancePath:instancePath+"/macrocells/texelsPerCell",schemaPath:"#/properties/macrocells/properties/texelsPerCell/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data18 == "number") && (isFinite(data18))){
+if(data18 > 64 || isNaN(data18)){
+const err37 = {instancePath:instancePath+"/macrocells/texelsPerCell",schemaPath:"#/properties/macrocells/properties/texelsPerCell/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
 if(vErrors === null){
 vErrors = [err37];
 }
@@ -5621,12 +5624,8 @@ vErrors.push(err37);
 }
 errors++;
 }
-}
-}
-if(data16.altitudeSlices !== undefined){
-let data18 = data16.altitudeSlices;
-if(!(((typeof data18 == "number") && (!(data18 % 1) && !isNaN(data18))) && (isFinite(data18)))){
-const err38 = {instancePath:instancePath+"/macrocells/altitudeSlices",schemaPath:"#/properties/macrocells/properties/altitudeSlices/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data18 < 1 || isNaN(data18)){
+const err38 = {instancePath:instancePath+"/macrocells/texelsPerCell",schemaPath:"#/properties/macrocells/properties/texelsPerCell/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err38];
 }
@@ -5635,9 +5634,12 @@ vErrors.push(err38);
 }
 errors++;
 }
-if((typeof data18 == "number") && (isFinite(data18))){
-if(data18 > 64 || isNaN(data18)){
-const err39 = {instancePath:instancePath+"/macrocells/altitudeSlices",schemaPath:"#/properties/macrocells/properties/altitudeSlices/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+}
+}
+if(data17.altitudeSlices !== undefined){
+let data19 = data17.altitudeSlices;
+if(!(((typeof data19 == "number") && (!(data19 % 1) && !isNaN(data19))) && (isFinite(data19)))){
+const err39 = {instancePath:instancePath+"/macrocells/altitudeSlices",schemaPath:"#/properties/macrocells/properties/altitudeSlices/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err39];
 }
@@ -5646,8 +5648,9 @@ vErrors.push(err39);
 }
 errors++;
 }
-if(data18 < 1 || isNaN(data18)){
-const err40 = {instancePath:instancePath+"/macrocells/altitudeSlices",schemaPath:"#/properties/macrocells/properties/altitudeSlices/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data19 == "number") && (isFinite(data19))){
+if(data19 > 64 || isNaN(data19)){
+const err40 = {instancePath:instancePath+"/macrocells/altitudeSlices",schemaPath:"#/properties/macrocells/properties/altitudeSlices/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
 if(vErrors === null){
 vErrors = [err40];
 }
@@ -5656,13 +5659,8 @@ vErrors.push(err40);
 }
 errors++;
 }
-}
-}
-if(data16.windowTexels !== undefined){
-let data19 = data16.windowTexels;
-if((typeof data19 == "number") && (isFinite(data19))){
-if(data19 <= 0 || isNaN(data19)){
-const err41 = {instancePath:instancePath+"/macrocells/windowTexels",schemaPath:"#/properties/macrocells/properties/windowTexels/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data19 < 1 || isNaN(data19)){
+const err41 = {instancePath:instancePath+"/macrocells/altitudeSlices",schemaPath:"#/properties/macrocells/properties/altitudeSlices/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err41];
 }
@@ -5672,8 +5670,12 @@ vErrors.push(err41);
 errors++;
 }
 }
-else {
-const err42 = {instancePath:instancePath+"/macrocells/windowTexels",schemaPath:"#/properties/macrocells/properties/windowTexels/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data17.windowTexels !== undefined){
+let data20 = data17.windowTexels;
+if((typeof data20 == "number") && (isFinite(data20))){
+if(data20 <= 0 || isNaN(data20)){
+const err42 = {instancePath:instancePath+"/macrocells/windowTexels",schemaPath:"#/properties/macrocells/properties/windowTexels/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err42];
 }
@@ -5683,9 +5685,8 @@ vErrors.push(err42);
 errors++;
 }
 }
-}
 else {
-const err43 = {instancePath:instancePath+"/macrocells",schemaPath:"#/properties/macrocells/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err43 = {instancePath:instancePath+"/macrocells/windowTexels",schemaPath:"#/properties/macrocells/properties/windowTexels/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err43];
 }
@@ -5697,12 +5698,24 @@ errors++;
 }
 }
 else {
-const err44 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err44 = {instancePath:instancePath+"/macrocells",schemaPath:"#/properties/macrocells/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err44];
 }
 else {
 vErrors.push(err44);
+}
+errors++;
+}
+}
+}
+else {
+const err45 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err45];
+}
+else {
+vErrors.push(err45);
 }
 errors++;
 }

@@ -1,5 +1,5 @@
 // The vertical column through a sample, in TSL: optical depths τ↑ / τ↓ straight up / down to the
-// medium's bounds, `steps` midpoint samples in each stretch of the medium it crosses (each weather band,
+// medium's bounds, `steps` samples at (j + ξ☉)Δ (ξ☉ = ½: midpoints) in each stretch of the medium it crosses (each weather band,
 // or the box for grids). Shared by
 // the sky-light term (march/skyLight.js) and the escape-weighted octaves (march/scatteringStep.js);
 // the CPU reference mirrors it (validation/reference/integrator.js columnDepths). Compiled only when
@@ -33,7 +33,8 @@ function columnGeometry(density, state) {
 
 /**
  * @param {object} ctx march context: state, field, density, count, column ({ steps, always })
- * @returns {((x: Node) => { up: Node, tauUp: Node, tauDown: Node }) | null} null when not compiled.
+ * @returns {((x: Node, xiLight?: Node) => { up: Node, tauUp: Node, tauDown: Node }) | null} null when not compiled;
+ *   xiLight: the samples' offset ξ☉ in each interval (default ½).
  *   With `always` false (sky light only) the column is marched only while the sky sends light.
  */
 // #region lesson-07-column
@@ -41,11 +42,11 @@ export function columnDepths(ctx) {
   if (!ctx.column) return null;
   const { state, field, count, macro } = ctx, u = state.uniforms, { steps, always } = ctx.column, geometry = columnGeometry(ctx.density, state);
   // With macrocells, samples in cells whose majorant is zero are skipped (ρ = 0 there: exact), as the sun march does.
-  const opticalDepth = (x, up, stretch, sign, out, name) => {
+  const opticalDepth = (x, up, stretch, sign, out, name, xiLight) => {
     const dl = stretch.len.div(steps), tau = float(0).toVar();
     If(stretch.len.greaterThan(0), () => {
       Loop({ start: int(0), end: int(steps), type: 'int', name }, ({ [name]: j }) => {
-        const q = x.add(up.mul(stretch.from.add(float(j).add(0.5).mul(dl)).mul(sign))).toVar();
+        const q = x.add(up.mul(stretch.from.add(float(j).add(xiLight).mul(dl)).mul(sign))).toVar();
         if (macro) {
           count('probes', 1);
           If(macro.lookup(q, up.mul(sign)).majorant.greaterThan(0), () => { tau.addAssign(field.sample(q)); count('fetches', 1); });
@@ -55,12 +56,12 @@ export function columnDepths(ctx) {
     });
     out.addAssign(tau.mul(dl).mul(u.betaT));
   };
-  return (x) => {
+  return (x, xiLight = float(0.5)) => {
     const c = geometry(x), up = c.up.toVar(), tauUp = float(0).toVar(), tauDown = float(0).toVar();
     // `steps` midpoint samples in each stretch of the medium, up and down (a band the column does not cross costs nothing).
     const march = () => {
-      c.upward.forEach((s, b) => opticalDepth(x, up, s, 1, tauUp, `columnUp${b}`));
-      c.downward.forEach((s, b) => opticalDepth(x, up, s, -1, tauDown, `columnDown${b}`));
+      c.upward.forEach((s, b) => opticalDepth(x, up, s, 1, tauUp, `columnUp${b}`, xiLight));
+      c.downward.forEach((s, b) => opticalDepth(x, up, s, -1, tauDown, `columnDown${b}`, xiLight));
     };
     if (always) march(); else If(u.skyOn.greaterThan(0), march);
     return { up, tauUp, tauDown };

@@ -46,7 +46,7 @@ export function buildMarchKernel({ params, state, field, textures, depthTexture,
     count: () => {},
   };
   const walker = march.emptySpaceSkipping === 'macrocells' ? macrocellWalker : march.adaptive ? adaptiveWalker : fixedWalker;
-  const blueNoise = march.offset === 'blueNoise' ? textures.blueNoise : null;
+  const blueNoise = march.offset === 'blueNoise' ? textures.blueNoise : null, lightNoise = march.lightOffset === 'blueNoise' ? textures.blueNoise : null;
 
   return Fn(() => {
     // The dispatch is rounded up to whole workgroups; surplus invocations must not store.
@@ -66,6 +66,14 @@ export function buildMarchKernel({ params, state, field, textures, depthTexture,
       ? fract(textureLoad(blueNoise, ivec2(int(x.mod(blueNoise.image.width)), int(y.mod(blueNoise.image.height)))).r.add(u.frameOffset)).toVar()
       : float(0.5);
     // #endregion
+    // #region lesson-10-light-offset
+    // Offset ξ☉ of the sun and column samples (march.lightOffset; lesson 10, "Jittered light samples"): midpoints, or the
+    // same tile read half a tile away (blue noise is uncorrelated at that distance) advanced by an
+    // independent sequence, so their fixed-midpoint bias averages out in history instead of staying.
+    const xiLight = lightNoise
+      ? fract(textureLoad(lightNoise, ivec2(int(x.add(uint(lightNoise.image.width >> 1)).mod(lightNoise.image.width)), int(y.add(uint(lightNoise.image.height >> 1)).mod(lightNoise.image.height)))).r.add(u.lightOffset)).toVar()
+      : float(0.5);
+    // #endregion
     const Lsum = vec3(0).toVar(), Tsum = float(0).toVar();
     const n = u.subpixel, nf = float(n);
     Loop({ start: int(0), end: n.mul(n), type: 'int' }, ({ i: k }) => {
@@ -75,7 +83,7 @@ export function buildMarchKernel({ params, state, field, textures, depthTexture,
       const segments = primarySegments(density, state, dir, u.near.div(cosF), viewDepth.div(cosF)).map((s) => ({ t0: s.t0.toVar(), t1: s.t1.toVar() }));
       const lens = segments.map((s) => max(s.t1.sub(s.t0), 0).toVar());
       const total = lens.reduce((a, b) => a.add(b), float(0)).toVar();
-      const ray = { L: vec3(0).toVar(), T: float(1).toVar(), phases: null, dir, xi, depth: depthMoments };
+      const ray = { L: vec3(0).toVar(), T: float(1).toVar(), phases: null, dir, xi, xiLight, depth: depthMoments };
       if (depthMoments) depthMoments.tMid.addAssign(select(total.greaterThan(0), segments[0].t0.add(segments[segments.length - 1].t1).mul(0.5), viewDepth.div(cosF).mul(0.5)).div(nf.mul(nf)));
       If(total.greaterThan(0), () => {
         const delta = total.div(float(u.primarySteps));

@@ -39,7 +39,7 @@ export function octavePhases(ctx, cosTheta) {
 
 /**
  * @param {object} ctx march context
- * @param {{ L: Node, T: Node, phases: Node[], dir: Node, xi: Node }} ray accumulators of this ray, its phase values, direction and sample offset
+ * @param {{ L: Node, T: Node, phases: Node[], dir: Node, xi: Node, xiLight: Node }} ray accumulators of this ray, its phase values, direction, sample offset and sun/column sample offset
  * @returns {(x: Node, h: Node) => Node} take a step of length h whose sample is at camera-relative x; returns ρ(x)
  */
 export function scatteringStep(ctx, ray) {
@@ -82,7 +82,7 @@ export function scatteringStep(ctx, ray) {
       const tau0 = float(0).toVar(), tau1 = float(0).toVar();
       Loop({ start: int(0), end: thick ? select(thick, int(2), int(1)) : int(1), type: 'int', name: 'sunEnd' }, ({ sunEnd }) => {
         const q = thick ? select(thick, start.add(ray.dir.mul(h.mul(float(sunEnd)))), x) : x;
-        const tau = float(opticalDepthToSun(q, sunExitNode(ctx.density, state, q, sun, ctx.lightCap))).toVar();
+        const tau = float(opticalDepthToSun(q, sunExitNode(ctx.density, state, q, sun, ctx.lightCap), ray.xiLight)).toVar();
         If(sunEnd.equal(0), () => { tau0.assign(tau); tau1.assign(tau); }).Else(() => { tau1.assign(tau); });
       });
       const dTau = tau1.sub(tau0).div(float(m)).toVar();
@@ -93,7 +93,7 @@ export function scatteringStep(ctx, ray) {
         const tauA = tau0.add(dTau.mul(float(sub))).toVar(), tauB = tauA.add(dTau);
         If(rho.greaterThan(0), () => {
           const exitSun = sunExitNode(ctx.density, state, xs, sun, ctx.lightCap);
-          const col = column ? column(xs) : null, sigmaT = rho.mul(u.betaT).toVar();
+          const col = column ? column(xs, ray.xiLight) : null, sigmaT = rho.mul(u.betaT).toVar();
           // Octave a: h·e^{−aτA − min(X,0)}·(1 − e^{−|X|})/|X|, X = σt h + a(τB − τA) (stable for either sign of X).
           let source = octaveSum(col ? escape(col) : null, (a) => {
             const X = sigmaT.mul(hs).add(tauB.sub(tauA).mul(a)).toVar();

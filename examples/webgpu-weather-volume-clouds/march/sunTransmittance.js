@@ -1,5 +1,6 @@
 // Sun optical depth τ☉ from a sample toward the sun, one function for the three routes:
-//   marched     — lightSteps midpoint samples to where the light ray leaves the medium;
+//   marched     — lightSteps samples, at (j + ξ☉)Δ, to where the light ray leaves the medium (ξ☉ = ½:
+//                 midpoints; a per-pixel, per-frame offset makes the estimate unbiased over frames);
 //   macrocells  — the same samples, but a sample in a cell whose majorant is 0 adds exactly nothing
 //                 to τ☉, so its fetch is skipped (lesson 05);
 //   shadow map  — short light steps near the sample (where the product is coarsest relative to the
@@ -10,14 +11,15 @@ import { float, int, Loop, If, min, max } from 'three/tsl';
 
 /**
  * @param {object} ctx march context (march/marchKernel.js): state, field, sun, count, macro, shadow
- * @returns {(x: Node, exitSun: Node) => Node} τ☉ (dimensionless) for a sample at camera-relative x
+ * @returns {(x: Node, exitSun: Node, xiLight?: Node) => Node} τ☉ (dimensionless) for a sample at camera-relative x,
+ *   its samples at (j + ξ☉)·Δ (ξ☉ = xiLight, default ½)
  */
 export function sunOpticalDepth(ctx) {
   const { state, field, sun, count, macro, shadow } = ctx, u = state.uniforms;
-  const marchLight = (x, from, length) => {
+  const marchLight = (x, from, length, xiLight) => {
     const dl = length.div(float(u.lightSteps)), acc = float(0).toVar();
     Loop({ start: int(0), end: u.lightSteps, type: 'int', name: 'jl' }, ({ jl }) => {
-      const q = x.add(sun.mul(from.add(float(jl).add(0.5).mul(dl)))).toVar();
+      const q = x.add(sun.mul(from.add(float(jl).add(xiLight).mul(dl)))).toVar();
       if (macro) {
         count('probes', 1);
         If(macro.lookup(q, sun).majorant.greaterThan(0), () => { acc.addAssign(field.sample(q)); count('fetches', 1); });
@@ -27,20 +29,20 @@ export function sunOpticalDepth(ctx) {
     return acc.mul(dl).mul(u.betaT);
   };
   if (!shadow) {
-    return (x, exitSun) => {
+    return (x, exitSun, xiLight = float(0.5)) => {
       const tau = float(0).toVar();
-      If(exitSun.greaterThan(0), () => { tau.assign(marchLight(x, float(0), exitSun)); });
+      If(exitSun.greaterThan(0), () => { tau.assign(marchLight(x, float(0), exitSun, xiLight)); });
       return tau;
     };
   }
   const { shortSteps, shortDistance } = shadow.settings;
-  return (x, exitSun) => {
+  return (x, exitSun, xiLight = float(0.5)) => {
     const tau = float(0).toVar();
     const near = min(float(shortDistance), max(exitSun, 0)).toVar();
     if (shortSteps > 0) {
       const dl = near.div(shortSteps);
       Loop({ start: int(0), end: int(shortSteps), type: 'int', name: 'js' }, ({ js }) => {
-        tau.addAssign(float(field.sample(x.add(sun.mul(float(js).add(0.5).mul(dl))))).mul(dl).mul(u.betaT));
+        tau.addAssign(float(field.sample(x.add(sun.mul(float(js).add(xiLight).mul(dl))))).mul(dl).mul(u.betaT));
       });
       count('fetches', shortSteps);
     }
@@ -54,7 +56,7 @@ export function sunOpticalDepth(ctx) {
       const tauEnd = shadow.opticalDepthNode(x.add(sun.mul(exitSun)));
       count('probes', 2);
       If(tauMap.greaterThanEqual(0), () => { tau.addAssign(max(tauMap.sub(max(tauEnd, 0)), 0)); })
-        .Else(() => { tau.addAssign(marchLight(x, near, rest)); });   // outside every cascade: march the rest
+        .Else(() => { tau.addAssign(marchLight(x, near, rest, xiLight)); });   // outside every cascade: march the rest
     });
     return tau;
   };

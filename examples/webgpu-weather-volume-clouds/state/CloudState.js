@@ -15,6 +15,8 @@ import { shellAxes } from '../majorant/axes.js';
 import { subpixelOffset, subpixelPeriod } from '../temporal/jitter.js';
 
 const GOLDEN = 0.6180339887498949;
+/** Second Kronecker step (1/g², g the plastic number: Roberts' R2): with GOLDEN rationally independent, so (frameOffset, lightOffset) fill the unit square over frames. */
+const PLASTIC2 = 0.5698402909980532;
 const fract = (v) => v - Math.floor(v);
 
 /** The global majorant of a weather density: no sample exceeds densityScale·(1 + precipitation) (shape ≤ 1, erosion only lowers ρ). */
@@ -42,7 +44,7 @@ export class CloudState {
       primarySteps: uniform(128, 'int'), lightSteps: uniform(32, 'int'), subpixel: uniform(1, 'int'),
       radianceBudget: uniform(1e-4), emptyDensity: uniform(1e-3), maxStepStretch: uniform(4),
       maxStepOpticalDepth: uniform(0.1), maxSubsteps: uniform(32, 'int'),
-      frameOffset: uniform(0), pixelOffset: uniform(new Vector2(0.5, 0.5)),   // one ray per pixel goes through pixelOffset (temporal.pixelJitter)
+      frameOffset: uniform(0), lightOffset: uniform(0.5), pixelOffset: uniform(new Vector2(0.5, 0.5)),   // one ray per pixel goes through pixelOffset (temporal.pixelJitter)
       // Clock (s) and the coverage multiplier of every layer.
       time: uniform(0), coverageScale: uniform(1),
       // Sky light (medium/skyLight.js): radiances (W m⁻² sr⁻¹), k, γ·ḡ, whether any light comes, the largest radiance.
@@ -141,10 +143,14 @@ export class CloudState {
     this.uniforms.irradiance.value.fromArray(irradiance);
   }
 
-  /** Blue-noise offset of frame k: fract(k·φ⁻¹), in float64 so large frame ids stay exact; with pixel jitter, the sub-pixel ray position. */
+  /**
+   * Blue-noise offsets of frame k: fract(k·φ⁻¹) for the primary samples and fract(k/g²) for the sun and
+   * column samples (an independent sequence: one offset for both would correlate the two estimates), in
+   * float64 so large frame ids stay exact; with pixel jitter, the sub-pixel ray position.
+   */
   setFrameIndex(k) {
     const u = this.uniforms;
-    u.frameOffset.value = fract(k * GOLDEN); this.frameIndex = k;
+    u.frameOffset.value = fract(k * GOLDEN); u.lightOffset.value = fract(k * PLASTIC2); this.frameIndex = k;
     const [sx, sy] = this.subpixelPeriod ? subpixelOffset(k, this.subpixelPeriod) : [0.5, 0.5];
     u.pixelOffset.value.set(sx, sy);
   }
