@@ -19,7 +19,8 @@ export default async function run(container) {
   const renderer = await createLessonRenderer(container);
   const raw = await fetchJson(new URL('../03-weather-density/live.json', import.meta.url));
   const weatherMapData = weatherMapFor('weather-two-layer.f32');
-  const cfg = (march) => normalizedOrThrow(validateCloudConfig, { ...raw, march: { ...raw.march, ...march } });
+  // Light samples at their midpoints in every config (lesson 10 jitters them): the first-sample offset alone is compared.
+  const cfg = (march) => normalizedOrThrow(validateCloudConfig, { ...raw, march: { ...raw.march, lightOffset: 'fixed', ...march } });
   const fixed = cfg({ primarySteps: STEPS }), jitter = cfg({ primarySteps: STEPS, offset: 'blueNoise' });
   const gF = await renderAndRead(renderer, fixed, { weatherMapData, keep: true });
   const { shape, detail } = fixed.medium.density.noise;

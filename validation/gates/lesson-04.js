@@ -14,7 +14,8 @@ export const LESSON = '04-blue-noise-adaptive';
 export const tierConfig = (config, march) => {
   const c = structuredClone(config);
   c.quality = 'high';
-  c.march = { subpixel: 1, offset: 'fixed', adaptive: false, earlyExit: false, ...march };
+  // The light samples stay at their midpoints (lesson 10 jitters them): this lesson measures the first-sample offset alone.
+  c.march = { subpixel: 1, offset: 'fixed', lightOffset: 'fixed', adaptive: false, earlyExit: false, ...march };
   delete c.march.frameIndex;
   const r = validateCloudConfig(c);
   if (!r.ok) throw new Error(r.errors.map((e) => e.message).join('; '));
