@@ -12,8 +12,8 @@ import { tierConfig } from './lesson-04.js';
 import { renderReferenceParallel } from '../reference/parallel.js';
 import { relativeRmse } from '../metrics.js';
 import { blueNoiseTile } from '../../examples/webgpu-weather-volume-clouds/noise/blueNoise.js';
+import { GOLDEN, PLASTIC2 } from '../../examples/webgpu-weather-volume-clouds/state/CloudState.js';
 
-const GOLDEN = 0.6180339887498949, PLASTIC2 = 0.5698402909980532;
 const f32 = Math.fround, fract = (v) => v - Math.floor(v);
 
 /** The march kernel's ξ and ξ☉ of frame k at every pixel (float32, as the GPU computes them). */

@@ -14,9 +14,9 @@ import { phaseMeanCosine, groundRadiance } from '../medium/skyLight.js';
 import { shellAxes } from '../majorant/axes.js';
 import { subpixelOffset, subpixelPeriod } from '../temporal/jitter.js';
 
-const GOLDEN = 0.6180339887498949;
+export const GOLDEN = 0.6180339887498949;
 /** Second Kronecker step (1/g², g the plastic number: Roberts' R2): with GOLDEN rationally independent, so (frameOffset, lightOffset) fill the unit square over frames. */
-const PLASTIC2 = 0.5698402909980532;
+export const PLASTIC2 = 0.5698402909980532;
 const fract = (v) => v - Math.floor(v);
 
 /** The global majorant of a weather density: no sample exceeds densityScale·(1 + precipitation) (shape ≤ 1, erosion only lowers ρ). */
