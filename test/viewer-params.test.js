@@ -4,7 +4,11 @@ import { describe, it, expect } from 'vitest';
 import { mergeParams, UNSET } from '../examples/viewer/viewer.js';
 import { TIER_SHADOW } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 import { withNodeDefaults } from '../examples/webgpu-weather-volume-clouds/config/rules.js';
-import { sunRoute } from '../lessons/10-error-bounded-tiers/viewer.js';
+import { validateCloudParams } from '../examples/webgpu-weather-volume-clouds/config/index.js';
+import { sunRoute, lightSamples } from '../lessons/10-error-bounded-tiers/viewer.js';
+
+/** The light-sample placement clouds() runs for these params (validated and normalized as the node does). */
+const lightOffsetOf = (p) => { const r = validateCloudParams(p); if (!r.ok) throw new Error(r.errors.map((e) => e.message).join('; ')); return r.normalized.march.lightOffset; };
 
 describe('mergeParams', () => {
   it('merges objects, replaces arrays and values, keeps what the patch leaves undefined', () => {
@@ -14,11 +18,27 @@ describe('mergeParams', () => {
     const p = mergeParams({ quality: 'ultra', shadow: { mode: 'march' } }, { shadow: UNSET });
     expect('shadow' in p).toBe(false);
   });
+  it('UNSET inside a patch over a missing section removes nothing and is never passed on', () => {
+    const p = mergeParams({ quality: 'ultra' }, { march: { lightOffset: UNSET } });
+    expect(p).toEqual({ quality: 'ultra', march: {} });
+    expect(Object.getOwnPropertySymbols(p.march)).toEqual([]);
+  });
   it('lesson 10: the product switch turned back on gives ultra its own three-cascade shadow', () => {
     let p = mergeParams({ quality: 'ultra' }, sunRoute(false));
     expect(withNodeDefaults(p).shadow).toEqual({ mode: 'march' });
     p = mergeParams(p, sunRoute(true));
     expect(withNodeDefaults(p).shadow).toEqual(TIER_SHADOW.ultra);
     expect(withNodeDefaults(mergeParams(p, { quality: 'reduced' })).shadow).toEqual(TIER_SHADOW.reduced);
+  });
+  it('lesson 10: the light-sample choice pins march.lightOffset for any tier, and "the tier\'s own" gives it back', () => {
+    let p = mergeParams({ quality: 'default' }, lightSamples("the tier's own"));
+    expect(lightOffsetOf(p)).toBe('fixed');
+    p = mergeParams(p, lightSamples('jittered (blueNoise)'));
+    expect(lightOffsetOf(p)).toBe('blueNoise');
+    expect(lightOffsetOf(mergeParams(p, { quality: 'ultra' }))).toBe('blueNoise');
+    p = mergeParams(mergeParams(p, lightSamples('midpoints (fixed)')), { quality: 'ultra' });
+    expect(lightOffsetOf(p)).toBe('fixed');
+    expect(lightOffsetOf(mergeParams(p, lightSamples("the tier's own")))).toBe('blueNoise');
+    expect(() => lightSamples('jittered')).toThrow(/light samples: must be one of/);
   });
 });

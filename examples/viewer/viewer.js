@@ -23,8 +23,9 @@ const isObj = (v) => v !== null && typeof v === 'object' && !Array.isArray(v) &&
 /** A patch value that removes the key, so the node's own default for it (e.g. the tier's) applies again. */
 export const UNSET = Symbol('unset');
 /** Deep merge for params patches (objects merge, arrays and values replace, UNSET removes). */
-export const mergeParams = (a, b) => (isObj(a) && isObj(b) ? Object.fromEntries([...new Set([...Object.keys(a), ...Object.keys(b)])]
-  .filter((k) => b[k] !== UNSET).map((k) => [k, k in b ? mergeParams(a[k], b[k]) : a[k]])) : b === undefined ? a : b);
+// A patch object over a missing (or non-object) value merges into {}, so an UNSET inside it removes nothing instead of being passed on.
+export const mergeParams = (a, b) => (isObj(b) ? Object.fromEntries([...new Set([...Object.keys(isObj(a) ? a : {}), ...Object.keys(b)])]
+  .filter((k) => b[k] !== UNSET).map((k) => [k, k in b ? mergeParams(isObj(a) ? a[k] : undefined, b[k]) : a[k]])) : b === undefined ? a : b);
 
 /**
  * @param {HTMLElement} container

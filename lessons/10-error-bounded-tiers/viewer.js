@@ -1,11 +1,19 @@
 // Lesson 10 viewer: the tier selector over the bench-like sky (the panel's "tier" list: reference,
 // ultra, high, default, reduced — each with its shipped march, temporal route and shadow), and the
-// technique switch between the tier's shadow product and its few marched sun steps. The probe: going
-// from ultra to reduced cuts the density fetches per pixel.
+// technique switch between the tier's shadow product and its few marched sun steps, and the light
+// samples (`march.lightOffset`): the tier's own, or pinned at midpoints or jittered for any tier.
+// The probe: going from ultra to reduced cuts the density fetches per pixel.
 import { createViewer, UNSET } from '../../examples/viewer/viewer.js';
 
 // On: no shadow params, so each tier keeps its own shadow (ultra/high: three cascades); off: marched sun steps.
 export const sunRoute = (product) => ({ shadow: product ? UNSET : { mode: 'march' } });
+
+/** The panel's light-sample choices: the tier's own (ultra, high jittered; default, reduced at midpoints), or pinned for every tier. */
+export const LIGHT_SAMPLES = { "the tier's own": UNSET, 'midpoints (fixed)': 'fixed', 'jittered (blueNoise)': 'blueNoise' };
+export const lightSamples = (choice) => {
+  if (!(choice in LIGHT_SAMPLES)) throw new Error(`light samples: must be one of ${Object.keys(LIGHT_SAMPLES).join(', ')}, got ${choice}`);
+  return { march: { lightOffset: LIGHT_SAMPLES[choice] } };
+};
 
 export default async (container) => createViewer(container, {
   title: '10 — Error-bounded tiers',
@@ -13,5 +21,6 @@ export default async (container) => createViewer(container, {
   view: { position: [0, 500, 0], target: [848, 1030, 0] },
   sun: { elevation: 25, azimuth: 40 },
   technique: { label: 'sun through the shadow product (off: marched steps)', patch: sunRoute, on: true },
+  controls: (gui, v) => gui.add({ light: "the tier's own" }, 'light', Object.keys(LIGHT_SAMPLES)).name('light samples').onChange((k) => v.update(lightSamples(k))),
   probe: { label: 'tier (0 ultra, 1 reduced)', low: 0, high: 1, expect: 'fetches-down', apply: (v, on) => v.update({ quality: on === 1 ? 'reduced' : 'ultra' }) },
 });
