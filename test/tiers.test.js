@@ -52,3 +52,10 @@ describe('production kernels', () => {
     debug.dispose();
   });
 });
+
+describe('tier measurement (validation/tier-measure.js)', () => {
+  it('refuses a reference whose two halves cannot hold whole 4×4 sub-pixel cycles (its noise estimate would take sub-pixel detail for noise)', async () => {
+    const { measureTiers } = await import('../validation/tier-measure.js');
+    for (const offsets of [16, 48, 8.5]) await expect(measureTiers(null, { width: 64, height: 36, offsets })).rejects.toThrow(/offsets must be a multiple of 32/);
+  });
+});

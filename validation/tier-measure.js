@@ -57,6 +57,7 @@ export const COUNTED_FRAMES = 96;
  * on over COUNTED_FRAMES of the motion path, timestamps with them off on still frames.
  */
 export async function measureTiers(lab, { width: W, height: H, fixtures = Object.keys(TIER_FIXTURES), tiers = TIERS, variants = [], still = 256, motion = 120, motionReads = [59, 119], offsets = 32, log = () => {} }) {
+  if (!Number.isInteger(offsets) || offsets % 32) throw new Error(`measureTiers: offsets must be a multiple of 32 (the reference's noise is half the difference of its two halves, and each half must hold whole 4×4 sub-pixel cycles), got ${offsets}`);
   const out = [];
   // Rows: each tier at its shipped settings, then `variants` ({ name, tier, patch(config) }: the wrong variants a gate shows failing).
   const runs = [...tiers.map((t) => ({ name: t, tier: t, patch: null })), ...variants];

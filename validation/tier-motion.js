@@ -14,7 +14,7 @@ import { openLab, REPO_ROOT } from './harness.js';
 import { tierConfig, referenceConfig } from './tier-measure.js';
 import { pathFrames, temporalError, DT, CLIP_ALL, LANCZOS_HISTORY } from './gates/temporal-common.js';
 
-const TIER = 'default', FIXTURE = 'bench', OFFSETS = 16, SETTLE = 32, FRAMES = 120;
+const TIER = 'default', FIXTURE = 'bench', OFFSETS = 32, SETTLE = 32, FRAMES = 120;
 const PATHS = { none: { clock: false }, clock: {}, yaw: { yawDeg: 0.25, clock: false }, dolly: { dolly: 1, clock: false }, all: { yawDeg: 0.25, dolly: 1 } };
 const VARIANTS = { shipped: {}, noCountDecay: { motionPixels: 1e6 }, noClip: { clipGamma: 1e6 }, clipAll: CLIP_ALL, lanczos3: LANCZOS_HISTORY, lanczos3ClipAll: { ...LANCZOS_HISTORY, ...CLIP_ALL } };
 const RUNS = [{ size: [64, 36], paths: Object.keys(PATHS), variants: Object.keys(VARIANTS) }, { size: [128, 72], paths: ['none', 'all'], variants: ['shipped', 'clipAll', 'lanczos3'] }];

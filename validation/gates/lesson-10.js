@@ -26,7 +26,7 @@ export const SIZE = [64, 36];
 const ALL = process.argv.includes('--tiers-all');
 export const FIXTURES = ALL ? Object.keys(TIER_FIXTURES) : ['bench'];
 export const GATED_TIERS = ALL ? TIERS : ['default'];
-export const RUN = { still: ALL ? 192 : 128, motion: 120, motionReads: ALL ? [119] : [], offsets: 16 };
+export const RUN = { still: ALL ? 192 : 128, motion: 120, motionReads: ALL ? [119] : [], offsets: 32 };   // 32: each 16-frame half of the reference holds one whole 4×4 sub-pixel cycle, so half their difference is its noise (gpu/temporal.js; at 16 that estimate took sub-pixel detail for noise)
 /** Plot colours per tier (the caption names them). */
 const COLOURS = { ultra: [0.55, 0.1, 0.75], high: [0.1, 0.35, 0.95], default: [0.05, 0.65, 0.2], reduced: [1, 0.55, 0], 'default, sun marched': [0.85, 0.1, 0.1] };
 const WRONG = { name: 'default, sun marched', tier: 'default', patch: (c) => { c.shadow = { ...c.shadow, mode: 'march' }; } };
@@ -75,7 +75,7 @@ export async function runGates({ lab, log }) {
     met: worst(name, 'static') <= TIER_BUDGETS[name] && worst(name, 'motion') <= MOTION_FACTOR * TIER_BUDGETS[name],
     fixtures: rows.filter((x) => x.name === name).map(({ name: _n, tier: _t, ...rest }) => rest) }));
   const evidence = { command: 'npm run bench:tiers', generatedAt: new Date().toISOString(), size: { width: W, height: H }, run: RUN,
-    method: 'validation/tier-measure.js: each tier as a clouds() node at that quality runs it (QUALITY_PRESETS, TIER_TEMPORAL, TIER_SHADOW); relRmse: relative RMSE of L against the converged reference (256 fixed steps ending at a remaining contribution of 1e-5, sun marched in 64 steps, 16 column samples per band, 4×4 stratified sub-pixel positions and blue-noise offsets averaged over 16 frames), its own noise taken out; static: the worst fixture after the still frames; motion: the worst fixture\'s RMS over the motion path reads; cost: means over the fixtures, tiers interleaved frame by frame (SwiftShader: relative work, not GPU times).',
+    method: 'validation/tier-measure.js: each tier as a clouds() node at that quality runs it (QUALITY_PRESETS, TIER_TEMPORAL, TIER_SHADOW); relRmse: relative RMSE of L against the converged reference (256 fixed steps ending at a remaining contribution of 1e-5, sun marched in 64 steps, 16 column samples per band, 4×4 stratified sub-pixel positions and blue-noise offsets averaged over 32 frames), its own noise (half the difference of its two 16-frame halves) taken out; static: the worst fixture after the still frames; motion: the worst fixture\'s RMS over the motion path reads; cost: means over the fixtures, tiers interleaved frame by frame (SwiftShader: relative work, not GPU times).',
     fixtures: Object.fromEntries(Object.entries(TIER_FIXTURES).map(([k, v]) => [k, v.what])),
     tiers, variants: rows.filter((x) => !GATED_TIERS.includes(x.name)), durationS: Math.round((Date.now() - t0) / 1000) };
   const tables = [{ title: `Tiers at their shipped settings (${W}×${H}; budgets: still ≤ budget, motion ≤ ${MOTION_FACTOR}× budget)`, rows: rows.map((r) => ({

@@ -137,7 +137,9 @@ export const TEMPORAL_SCENARIOS = {
         // of the mean, so the reference's own noise can be told apart from the route's error
         // (temporal-common.js). Halves, not even/odd offsets: with pixelJitter "stratified" each run of 16
         // consecutive frames is one full 4×4 sub-pixel cycle, and even/odd halves would hold different
-        // sub-pixel cells, whose real difference would be taken for noise. Use a multiple of 32 offsets there.
+        // sub-pixel cells, whose real difference would be taken for noise. Halves of 16 offsets fail the same way
+        // (8 of the 16 cells each): there the half difference is not the reference's noise and is not returned
+        // (refNoise null). Measured on lesson 10's thick view: 1.13 % "noise" at 16 offsets, 0.29 % at 32.
         const halves = [new Float64Array(W * H * 4), new Float64Array(W * H * 4)], nA = Math.ceil(reference.offsets / 2);
         for (let o = 0; o < reference.offsets; o++) {
           ref.sky.state.setFrameIndex(1000 + o);
@@ -147,7 +149,7 @@ export const TEMPORAL_SCENARIOS = {
         }
         const n = reference.offsets, nB = Math.max(1, n - nA);
         refs.push({ key: refKey, mean: Float32Array.from(halves[0], (a, i) => (a + halves[1][i]) / n),
-          halfDiff: n > 1 ? Float32Array.from(halves[0], (a, i) => (a / nA - halves[1][i] / nB) / 2) : null });
+          halfDiff: n > 1 && !(reference.config.temporal?.pixelJitter === 'stratified' && n % 32) ? Float32Array.from(halves[0], (a, i) => (a / nA - halves[1][i] / nB) / 2) : null });
       }
     }
     runs.forEach((run, v) => { run.reads.forEach((r, i) => { if (refs[i]) { r.ref = refs[i].mean; r.refNoise = refs[i].halfDiff; } }); run.info = { resets: tests[v].sky.history?.info.resets ?? 0, builds: tests[v].sky.info.builds,
