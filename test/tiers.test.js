@@ -19,6 +19,8 @@ describe('quality tiers', () => {
     expect(scale('default')).toMatchObject({ route: 'sparse', scale: 4 });
     expect(scale('reduced')).toMatchObject({ route: 'sparse', scale: 4 });
     expect(scale('reference')).toMatchObject({ route: 'full' });
+    // The ½-linear tiers drop history resampled under motion twice as fast (lesson 10); default and reduced keep the frame bench's 4 px.
+    expect(['ultra', 'high', 'default', 'reduced'].map((q) => scale(q).motionPixels)).toEqual([2, 2, 4, 4]);
     expect(scale('ultra', { temporal: { route: 'full' } })).toMatchObject({ route: 'full' });
     expect(Object.keys(TIER_TEMPORAL).sort()).toEqual(Object.keys(QUALITY_PRESETS).sort());
   });

@@ -41,7 +41,9 @@ const LIGHT_ROWS = TIERS.flatMap((tier) => (['ultra', 'high'].includes(tier)
   ? [{ name: `${tier}, light samples at midpoints (earlier default)`, tier, patch: (c) => { c.march = { ...c.march, lightOffset: 'fixed' }; } },
     { name: `${tier}, product 128², short steps to 300 m (earlier default)`, tier, patch: (c) => { c.shadow = { ...c.shadow, ...EARLIER_PRODUCT }; } }]
   : [{ name: `${tier}, jittered light samples (candidate)`, tier, patch: (c) => { c.march = { ...c.march, lightOffset: 'blueNoise' }; } }]));
-const isVariantRow = (r) => LIGHT_ROWS.some((v) => v.name === r.name);
+// The count decay the ½-linear tiers shipped with before (TIER_TEMPORAL): history resampled under motion kept twice as long.
+const DECAY_ROWS = ['ultra', 'high'].map((tier) => ({ name: `${tier}, count decay over 4 px (earlier default)`, tier, patch: (c) => { c.temporal = { ...c.temporal, motionPixels: 4 }; } }));
+const isVariantRow = (r) => [...LIGHT_ROWS, ...DECAY_ROWS].some((v) => v.name === r.name);
 
 /** Fetches per output pixel at 1280×720: the march's as measured (per pixel, nearly size-free) plus the shadow product's refresh spread over 1280×720 pixels. */
 export const fetchesAt720p = (r) => r.marchFetchesPerOutputPixel + r.shadowFetchesPerFrame / (1280 * 720);
@@ -56,7 +58,7 @@ export function paretoPlot(rows) {
 
 export async function runGates({ lab, log }) {
   const [W, H] = SIZE, t0 = Date.now();
-  const rows = await measureTiers(lab, { width: W, height: H, fixtures: FIXTURES, tiers: GATED_TIERS, ...RUN, variants: ALL ? [WRONG, ...LIGHT_ROWS] : [WRONG], log });
+  const rows = await measureTiers(lab, { width: W, height: H, fixtures: FIXTURES, tiers: GATED_TIERS, ...RUN, variants: ALL ? [WRONG, ...LIGHT_ROWS, ...DECAY_ROWS] : [WRONG], log });
   const gates = [];
   for (const r of ALL ? rows.filter((x) => GATED_TIERS.includes(x.name)) : []) {
     const b = TIER_BUDGETS[r.tier];

@@ -119,9 +119,12 @@ export const QUALITY_PRESETS = deepFreeze({
  */
 export const TIER_TEMPORAL = deepFreeze({
   reference: { route: 'full' },
-  ultra: { route: 'sparse', scale: 2 }, // ½ linear: a pixel of each 2×2 block per frame, 4-frame phase
-  high: { route: 'sparse', scale: 2 }, // as ultra
-  default: { route: 'sparse', scale: 4 }, // ¼ linear: 16-frame phase
+  // ½ linear: a pixel of each 2×2 block per frame, 4-frame phase. A fresh sample comes every 4 frames, so history
+  // resampled under motion is dropped twice as fast (count decay over 2 px, not 4): on the bench path 10.9 → 8.6 %
+  // (1.5 px: 8.5 %, 1 px: 9.4 %, noisier); tiers.json's "count decay over 4 px (earlier default)" rows (lesson 10)
+  ultra: { route: 'sparse', scale: 2, motionPixels: 2 },
+  high: { route: 'sparse', scale: 2, motionPixels: 2 }, // as ultra (bench path 11.0 → 8.8 %)
+  default: { route: 'sparse', scale: 4 }, // ¼ linear: 16-frame phase; the count decay stays at 4 px, the route npm run bench:frame measured (2 px: 14.4 → 13.6 % on the bench path, not shipped until that bench is rerun)
   reduced: { route: 'sparse', scale: 4 }, // as default
 });
 
