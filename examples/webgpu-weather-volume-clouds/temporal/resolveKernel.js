@@ -157,7 +157,7 @@ export function buildResolveKernel({ state, temporal: t, u, textures, depthTextu
     const moved = length(p.sub(here)).add(parallax), stillness = exp(moved.mul(moved).div(STILL_PIXELS * STILL_PIXELS).negate());
     // clipPixels "fresh": only a pixel marched this frame is clipped. Its own sample is evidence about
     // it; a pixel between the samples has none, and clipping it every frame to samples 1–6 px away
-    // erodes the detail its history holds (tier-motion.json: the yaw's error is mostly this clip).
+    // erodes the detail its history holds (tier-motion.json: clipping every pixel takes the yaw's error from 14.7 to 19.1 %).
     const clipHere = t.clipPixels === 'fresh' ? nOk.greaterThan(0).and(freshOk) : nOk.greaterThan(0);
     const clipped = select(clipHere, mix(clamp(previous, boxLo, boxHi), previous, stillness), previous).toVar();
     If(reason.equal(R.accepted).and(abs(clipped.sub(previous)).dot(vec4(1)).greaterThan(1e-4)), () => { reason.assign(R.clipped); });
