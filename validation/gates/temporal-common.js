@@ -11,7 +11,7 @@ export const BENCH_FIXTURE = 'validation/fixtures/frame-bench.json';
  * frame), and the Lanczos-3 history, better at 64×36 and worse at 192×112.
  */
 export const CLIP_ALL = Object.freeze({ clipPixels: 'all' });
-export const CLIP_ALL_NAME = 'earlier default: clip on every pixel';
+export const CLIP_ALL_NAME = 'clip on every pixel (earlier default)';
 export const LANCZOS_HISTORY = Object.freeze({ historyFilter: 'lanczos3' });
 export const LANCZOS_NAME = 'Lanczos-3 history (6×6)';
 export const DT = 1 / 60;                                   // s per frame of every script (the clock and the response)
