@@ -164,7 +164,7 @@ describe('validateCloudConfig: baseline', () => {
       earlyExit: true,
       maxStepOpticalDepth: 0.2,
       maxSubsteps: 4,
-      lighting: fitted,
+      lighting: { ...fitted, columnSteps: 4 }, // lesson 10: three column samples left the thick view at 2.7 %
     });
     expect(QUALITY_PRESETS.default).toEqual({
       ...QUALITY_PRESETS.reference,

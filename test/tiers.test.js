@@ -24,8 +24,8 @@ describe('quality tiers', () => {
     expect(scale('ultra', { temporal: { route: 'full' } })).toMatchObject({ route: 'full' });
     expect(Object.keys(TIER_TEMPORAL).sort()).toEqual(Object.keys(QUALITY_PRESETS).sort());
   });
-  it('column samples per band (lesson 10): ultra 4, high and default 3, reduced 2', () => {
-    expect(Object.fromEntries(['ultra', 'high', 'default', 'reduced'].map((t) => [t, QUALITY_PRESETS[t].lighting.columnSteps]))).toEqual({ ultra: 4, high: 3, default: 3, reduced: 2 });
+  it('column samples per band (lesson 10): ultra 6, high 4, default 3, reduced 2', () => {
+    expect(Object.fromEntries(['ultra', 'high', 'default', 'reduced'].map((t) => [t, QUALITY_PRESETS[t].lighting.columnSteps]))).toEqual({ ultra: 6, high: 4, default: 3, reduced: 2 });
   });
   it('the node\'s real-time tiers take the shadow product where it can be built ("auto"); configs and reference keep the marched sun; an app\'s shadow section wins', () => {
     const shadow = (quality, extra = {}) => validateCloudParams({ quality, ...extra }).normalized.shadow;
