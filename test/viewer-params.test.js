@@ -5,7 +5,7 @@ import { mergeParams, UNSET } from '../examples/viewer/viewer.js';
 import { TIER_SHADOW } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 import { withNodeDefaults } from '../examples/webgpu-weather-volume-clouds/config/rules.js';
 import { validateCloudParams } from '../examples/webgpu-weather-volume-clouds/config/index.js';
-import { sunRoute, lightSamples } from '../lessons/10-error-bounded-tiers/viewer.js';
+import { sunRoute, lightSamples, columnSamples } from '../lessons/10-error-bounded-tiers/viewer.js';
 
 /** The light-sample placement clouds() runs for these params (validated and normalized as the node does). */
 const lightOffsetOf = (p) => { const r = validateCloudParams(p); if (!r.ok) throw new Error(r.errors.map((e) => e.message).join('; ')); return r.normalized.march.lightOffset; };
@@ -40,5 +40,18 @@ describe('mergeParams', () => {
     expect(lightOffsetOf(p)).toBe('fixed');
     expect(lightOffsetOf(mergeParams(p, lightSamples("the tier's own")))).toBe('blueNoise');
     expect(() => lightSamples('jittered')).toThrow(/light samples: must be one of/);
+  });
+  it('lesson 10: the column-sample choice pins lighting.columnSteps for any tier, and "the tier\'s own" gives each tier its count back', () => {
+    const columnsOf = (p) => { const r = validateCloudParams(p); if (!r.ok) throw new Error(r.errors.map((e) => e.message).join('; ')); return r.normalized.lighting.columnSteps; };
+    let p = mergeParams({ quality: 'ultra' }, columnSamples("the tier's own"));
+    expect(columnsOf(p)).toBe(6);
+    p = mergeParams(p, columnSamples('3'));
+    expect(columnsOf(p)).toBe(3);
+    expect(columnsOf(mergeParams(p, { quality: 'reduced' }))).toBe(3);
+    p = mergeParams(mergeParams(p, columnSamples("the tier's own")), { quality: 'high' });
+    expect(columnsOf(p)).toBe(4);
+    expect(columnsOf(mergeParams(p, { quality: 'reduced' }))).toBe(2);
+    expect(columnsOf(mergeParams(p, columnSamples("16 (the reference's)")))).toBe(16);
+    expect(() => columnSamples('5')).toThrow(/column samples: must be one of/);
   });
 });
