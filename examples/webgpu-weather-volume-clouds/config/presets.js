@@ -70,7 +70,7 @@ export const QUALITY_PRESETS = deepFreeze({
     earlyExit: true, // as high
     maxStepOpticalDepth: 0.15, // between reference (0.1) and high (0.2)
     maxSubsteps: 4, // as high
-    lighting: { ...FITTED_LIGHTING, columnSteps: 6 }, // six column samples per band: at four the thick view from above sat at 1.5 % (the escape weight and sky light of cloud tops read τ↑ from too few samples); tiers.json's "4 column samples (earlier default)" row (lesson 10)
+    lighting: { ...FITTED_LIGHTING, columnSteps: 6 }, // six column samples per band: at four the thick view from above sat at 1.5 % (the escape weight and sky light of cloud tops read τ↑ from too few samples); tiers.json's "ultra, 4 column samples per band (earlier default)" rows (lesson 10, "The thick view")
   },
   high: {
     ...REFERENCE_PRESET,
@@ -82,7 +82,7 @@ export const QUALITY_PRESETS = deepFreeze({
     earlyExit: true, // stop once the remaining contribution is below radianceBudget
     maxStepOpticalDepth: 0.2, // a midpoint source is within 1.3 % up to this step optical depth (sun at 30°)
     maxSubsteps: 4, // early exit ends a ray a few optical depths in, so a thick step needs few substeps
-    lighting: { ...FITTED_LIGHTING, columnSteps: 4 }, // the fitted multiple-scattering and sky-light approximations (lesson 07), four column samples per band: at three the thick view sat at 2.7 % (tiers.json's "3 column samples (earlier default)" row, lesson 10)
+    lighting: { ...FITTED_LIGHTING, columnSteps: 4 }, // the fitted multiple-scattering and sky-light approximations (lesson 07), four column samples per band: at three the thick view sat at 2.7 % (tiers.json's "high, 3 column samples per band (earlier default)" rows, lesson 10)
   },
   default: {
     ...REFERENCE_PRESET,
