@@ -60,4 +60,15 @@ describe('tier measurement (validation/tier-measure.js)', () => {
     const { measureTiers } = await import('../validation/tier-measure.js');
     for (const offsets of [16, 48, 8.5]) await expect(measureTiers(null, { width: 64, height: 36, offsets })).rejects.toThrow(/offsets must be a multiple of 32/);
   });
+  it('npm test gates exactly the still checks the committed bench:tiers run meets (validation/gates/tier-still-budgets.js), and its wrong variants are the earlier column counts', async () => {
+    const { readFileSync } = await import('node:fs');
+    const { GATED, EARLIER_COLUMNS } = await import('../validation/gates/tier-still-budgets.js');
+    const bench = JSON.parse(readFileSync(new URL('../validation/evidence/tiers.json', import.meta.url), 'utf8'));
+    const met = bench.tiers.flatMap((t) => t.fixtures.filter((f) => f.static.relRmse <= t.budget).map((f) => `${t.name}/${f.fixture}`)).sort();
+    expect(GATED.map(([t, f]) => `${t}/${f}`).sort()).toEqual(met);
+    for (const [tier, n] of Object.entries(EARLIER_COLUMNS)) {
+      expect(n).toBeLessThan(QUALITY_PRESETS[tier].lighting.columnSteps);
+      expect(bench.variants.some((v) => v.name === `${tier}, ${n} column samples per band (earlier default)` && v.fixture === 'thick-above' && v.static.relRmse > bench.tiers.find((t) => t.name === tier).budget)).toBe(true);
+    }
+  });
 });

@@ -7,6 +7,7 @@
 import { gate, sig } from './common.js';
 import { routeSelectionGates } from './route-selection.js';
 import { lightJitterGates } from './light-jitter.js';
+import { tierStillBudgetGates } from './tier-still-budgets.js';
 import { measureTiers, TIERS, TIER_BUDGETS, MOTION_FACTOR, TIER_FIXTURES } from '../tier-measure.js';
 import { scatterPlot } from '../plot.js';
 import { readFileSync, existsSync } from 'node:fs';
@@ -20,8 +21,9 @@ export const SIZE = [64, 36];
  * budgets, written to validation/evidence/tiers.json with the Pareto plot (~34 min on SwiftShader with the earlier-default rows; it
  * exits 1 while any tier misses its budget). npm test: the default tier and its wrong variant on the
  * bench scene, still camera (about a minute) — the shadow product must be at least 3× closer to the
- * reference than the marched sun. The budgets are not npm test gates yet: the committed tiers.json
- * shows most of them missed (lesson 10, "What is left").
+ * reference than the marched sun; and the still budgets bench:tiers finds met, at 32×18 after 128
+ * frames (tier-still-budgets.js, about two minutes), with the earlier column counts failing. The other
+ * budgets are not npm test gates: the committed tiers.json shows them missed (lesson 10, "What is left").
  */
 const ALL = process.argv.includes('--tiers-all');
 export const FIXTURES = ALL ? Object.keys(TIER_FIXTURES) : ['bench'];
@@ -96,6 +98,9 @@ export async function runGates({ lab, log }) {
     // march.lightOffset "blueNoise": the GPU's jittered sun and column samples against the CPU integrator (light-jitter.js).
     const light = await lightJitterGates({ lab, log });
     gates.push(...light.gates); tables.push(...light.tables);
+    // The still budgets bench:tiers meets, held at 32×18 (tier-still-budgets.js), with the earlier column counts failing.
+    const still = await tierStillBudgetGates({ lab, log });
+    gates.push(...still.gates); tables.push(...still.tables);
     // The bench's committed run (npm run bench:tiers, not rerun here): its table and plot.
     const file = join(REPO_ROOT, 'validation', 'evidence', 'tiers.json');
     if (!existsSync(file)) return { gates, tables, images: [] };
