@@ -53,3 +53,25 @@ export function percentile(samples, p) {
 }
 
 export const mean = (a) => { let s = 0; for (const v of a) s += v; return a.length ? s / a.length : 0; };
+
+/**
+ * Where an image's error sits in scale (the motion error's anatomy, npm run bench:tier-motion): each of
+ * L's three channels (interleaved rgb, W×H) filtered separably with clamped edges — a (2r+1)² box, or a
+ * Gaussian of σ pixels (taps to 3σ). Filtering both images before the relative RMSE keeps only the error
+ * coarser than the filter; comparing against the filtered reference alone asks whether the image is a
+ * blurred copy of it.
+ */
+export function filteredRgb(L, W, H, { box = 0, sigma = 0 } = {}) {
+  if (!(L.length === 3 * W * H)) throw new RangeError(`filteredRgb: ${L.length} values is not 3 × ${W} × ${H}`);
+  const r = box > 0 ? box : Math.ceil(3 * sigma), w = [];
+  for (let k = -r; k <= r; k++) w.push(box > 0 ? 1 : sigma > 0 ? Math.exp(-(k * k) / (2 * sigma * sigma)) : k === 0 ? 1 : 0);
+  const ws = w.reduce((a, b) => a + b, 0), tmp = new Float64Array(L.length), out = new Float64Array(L.length);
+  const at = (v, n) => Math.min(n - 1, Math.max(0, v));
+  for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) for (let c = 0; c < 3; c++) {
+    let s = 0; for (let k = -r; k <= r; k++) s += w[k + r] * L[3 * (y * W + at(x + k, W)) + c]; tmp[3 * (y * W + x) + c] = s / ws;
+  }
+  for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) for (let c = 0; c < 3; c++) {
+    let s = 0; for (let k = -r; k <= r; k++) s += w[k + r] * tmp[3 * (at(y + k, H) * W + x) + c]; out[3 * (y * W + x) + c] = s / ws;
+  }
+  return out;
+}

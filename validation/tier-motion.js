@@ -7,39 +7,51 @@
 // decay with reprojection distance (motionPixels 1e6), no variance clip (clipGamma 1e6), the earlier
 // default's clip on every pixel (clipPixels "all"; shipped: only the pixels marched this frame),
 // Lanczos-3 resampling (historyFilter), and Lanczos-3 with the clip on every pixel. Then the whole path
-// at twice the size: shipped, the earlier default and Lanczos-3. Writes validation/evidence/tier-motion.json. SwiftShader: ≈ 15 min.
+// at twice the size: shipped, the earlier default and Lanczos-3; and the ultra and high tiers, shipped,
+// over the whole path at both sizes. Every row also gives the error's scale: the relative RMSE with both
+// images 3×3-box filtered (what is left coarser than a pixel's neighbourhood) and against the reference
+// blurred by a Gaussian of ½ px (lower than the plain error where the image is a blurred copy of it).
+// Writes validation/evidence/tier-motion.json. SwiftShader: ≈ 25 min.
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { openLab, REPO_ROOT } from './harness.js';
 import { tierConfig, referenceConfig } from './tier-measure.js';
 import { pathFrames, temporalError, DT, CLIP_ALL, LANCZOS_HISTORY } from './gates/temporal-common.js';
+import { relativeRmse, splitRadianceT, filteredRgb } from './metrics.js';
 
 const TIER = 'default', FIXTURE = 'bench', OFFSETS = 32, SETTLE = 32, FRAMES = 120;
 const PATHS = { none: { clock: false }, clock: {}, yaw: { yawDeg: 0.25, clock: false }, dolly: { dolly: 1, clock: false }, all: { yawDeg: 0.25, dolly: 1 } };
 const VARIANTS = { shipped: {}, noCountDecay: { motionPixels: 1e6 }, noClip: { clipGamma: 1e6 }, clipAll: CLIP_ALL, lanczos3: LANCZOS_HISTORY, lanczos3ClipAll: { ...LANCZOS_HISTORY, ...CLIP_ALL } };
-const RUNS = [{ size: [64, 36], paths: Object.keys(PATHS), variants: Object.keys(VARIANTS) }, { size: [128, 72], paths: ['none', 'all'], variants: ['shipped', 'clipAll', 'lanczos3'] }];
+const RUNS = [{ tier: TIER, size: [64, 36], paths: Object.keys(PATHS), variants: Object.keys(VARIANTS) }, { tier: TIER, size: [128, 72], paths: ['none', 'all'], variants: ['shipped', 'clipAll', 'lanczos3'] },
+  ...[[64, 36], [128, 72]].flatMap((size) => ['ultra', 'high'].map((tier) => ({ tier, size, paths: ['all'], variants: ['shipped'] })))];
+/** The error's scale at one read (the table's last two columns). */
+function errorScale(out, ref, W, H) {
+  const A = splitRadianceT(out).L, B = splitRadianceT(ref).L;
+  return { relRmseBox3: +relativeRmse(filteredRgb(A, W, H, { box: 1 }), filteredRgb(B, W, H, { box: 1 })).toFixed(4),
+    relRmseVsBlurredReference: +relativeRmse(A, filteredRgb(B, W, H, { sigma: 0.5 })).toFixed(4) };
+}
 
 const lab = await openLab();
 const t0 = Date.now(), rows = [];
 try {
-  for (const { size: [W, H], paths, variants } of RUNS) {
-    const base = tierConfig(TIER, FIXTURE, W, H), reference = { config: referenceConfig(FIXTURE, W, H), offsets: OFFSETS };
+  for (const { tier, size: [W, H], paths, variants } of RUNS) {
+    const base = tierConfig(tier, FIXTURE, W, H), reference = { config: referenceConfig(FIXTURE, W, H), offsets: OFFSETS };
     const configs = variants.map((v) => ({ ...structuredClone(base), temporal: { ...base.temporal, ...VARIANTS[v] } }));
     for (const path of paths) {
-      console.log(`[tier-motion] ${W}×${H} ${path}: ${variants.join(', ')}`);
+      console.log(`[tier-motion] ${tier} ${W}×${H} ${path}: ${variants.join(', ')}`);
       const frames = pathFrames(base, { settle: SETTLE, frames: FRAMES, ...PATHS[path], reads: [SETTLE + FRAMES - 1] });
       const r = await lab.scenario('temporalSequence', { variants: configs, data: null, frames, reference, dt: DT });
       r.runs.forEach((run, i) => {
         const rd = run.reads[0], e = temporalError(rd.out, rd.ref, rd.refNoise);
         const reasons = {}; for (const x of rd.reasons ?? []) reasons[x] = (reasons[x] ?? 0) + 1;
-        rows.push({ width: W, height: H, path, variant: variants[i], relRmse: +e.Lcorrected.toFixed(4), relRmseRaw: +e.L.toFixed(4), referenceNoise: +e.refNoiseL.toFixed(4), reasons });
+        rows.push({ tier, width: W, height: H, path, variant: variants[i], relRmse: +e.Lcorrected.toFixed(4), relRmseRaw: +e.L.toFixed(4), referenceNoise: +e.refNoiseL.toFixed(4), ...errorScale(rd.out, rd.ref, W, H), reasons });
         console.log(JSON.stringify(rows.at(-1)));
       });
     }
   }
 } finally { await lab.close(); }
 const out = { command: 'npm run bench:tier-motion', generatedAt: new Date().toISOString(), tier: TIER, fixture: FIXTURE,
-  method: `validation/tier-motion.js: the ${TIER} tier on the ${FIXTURE} scene read after ${SETTLE} still frames + ${FRAMES} frames of one part of the motion path (none, clock 20 m/s wind, yaw 0.25°/frame, dolly 1 m/frame, all), against the converged reference of that frame (${OFFSETS} offsets, its own noise taken out); variants run interleaved in the same frames. reasons: history reason codes per pixel at the read (0 accepted, 6 clipped; temporal/resetCauses.js).`,
+  method: `validation/tier-motion.js: the ${TIER} tier (and ultra and high over the whole path) on the ${FIXTURE} scene read after ${SETTLE} still frames + ${FRAMES} frames of one part of the motion path (none, clock 20 m/s wind, yaw 0.25°/frame, dolly 1 m/frame, all), against the converged reference of that frame (${OFFSETS} offsets, its own noise taken out); variants run interleaved in the same frames. relRmseBox3: both images 3×3-box filtered, relRmseVsBlurredReference: against the reference blurred by a Gaussian of 0.5 px (both raw, the reference noise kept in). reasons: history reason codes per pixel at the read (0 accepted, 6 clipped; temporal/resetCauses.js).`,
   paths: PATHS, variants: VARIANTS, rows, durationS: Math.round((Date.now() - t0) / 1000) };
 writeFileSync(join(REPO_ROOT, 'validation', 'evidence', 'tier-motion.json'), JSON.stringify(out, null, 1) + '\n');
 console.log(`[tier-motion] wrote validation/evidence/tier-motion.json (${out.durationS} s)`);

@@ -112,10 +112,11 @@ export async function runGates({ lab, log }) {
     const motionFile = join(REPO_ROOT, 'validation', 'evidence', 'tier-motion.json');
     if (existsSync(motionFile)) {
       const m = JSON.parse(readFileSync(motionFile, 'utf8'));
-      tables.push({ title: `The motion error by part of the path (${m.command}, ${m.generatedAt.slice(0, 10)}; the ${m.tier} tier on the ${m.fixture} scene, read at frame 120 of the part)`,
+      tables.push({ title: `The motion error by part of the path (${m.command}, ${m.generatedAt.slice(0, 10)}; the ${m.tier} tier, and ultra and high over the whole path, on the ${m.fixture} scene, read at frame 120 of the part; box 3×3: both images filtered; vs blurred reference: the reference under a Gaussian of ½ px)`,
         // Reprojection success: pixels whose history was reprojected and kept (accepted, or kept but clipped), of all.
         rows: m.rows.map((r) => { const n = Object.values(r.reasons).reduce((a, b) => a + b, 0), kept = (r.reasons['0'] ?? 0) + (r.reasons['6'] ?? 0);
-          return { size: `${r.width}×${r.height}`, path: r.path, variant: r.variant, relRmse: r.relRmse, historyKept: `${((100 * kept) / n).toFixed(1)} %`, clippedPixels: r.reasons['6'] ?? 0, pixels: n }; }) });
+          return { tier: r.tier ?? m.tier, size: `${r.width}×${r.height}`, path: r.path, variant: r.variant, relRmse: r.relRmse, historyKept: `${((100 * kept) / n).toFixed(1)} %`, clippedPixels: r.reasons['6'] ?? 0, pixels: n,
+            relRmseBox3: r.relRmseBox3 ?? null, relRmseVsBlurredReference: r.relRmseVsBlurredReference ?? null }; }) });
     }
     // What the clouds add to an app's frame (npm run bench:marginal, not rerun here).
     const marginalFile = join(REPO_ROOT, 'validation', 'evidence', 'marginal-cost.json');
