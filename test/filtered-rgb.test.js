@@ -26,6 +26,18 @@ describe('filteredRgb', () => {
     expect(g[3 * (2 * W + 3) + 1]).toBeLessThan(9);
     expect(g[3 * (2 * W + 4) + 1]).toBeGreaterThan(0);
   });
+  it('clamps at the edges (a corner point counts once per tap that falls off the image) and weighs a Gaussian by exp(−k²/2σ²)', () => {
+    const d = image((x, y, ch) => (x === 0 && y === 0 && ch === 2 ? 9 : 0));
+    const b = filteredRgb(d, W, H, { box: 1 });
+    // Taps at x −1 and 0 both read x = 0: the corner gets 2/3 of the row weight in x and in y.
+    expect(b[2]).toBeCloseTo(9 * (2 / 3) * (2 / 3), 12);
+    expect(b[3 * (1 * W + 1) + 2]).toBeCloseTo(9 / 9, 12);
+    expect(b[3 * (2 * W + 2) + 2]).toBe(0);
+    const sigma = 0.7, r = Math.ceil(3 * sigma), w = Array.from({ length: 2 * r + 1 }, (_, i) => Math.exp(-((i - r) ** 2) / (2 * sigma * sigma)));
+    const ws = w.reduce((a, v) => a + v, 0), c = image((x, y, ch) => (x === 3 && y === 2 && ch === 0 ? 1 : 0)), g = filteredRgb(c, W, H, { sigma });
+    expect(g[3 * (2 * W + 3)]).toBeCloseTo((w[r] / ws) ** 2, 12);
+    expect(g[3 * (2 * W + 4)]).toBeCloseTo((w[r] / ws) * (w[r + 1] / ws), 12);
+  });
   it('refuses an image whose length is not 3·W·H, naming it', () => {
     expect(() => filteredRgb(new Float64Array(10), W, H, { box: 1 })).toThrow(/filteredRgb: 10 values is not 3 × 7 × 5/);
   });
