@@ -22,7 +22,7 @@ export const SIZE = [64, 36];
  * exits 1 while any tier misses its budget). npm test: the default tier and its wrong variant on the
  * bench scene, still camera (about a minute) — the shadow product must be at least 3× closer to the
  * reference than the marched sun; and the still budgets bench:tiers finds met, at 32×18 after 128
- * frames (tier-still-budgets.js, about two minutes), with the earlier column counts failing. The other
+ * frames (tier-still-budgets.js, about 100 s), with the earlier column counts failing. The other
  * budgets are not npm test gates: the committed tiers.json shows them missed (lesson 10, "What is left").
  */
 const ALL = process.argv.includes('--tiers-all');
