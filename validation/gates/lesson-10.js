@@ -45,6 +45,8 @@ const LIGHT_ROWS = TIERS.flatMap((tier) => (['ultra', 'high'].includes(tier)
   : [{ name: `${tier}, jittered light samples (candidate)`, tier, patch: (c) => { c.march = { ...c.march, lightOffset: 'blueNoise' }; } }]));
 // The count decay the ½-linear tiers shipped with before (TIER_TEMPORAL): history resampled under motion kept twice as long.
 const DECAY_ROWS = ['ultra', 'high'].map((tier) => ({ name: `${tier}, count decay over 4 px (earlier default)`, tier, patch: (c) => { c.temporal = { ...c.temporal, motionPixels: 4 }; } }));
+// The history filter ultra and high shipped with before (TIER_TEMPORAL; shipped: Keys' six-point cubic).
+const FILTER_ROWS = ['ultra', 'high'].map((tier) => ({ name: `${tier}, Catmull–Rom history (earlier default)`, tier, patch: (c) => { c.temporal = { ...c.temporal, historyFilter: 'catmullRom' }; } }));
 // The column sample counts ultra and high shipped with before (QUALITY_PRESETS lighting.columnSteps).
 const COLUMN_ROWS = [['ultra', 4], ['high', 3]].map(([tier, n]) => ({ name: `${tier}, ${n} column samples per band (earlier default)`, tier, patch: (c) => { c.lighting = { ...c.lighting, columnSteps: n }; } }));
 const isVariantRow = (r) => [...LIGHT_ROWS, ...DECAY_ROWS, ...COLUMN_ROWS].some((v) => v.name === r.name);
@@ -62,7 +64,7 @@ export function paretoPlot(rows) {
 
 export async function runGates({ lab, log }) {
   const [W, H] = SIZE, t0 = Date.now();
-  const rows = await measureTiers(lab, { width: W, height: H, fixtures: FIXTURES, tiers: GATED_TIERS, ...RUN, variants: ALL ? [WRONG, ...LIGHT_ROWS, ...DECAY_ROWS, ...COLUMN_ROWS] : [WRONG], log });
+  const rows = await measureTiers(lab, { width: W, height: H, fixtures: FIXTURES, tiers: GATED_TIERS, ...RUN, variants: ALL ? [WRONG, ...LIGHT_ROWS, ...DECAY_ROWS, ...FILTER_ROWS, ...COLUMN_ROWS] : [WRONG], log });
   const gates = [];
   for (const r of ALL ? rows.filter((x) => GATED_TIERS.includes(x.name)) : []) {
     const b = TIER_BUDGETS[r.tier];

@@ -122,8 +122,11 @@ export const TIER_TEMPORAL = deepFreeze({
   // ½ linear: a pixel of each 2×2 block per frame, 4-frame phase. A fresh sample comes every 4 frames, so history
   // resampled under motion is dropped twice as fast (count decay over 2 px, not 4): on the bench path 10.9 → 8.6 %
   // (1.5 px: 8.5 %, 1 px: 9.4 %, noisier); tiers.json's "count decay over 4 px (earlier default)" rows (lesson 10)
-  ultra: { route: 'sparse', scale: 2, motionPixels: 2 },
-  high: { route: 'sparse', scale: 2, motionPixels: 2 }, // as ultra (bench path 11.0 → 8.8 %)
+  // Keys' six-point cubic carries the history instead of Catmull–Rom: it moves detail of a 4-px period at 0.85 of its
+  // speed under small shifts, not 0.64, never gains (Lanczos-3 gains and lags smooth content), measured better on the
+  // bench path at 64×36 (8.54 → 7.36 %) and on lesson 08's 192×112 fixture (6.48 → 6.10 %; npm run bench:transport)
+  ultra: { route: 'sparse', scale: 2, motionPixels: 2, historyFilter: 'keys6' },
+  high: { route: 'sparse', scale: 2, motionPixels: 2, historyFilter: 'keys6' }, // as ultra (bench path 11.0 → 8.8 % for the count decay)
   default: { route: 'sparse', scale: 4 }, // ¼ linear: 16-frame phase; the count decay stays at 4 px, the route npm run bench:frame measured (2 px: 14.4 → 13.6 % on the bench path, not shipped until that bench is rerun)
   reduced: { route: 'sparse', scale: 4 }, // as default
 });
@@ -296,7 +299,7 @@ export const TEMPORAL_DEFAULTS = deepFreeze({
   depthTolerance: 0.1, // relative change of the ray's end (scene depth) that marks a disocclusion
   motionPixels: 4, // px: a history's sample count decays as e^{−|Δp|/λ} with the distance it was reprojected (resampling blurs it)
   maxVelocity: 64, // px per frame: a reprojection moving farther is rejected
-  historyFilter: 'catmullRom', // separable 4×4 interpolation of the reprojected history; "lanczos3" (6×6) blurs less per resample, yet measured worse at 192×112 (lesson 08)
+  historyFilter: 'catmullRom', // separable 4×4 interpolation of the reprojected history, the route bench:frame measured; "keys6" (6×6, ultra and high) is better at 64×36 and 192×112 (lesson 10); "lanczos3" (6×6) measured worse at 192×112 (lesson 08)
   clipPixels: 'fresh', // clip only the pixels marched this frame ("all": every pixel, the earlier default): a pixel between the samples keeps its history's detail (lesson 08: 7.61 → 6.48 % on the motion path at 192×112)
   pixelJitter: 'auto', // sub-pixel ray position per visit (4×4 stratified, Bayer order) on the sparse route, so history converges to the pixel's area, not its centre
   reprojection: true, // false: same-UV blend (the wrong variant the gates show failing)

@@ -30,8 +30,21 @@ const lanczos3 = (t) => [-2, -1, 0, 1, 2, 3].map((k) => {
   const x = float(k).sub(t), px = x.mul(Math.PI);
   return select(abs(x).lessThan(1e-4), float(1), sin(px).mul(sin(px.div(3))).mul(3).div(px.mul(px)));
 });
+/**
+ * Keys' six-point cubic convolution (Keys 1981, §IV: the third-order kernel) at fraction t, taps −2…3:
+ * it reproduces cubics (so a uniform motion is carried at exactly its speed, which the normalized
+ * Lanczos-3 is not: 0.83 of it at small shifts), never gains at any frequency (a resample cannot grow
+ * ringing the way Lanczos-3's 1.027 can), and carries detail of a 4-px period at 0.85 of its speed
+ * under small shifts, against Catmull–Rom's 0.64 (validation/resample-response.js).
+ */
+const keys6 = (t) => {
+  const inner = (a) => a.mul(a).mul(a.mul(4 / 3).sub(7 / 3)).add(1);
+  const mid = (a) => a.mul(a.mul(a.mul(-7 / 12).add(3)).sub(59 / 12)).add(5 / 2);
+  const outer = (a) => a.mul(a.mul(a.mul(1 / 12).sub(2 / 3)).add(7 / 4)).sub(3 / 2);
+  return [outer(t.add(2)), mid(t.add(1)), inner(t), inner(float(1).sub(t)), mid(float(2).sub(t)), outer(float(3).sub(t))];
+};
 /** Taps of each history filter: the first tap's offset from ⌊p − ½⌋ and the weight function. */
-const HISTORY_FILTERS = { catmullRom: { first: -1, weights: catmullRom }, lanczos3: { first: -2, weights: lanczos3 } };
+const HISTORY_FILTERS = { catmullRom: { first: -1, weights: catmullRom }, lanczos3: { first: -2, weights: lanczos3 }, keys6: { first: -2, weights: keys6 } };
 
 /**
  * History fetch at image position p (pixels, top-left origin) with a separable interpolating filter,
