@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // npm run bench:transport — what the history loses by being carried (lesson 10, "What is left").
 // The ultra tier on the bench scene at 64×36, camera still, read after 32 still frames + 120 frames of
-// the clock alone (20 m/s of wind: the clouds move 0.3–0.5 px in 2 s) and of nothing moving, against the
+// the clock alone (20 m/s of wind) and of nothing moving, against the
 // tier's own converged image of that frame (the full route, 4×4 stratified sub-pixel positions × blue-noise
 // offsets, 32 frames averaged): so a row's error is the temporal route's alone, not its march's.
 // Variants run interleaved in the same frames: shipped (Keys' six-point cubic resampling), Catmull–Rom
