@@ -154,7 +154,8 @@ describe('clouds(): inputs, uniforms and rebuilds', () => {
 
 describe('the shadow product re-centres on the camera and takes the sun it is refreshed with', () => {
   it('after the camera moves, each cascade (round robin) re-centres on the new position within one texel', () => {
-    const p = validateCloudParams({ quality: 'high', shadow: { mode: 'map' }, medium: { density: { kind: 'weather', shell: { kind: 'slab', up: 'y' },
+    // The default tier's two cascades (SHADOW_DEFAULTS: ±3 and ±12 km); the app's shadow.mode over that section.
+    const p = validateCloudParams({ quality: 'default', shadow: { mode: 'map' }, medium: { density: { kind: 'weather', shell: { kind: 'slab', up: 'y' },
       weatherMap: { procedural: {}, size: [32, 32], extent: [8000, 8000] }, layers: [{ preset: 'cumulus' }] } } }).normalized;
     const state = new CloudState(p), map = new CloudShadowMap(p, { sample: () => float(0) }, state), renderer = { compute() {} };
     const cam = camera();

@@ -33,9 +33,10 @@ describe('ownership', () => {
     const full = clouds(null, camera, { quality: 'high', shadow: { mode: 'map' }, march: { emptySpaceSkipping: 'macrocells' }, debug: { counters: true } });
     full.setSize(64, 32);
     const live = full.resources();
-    // clouds() runs the high tier's sparse route at ½ (TIER_TEMPORAL): a 32×16 march lattice, full-resolution history (two of each).
+    // clouds() runs the high tier's sparse route at ½ (TIER_TEMPORAL): a 32×16 march lattice, full-resolution history (two of each);
+    // shadow.mode "map" over the high tier's shadow section (TIER_SHADOW): three cascades.
     expect(live.map((r) => r.name).sort()).toEqual(['blueNoise', 'cloudCounters', 'cloudRadiance', 'cloudSampleDepth', 'detailNoise', 'history', 'history', 'historyAux', 'historyAux',
-      'macrocellGrid', 'shadowCascade', 'shadowCascade', 'shapeNoise', 'weatherMap']);
+      'macrocellGrid', 'shadowCascade', 'shadowCascade', 'shadowCascade', 'shapeNoise', 'weatherMap']);
     expect(checkLiveResources(live)).toEqual({ ok: true, errors: [] });
     expect(live.find((r) => r.name === 'cloudRadiance')).toMatchObject({ size: [32, 16], bytes: 32 * 16 * 8, format: 'rgba16float' });
     expect(live.find((r) => r.name === 'history')).toMatchObject({ size: [64, 32], bytes: 64 * 32 * 8, format: 'rgba16float' });

@@ -23,9 +23,9 @@ describe('history resample response (bench:transport)', () => {
     for (const f of [0.01, 0.1, 0.25, 0.5]) for (const name of ['catmullRom', 'keys6']) expect(maxResampleGain(RESAMPLE_FILTERS[name], f)).toBeLessThanOrEqual(1 + 1e-12);
     expect(maxResampleGain(RESAMPLE_FILTERS.lanczos3, 0.5)).toBeGreaterThan(1.02);
   });
-  it("the bench's table holds the three filters at four fractions", () => {
+  it("the bench's table holds the five filters at four fractions", () => {
     const t = dispersionTable();
-    expect(Object.keys(t)).toEqual(['catmullRom', 'lanczos3', 'keys6']);
+    expect(Object.keys(t)).toEqual(['catmullRom', 'lanczos3', 'keys6', 'cardinal6', 'cardinal8']);
     expect(t.catmullRom.map((r) => r.f)).toEqual([0.01, 0.1, 0.25, 0.5]);
     expect(t.catmullRom[0].halfPi.speed).toBe(0.643);
   });

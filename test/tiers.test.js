@@ -12,7 +12,7 @@ describe('quality tiers', () => {
       expect(QUALITY_PRESETS[t].lighting.multipleScattering.enabled).toBe(true);
     }
   });
-  it('the node runs ½ linear for ultra and high, ¼ for default and reduced, full for reference; an app\'s temporal section wins', () => {
+  it('the node runs ½ linear for ultra and high, ¼ for default and reduced, full for reference; an app\'s temporal fields win, field by field', () => {
     const scale = (quality, extra = {}) => validateCloudParams({ quality, ...extra }).normalized.temporal;
     expect(scale('ultra')).toMatchObject({ route: 'sparse', scale: 2 });
     expect(scale('high')).toMatchObject({ route: 'sparse', scale: 2 });
@@ -22,6 +22,13 @@ describe('quality tiers', () => {
     // The ½-linear tiers drop history resampled under motion twice as fast (lesson 10); default and reduced keep the frame bench's 4 px.
     expect(['ultra', 'high', 'default', 'reduced'].map((q) => scale(q).motionPixels)).toEqual([2, 2, 4, 4]);
     expect(scale('ultra', { temporal: { route: 'full' } })).toMatchObject({ route: 'full' });
+    // One field given keeps the rest of the tier's section (not the config defaults' route "full" in silence).
+    expect(scale('ultra', { temporal: { historyFilter: 'catmullRom' } })).toMatchObject({ route: 'sparse', scale: 2, motionPixels: 2, historyFilter: 'catmullRom' });
+    expect(scale('default', { temporal: { scale: 2 } })).toMatchObject({ route: 'sparse', scale: 2, motionPixels: 4, historyFilter: 'catmullRom' });
+    const shadow = (quality, extra = {}) => validateCloudParams({ quality, ...extra });
+    expect(shadow('ultra', { shadow: { resolution: 512 } }).normalized.shadow).toMatchObject({ mode: 'auto', cascades: 3, resolution: 512, shortSteps: 8, extents: [3000, 12000, 48000] });
+    // Fewer cascades than the tier's extents: a clear error naming the field, not a silent default.
+    expect(shadow('ultra', { shadow: { cascades: 2 } }).errors.map((e) => e.path)).toEqual(['shadow.extents']);
     expect(Object.keys(TIER_TEMPORAL).sort()).toEqual(Object.keys(QUALITY_PRESETS).sort());
   });
   it('column samples per band (lesson 10): ultra 6, high 4, default 3, reduced 2', () => {

@@ -5,7 +5,7 @@ import { mergeParams, UNSET } from '../examples/viewer/viewer.js';
 import { TIER_SHADOW } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 import { withNodeDefaults } from '../examples/webgpu-weather-volume-clouds/config/rules.js';
 import { validateCloudParams } from '../examples/webgpu-weather-volume-clouds/config/index.js';
-import { sunRoute, lightSamples, columnSamples } from '../lessons/10-error-bounded-tiers/viewer.js';
+import { sunRoute, lightSamples, columnSamples, historyFilter } from '../lessons/10-error-bounded-tiers/viewer.js';
 
 /** The light-sample placement clouds() runs for these params (validated and normalized as the node does). */
 const lightOffsetOf = (p) => { const r = validateCloudParams(p); if (!r.ok) throw new Error(r.errors.map((e) => e.message).join('; ')); return r.normalized.march.lightOffset; };
@@ -25,7 +25,7 @@ describe('mergeParams', () => {
   });
   it('lesson 10: the product switch turned back on gives ultra its own three-cascade shadow', () => {
     let p = mergeParams({ quality: 'ultra' }, sunRoute(false));
-    expect(withNodeDefaults(p).shadow).toEqual({ mode: 'march' });
+    expect(withNodeDefaults(p).shadow).toEqual({ ...TIER_SHADOW.ultra, mode: 'march' });   // the app's mode over the tier's section
     p = mergeParams(p, sunRoute(true));
     expect(withNodeDefaults(p).shadow).toEqual(TIER_SHADOW.ultra);
     expect(withNodeDefaults(mergeParams(p, { quality: 'reduced' })).shadow).toEqual(TIER_SHADOW.reduced);
@@ -53,5 +53,18 @@ describe('mergeParams', () => {
     expect(columnsOf(mergeParams(p, { quality: 'reduced' }))).toBe(2);
     expect(columnsOf(mergeParams(p, columnSamples("16 (the reference's)")))).toBe(16);
     expect(() => columnSamples('5')).toThrow(/column samples: must be one of/);
+  });
+  it('lesson 10: the history-filter choice pins temporal.historyFilter for any tier, and "the tier\'s own" gives each tier its filter back', () => {
+    const filterOf = (p) => { const r = validateCloudParams(p); if (!r.ok) throw new Error(r.errors.map((e) => e.message).join('; ')); return r.normalized.temporal.historyFilter; };
+    let p = mergeParams({ quality: 'ultra' }, historyFilter("the tier's own"));
+    expect(filterOf(p)).toBe('keys6');
+    expect(filterOf(mergeParams(p, { quality: 'default' }))).toBe('catmullRom');
+    p = mergeParams(p, historyFilter('Lanczos-3 (6×6)'));
+    expect(filterOf(p)).toBe('lanczos3');
+    expect(filterOf(mergeParams(p, { quality: 'reduced' }))).toBe('lanczos3');
+    p = mergeParams(mergeParams(p, historyFilter("the tier's own")), { quality: 'high' });
+    expect(filterOf(p)).toBe('keys6');
+    expect(filterOf(mergeParams(p, historyFilter('Catmull–Rom (4×4)')))).toBe('catmullRom');
+    expect(() => historyFilter('keys6')).toThrow(/history filter: must be one of/);
   });
 });

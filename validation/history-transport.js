@@ -6,14 +6,14 @@
 // offsets, 32 frames averaged): so a row's error is the temporal route's alone, not its march's.
 // Variants run interleaved in the same frames: shipped (Keys' six-point cubic resampling), Catmull–Rom
 // (the earlier default), no reprojection (same-UV blend), Lanczos-3 resampling, count decay over ¼ px (motionPixels 0.25; shipped 2), response
-// times 1 s and ¼ s (shipped 2 s). `lag`: the output of the last frame against the converged images
+// times 1 s and ¼ s (shipped 2 s), the cardinal cubic spline over 6 taps (linear exact) and over 8 (cubic exact). `lag`: the output of the last frame against the converged images
 // 0, 8, 15, 30 and 60 frames earlier — an output that matches an earlier image better lags the clouds.
 // `dispersion`: the closed-form frequency response of one resample at fraction f of each filter — how fast
 // it carries a sinusoid of ω rad/px (1 is exact) and its gain — from the filters' textbook weights
 // (validation/resample-response.js).
 // Then each filter over whole motion paths: ultra on the bench path at 64×36 against the tiers' converged
 // reference, and lesson 08's 192×112 fixture (the ¼ sparse route) as its motion gate reads it.
-// Writes validation/evidence/history-transport.json. SwiftShader: ≈ 14 min.
+// Writes validation/evidence/history-transport.json. SwiftShader: ≈ 17 min.
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { openLab, REPO_ROOT } from './harness.js';
@@ -25,7 +25,8 @@ import { TIER_SHADOW } from '../examples/webgpu-weather-volume-clouds/config/ind
 const TIER = 'ultra', FIXTURE = 'bench', W = 64, H = 36, OFFSETS = 32, SETTLE = 32, FRAMES = 120;
 const LAGS = [60, 30, 15, 8, 0];
 const PATHS = { none: { clock: false }, clock: {} };
-const VARIANTS = { shipped: {}, catmullRom: { historyFilter: 'catmullRom' }, sameUV: { reprojection: false }, lanczos3: LANCZOS_HISTORY, countDecayQuarterPx: { motionPixels: 0.25 }, responseTime1s: { responseTime: 1 }, responseTimeQuarterS: { responseTime: 0.25 } };
+const VARIANTS = { shipped: {}, catmullRom: { historyFilter: 'catmullRom' }, sameUV: { reprojection: false }, lanczos3: LANCZOS_HISTORY, countDecayQuarterPx: { motionPixels: 0.25 }, responseTime1s: { responseTime: 1 }, responseTimeQuarterS: { responseTime: 0.25 },
+  cardinal6: { historyFilter: 'cardinal6' }, cardinal8: { historyFilter: 'cardinal8' } };
 
 const dispersion = dispersionTable();
 
@@ -51,7 +52,7 @@ try {
   // The filters over whole motion paths (the camera turning and moving, the clock running), each against its
   // scene's converged reference: ultra on the bench path at 64×36 (tier-motion.js' read), and lesson 08's
   // 192×112 fixture (the ¼ sparse route of the bench scene, its motion gate's path and reads).
-  const FILTER_ROWS = { catmullRom: { historyFilter: 'catmullRom' }, keys6: { historyFilter: 'keys6' }, lanczos3: LANCZOS_HISTORY };
+  const FILTER_ROWS = { catmullRom: { historyFilter: 'catmullRom' }, keys6: { historyFilter: 'keys6' }, lanczos3: LANCZOS_HISTORY, cardinal6: { historyFilter: 'cardinal6' }, cardinal8: { historyFilter: 'cardinal8' } };
   const ultra = Object.values(FILTER_ROWS).map((v) => ({ ...structuredClone(base), temporal: { ...base.temporal, ...v } }));
   console.log(`[transport] ${TIER} ${W}×${H} whole path: ${Object.keys(FILTER_ROWS).join(', ')}`);
   const u = await lab.scenario('temporalSequence', { variants: ultra, data: null, dt: DT, reference: { config: referenceConfig(FIXTURE, W, H), offsets: OFFSETS },

@@ -39,7 +39,7 @@ export function memoryRows(config, cloudW, cloudH, hostW = cloudW, hostH = cloud
     // for the upsample and one host depth texel; for "sparse" also the history filter's taps × (history +
     // aux) (4×4 Catmull–Rom, 6×6 Lanczos-3 or Keys' six-point cubic), the aux texel under p, and the clip's
     // 3×3 block samples × (radiance + depth). It writes history + aux.
-    const taps = { catmullRom: 16, lanczos3: 36, keys6: 36 }[t.historyFilter ?? 'catmullRom'];
+    const taps = { catmullRom: 16, lanczos3: 36, keys6: 36, cardinal6: 36, cardinal8: 64 }[t.historyFilter ?? 'catmullRom'];
     if (taps === undefined) throw new Error(`memory: temporal.historyFilter ${JSON.stringify(t.historyFilter)} has no tap count here`);
     const reads = 4 * 2 * BPT.rgba16float + BPT.depth32float + (t.route === 'sparse' ? (taps * 2 + 1 + 9 * 2) * BPT.rgba16float : 0);
     perDispatch.push({ pass: `resolve: reads (texels through the cache, ${reads} B per pixel)`, bytes: full * reads });

@@ -3,6 +3,8 @@
 // resample at fraction f carries a sinusoid of ω rad/px — its phase speed (carried shift ÷ true shift;
 // 1 is exact) and its gain. Used by npm run bench:transport; unit-tested against the closed forms.
 
+import { cardinalWeights } from '../examples/webgpu-weather-volume-clouds/temporal/cardinalSpline.js';
+
 /** Weights of one resample at fraction t ∈ [0, 1): [tap offset from ⌊p − ½⌋, weight], normalized as the kernel does. */
 export const RESAMPLE_FILTERS = {
   // Catmull–Rom (Keys 1981, a = −½): 4 taps.
@@ -11,6 +13,10 @@ export const RESAMPLE_FILTERS = {
   lanczos3: (t) => [-2, -1, 0, 1, 2, 3].map((k) => { const x = k - t, px = Math.PI * x; return [k, Math.abs(x) < 1e-9 ? 1 : 3 * Math.sin(px) * Math.sin(px / 3) / (px * px)]; }),
   // Keys' six-point cubic convolution (Keys 1981, §IV, third order): 6 taps, reproduces cubics.
   keys6: (t) => [-2, -1, 0, 1, 2, 3].map((k) => [k, keysKernel(k - t)]),
+  // The cardinal cubic spline η³ (Unser et al. 1991) over 6 taps, corrected to reproduce linear ramps.
+  cardinal6: (t) => cardinalWeights(t, -2, 6, 2).map((w, i) => [i - 2, w]),
+  // η³ over 8 taps, corrected to reproduce cubics.
+  cardinal8: (t) => cardinalWeights(t, -3, 8, 4).map((w, i) => [i - 3, w]),
 };
 
 /** Keys' third-order kernel W(x) (1981, eq. 27). */

@@ -2,7 +2,9 @@
 // ultra, high, default, reduced — each with its shipped march, temporal route and shadow), and the
 // technique switch between the tier's shadow product and its few marched sun steps, and the light
 // samples (`march.lightOffset`): the tier's own, or pinned at midpoints or jittered for any tier; and
-// the column samples per band (`lighting.columnSteps`): the tier's own, or a count for any tier.
+// the column samples per band (`lighting.columnSteps`): the tier's own, or a count for any tier; and
+// the history filter (`temporal.historyFilter`, "What the history loses by being carried"): the tier's
+// own (ultra, high Keys' cubic; default, reduced Catmull–Rom), or one filter for every tier.
 // The probe: going from ultra to reduced cuts the density fetches per pixel.
 import { createViewer, UNSET } from '../../examples/viewer/viewer.js';
 
@@ -23,6 +25,14 @@ export const columnSamples = (choice) => {
   return { lighting: { columnSteps: COLUMN_SAMPLES[choice] } };
 };
 
+/** The panel's history-filter choices: the tier's own, or pinned for every tier (the full route of `reference` keeps no history). */
+export const HISTORY_FILTERS = { "the tier's own": UNSET, 'Catmull–Rom (4×4)': 'catmullRom', "Keys' cubic (6×6)": 'keys6', 'Lanczos-3 (6×6)': 'lanczos3',
+  'cardinal spline (6×6)': 'cardinal6', 'cardinal spline (8×8)': 'cardinal8' };
+export const historyFilter = (choice) => {
+  if (!(choice in HISTORY_FILTERS)) throw new Error(`history filter: must be one of ${Object.keys(HISTORY_FILTERS).join(', ')}, got ${choice}`);
+  return { temporal: { historyFilter: HISTORY_FILTERS[choice] } };
+};
+
 export default async (container) => createViewer(container, {
   title: '10 — Error-bounded tiers',
   params: { quality: 'default' },
@@ -32,6 +42,7 @@ export default async (container) => createViewer(container, {
   controls: (gui, v) => {
     gui.add({ light: "the tier's own" }, 'light', Object.keys(LIGHT_SAMPLES)).name('light samples').onChange((k) => v.update(lightSamples(k)));
     gui.add({ column: "the tier's own" }, 'column', Object.keys(COLUMN_SAMPLES)).name('column samples per band').onChange((k) => v.update(columnSamples(k)));
+    gui.add({ filter: "the tier's own" }, 'filter', Object.keys(HISTORY_FILTERS)).name('history filter').onChange((k) => v.update(historyFilter(k)));
   },
   probe: { label: 'tier (0 ultra, 1 reduced)', low: 0, high: 1, expect: 'fetches-down', apply: (v, on) => v.update({ quality: on === 1 ? 'reduced' : 'ultra' }) },
 });

@@ -6,6 +6,7 @@
 import { gate, sig } from './common.js';
 import { benchConfig, pathFrames, temporalError, rms, nonFinite, DT, CLIP_ALL, CLIP_ALL_NAME, LANCZOS_HISTORY, LANCZOS_NAME } from './temporal-common.js';
 import { HISTORY_REASONS } from '../../examples/webgpu-weather-volume-clouds/temporal/resetCauses.js';
+import { historyResampleGates } from './history-resample.js';
 
 export const LESSON = '08-temporal-reprojection';
 const W = 192, H = 112;
@@ -22,6 +23,10 @@ export async function runGates({ lab, log }) {
   const gates = [], rows = [], tables = [];
   const run = (temporal, frames, extra = {}) => lab.scenario('temporalSequence', { config: route(temporal), data: null, frames, reference: reference(), dt: DT, ...extra });
   const sparse = { route: 'sparse', scale: 4 };
+
+  // The history fetch alone: the kernel's resample on the GPU against float64, every filter (history-resample.js).
+  const resample = await historyResampleGates({ lab, log });
+  gates.push(...resample.gates);
 
   log('  static convergence');
   // 256 frames: every pixel visited 16 times, one full cycle of its 4×4 sub-pixel positions.
@@ -131,6 +136,6 @@ export async function runGates({ lab, log }) {
   gates.push(gate('nan-was-injected', 'non-finite texels in the marched samples of the poisoned frame (must be > 0)', nan.reads[0].latticeNonFinite, 1, nan.reads[0].latticeNonFinite >= 1));
   gates.push(gate('nan-never-in-history', 'non-finite texels in the output on the poisoned frame, the next and 27 later', nanAfter, 0, nanAfter === 0));
   gates.push(gate('nan-does-not-persist', 'relative RMSE of L at frame 48 vs a run without the NaN frame', drift, 0.05, drift <= 0.05));
-  tables.push({ title: 'Temporal reprojection (sparse route at ¼, 192×112, errors vs each frame\'s converged reference)', rows });
+  tables.push({ title: 'Temporal reprojection (sparse route at ¼, 192×112, errors vs each frame\'s converged reference)', rows }, ...resample.tables);
   return { gates, tables };
 }

@@ -9,6 +9,7 @@ import { debugView } from '../../examples/webgpu-weather-volume-clouds/debug/deb
 import { TEMPORAL_SCENARIOS } from './temporal.js';
 import { BOUNDARY_SCENARIOS } from './boundary.js';
 import { MARGINAL_SCENARIOS } from './marginal.js';
+import { RESAMPLE_SCENARIOS } from './resample.js';
 
 const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
 
@@ -41,6 +42,7 @@ export const SCENARIOS = {
   ...TEMPORAL_SCENARIOS,
   ...MARGINAL_SCENARIOS,
   ...BOUNDARY_SCENARIOS,
+  ...RESAMPLE_SCENARIOS,
   /** Render at the config pose, move the camera over `frames` frames to `to`, read; then a fresh render at `to`. */
   async cameraMotion(renderer, { config, data, to, frames }) {
     const a = open(renderer, config, data);

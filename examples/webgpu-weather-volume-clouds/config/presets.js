@@ -113,9 +113,9 @@ export const QUALITY_PRESETS = deepFreeze({
 });
 
 /**
- * The temporal route each tier's clouds() node runs when the app gives no temporal section (the
- * specification's tier table: ultra and high march ½ linear, default and reduced ¼); configs and
- * reference quality keep route "full".
+ * The temporal route each tier's clouds() node runs (the specification's tier table: ultra and high
+ * march ½ linear, default and reduced ¼); each temporal field the app gives replaces the tier's, the
+ * rest stay the tier's (config/rules.js withNodeDefaults). Configs and reference quality keep route "full".
  */
 export const TIER_TEMPORAL = deepFreeze({
   reference: { route: 'full' },
@@ -132,8 +132,8 @@ export const TIER_TEMPORAL = deepFreeze({
 });
 
 /**
- * The cloud-shadow settings each tier's clouds() node runs when the app gives no shadow section
- * (spreads of SHADOW_DEFAULTS); configs and reference quality keep the marched sun. "auto": the shadow
+ * The cloud-shadow settings each tier's clouds() node runs (spreads of SHADOW_DEFAULTS; the app's shadow
+ * fields replace the tier's field by field, as for TIER_TEMPORAL); configs and reference quality keep the marched sun. "auto": the shadow
  * product where it can be built (slab weather, sun above 0.05), else the march (majorant/selection.js
  * decideShadowMode, logged in sky.lastDecision). Lesson 10 measures why.
  */
@@ -299,7 +299,7 @@ export const TEMPORAL_DEFAULTS = deepFreeze({
   depthTolerance: 0.1, // relative change of the ray's end (scene depth) that marks a disocclusion
   motionPixels: 4, // px: a history's sample count decays as e^{−|Δp|/λ} with the distance it was reprojected (resampling blurs it)
   maxVelocity: 64, // px per frame: a reprojection moving farther is rejected
-  historyFilter: 'catmullRom', // separable 4×4 interpolation of the reprojected history, the route bench:frame measured; "keys6" (6×6, ultra and high) is better at 64×36 and 192×112 (lesson 10); "lanczos3" (6×6) measured worse at 192×112 (lesson 08)
+  historyFilter: 'catmullRom', // separable 4×4 interpolation of the reprojected history, the route bench:frame measured; "keys6" (6×6, ultra and high) is better at 64×36 and 192×112 (lesson 10); "lanczos3" (6×6) measured worse at 192×112 (lesson 08), "cardinal6" / "cardinal8" (the cardinal cubic spline) no better there (lesson 10)
   clipPixels: 'fresh', // clip only the pixels marched this frame ("all": every pixel, the earlier default): a pixel between the samples keeps its history's detail (lesson 08: 7.61 → 6.48 % on the motion path at 192×112)
   pixelJitter: 'auto', // sub-pixel ray position per visit (4×4 stratified, Bayer order) on the sparse route, so history converges to the pixel's area, not its centre
   reprojection: true, // false: same-UV blend (the wrong variant the gates show failing)

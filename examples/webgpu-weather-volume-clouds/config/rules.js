@@ -266,13 +266,17 @@ export function withNodeDefaults(p) {
   const isObj = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
   if (!isObj(p)) return p;
   const pick = (v, d) => (v === undefined ? clone(d) : v);
+  // The tier's temporal route and shadow under the app's fields, field by field: an app that sets one
+  // field (temporal.historyFilter, shadow.resolution) keeps the rest of its tier's section, not the
+  // config defaults (route "full", the marched sun) in silence.
+  const over = (v, d) => (isObj(v) ? { ...clone(d), ...v } : pick(v, d));
   const med = p.medium;
   return {
     ...p,
     quality: pick(p.quality, NODE_DEFAULTS.quality),
     sun: pick(p.sun, NODE_DEFAULTS.sun),
-    temporal: pick(p.temporal, TIER_TEMPORAL[p.quality ?? NODE_DEFAULTS.quality] ?? NODE_TEMPORAL),
-    shadow: pick(p.shadow, TIER_SHADOW[p.quality ?? NODE_DEFAULTS.quality] ?? TIER_SHADOW[NODE_DEFAULTS.quality]),
+    temporal: over(p.temporal, TIER_TEMPORAL[p.quality ?? NODE_DEFAULTS.quality] ?? NODE_TEMPORAL),
+    shadow: over(p.shadow, TIER_SHADOW[p.quality ?? NODE_DEFAULTS.quality] ?? TIER_SHADOW[NODE_DEFAULTS.quality]),
     medium: med === undefined ? clone(NODE_DEFAULTS.medium) : !isObj(med) ? med : {
       ...med, density: pick(med.density, NODE_DEFAULTS.medium.density), betaS: pick(med.betaS, NODE_DEFAULTS.medium.betaS),
       betaA: pick(med.betaA, NODE_DEFAULTS.medium.betaA), phase: pick(med.phase, NODE_DEFAULTS.medium.phase) },

@@ -9,13 +9,17 @@
 // anything non-finite is replaced before it is written. A pixel marched this frame blends with
 // α = max(1/n, 1 − e^{−s²Δt/τ}) (n its fresh samples since a reset, s²Δt the time since its last one);
 // the other pixels keep the reprojected history, or the depth-aware upsample where there is none.
-import { Fn, instanceIndex, textureStore, textureLoad, uint, int, ivec2, uvec2, vec2, vec3, vec4, float, If, Return, log, exp, sin, min, max, abs, floor, mix, clamp, select, sqrt, length } from 'three/tsl';
+import { Fn, instanceIndex, textureStore, textureLoad, uint, int, ivec2, uvec2, vec2, vec3, vec4, float, If, Return, log, exp, min, max, abs, floor, mix, clamp, select, sqrt, length } from 'three/tsl';
 import { pixelRay, opaqueViewDepth } from '../march/cameraRays.js';
 import { altitudeNode } from '../medium/shellNode.js';
 import { depthAwareUpsample, finite4 } from '../upsample/depthAwareUpsample.js';
+import { cardinalPolynomials } from './cardinalSpline.js';
 
 /** Reprojection distance (pixels) below which history counts as still and is not clipped. */
 const STILL_PIXELS = 0.1;
+
+/** Filter weight sum (ray-end matched) below which no history texel ends where this ray does: disoccluded. */
+export const MIN_HISTORY_WEIGHT = 0.05;
 
 /** Reason codes written to aux.b (temporal/resetCauses.js HISTORY_REASONS). */
 const R = { accepted: 0, offScreen: 1, disoccluded: 2, tooFast: 3, reset: 4, nonFinite: 5, clipped: 6, noHistory: 7 };
@@ -25,11 +29,27 @@ const catmullRom = (t) => {
   const t2 = t.mul(t), t3 = t2.mul(t);
   return [t3.mul(-0.5).add(t2).sub(t.mul(0.5)), t3.mul(1.5).sub(t2.mul(2.5)).add(1), t3.mul(-1.5).add(t2.mul(2)).add(t.mul(0.5)), t3.mul(0.5).sub(t2.mul(0.5))];
 };
-/** Lanczos-3 weights of taps −2…3 at fraction t: sinc(x)·sinc(x/3), x = k − t (Duchon 1979). */
-const lanczos3 = (t) => [-2, -1, 0, 1, 2, 3].map((k) => {
-  const x = float(k).sub(t), px = x.mul(Math.PI);
-  return select(abs(x).lessThan(1e-4), float(1), sin(px).mul(sin(px.div(3))).mul(3).div(px.mul(px)));
-});
+/**
+ * sin πx for x ∈ [−1, 1] to float32 precision: folded to [−½, ½] (sin π(1 − x) = sin πx), then Taylor to
+ * degree 11 (remainder < 6e-8). WGSL bounds the built-in sin only to 2⁻¹¹ absolute, and SwiftShader's put up to
+ * 5.5e-4 into the Lanczos-3 weight sum (validation/gates/history-resample.js found it; a development run).
+ */
+const sinPi = (x) => {
+  const a = select(x.greaterThan(0.5), float(1).sub(x), select(x.lessThan(-0.5), float(-1).sub(x), x)).mul(Math.PI), a2 = a.mul(a);
+  const c = [1, -1 / 6, 1 / 120, -1 / 5040, 1 / 362880, -1 / 39916800];
+  return a.mul(c.slice(0, -1).reduceRight((acc, k) => acc.mul(a2).add(k), float(c.at(-1))));
+};
+/**
+ * Lanczos-3 weights of taps −2…3 at fraction t: sinc(x)·sinc(x/3), x = k − t (Duchon 1979).
+ * sin πx = −(−1)^k sin πt, so one sine serves all six taps' first factor.
+ */
+const lanczos3 = (t) => {
+  const s = sinPi(t);
+  return [-2, -1, 0, 1, 2, 3].map((k) => {
+    const x = float(k).sub(t), px = x.mul(Math.PI);
+    return select(abs(x).lessThan(1e-4), float(1), s.mul(k % 2 === 0 ? -1 : 1).mul(sinPi(x.div(3))).mul(3).div(px.mul(px)));
+  });
+};
 /**
  * Keys' six-point cubic convolution (Keys 1981, §IV: the third-order kernel) at fraction t, taps −2…3:
  * it reproduces cubics (so a uniform motion is carried at exactly its speed, which the normalized
@@ -43,8 +63,19 @@ const keys6 = (t) => {
   const outer = (a) => a.mul(a.mul(a.mul(1 / 12).sub(2 / 3)).add(7 / 4)).sub(3 / 2);
   return [outer(t.add(2)), mid(t.add(1)), inner(t), inner(float(1).sub(t)), mid(float(2).sub(t)), outer(float(3).sub(t))];
 };
+/**
+ * The cardinal cubic spline truncated to `taps` taps and corrected to reproduce polynomials below
+ * degree `moments` (temporal/cardinalSpline.js): each weight is a cubic in t, fitted once in float64.
+ * 6 taps, linear exact: detail of a 4-px period moves at 0.99 of its speed under small shifts (Keys'
+ * cubic 0.85), at the price of a gain up to 1.0012 per resample; 8 taps, cubic exact: 0.96, gain ≤ 1.00013.
+ */
+const cardinal = (first, taps, moments) => {
+  const P = cardinalPolynomials(first, taps, moments, 3);
+  return (t) => P.map((c) => c.slice(0, -1).reduceRight((acc, k) => acc.mul(t).add(k), float(c.at(-1))));
+};
 /** Taps of each history filter: the first tap's offset from ⌊p − ½⌋ and the weight function. */
-const HISTORY_FILTERS = { catmullRom: { first: -1, weights: catmullRom }, lanczos3: { first: -2, weights: lanczos3 }, keys6: { first: -2, weights: keys6 } };
+const HISTORY_FILTERS = { catmullRom: { first: -1, weights: catmullRom }, lanczos3: { first: -2, weights: lanczos3 }, keys6: { first: -2, weights: keys6 },
+  cardinal6: { first: -2, weights: cardinal(-2, 6, 2) }, cardinal8: { first: -3, weights: cardinal(-3, 8, 4) } };
 
 /**
  * History fetch at image position p (pixels, top-left origin) with a separable interpolating filter,
@@ -55,9 +86,11 @@ const HISTORY_FILTERS = { catmullRom: { first: -1, weights: catmullRom }, lanczo
  * at 64×36 (`npm run bench:tier-motion`) and worse at 192×112 (lesson 08's table), so it is not the
  * default. Each texel is also weighted by how well its ray end (aux.x) matches this
  * pixel's, so history never bleeds across a silhouette (a box's clear air into the sky beside it).
- * The overshoot is bounded by the caller's clip.
+ * The overshoot is bounded by the caller's clip. Exported for lesson 08's gate (validation/gates/
+ * history-resample.js), which runs it on the GPU against the float64 resample of the same image.
+ * @returns {{ value, weight, count }} the normalized resample, its weight sum, the bilinear sample count
  */
-function historyLoad(tex, aux, p, size, lnEnd, tolerance, filter) {
+export function historyLoad(tex, aux, p, size, lnEnd, tolerance, filter) {
   const { first, weights } = HISTORY_FILTERS[filter];
   const q = p.sub(0.5), q0 = floor(q), f = q.sub(q0);
   const wx = weights(f.x), wy = weights(f.y), taps = wx.length;
@@ -147,7 +180,7 @@ export function buildResolveKernel({ state, temporal: t, u, textures, depthTextu
     const prevCount = fetched.count;
     If(prevCount.lessThanEqual(0), () => { reason.assign(R.noHistory); });
     // The ray's end moved (geometry came or went), or no history texel around p ends where this ray does.
-    If(abs(prevAux.x.sub(lnEnd)).greaterThan(u.depthTolerance).or(fetched.weight.lessThan(0.05)), () => { reason.assign(R.disoccluded); });
+    If(abs(prevAux.x.sub(lnEnd)).greaterThan(u.depthTolerance).or(fetched.weight.lessThan(MIN_HISTORY_WEIGHT)), () => { reason.assign(R.disoccluded); });
     If(length(p.sub(here)).greaterThan(u.maxVelocity), () => { reason.assign(R.tooFast); });
     if (t.reprojection) If(clip.w.lessThanEqual(0).or(p.x.lessThan(0)).or(p.y.lessThan(0)).or(p.x.greaterThan(su.size.x)).or(p.y.greaterThan(su.size.y)), () => { reason.assign(R.offScreen); });
     If(finite4(previous).not().or(finite4(prevAux).not()), () => { reason.assign(R.nonFinite); });
