@@ -61,7 +61,7 @@ describe('macrocell selection rule', () => {
 
 describe('shadow selection ("auto", the real-time tiers\' node default)', () => {
   const decide = (params, opts) => decideAutoRoutes(validateCloudParams(params).normalized, opts);
-  it('every real-time tier asks for it; reference and an app\'s own shadow section do not', () => {
+  it('every real-time tier asks for it; reference and an app\'s own shadow fields do not', () => {
     for (const q of ['ultra', 'high', 'default', 'reduced']) expect(validateCloudParams({ quality: q }).normalized.shadow.mode).toBe('auto');
     expect(validateCloudParams({ quality: 'reference' }).normalized.shadow.mode).toBe('march');
     expect(validateCloudParams({ quality: 'high', shadow: { mode: 'march' } }).normalized.shadow.mode).toBe('march');

@@ -24,6 +24,7 @@ describe('quality tiers', () => {
     expect(scale('ultra', { temporal: { route: 'full' } })).toMatchObject({ route: 'full' });
     // One field given keeps the rest of the tier's section (not the config defaults' route "full" in silence).
     expect(scale('ultra', { temporal: { historyFilter: 'catmullRom' } })).toMatchObject({ route: 'sparse', scale: 2, motionPixels: 2, historyFilter: 'catmullRom' });
+    expect(scale('ultra', { temporal: { historyFilter: undefined } }).historyFilter).toBe('keys6');   // undefined: not given
     expect(scale('default', { temporal: { scale: 2 } })).toMatchObject({ route: 'sparse', scale: 2, motionPixels: 4, historyFilter: 'catmullRom' });
     const shadow = (quality, extra = {}) => validateCloudParams({ quality, ...extra });
     expect(shadow('ultra', { shadow: { resolution: 512 } }).normalized.shadow).toMatchObject({ mode: 'auto', cascades: 3, resolution: 512, shortSteps: 8, extents: [3000, 12000, 48000] });
@@ -34,7 +35,7 @@ describe('quality tiers', () => {
   it('column samples per band (lesson 10): ultra 6, high 4, default 3, reduced 2', () => {
     expect(Object.fromEntries(['ultra', 'high', 'default', 'reduced'].map((t) => [t, QUALITY_PRESETS[t].lighting.columnSteps]))).toEqual({ ultra: 6, high: 4, default: 3, reduced: 2 });
   });
-  it('the node\'s real-time tiers take the shadow product where it can be built ("auto"); configs and reference keep the marched sun; an app\'s shadow section wins', () => {
+  it('the node\'s real-time tiers take the shadow product where it can be built ("auto"); configs and reference keep the marched sun; an app\'s shadow fields win', () => {
     const shadow = (quality, extra = {}) => validateCloudParams({ quality, ...extra }).normalized.shadow;
     for (const t of ['ultra', 'high', 'default', 'reduced']) expect(shadow(t).mode).toBe('auto');
     expect(shadow('ultra')).toMatchObject({ cascades: 3, extents: [3000, 12000, 48000], shortSteps: 8 });

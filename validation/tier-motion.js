@@ -12,7 +12,7 @@
 // shipped (Keys' cubic) and with Catmull–Rom history (their earlier filter). Every row also gives the error's scale: the relative RMSE with both
 // images 3×3-box filtered (what is left coarser than a pixel's neighbourhood) and against the reference
 // blurred by a Gaussian of ½ px (lower than the plain error where the image is a blurred copy of it).
-// Writes validation/evidence/tier-motion.json. SwiftShader: ≈ 30 min.
+// Writes validation/evidence/tier-motion.json. SwiftShader: ≈ 34 min.
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { openLab, REPO_ROOT } from './harness.js';

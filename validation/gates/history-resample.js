@@ -2,7 +2,7 @@
 // reprojected position with a separable interpolating filter, each texel weighted by how well its ray
 // end matches this pixel's, and carries the sample count bilinearly (temporal/resolveKernel.js
 // historyLoad). Here that TSL function runs on the GPU over a known image (random texels, so every
-// frequency is present; a block of texels ending elsewhere, a silhouette) at positions inside and
+// frequency is present; blocks of texels ending nearer and farther, silhouettes) at positions inside and
 // beyond the edges, for every filter, and is compared with the same resample in float64. Wrong
 // variants — the taps one texel late, another filter's weights, no ray-end weighting, a nearest-texel
 // count — are scored against the same GPU readback and must fail the tolerance.
@@ -11,8 +11,13 @@ import { RESAMPLE_FILTERS } from '../resample-response.js';
 import { MIN_HISTORY_WEIGHT } from '../../examples/webgpu-weather-volume-clouds/temporal/resolveKernel.js';
 
 const W = 12, H = 10, N = 640;
-/** Ray ends: texels x ≥ SILHOUETTE end at ln 0.3, the rest at 0 (this pixel's); tolerance 0.2. */
-const SILHOUETTE = 8, LN_FAR = 0.3, LN_END = 0, TOLERANCE = 0.2;
+/**
+ * Ray ends: texels x < NEAR_EDGE end nearer (ln −0.2: a history texel of geometry in front), texels
+ * x ≥ SILHOUETTE farther (ln 0.3), the rest where this pixel's ray does (0); tolerance 0.2.
+ */
+const NEAR_EDGE = 3, SILHOUETTE = 8, LN_NEAR = -0.2, LN_FAR = 0.3, LN_END = 0, TOLERANCE = 0.2;
+/** At least this share of the positions must be compared (the weight-sum cut must not empty the check). */
+const MIN_USED = 0.9;
 /** float32 against float64 on values of order 1: a formula or tap slip is ≥ 1e-2 (the wrong variants). */
 export const RESAMPLE_TOLERANCE = 1e-4;
 
@@ -22,7 +27,7 @@ function lcg(seed) { let s = seed >>> 0; return () => ((s = (Math.imul(s, 166452
 export function resampleFixture() {
   const r = lcg(20261221), f32 = Math.fround;
   const image = Array.from({ length: W * H * 4 }, () => f32(r()));
-  const aux = Array.from({ length: W * H * 4 }, (_, i) => { const c = i % 4, x = (i >> 2) % W; return f32(c === 0 ? (x >= SILHOUETTE ? LN_FAR : LN_END) : c === 1 ? 16 * r() : 0); });
+  const aux = Array.from({ length: W * H * 4 }, (_, i) => { const c = i % 4, x = (i >> 2) % W; return f32(c === 0 ? (x < NEAR_EDGE ? LN_NEAR : x >= SILHOUETTE ? LN_FAR : LN_END) : c === 1 ? 16 * r() : 0); });
   // Random positions over the image and one texel beyond it (the edge clamp), then the fractions 0 and ≈ 1.
   const positions = [];
   for (let k = 0; k < N - 64; k++) positions.push(f32(-1 + (W + 2) * r()), f32(-1 + (H + 2) * r()));
@@ -87,6 +92,7 @@ export async function historyResampleGates({ lab, log }) {
     const gpu = r[filter], cpu = cpuHistoryLoad(fx, filter), use = used(cpu), nUsed = use.filter(Boolean).length;
     const ev = maxAbs(gpu.value, cpu.value, undefined, use), ew = maxAbs(gpu.extra, cpu.extra, [0]), ec = maxAbs(gpu.extra, cpu.extra, [1]);
     rows.push({ filter, variant: 'float64 resample (the kernel\'s)', maxAbsValue: sig(ev), maxAbsWeight: sig(ew), maxAbsCount: sig(ec), positionsUsed: nUsed, tolerance: RESAMPLE_TOLERANCE });
+    gates.push(gate(`resample-${filter}-positions-used`, `${filter}: share of the ${N} positions whose weight sum is ≥ ${MIN_HISTORY_WEIGHT} (compared)`, nUsed / N, MIN_USED, nUsed / N >= MIN_USED));
     gates.push(gate(`resample-${filter}-value`, `${filter}: max |GPU − float64| of the resampled rgba at the ${nUsed} of ${N} positions whose weight sum is ≥ ${MIN_HISTORY_WEIGHT} (the kernel uses those)`, ev, RESAMPLE_TOLERANCE, ev <= RESAMPLE_TOLERANCE));
     gates.push(gate(`resample-${filter}-weight-count`, `${filter}: max |GPU − float64| of the weight sum and the carried count`, Math.max(ew, ec), RESAMPLE_TOLERANCE, Math.max(ew, ec) <= RESAMPLE_TOLERANCE));
     for (const [name, v] of WRONG(filter)) {
@@ -95,5 +101,5 @@ export async function historyResampleGates({ lab, log }) {
       gates.push(gate(`resample-${filter}-wrong-${name.replace(/[^a-z0-9]+/gi, '-').toLowerCase()}-fails`, `${filter}, wrong variant (${name}): max |GPU − it| (must exceed the tolerance)`, e, RESAMPLE_TOLERANCE, e > RESAMPLE_TOLERANCE));
     }
   }
-  return { gates, tables: [{ title: `The history fetch on the GPU against its float64 resample (${W}×${H} random texels, ${N} positions inside and one texel beyond the edges, texels x ≥ ${SILHOUETTE} ending elsewhere)`, rows }] };
+  return { gates, tables: [{ title: `The history fetch on the GPU against its float64 resample (${W}×${H} random texels, ${N} positions inside and one texel beyond the edges, texels x < ${NEAR_EDGE} ending nearer and x ≥ ${SILHOUETTE} farther)`, rows }] };
 }

@@ -299,7 +299,7 @@ export const TEMPORAL_DEFAULTS = deepFreeze({
   depthTolerance: 0.1, // relative change of the ray's end (scene depth) that marks a disocclusion
   motionPixels: 4, // px: a history's sample count decays as e^{−|Δp|/λ} with the distance it was reprojected (resampling blurs it)
   maxVelocity: 64, // px per frame: a reprojection moving farther is rejected
-  historyFilter: 'catmullRom', // separable 4×4 interpolation of the reprojected history, the route bench:frame measured; "keys6" (6×6, ultra and high) is better at 64×36 and 192×112 (lesson 10); "lanczos3" (6×6) measured worse at 192×112 (lesson 08), "cardinal6" / "cardinal8" (the cardinal cubic spline) no better there (lesson 10)
+  historyFilter: 'catmullRom', // separable 4×4 interpolation of the reprojected history, the route bench:frame measured; "keys6" (6×6, ultra and high) is better at 64×36 and 192×112 (lesson 10); "lanczos3" (6×6) measured worse at 192×112 (lesson 08), "cardinal6" (the cardinal cubic spline, 6 taps) worse there, "cardinal8" (8 taps) better than Catmull–Rom there but not than "keys6" (lesson 10)
   clipPixels: 'fresh', // clip only the pixels marched this frame ("all": every pixel, the earlier default): a pixel between the samples keeps its history's detail (lesson 08: 7.61 → 6.48 % on the motion path at 192×112)
   pixelJitter: 'auto', // sub-pixel ray position per visit (4×4 stratified, Bayer order) on the sparse route, so history converges to the pixel's area, not its centre
   reprojection: true, // false: same-UV blend (the wrong variant the gates show failing)

@@ -261,7 +261,7 @@ export function irradianceBound(ph, lit, irradiance) {
   return Math.max(...irradiance) * peak * octaves;
 }
 
-/** Params of the clouds() node: the app's sections over NODE_DEFAULTS, section by section (only absent ones are filled). */
+/** Params of the clouds() node: the app's sections over NODE_DEFAULTS, section by section (only absent ones are filled); temporal and shadow field by field over the tier's. */
 export function withNodeDefaults(p) {
   const isObj = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
   if (!isObj(p)) return p;
@@ -269,7 +269,8 @@ export function withNodeDefaults(p) {
   // The tier's temporal route and shadow under the app's fields, field by field: an app that sets one
   // field (temporal.historyFilter, shadow.resolution) keeps the rest of its tier's section, not the
   // config defaults (route "full", the marched sun) in silence.
-  const over = (v, d) => (isObj(v) ? { ...clone(d), ...v } : pick(v, d));
+  // A field set to undefined counts as not given (the tier's value stays).
+  const over = (v, d) => (isObj(v) ? { ...clone(d), ...Object.fromEntries(Object.entries(v).filter(([, x]) => x !== undefined)) } : pick(v, d));
   const med = p.medium;
   return {
     ...p,

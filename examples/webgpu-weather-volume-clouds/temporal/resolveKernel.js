@@ -31,7 +31,7 @@ const catmullRom = (t) => {
 };
 /**
  * sin πx for x ∈ [−1, 1] to float32 precision: folded to [−½, ½] (sin π(1 − x) = sin πx), then Taylor to
- * degree 11 (remainder < 6e-8). WGSL bounds the built-in sin only to 2⁻¹¹ absolute, and SwiftShader's put up to
+ * degree 11 (remainder < 6e-8). WGSL bounds the built-in sin to 2⁻¹¹ absolute on [−π, π] and not at all beyond, and SwiftShader's put up to
  * 5.5e-4 into the Lanczos-3 weight sum (validation/gates/history-resample.js found it; a development run).
  */
 const sinPi = (x) => {
@@ -67,7 +67,7 @@ const keys6 = (t) => {
  * The cardinal cubic spline truncated to `taps` taps and corrected to reproduce polynomials below
  * degree `moments` (temporal/cardinalSpline.js): each weight is a cubic in t, fitted once in float64.
  * 6 taps, linear exact: detail of a 4-px period moves at 0.99 of its speed under small shifts (Keys'
- * cubic 0.85), at the price of a gain up to 1.0012 per resample; 8 taps, cubic exact: 0.96, gain ≤ 1.00013.
+ * cubic 0.85), at the price of a gain up to 1.0013 per resample; 8 taps, cubic exact: 0.96, gain ≤ 1.00014.
  */
 const cardinal = (first, taps, moments) => {
   const P = cardinalPolynomials(first, taps, moments, 3);
@@ -98,7 +98,9 @@ export function historyLoad(tex, aux, p, size, lnEnd, tolerance, filter) {
   for (let j = 0; j < taps; j++) for (let i = 0; i < taps; i++) {
     const at = ivec2(int(clamp(q0.x.add(i + first), 0, size.x.sub(1))), int(clamp(q0.y.add(j + first), 0, size.y.sub(1))));
     const a = textureLoad(aux, at);
-    const match = exp(a.x.sub(lnEnd).div(tolerance).pow(2).negate());
+    // |Δ ln end|: WGSL leaves pow undefined for a negative base (a texel ending nearer than this ray);
+    // SwiftShader squares it anyway, bit for bit as pow(|x|, 2) (1024 values in [−5, 5], a development run).
+    const match = exp(abs(a.x.sub(lnEnd)).div(tolerance).pow(2).negate());
     const w = wx[i].mul(wy[j]).mul(match);
     sum.addAssign(textureLoad(tex, at).mul(w)); wSum.addAssign(w);
     // The sample count travels with the value: bilinear over the 2×2 texels around p. A nearest-texel
