@@ -40,9 +40,11 @@ async function main() {
     mkdirSync(join(EVIDENCE, 'bundles'), { recursive: true });
     for (const lesson of LESSONS) {
       if (only.length && !only.includes(lesson.LESSON)) continue;
-      log(`lesson ${lesson.LESSON}`);
       const t = Date.now();
-      const { gates, bundles = [], tables = [], images = [], extraFiles = [] } = await lesson.runGates({ lab, log });
+      log(`lesson ${lesson.LESSON}`);
+      // Each phase line a gate file logs carries the seconds since its lesson began (where the time goes).
+      const phaseLog = (s) => log(`${s}  [${((Date.now() - t) / 1000).toFixed(0)} s]`);
+      const { gates, bundles = [], tables = [], images = [], extraFiles = [] } = await lesson.runGates({ lab, log: phaseLog });
       for (const g of gates) {
         const v = Number.isInteger(g.value) ? g.value : g.value.toExponential(3);
         log(`  ${g.pass ? 'PASS' : 'FAIL'}  ${g.id}  ${g.metric} = ${v} (threshold ${g.threshold})${g.note ? '  — ' + g.note : ''}`);

@@ -1,5 +1,5 @@
 // Browser checks of the live viewers on the built site (lesson pages, the quickstart, the lab), at a
-// phone-width viewport: ≥ 30 presented frames with no console error; the screenshot of the canvas
+// phone-width viewport: ≥ 30 presented frames over the visit with no console error; the screenshot of the canvas
 // agrees with a RenderTarget readback of the same frame after the same output transform (and the
 // readback without the output transform — the wrong variant — does not); a drag orbits the camera
 // and changes the image; the lesson's panel parameter changes the image the way the lesson says;
@@ -11,6 +11,9 @@ import { gate } from './gates/common.js';
 import { settleLessonExample } from './site-check.js';
 
 const FRAMES = 30;
+// Frames at a quarter of the page's pixels (SwiftShader is slow; the probes, drag and toggles read
+// means and counts, which need no detail), the screenshot at the site's thumbnail size (171×96 CSS px).
+const SCALE = 0.25, THUMB = [171, 96];
 const MEMORY_KEYS = ['textures', 'texturesSize', 'renderTargets', 'geometries', 'uniformBuffers', 'storageAttributes'];
 
 /** Mean and 99th percentile of |Δ| (8-bit levels, rgb) between a screenshot and an rgba readback of the same size. */
@@ -47,9 +50,8 @@ export async function checkViewers({ browser, baseUrl, pages, log, onThumb }) {
     page.on('pageerror', (e) => errors.push('pageerror: ' + e.message.slice(0, 300)));
     const id = p.id, t0 = Date.now(), lap = (what) => log(`    ${what}: ${((Date.now() - t0) / 1000).toFixed(1)} s`);
     try {
-      // Frames at a quarter scale (SwiftShader is slow); the screenshot comparison at scale 1, where
-      // the canvas's drawing buffer and its CSS box are the same pixels.
-      await page.goto(`${baseUrl}/${p.path}?scale=0.25`, { waitUntil: 'load' });
+      // The screenshot comparison runs at scale 1, where the canvas's drawing buffer and its CSS box are the same pixels.
+      await page.goto(`${baseUrl}/${p.path}?scale=${SCALE}`, { waitUntil: 'load' });
       if (p.quickstart) {
         // The quickstart is the README's lines and nothing else: give it the viewers' hooks from outside.
         await page.waitForFunction(() => window.quickstart, null, { timeout: 120000 });
@@ -62,23 +64,23 @@ export async function checkViewers({ browser, baseUrl, pages, log, onThumb }) {
       }
       await page.waitForFunction((h) => window[h] !== undefined, p.handle, { timeout: 120000 });
       // Let the lesson's self-checks settle first: they hold the viewer while they run.
-      await page.evaluate(async (h) => { const v = await window[h]; v.setScale?.(0.25); }, p.handle);
+      await page.evaluate(async ([h, s]) => { const v = await window[h]; v.setScale?.(s); }, [p.handle, SCALE]);
       if (p.lesson) examples[p.path] = await settleLessonExample(page, 240000);
-      await page.evaluate(async (h) => { const v = await window[h]; await v.waitFrames(30); }, p.handle);
-      lap('self-checks + 30 frames');
-      const frames = await page.evaluate((h) => Promise.resolve(window[h]).then((v) => v.frames), p.handle);
-      gates.push(gate(`${id}-presents-frames`, 'frames presented to the WebGPU canvas', frames, FRAMES, frames >= FRAMES));
+      // One 4×4 cycle of the sparse route before the screenshot (the thumbnail); the frame count is gated at the end.
+      await page.evaluate(async (h) => { const v = await window[h]; await v.waitFrames(16); }, p.handle);
+      lap('self-checks + 16 frames');
 
       // Screenshot vs readback of the same frame.
-      // At scale 1 the drawing buffer is the CSS box; pin the canvas to whole pixels at the page's corner for the screenshot.
-      const cap = await page.evaluate((h) => Promise.resolve(window[h]).then(async (v) => {
-        v.setScale(1); await v.waitFrames(2);
+      // At scale 1 the drawing buffer is the CSS box; the canvas at the thumbnail's size (the page's aspect,
+      // 16:9), pinned to whole pixels at the page's corner for the screenshot.
+      const cap = await page.evaluate(([h, [tw, th]]) => Promise.resolve(window[h]).then(async (v) => {
+        v.setScale(1); v.renderer.setSize(tw, th); await v.waitFrames(2);
         const c = v.renderer.domElement; c.dataset.style = c.getAttribute('style') ?? '';
         Object.assign(c.style, { position: 'fixed', left: '0px', top: '0px', zIndex: 99 });
         return v.capture();
-      }), p.handle);
+      }), [p.handle, THUMB]);
       const shot = await page.screenshot({ clip: { x: 0, y: 0, width: cap.css[0], height: cap.css[1] } });
-      await page.evaluate(() => { const c = document.querySelector('canvas'); c.setAttribute('style', c.dataset.style); });
+      await page.evaluate(() => { const c = document.querySelector('canvas'); c.setAttribute('style', c.dataset.style); dispatchEvent(new Event('resize')); });   // the viewer's own size again
       onThumb?.(id, shot);
       const png = PNG.sync.read(shot), b = (s) => Uint8Array.from(Buffer.from(s, 'base64'));
       const sameSize = png.width === cap.width && png.height === cap.height;
@@ -88,7 +90,7 @@ export async function checkViewers({ browser, baseUrl, pages, log, onThumb }) {
       let spread = 0;
       { let m = 0, q = 0; const n = png.width * png.height; for (let i = 0; i < n; i++) { const l = (png.data[4 * i] + png.data[4 * i + 1] + png.data[4 * i + 2]) / 3; m += l / n; q += (l * l) / n; } spread = Math.sqrt(Math.max(0, q - m * m)); }
       gates.push(gate(`${id}-screenshot-not-blank`, 'standard deviation of the screenshot\'s luminance (0–255)', spread, 5, spread > 5));
-      await page.evaluate((h) => Promise.resolve(window[h]).then((v) => { v.resume(); v.setScale(0.25); }), p.handle);
+      await page.evaluate(([h, s]) => Promise.resolve(window[h]).then((v) => { v.resume(); v.setScale(s); }), [p.handle, SCALE]);
 
       lap('capture');
       // A drag orbits the camera and changes the image.
@@ -120,6 +122,9 @@ export async function checkViewers({ browser, baseUrl, pages, log, onThumb }) {
       const diff = MEMORY_KEYS.filter((k) => cyc.before[k] !== cyc.after[k]).map((k) => `${k} ${cyc.before[k]} → ${cyc.after[k]}`);
       gates.push(gate(`${id}-toggles-memory`, `renderer.info.memory fields changed after toggling each of ${cyc.controllers.length} controls twice (${cyc.frames} frames, ${cyc.rebuilds} rebuilds)`, diff.length, 0, diff.length === 0, diff.join('; ') || undefined));
       }
+      // Every frame of the visit (the settle, the captures, the drag, the probe, the toggles) presented with no error.
+      const frames = await page.evaluate((h) => Promise.resolve(window[h]).then((v) => v.frames), p.handle);
+      gates.push(gate(`${id}-presents-frames`, 'frames presented to the WebGPU canvas during the visit', frames, FRAMES, frames >= FRAMES));
     } catch (e) {
       errors.push(`check failed: ${String(e.message ?? e).split('\n')[0]}`);
     }

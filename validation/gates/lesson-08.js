@@ -3,8 +3,11 @@
 // same march, averaged over blue-noise offsets. Static convergence, a scripted motion path, an
 // occluder moving across the clouds, a camera cut, an injected NaN; same-UV blending (no
 // reprojection) and no depth rejection are the wrong variants shown failing.
+import { existsSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { REPO_ROOT } from '../harness.js';
 import { gate, sig } from './common.js';
-import { benchConfig, pathFrames, temporalError, rms, nonFinite, DT, CLIP_ALL, CLIP_ALL_NAME, LANCZOS_HISTORY, LANCZOS_NAME } from './temporal-common.js';
+import { benchConfig, pathFrames, temporalError, rms, nonFinite, DT } from './temporal-common.js';
 import { HISTORY_REASONS } from '../../examples/webgpu-weather-volume-clouds/temporal/resetCauses.js';
 import { historyResampleGates } from './history-resample.js';
 
@@ -18,11 +21,42 @@ const route = (temporal) => benchConfig(W, H, () => ({ temporal }));
 // The converged reference integrates each pixel's area as the sparse route's jittered rays do (pixelJitter stratified).
 const reference = () => ({ config: benchConfig(W, H, () => ({ temporal: { route: 'full', pixelJitter: 'stratified' } })), offsets: OFFSETS });
 const MOTION = { settle: 64, frames: 120, yawDeg: 0.25, dolly: 1 };
+const motionReads = [64 + 39, 64 + 79, 64 + 119];
+/** The shipped route of this lesson: one pixel of each 4×4 block per frame. */
+export const SPARSE = Object.freeze({ route: 'sparse', scale: 4 });
+export const MOTION_CASE = 'motion path (120 frames: yaw 0.25°/frame, dolly 1 m/frame, wind 20 m/s)';
+export const DRIFT_CASE = 'layer drift (cumulus +40 m/s relative to a 20 m/s wind, still camera, 15 fps; frames 128 and 160)';
+
+/**
+ * The motion path with route variants (temporal sections over SPARSE) run in the same frames; per variant
+ * the RMS over the three reads of the relative RMSE of L and of 1 − T against each frame's converged reference.
+ */
+export async function motionPath(lab, variants) {
+  const mv = await lab.scenario('temporalSequence', { variants: variants.map((t) => route(t)), data: null, reference: reference(), dt: DT,
+    frames: pathFrames(route(SPARSE), { ...MOTION, reads: motionReads }) });
+  return mv.runs.map((r) => ({ r, e: rms(r.reads.map((x) => temporalError(x.out, x.ref).L)), cover: rms(r.reads.map((x) => temporalError(x.out, x.ref).cover)) }));
+}
+
+/**
+ * The cumulus layer's weather map drifts at 40 m/s on top of the 20 m/s wind (the stratocumulus rides
+ * the wind alone); camera still, a 15 fps clock, so the history must move each layer by its own speed.
+ * Per variant: the RMS over frames 128 and 160 of the relative RMSE of L with the reference's own noise taken out.
+ */
+export async function layerDrift(lab, variants) {
+  const DRIFT_DT = 1 / 15, drifting = (temporal) => benchConfig(W, H, (raw) => { raw.medium.density.layers[0].motion = { weather: [40, 0] }; return { temporal }; });
+  const driftFrames = pathFrames(drifting(SPARSE), { frames: 160, reads: [127, 159] }).map((f) => ({ ...f, time: f.time * (DRIFT_DT / DT) }));
+  const dv = await lab.scenario('temporalSequence', { variants: variants.map((t) => drifting(t)), data: null, dt: DRIFT_DT, frames: driftFrames,
+    reference: { config: drifting({ route: 'full', pixelJitter: 'stratified' }), offsets: OFFSETS } });
+  return dv.runs.map((r) => rms(r.reads.map((x) => temporalError(x.out, x.ref, x.refNoise).Lcorrected)));
+}
+
+/** The ablation table npm run bench:reprojection writes (validation/reprojection-ablations.js), when it has run. */
+export const ABLATIONS_FILE = join(REPO_ROOT, 'validation', 'evidence', 'reprojection-ablations.json');
 
 export async function runGates({ lab, log }) {
   const gates = [], rows = [], tables = [];
   const run = (temporal, frames, extra = {}) => lab.scenario('temporalSequence', { config: route(temporal), data: null, frames, reference: reference(), dt: DT, ...extra });
-  const sparse = { route: 'sparse', scale: 4 };
+  const sparse = SPARSE;
 
   // The history fetch alone: the kernel's resample on the GPU against float64, every filter (history-resample.js).
   const resample = await historyResampleGates({ lab, log });
@@ -41,20 +75,12 @@ export async function runGates({ lab, log }) {
   gates.push(gate('static-converged-coverage', 'relative RMSE of 1 − T, same', coverErr, STATIC_BUDGET, coverErr <= STATIC_BUDGET));
 
   log('  motion path');
-  const motionReads = [64 + 39, 64 + 79, 64 + 119];
-  // The last four rows are reported, not gated: the ablations of lesson 08's choices (rays through pixel
-  // centres, whose history converges to the point-sampled image, scored here against the area reference
-  // like the others; the earlier clip width; the earlier clip on every pixel) and the Lanczos-3 history
-  // that bench:tier-motion measured better at 64×36.
-  const motionVariants = [[sparse, 'sparse ¼, reprojected'], [{ ...sparse, reprojection: false }, 'same-UV blend (wrong)'],
-    [{ ...sparse, pixelJitter: 'centre' }, 'ablation: rays through pixel centres'], [{ ...sparse, clipGamma: 1.25 }, 'ablation: clip γ 1.25'],
-    [{ ...sparse, ...CLIP_ALL }, `ablation: ${CLIP_ALL_NAME}`], [{ ...sparse, ...LANCZOS_HISTORY }, LANCZOS_NAME]];
-  const mv = await lab.scenario('temporalSequence', { variants: motionVariants.map(([t]) => route(t)), data: null, reference: reference(), dt: DT,
-    frames: pathFrames(route(sparse), { ...MOTION, reads: motionReads }) });
-  const [m, sameUV] = mv.runs.map((r, i) => {
-    const e = rms(r.reads.map((x) => temporalError(x.out, x.ref).L));
-    rows.push({ case: 'motion path (120 frames: yaw 0.25°/frame, dolly 1 m/frame, wind 20 m/s)', variant: motionVariants[i][1], relRmseL: sig(e), relRmseCover: sig(rms(r.reads.map((x) => temporalError(x.out, x.ref).cover))) });
-    return { e, r };
+  // The ablations of lesson 08's choices (rays through pixel centres, the earlier clip width, the earlier
+  // clip on every pixel, Lanczos-3) are reported, not gated: npm run bench:reprojection, its table below.
+  const motionVariants = [[sparse, 'sparse ¼, reprojected'], [{ ...sparse, reprojection: false }, 'same-UV blend (wrong)']];
+  const [m, sameUV] = (await motionPath(lab, motionVariants.map(([t]) => t))).map((x, i) => {
+    rows.push({ case: MOTION_CASE, variant: motionVariants[i][1], relRmseL: sig(x.e), relRmseCover: sig(x.cover) });
+    return x;
   });
   // The aim (≤ 2× the static budget) is reported in the table; this fixture's horizon rows keep one
   // sample ~40 % noisy, so the gate is what reprojection must prove: ≥ 3× below same-UV blending.
@@ -95,18 +121,10 @@ export async function runGates({ lab, log }) {
   rows.push({ case: 'occluder: same-UV keeps the depth test', variant: 'same-UV blend', ghostPixels: gs.ghost, note: 'a disocclusion is caught by the ray-end test alone; same-UV fails the motion gate' });
 
   log('  a layer drifting relative to the air');
-  // The cumulus layer's weather map drifts at 40 m/s on top of the 20 m/s wind (the stratocumulus
-  // rides the wind alone); camera still, a 15 fps clock, so the history must move each layer by its
-  // own speed. The wrong variant reprojects with the common advection only (temporal.layerMotion false).
-  const DRIFT_DT = 1 / 15, drifting = (temporal) => benchConfig(W, H, (raw) => { raw.medium.density.layers[0].motion = { weather: [40, 0] }; return { temporal }; });
-  const driftReads = [127, 159];
-  const driftFrames = pathFrames(drifting(sparse), { frames: 160, reads: driftReads }).map((f) => ({ ...f, time: f.time * (DRIFT_DT / DT) }));
-  const driftVariants = [[sparse, 'sparse ¼, each layer reprojected with its own drift'], [{ ...sparse, layerMotion: false }, 'common advection only (wrong)'], [{ ...sparse, ...CLIP_ALL }, CLIP_ALL_NAME]];
-  const dv = await lab.scenario('temporalSequence', { variants: driftVariants.map(([t]) => drifting(t)), data: null, dt: DRIFT_DT, frames: driftFrames,
-    reference: { config: drifting({ route: 'full', pixelJitter: 'stratified' }), offsets: OFFSETS } });
-  const [dOwn, dCommon] = dv.runs.map((r, i) => {
-    const e = rms(r.reads.map((x) => temporalError(x.out, x.ref, x.refNoise).Lcorrected));
-    rows.push({ case: 'layer drift (cumulus +40 m/s relative to a 20 m/s wind, still camera, 15 fps; frames 128 and 160)', variant: driftVariants[i][1], relRmseLWithoutReferenceNoise: sig(e) });
+  // The wrong variant reprojects with the common advection only (temporal.layerMotion false).
+  const driftVariants = [[sparse, 'sparse ¼, each layer reprojected with its own drift'], [{ ...sparse, layerMotion: false }, 'common advection only (wrong)']];
+  const [dOwn, dCommon] = (await layerDrift(lab, driftVariants.map(([t]) => t))).map((e, i) => {
+    rows.push({ case: DRIFT_CASE, variant: driftVariants[i][1], relRmseLWithoutReferenceNoise: sig(e) });
     return e;
   });
   // Gated: the direction (a wrong sign or a wrong layer would make it no better than the wind alone).
@@ -137,5 +155,13 @@ export async function runGates({ lab, log }) {
   gates.push(gate('nan-never-in-history', 'non-finite texels in the output on the poisoned frame, the next and 27 later', nanAfter, 0, nanAfter === 0));
   gates.push(gate('nan-does-not-persist', 'relative RMSE of L at frame 48 vs a run without the NaN frame', drift, 0.05, drift <= 0.05));
   tables.push({ title: 'Temporal reprojection (sparse route at ¼, 192×112, errors vs each frame\'s converged reference)', rows }, ...resample.tables);
+  // The ablations (npm run bench:reprojection, not rerun here: about 6 min on SwiftShader): its table, and
+  // a check that it is current: its own run of the shipped route must give this run's numbers (the runs
+  // are deterministic), or the route changed since and the bench must be rerun.
+  const b = existsSync(ABLATIONS_FILE) ? JSON.parse(readFileSync(ABLATIONS_FILE, 'utf8')) : { rows: [] };
+  const shipped = (c) => b.rows.find((r) => r.case === c && r.variant.endsWith('(shipped)'));
+  const stale = [[shipped(MOTION_CASE)?.relRmseL, sig(m.e)], [shipped(DRIFT_CASE)?.relRmseLWithoutReferenceNoise, sig(dOwn)]].filter(([x, y]) => x !== y).length;
+  gates.push(gate('ablation-table-current', 'shipped-route rows of the ablation table (motion, layer drift) that differ from this run\'s', stale, 0, stale === 0, stale ? 'rerun npm run bench:reprojection' : undefined));
+  if (b.command) tables.push({ title: `Ablations of lesson 08's choices (${b.command}, ${b.generatedAt.slice(0, 10)}; same fixture, path and reference as the rows above)`, rows: b.rows });
   return { gates, tables };
 }
