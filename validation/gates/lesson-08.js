@@ -53,6 +53,16 @@ export async function layerDrift(lab, variants) {
 /** The ablation table npm run bench:reprojection writes (validation/reprojection-ablations.js), when it has run. */
 export const ABLATIONS_FILE = join(REPO_ROOT, 'validation', 'evidence', 'reprojection-ablations.json');
 
+/**
+ * The ablation table's shipped-route rows that disagree with this run's shipped route (sig() values:
+ * the runs are deterministic, so any difference means the route changed and the bench is stale).
+ * @param {{ rows: object[] }} bench reprojection-ablations.json @param {{ motion: number, drift: number }} now this run's sig() errors
+ */
+export function staleAblationRows(bench, now) {
+  const shipped = (c) => bench.rows.find((r) => r.case === c && r.variant.endsWith('(shipped)'));
+  return [[shipped(MOTION_CASE)?.relRmseL, now.motion], [shipped(DRIFT_CASE)?.relRmseLWithoutReferenceNoise, now.drift]].filter(([x, y]) => x !== y).length;
+}
+
 export async function runGates({ lab, log }) {
   const gates = [], rows = [], tables = [];
   const run = (temporal, frames, extra = {}) => lab.scenario('temporalSequence', { config: route(temporal), data: null, frames, reference: reference(), dt: DT, ...extra });
@@ -159,8 +169,7 @@ export async function runGates({ lab, log }) {
   // a check that it is current: its own run of the shipped route must give this run's numbers (the runs
   // are deterministic), or the route changed since and the bench must be rerun.
   const b = existsSync(ABLATIONS_FILE) ? JSON.parse(readFileSync(ABLATIONS_FILE, 'utf8')) : { rows: [] };
-  const shipped = (c) => b.rows.find((r) => r.case === c && r.variant.endsWith('(shipped)'));
-  const stale = [[shipped(MOTION_CASE)?.relRmseL, sig(m.e)], [shipped(DRIFT_CASE)?.relRmseLWithoutReferenceNoise, sig(dOwn)]].filter(([x, y]) => x !== y).length;
+  const stale = staleAblationRows(b, { motion: sig(m.e), drift: sig(dOwn) });
   gates.push(gate('ablation-table-current', 'shipped-route rows of the ablation table (motion, layer drift) that differ from this run\'s', stale, 0, stale === 0, stale ? 'rerun npm run bench:reprojection' : undefined));
   if (b.command) tables.push({ title: `Ablations of lesson 08's choices (${b.command}, ${b.generatedAt.slice(0, 10)}; same fixture, path and reference as the rows above)`, rows: b.rows });
   return { gates, tables };
