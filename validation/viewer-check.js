@@ -66,21 +66,24 @@ export async function checkViewers({ browser, baseUrl, pages, log, onThumb }) {
       // Let the lesson's self-checks settle first: they hold the viewer while they run.
       await page.evaluate(async ([h, s]) => { const v = await window[h]; v.setScale?.(s); }, [p.handle, SCALE]);
       if (p.lesson) examples[p.path] = await settleLessonExample(page, 240000);
-      // One 4×4 cycle of the sparse route before the screenshot (the thumbnail); the frame count is gated at the end.
+      // A few frames after the self-checks (the capture below resizes the node, which restarts its history,
+      // so these do not settle the thumbnail); the frame count is gated over the whole visit, at the end.
       await page.evaluate(async (h) => { const v = await window[h]; await v.waitFrames(16); }, p.handle);
       lap('self-checks + 16 frames');
 
       // Screenshot vs readback of the same frame.
-      // At scale 1 the drawing buffer is the CSS box; the canvas at the thumbnail's size (the page's aspect,
-      // 16:9), pinned to whole pixels at the page's corner for the screenshot.
+      // At scale 1 the drawing buffer is the CSS box; the canvas at the thumbnail's size and aspect (the camera
+      // follows; the quickstart's canvas is the whole window), pinned to whole pixels at the page's corner.
       const cap = await page.evaluate(([h, [tw, th]]) => Promise.resolve(window[h]).then(async (v) => {
-        v.setScale(1); v.renderer.setSize(tw, th); await v.waitFrames(2);
         const c = v.renderer.domElement; c.dataset.style = c.getAttribute('style') ?? '';
+        v.setScale(1); v.renderer.setSize(tw, th); v.camera.aspect = tw / th; v.camera.updateProjectionMatrix();
+        await v.waitFrames(2);
         Object.assign(c.style, { position: 'fixed', left: '0px', top: '0px', zIndex: 99 });
         return v.capture();
       }), [p.handle, THUMB]);
       const shot = await page.screenshot({ clip: { x: 0, y: 0, width: cap.css[0], height: cap.css[1] } });
-      await page.evaluate(() => { const c = document.querySelector('canvas'); c.setAttribute('style', c.dataset.style); dispatchEvent(new Event('resize')); });   // the viewer's own size again
+      // The canvas's own style, and the viewer's own size and aspect again (its resize handler).
+      await page.evaluate(() => { const c = document.querySelector('canvas'); c.setAttribute('style', c.dataset.style); dispatchEvent(new Event('resize')); });
       onThumb?.(id, shot);
       const png = PNG.sync.read(shot), b = (s) => Uint8Array.from(Buffer.from(s, 'base64'));
       const sameSize = png.width === cap.width && png.height === cap.height;

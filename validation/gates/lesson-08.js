@@ -171,6 +171,6 @@ export async function runGates({ lab, log }) {
   const b = existsSync(ABLATIONS_FILE) ? JSON.parse(readFileSync(ABLATIONS_FILE, 'utf8')) : { rows: [] };
   const stale = staleAblationRows(b, { motion: sig(m.e), drift: sig(dOwn) });
   gates.push(gate('ablation-table-current', 'shipped-route rows of the ablation table (motion, layer drift) that differ from this run\'s', stale, 0, stale === 0, stale ? 'rerun npm run bench:reprojection' : undefined));
-  if (b.command) tables.push({ title: `Ablations of lesson 08's choices (${b.command}, ${b.generatedAt.slice(0, 10)}; same fixture, path and reference as the rows above)`, rows: b.rows });
+  if (b.command) tables.push({ title: `Ablations of lesson 08's choices (${b.command}, ${b.generatedAt.slice(0, 10)}; same fixture, path and reference as the first table's motion and drift rows)`, rows: b.rows });
   return { gates, tables };
 }
