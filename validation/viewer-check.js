@@ -11,7 +11,7 @@ import { gate } from './gates/common.js';
 import { settleLessonExample } from './site-check.js';
 
 const FRAMES = 30;
-// Frames at a quarter of the page's pixels (SwiftShader is slow; the probes, drag and toggles read
+// Frames at a quarter of the page's resolution (1/16 of its pixels: SwiftShader is slow; the probes, drag and toggles read
 // means and counts, which need no detail), the screenshot at the site's thumbnail size (171×96 CSS px).
 const SCALE = 0.25, THUMB = [171, 96];
 const MEMORY_KEYS = ['textures', 'texturesSize', 'renderTargets', 'geometries', 'uniformBuffers', 'storageAttributes'];
@@ -136,5 +136,5 @@ export async function checkViewers({ browser, baseUrl, pages, log, onThumb }) {
     await page.close();
   }
   await context.close();
-  return { gates, examples, tables: rows.length ? [{ title: 'What each lesson\'s panel parameter does, measured in its viewer (phone-width viewport, render scale 1)', columns: ['viewer', 'parameter', 'the lesson says', 'measured'], rows }] : [] };
+  return { gates, examples, tables: rows.length ? [{ title: 'What each lesson\'s panel parameter does, measured in its viewer (phone-width viewport, render scale ¼)', columns: ['viewer', 'parameter', 'the lesson says', 'measured'], rows }] : [] };
 }
