@@ -207,7 +207,7 @@ export function temporal(R, t = {}) {
 
 /** Rules between sections, after each section normalized. */
 const energyCache = new Map();
-/** worstSunFluxRatio, memoized (≈15 ms per phase and octave set). */
+/** worstSunFluxRatio, memoized (≈ 9 ms per new phase and octave set on a CI core; a panel slider makes a new one per value). */
 function octaveEnergy(phase, octaves, kappa) {
   const key = JSON.stringify([phase, octaves, kappa]);
   if (!energyCache.has(key)) { if (energyCache.size > 256) energyCache.clear(); energyCache.set(key, worstSunFluxRatio(phase, octaves, kappa)); }

@@ -50,40 +50,87 @@ function depthNodes(tau, DEPTH = FULL.depth) {
 const rescatter = (kappa, t, tau) => escapeProbability(kappa, t, tau - t);
 
 /**
+ * The angular part of F_out, which does not depend on τ: per exit direction (face, μ_m) and octave i,
+ * (2π/N) Σ_k p_i(cos θ_k) over N azimuths. Computed once per sun cosine, not once per (τ, μ☉).
+ * @returns {Float64Array} [(face·M + m)·octaves + i]
+ */
+function azimuthSums(phase, octaves, muSun, quadrature) {
+  const MU = quadrature.mu.x, M = MU.length, N = quadrature.azimuths, nO = octaves.length;
+  const sx = Math.sqrt(Math.max(0, 1 - muSun * muSun)), phases = octaves.map(([, , c]) => scaled(phase, c));
+  const A = new Float64Array(2 * M * nO);
+  for (let f = 0; f < 2; f++) for (let m = 0; m < M; m++) {
+    const mu = MU[m], st = Math.sqrt(1 - mu * mu), row = (f * M + m) * nO, sz = f ? -muSun * mu : muSun * mu;
+    for (let k = 0; k < N; k++) {
+      const cosTheta = -(sx * st * Math.cos(((k + 0.5) / N) * 2 * Math.PI) + sz);   // light travels along −s, leaves along ω
+      for (let i = 0; i < nO; i++) A[row + i] += evaluatePhase(phases[i], cosTheta);
+    }
+    for (let i = 0; i < nO; i++) A[row + i] *= (2 * Math.PI) / N;
+  }
+  return A;
+}
+
+/**
+ * The escape part, which does not depend on the sun: per exit direction and depth node,
+ * e^{−(optical depth to the face it leaves by)/μ}/μ times the node's weight.
+ * @returns {Float64Array} [(face·M + m)·nodes + k]
+ */
+function escapeWeights(nodes, tau, quadrature) {
+  const MU = quadrature.mu.x, M = MU.length, n = nodes.t.length, E = new Float64Array(2 * M * n);
+  for (let f = 0; f < 2; f++) for (let m = 0; m < M; m++) {
+    const mu = MU[m], row = (f * M + m) * n;
+    for (let k = 0; k < n; k++) E[row + k] = (Math.exp(-(f ? tau - nodes.t[k] : nodes.t[k]) / mu) / mu) * nodes.w[k];
+  }
+  return E;
+}
+
+/** F_out / (E μ☉) from the parts: Σ_faces Σ_m μ_m w_m Σ_i A_i Σ_k b^i e^{−a^i t_k/μ☉} P^i E_k. */
+function fluxFromParts(nodes, tau, muSun, octaves, kappa, A, E, quadrature) {
+  const MU = quadrature.mu, M = MU.x.length, n = nodes.t.length, nO = octaves.length;
+  // Per octave and depth node: b^i e^{−a^i t/μ☉} P^i (the source the sun deposits there).
+  const src = new Float64Array(nO * n);
+  for (let i = 0; i < nO; i++) {
+    const [a, b] = octaves[i];
+    for (let k = 0; k < n; k++) src[i * n + k] = b * Math.exp((-a * nodes.t[k]) / muSun) * rescatter(kappa, nodes.t[k], tau) ** i;
+  }
+  let out = 0;
+  for (let f = 0; f < 2; f++) for (let m = 0; m < M; m++) {
+    const row = (f * M + m) * n;
+    let L = 0;
+    for (let i = 0; i < nO; i++) {
+      let depth = 0;
+      for (let k = 0; k < n; k++) depth += src[i * n + k] * E[row + k];
+      L += A[(f * M + m) * nO + i] * depth;
+    }
+    out += L * MU.x[m] * MU.w[m];
+  }
+  return out / muSun;
+}
+
+/**
  * F_out / (E μ☉) of the sun term for a slab (albedo 1, the worst case).
  * @param {{ tau: number, muSun: number, phase: object, octaves: Array<[number, number, number]> }} o octave factors [a^i, b^i, c^i]
  */
 export function sunFluxRatio({ tau, muSun, phase, octaves, kappa = Infinity, quadrature = FULL }) {
-  const MU = quadrature.mu, AZIMUTHS = quadrature.azimuths;
-  const s = [Math.sqrt(Math.max(0, 1 - muSun * muSun)), 0, muSun], phases = octaves.map(([, , c]) => scaled(phase, c));
   const nodes = depthNodes(tau, quadrature.depth);
-  // Per depth node and octave: b^i e^{−a^i t/μ☉} P^i (the angular part is a phase value per direction).
-  const src = octaves.map(([a, b], i) => nodes.t.map((t) => b * Math.exp((-a * t) / muSun) * rescatter(kappa, t, tau) ** i));
-  let out = 0;
-  for (const sign of [1, -1]) for (let m = 0; m < MU.x.length; m++) {
-    const mu = MU.x[m], st = Math.sqrt(1 - mu * mu);
-    const esc = nodes.t.map((t, k) => (Math.exp(-(sign > 0 ? t : tau - t) / mu) / mu) * nodes.w[k]);
-    const depth = src.map((row) => row.reduce((acc, v, k) => acc + v * esc[k], 0));
-    for (let k = 0; k < AZIMUTHS; k++) {
-      const phi = ((k + 0.5) / AZIMUTHS) * 2 * Math.PI;
-      const cosTheta = -(s[0] * st * Math.cos(phi) + s[2] * sign * mu);   // light travels along −s, leaves along ω
-      let L = 0;
-      for (let i = 0; i < octaves.length; i++) L += evaluatePhase(phases[i], cosTheta) * depth[i];
-      out += L * mu * MU.w[m] * ((2 * Math.PI) / AZIMUTHS);
-    }
-  }
-  return out / muSun;
+  return fluxFromParts(nodes, tau, muSun, octaves, kappa, azimuthSums(phase, octaves, muSun, quadrature), escapeWeights(nodes, tau, quadrature), quadrature);
 }
 
 /** The grid the validator checks (optical depths and sun cosines of clouds, thin to thick, low to high sun). */
 export const ENERGY_GRID = Object.freeze({ tau: [0.1, 0.3, 1, 2, 3, 5, 10, 30, 100, 1000], muSun: [0.005, 0.01, 0.02, 0.05, 0.1, 0.25, 0.5, 0.75, 1] });
 
-/** The largest F_out/F_in of the octaves over ENERGY_GRID, and where. */
+/**
+ * The largest F_out/F_in of the octaves over ENERGY_GRID, and where. The angular part is computed once
+ * per sun cosine and the escape part once per τ (the same sums as sunFluxRatio at each point).
+ */
 export function worstSunFluxRatio(phase, octaves, kappa = Infinity, { grid = ENERGY_GRID, quadrature = FULL } = {}) {
+  const angular = grid.muSun.map((muSun) => azimuthSums(phase, octaves, muSun, quadrature));
   let worst = { ratio: 0, tau: 0, muSun: 0 };
-  for (const tau of grid.tau) for (const muSun of grid.muSun) {
-    const ratio = sunFluxRatio({ tau, muSun, phase, octaves, kappa, quadrature });
-    if (ratio > worst.ratio) worst = { ratio, tau, muSun };
+  for (const tau of grid.tau) {
+    const nodes = depthNodes(tau, quadrature.depth), E = escapeWeights(nodes, tau, quadrature);
+    grid.muSun.forEach((muSun, j) => {
+      const ratio = fluxFromParts(nodes, tau, muSun, octaves, kappa, angular[j], E, quadrature);
+      if (ratio > worst.ratio) worst = { ratio, tau, muSun };
+    });
   }
   return worst;
 }
