@@ -10,7 +10,7 @@ import { PNG } from 'pngjs';
 import { gate } from './gates/common.js';
 import { settleLessonExample } from './site-check.js';
 
-const FRAMES = 30;
+const FRAMES = 30, SETTLE = 16;
 // Frames at a quarter of the page's resolution (1/16 of its pixels: SwiftShader is slow; the probes, drag and toggles read
 // means and counts, which need no detail), the screenshot at the site's thumbnail size (171×96 CSS px).
 const SCALE = 0.25, THUMB = [171, 96];
@@ -66,21 +66,21 @@ export async function checkViewers({ browser, baseUrl, pages, log, onThumb }) {
       // Let the lesson's self-checks settle first: they hold the viewer while they run.
       await page.evaluate(async ([h, s]) => { const v = await window[h]; v.setScale?.(s); }, [p.handle, SCALE]);
       if (p.lesson) examples[p.path] = await settleLessonExample(page, 240000);
-      // A few frames after the self-checks (the capture below resizes the node, which restarts its history,
-      // so these do not settle the thumbnail); the frame count is gated over the whole visit, at the end.
-      await page.evaluate(async (h) => { const v = await window[h]; await v.waitFrames(16); }, p.handle);
-      lap('self-checks + 16 frames');
+      // A few frames after the self-checks; the frame count is gated over the whole visit, at the end.
+      await page.evaluate(async (h) => { const v = await window[h]; await v.waitFrames(2); }, p.handle);
+      lap('self-checks + 2 frames');
 
       // Screenshot vs readback of the same frame.
       // At scale 1 the drawing buffer is the CSS box; the canvas at the thumbnail's size and aspect (the camera
       // follows; the quickstart's canvas is the whole window), pinned to whole pixels at the page's corner.
-      const cap = await page.evaluate(([h, [tw, th]]) => Promise.resolve(window[h]).then(async (v) => {
+      const cap = await page.evaluate(([h, [tw, th], SETTLE]) => Promise.resolve(window[h]).then(async (v) => {
         const c = v.renderer.domElement; c.dataset.style = c.getAttribute('style') ?? '';
         v.setScale(1); v.renderer.setSize(tw, th); v.camera.aspect = tw / th; v.camera.updateProjectionMatrix();
-        await v.waitFrames(2);
+        // The resize restarts the history: one 4×4 cycle of the sparse route settles the thumbnail.
+        await v.waitFrames(SETTLE);
         Object.assign(c.style, { position: 'fixed', left: '0px', top: '0px', zIndex: 99 });
         return v.capture();
-      }), [p.handle, THUMB]);
+      }), [p.handle, THUMB, SETTLE]);
       const shot = await page.screenshot({ clip: { x: 0, y: 0, width: cap.css[0], height: cap.css[1] } });
       // The canvas's own style, and the viewer's own size and aspect again (its resize handler).
       await page.evaluate(() => { const c = document.querySelector('canvas'); c.setAttribute('style', c.dataset.style); dispatchEvent(new Event('resize')); });
