@@ -4,7 +4,8 @@
 // dispatched in turn, frame by frame, in one run) give the cost ratio at each fraction; the rule's
 // pick must not be the route its own pairs show slower (a sign test, as lesson 05's), the node's own
 // decision must be the rule's, its image must be the chosen route's, and a dolly through the limit
-// must switch once, an oscillation about it not at all.
+// must switch once, an oscillation about it not at all. Where the rule picks the full route (2 % and
+// 5 % of the image), that route's error must be within the default budget from its first frame.
 import { PerspectiveCamera, Vector3 } from 'three/webgpu';
 import { loadConfigFile } from '../fixtures.js';
 import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
@@ -12,7 +13,8 @@ import { marchedBound, projectedBoundFraction, decideTemporalRoute, routeCrossov
 import { gate, sig } from './common.js';
 import { percentile, maxAbsError } from '../metrics.js';
 import { PAIRS, SIGN_LIMIT } from './lesson-05.js';
-import { DT, nonFinite } from './temporal-common.js';
+import { DT, nonFinite, temporalError } from './temporal-common.js';
+import { TIER_BUDGETS } from '../tier-measure.js';
 
 export const ROUTE_SIZE = [160, 90];
 /** The A/B runs at two sizes: the crossover moves with the image size (lesson 10). */
@@ -54,7 +56,7 @@ const still = (config, n, reads = []) => Array.from({ length: n }, (_, k) => ({ 
 
 export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
   const grid = loadConfigFile(FIXTURE).grid, gates = [], tables = [], evidence = [];
-  const seq = (variants, frames) => lab.scenario('temporalSequence', { variants, data: grid, frames, reference: null, dt: DT });
+  const seq = (variants, frames, reference = null) => lab.scenario('temporalSequence', { variants, data: grid, frames, reference, dt: DT });
   for (const size of sizes) {
     const rows = [], points = [], at = size.join('x');
     for (const target of ROUTE_FRACTIONS) {
@@ -93,7 +95,35 @@ export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
   const osc = Array.from({ length: 16 }, (_, k) => ({ position: eyeAt(k % 2 ? dB : dA), target: CENTRE, up: base.camera.up, time: 0, frameIndex: k, read: false }));
   const os = (await seq([routeConfig('auto', dA, size)], osc)).runs[0];
   gates.push(gate('oscillation-does-not-switch', `route switches over 16 frames alternating between 0.9× and 1.1× the limit (${sig(lim)}; hysteresis ×${ROUTE_HYSTERESIS}; must be 0)`, os.info.routeSwitches, 0, os.info.routeSwitches === 0));
+  const quality = await routeQuality(seq, grid, size);
+  gates.push(...quality.gates); tables.push(quality.table);
   tables.push({ title: 'temporal.route "auto": the A/B evidence by size (ROUTE_AB_EVIDENCE holds a run of these; the limit is the mean of the sizes\' crossovers)',
     rows: evidence.map((e) => ({ size: `${e.width}×${e.height}`, crossover: e.crossover, points: JSON.stringify(e.points) })) });
   return { gates, tables, evidence };
+}
+
+/** Bounds at which the rule picks the full route (below FULL_ROUTE_BOUND_LIMIT), where its error is read. */
+export const QUALITY_FRACTIONS = [0.02, 0.05];
+const QUALITY_FRAMES = 64;
+
+/**
+ * What the full route costs in error where the rule picks it: full and sparse ¼ on the same still view,
+ * read at frame 64 against the converged reference (the full route through 32 stratified sub-pixel
+ * positions). The full route has no history, so its error is the same in every frame: one ray through
+ * each pixel centre. It must be within the default budget; the sparse route, 4 samples a pixel by then,
+ * misses it, so the measurement can fail.
+ */
+async function routeQuality(seq, grid, size) {
+  const gates = [], rows = [];
+  for (const target of QUALITY_FRACTIONS) {
+    const distance = distanceFor(target, size), [full, sparse] = ['full', 'sparse'].map((r) => routeConfig(r, distance, size));
+    const reference = { config: { ...full, temporal: { ...full.temporal, pixelJitter: 'stratified' } }, offsets: 32 };
+    const { runs } = await seq([full, sparse], still(full, QUALITY_FRAMES, [QUALITY_FRAMES - 1]), reference);
+    const [fullErr, sparseErr] = runs.map((r) => temporalError(r.reads[0].out, r.reads[0].ref).L);
+    const fraction = configFraction(full).fraction, tag = `${size.join('x')}-bound-${Math.round(100 * target)}`, b = TIER_BUDGETS.default;
+    gates.push(gate(`${tag}-full-route-within-default-budget`, `the full route (picked here): relative RMSE of L vs the converged reference, frame ${QUALITY_FRAMES} (budget ${b})`, fullErr, b, fullErr <= b));
+    gates.push(gate(`${tag}-sparse-after-64-misses-budget`, `the sparse ¼ route at frame ${QUALITY_FRAMES} (4 samples a pixel): the same error (must exceed ${b}, or the measurement could not fail)`, sparseErr, b, sparseErr > b));
+    rows.push({ bound: `${(100 * fraction).toFixed(1)} %`, fullRoute: sig(fullErr), sparseRoute: sig(sparseErr), budget: b });
+  }
+  return { gates, table: { title: `temporal.route "auto": the error where the rule picks the full route (blob grid, default tier, ${size.join('×')}, still camera, frame ${QUALITY_FRAMES}; relative RMSE of L vs the converged reference: 32 stratified sub-pixel positions)`, rows } };
 }
