@@ -57,6 +57,17 @@ const still = (config, n, reads = []) => Array.from({ length: n }, (_, k) => ({ 
 export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
   const grid = loadConfigFile(FIXTURE).grid, gates = [], tables = [], evidence = [];
   const seq = (variants, frames, reference = null) => lab.scenario('temporalSequence', { variants, data: grid, frames, reference, dt: DT });
+  // A dolly from 2 % to 80 % crosses the limit once: one switch. Run first, so that its switch builds
+  // kernels nothing in this lesson built before (the first switch an app meets), and again after the A/B
+  // below has built the same kernels (the code then comes from three's pipeline cache).
+  const dollyRun = async () => {
+    const size = sizes[0], d0 = distanceFor(0.02, size), d1 = distanceFor(0.8, size), DOLLY = 24, base = routeConfig('auto', d0, size);
+    const frames = Array.from({ length: DOLLY }, (_, k) => ({ position: eyeAt(d0 * (d1 / d0) ** (k / (DOLLY - 1))), target: CENTRE, up: base.camera.up, time: 0, frameIndex: k, read: k === DOLLY - 1 }));
+    const run = (await seq([base], frames)).runs[0];
+    const at = run.switchesAt.findIndex((n) => n > 0), others = run.cpuMs.filter((_, k) => k > 0 && k !== at && k !== at + 1);
+    return { run, frames: DOLLY, cost: { switchFrame: at, switchFrameCpuMs: sig(run.cpuMs[at]), nextFrameCpuMs: sig(run.cpuMs[at + 1]), otherFramesCpuMsP50: sig(percentile(others, 50)), otherFramesCpuMsMax: sig(Math.max(...others)) } };
+  };
+  const firstDolly = await dollyRun();
   for (const size of sizes) {
     const rows = [], points = [], at = size.join('x');
     for (const target of ROUTE_FRACTIONS) {
@@ -86,17 +97,21 @@ export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
     evidence.push({ width: size[0], height: size[1], points, crossover: +crossover.toFixed(4) });
     tables.push({ title: `temporal.route "auto": full route against sparse ¼ by projected bound (blob grid, default tier, ${size.join('×')}; ${PAIRS} paired frames after ${WARM}; limit ${sig(FULL_ROUTE_BOUND_LIMIT)}, this run's crossover ${sig(crossover)})`, rows });
   }
-  // A dolly from 2 % to 80 % crosses the limit once: one switch; an oscillation of ±10 % about the limit: none (the hysteresis).
-  const size = sizes[0], d0 = distanceFor(0.02, size), d1 = distanceFor(0.8, size), DOLLY = 24, base = routeConfig('auto', d0, size);
-  const dolly = Array.from({ length: DOLLY }, (_, k) => ({ position: eyeAt(d0 * (d1 / d0) ** (k / (DOLLY - 1))), target: CENTRE, up: base.camera.up, time: 0, frameIndex: k, read: k === DOLLY - 1 }));
-  const dl = (await seq([base], dolly)).runs[0];
-  gates.push(gate('dolly-switches-once', `route switches of the auto node over a ${DOLLY}-frame dolly from 2 % to 80 % of the image (must be 1); then non-finite values in its image`, dl.info.routeSwitches, 1, dl.info.routeSwitches === 1 && nonFinite(dl.reads[0].out) === 0));
+  // The dolly again, its kernels built by now; an oscillation of ±10 % about the limit: no switch (the hysteresis).
+  const size = sizes[0], againDolly = await dollyRun(), base = routeConfig('auto', distanceFor(0.02, size), size);
+  for (const [tag, d] of [['dolly-switches-once', firstDolly], ['dolly-again-switches-once', againDolly]]) {
+    const dl = d.run;
+    gates.push(gate(tag, `route switches of the auto node over a ${d.frames}-frame dolly from 2 % to 80 % of the image (must be 1); then non-finite values in its image`, dl.info.routeSwitches, 1, dl.info.routeSwitches === 1 && nonFinite(dl.reads[0].out) === 0));
+  }
   const lim = FULL_ROUTE_BOUND_LIMIT, dA = distanceFor(lim * 0.9, size), dB = distanceFor(lim * 1.1, size);
   const osc = Array.from({ length: 16 }, (_, k) => ({ position: eyeAt(k % 2 ? dB : dA), target: CENTRE, up: base.camera.up, time: 0, frameIndex: k, read: false }));
   const os = (await seq([routeConfig('auto', dA, size)], osc)).runs[0];
   gates.push(gate('oscillation-does-not-switch', `route switches over 16 frames alternating between 0.9× and 1.1× the limit (${sig(lim)}; hysteresis ×${ROUTE_HYSTERESIS}; must be 0)`, os.info.routeSwitches, 0, os.info.routeSwitches === 0));
   const quality = await routeQuality(seq, grid, size);
   gates.push(...quality.gates); tables.push(quality.table);
+  // What a switch costs the main thread (reported: SwiftShader compiles on the CPU, so this is relative work).
+  tables.push({ title: 'temporal.route "auto": what a switch costs the main thread (the dolly\'s frames, render() wall time in ms, SwiftShader; the switching frame, the one after it, and the others but frame 0, which builds the node)',
+    rows: [{ dolly: 'first (kernels new to this lesson)', ...firstDolly.cost }, { dolly: 'again (the same kernels built by the A/B)', ...againDolly.cost }] });
   tables.push({ title: 'temporal.route "auto": the A/B evidence by size (ROUTE_AB_EVIDENCE holds a run of these; the limit is the mean of the sizes\' crossovers)',
     rows: evidence.map((e) => ({ size: `${e.width}×${e.height}`, crossover: e.crossover, points: JSON.stringify(e.points) })) });
   return { gates, tables, evidence };

@@ -93,7 +93,7 @@ export const TEMPORAL_SCENARIOS = {
     const tests = configs.map((c) => { const t = makeFrame(renderer, c, data, scene, counters); t.sky.frameDeltaTime = dt; return t; });
     const ref = reference ? makeFrame(renderer, reference.config, data, scene, false) : null;
     const out = new RenderTarget(W, H, { type: FloatType, depthBuffer: false });
-    const runs = configs.map(() => ({ reads: [], ms: [], fetches: [] }));
+    const runs = configs.map(() => ({ reads: [], ms: [], cpuMs: [], fetches: [] }));
     const refs = [];
     for (let k = 0; k < frames.length; k++) {
       const f = frames[k];
@@ -107,7 +107,10 @@ export const TEMPORAL_SCENARIOS = {
         const irradiance = test.sky.sunIrradiance.value.clone();
         if (f.nan) test.sky.sunIrradiance.value.set(NaN, NaN, NaN);            // a poisoned frame: every cloud sample is NaN
         await nextFrame();
+        const t0 = performance.now();
         test.render(out);
+        run.cpuMs.push(performance.now() - t0);   // main-thread time of the frame's encoding (a rebuild's node build and pipeline creation land here)
+        run.switchesAt ??= []; run.switchesAt.push(test.sky.info.routeSwitches ?? 0);
         run.ms.push(await frameMs(renderer));
         if (f.nan) test.sky.sunIrradiance.value.copy(irradiance);
         if (counters && f.count) {
