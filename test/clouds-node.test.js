@@ -100,6 +100,32 @@ describe('clouds(): inputs, uniforms and rebuilds', () => {
     sky.dispose();
   });
 
+  it('a rebuild keeps the data textures of the same source (grid, its majorant, weather map); a new array replaces them', () => {
+    const n = 16, data = new Float32Array(n * n * n).fill(0.5);
+    const grid = (d) => ({ medium: { density: { kind: 'grid', dims: [n, n, n], data: d, boundsMin: [0, 0, 0], boundsMax: [1000, 1000, 1000] } } });
+    const sky = clouds(null, camera(), { ...grid(data), temporal: { route: 'full' } });
+    const { densityGrid, densityGridMajorant } = sky._parts.textures;
+    expect(densityGridMajorant).toBeTruthy();
+    let disposed = 0; densityGrid.addEventListener('dispose', () => disposed++);
+    sky.setParams({ ...grid(data), temporal: { route: 'sparse', scale: 4 } });   // a route switch: a rebuild
+    expect(sky.info.builds).toBe(2);
+    expect(sky._parts.textures.densityGrid).toBe(densityGrid);
+    expect(sky._parts.textures.densityGridMajorant).toBe(densityGridMajorant);
+    expect(disposed).toBe(0);
+    sky.setParams({ ...grid(new Float32Array(n * n * n).fill(0.25)), temporal: { route: 'sparse', scale: 4 } });
+    expect(sky.info.builds).toBe(3);
+    expect(sky._parts.textures.densityGrid).not.toBe(densityGrid);
+    expect(disposed).toBe(1);
+    sky.dispose();
+    const weather = clouds(null, camera(), {}), map = weather._parts.textures.weatherMap;
+    weather.quality = 'high';
+    expect(weather.info.builds).toBe(2);
+    expect(weather._parts.textures.weatherMap).toBe(map);
+    weather.setParams({ medium: { density: { kind: 'weather', weatherMap: { procedural: { seed: 2 }, size: [128, 128], extent: [24000, 24000] }, layers: [{ preset: 'cumulus' }] } } });
+    expect(weather._parts.textures.weatherMap).not.toBe(map);
+    weather.dispose();
+  });
+
   it('setSize reallocates the targets and changes the dispatch count, never the kernel', () => {
     const sky = clouds(null, camera(), { debug: { counters: true }, temporal: { route: 'full' } });
     const kernel = sky.marchKernel;

@@ -233,21 +233,30 @@ export class CloudsNode extends TempNode {
   _build() {
     const p = this.params, d = p.medium.density, state = this.state, old = this._parts;
     state.setStructure(p);
-    const textures = {}, owned = [], noise = [];
+    const textures = {}, owned = [], noise = [], inputs = new Map();
+    // A data texture made from the same source as last build's (the same array, the same recipe) is
+    // kept: a rebuild (a route switch, a tier change) neither uploads it again nor recomputes it (a
+    // 256³ grid's majorant is over a second of main thread). A new array is a new structure (structureKey).
+    const input = (name, source, dims, values) => {
+      const prev = old?.inputs?.get(name), size = dims.join('×');
+      const texture = prev && prev.source === source && prev.size === size ? prev.texture : createResource(name, dims, values());
+      inputs.set(name, { source, size, texture }); owned.push(texture);
+      return texture;
+    };
     if (d.kind === 'grid') {
-      owned.push(textures.densityGrid = createResource('densityGrid', d.dims, d.data));
-      if (p.march.adaptive) owned.push(textures.densityGridMajorant = createResource('densityGridMajorant', d.dims, gridMajorant(d.data, d.dims)));
+      textures.densityGrid = input('densityGrid', d.data, d.dims, () => d.data);
+      if (p.march.adaptive) textures.densityGridMajorant = input('densityGridMajorant', d.data, d.dims, () => gridMajorant(d.data, d.dims));
     }
     if (d.kind === 'weather') {
       const wm = d.weatherMap;
       if (wm.texture) textures.weatherMap = wm.texture;
-      else owned.push(textures.weatherMap = createResource('weatherMap', wm.size, wm.data ?? proceduralWeatherMap(wm.procedural, wm.size)));
+      else textures.weatherMap = input('weatherMap', wm.data ?? canonicalJSON(wm.procedural), wm.size, () => wm.data ?? proceduralWeatherMap(wm.procedural, wm.size));
       noise.push(noiseVolumes.acquire({ kind: 'shape', ...d.noise.shape }), noiseVolumes.acquire({ kind: 'detail', ...d.noise.detail }));
       [textures.shape, textures.detail] = noise.map((e) => e.texture);
     }
     if (p.march.offset === 'blueNoise' || p.march.lightOffset === 'blueNoise') {
       const bn = blueNoiseTile();
-      owned.push(textures.blueNoise = createResource('blueNoise', [bn.size, bn.size], bn.values));
+      textures.blueNoise = input('blueNoise', bn.values, [bn.size, bn.size], () => bn.values);
     }
     const field = densityField(d, textures, state);
     const macro = p.march.emptySpaceSkipping === 'macrocells' ? new MacrocellGrid(d, p.march, textures.weatherMap, state) : null;
@@ -274,11 +283,11 @@ export class CloudsNode extends TempNode {
     kernel.count = mw * mh;
     this.history?.build(this.radianceTarget, this.depthNode?.value ?? null);
     this.history?.setSize(W, H);
-    if (old) this._disposeParts(shadow);
+    if (old) this._disposeParts(shadow, new Set(owned));
     this._pointLookups();
     retired?.dispose();
     this.counterTarget = counters;
-    this._parts = { textures, owned, noise, field, macro, shadow, kernel };
+    this._parts = { textures, owned, inputs, noise, field, macro, shadow, kernel };
     this._builtKey = structureKey(p);
     this.info.builds++;
   }
@@ -424,11 +433,11 @@ export class CloudsNode extends TempNode {
     return out;
   }
 
-  /** Release the current parts (keeping `keep`, a shadow product carried into the next build). */
-  _disposeParts(keep = null) {
+  /** Release the current parts (keeping `keep`, a shadow product carried into the next build, and `kept`, its data textures). */
+  _disposeParts(keep = null, kept = new Set()) {
     if (!this._parts) return;
     const { owned, noise, macro, shadow, kernel } = this._parts;
-    for (const t of owned) t.dispose();
+    for (const t of owned) if (!kept.has(t)) t.dispose();
     for (const e of noise) noiseVolumes.release(e);
     macro?.dispose(); if (shadow !== keep) shadow?.dispose(); kernel.dispose();
     this.counterTarget?.dispose(); this.counterTarget = null;
