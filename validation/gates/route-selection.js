@@ -5,7 +5,7 @@
 // pick must not be the route its own pairs show slower (a sign test, as lesson 05's), the node's own
 // decision must be the rule's, its image must be the chosen route's, and a dolly through the limit
 // must switch once, an oscillation about it not at all. Where the rule picks the full route (2 % and
-// 5 % of the image), that route's error must be within the default budget from its first frame.
+// 5 % of the image), that route's error must be within lesson 08's route budget from its first frame.
 import { PerspectiveCamera, Vector3 } from 'three/webgpu';
 import { loadConfigFile } from '../fixtures.js';
 import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
@@ -14,7 +14,7 @@ import { gate, sig } from './common.js';
 import { percentile, maxAbsError } from '../metrics.js';
 import { PAIRS, SIGN_LIMIT } from './lesson-05.js';
 import { DT, nonFinite, temporalError } from './temporal-common.js';
-import { TIER_BUDGETS } from '../tier-measure.js';
+import { STATIC_BUDGET } from './lesson-08.js';
 
 export const ROUTE_SIZE = [160, 90];
 /** The A/B runs at two sizes: the crossover moves with the image size (lesson 10). */
@@ -64,8 +64,10 @@ export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
     const size = sizes[0], d0 = distanceFor(0.02, size), d1 = distanceFor(0.8, size), DOLLY = 24, base = routeConfig('auto', d0, size);
     const frames = Array.from({ length: DOLLY }, (_, k) => ({ position: eyeAt(d0 * (d1 / d0) ** (k / (DOLLY - 1))), target: CENTRE, up: base.camera.up, time: 0, frameIndex: k, read: k === DOLLY - 1 }));
     const run = (await seq([base], frames)).runs[0];
+    // No switch (the gate below fails on it) or one on the last frame: the costs are not there to read.
     const at = run.switchesAt.findIndex((n) => n > 0), others = run.cpuMs.filter((_, k) => k > 0 && k !== at && k !== at + 1);
-    return { run, frames: DOLLY, cost: { switchFrame: at, switchFrameCpuMs: sig(run.cpuMs[at]), nextFrameCpuMs: sig(run.cpuMs[at + 1]), otherFramesCpuMsP50: sig(percentile(others, 50)), otherFramesCpuMsMax: sig(Math.max(...others)) } };
+    const ms = (k) => (k >= 0 && k < run.cpuMs.length ? sig(run.cpuMs[k]) : null);
+    return { run, frames: DOLLY, cost: { switchFrame: at, switchFrameCpuMs: ms(at), nextFrameCpuMs: at >= 0 ? ms(at + 1) : null, otherFramesCpuMsP50: sig(percentile(others, 50)), otherFramesCpuMsMax: sig(Math.max(...others)) } };
   };
   const firstDolly = await dollyRun();
   for (const size of sizes) {
@@ -119,26 +121,29 @@ export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
 
 /** Bounds at which the rule picks the full route (below FULL_ROUTE_BOUND_LIMIT), where its error is read. */
 export const QUALITY_FRACTIONS = [0.02, 0.05];
-const QUALITY_FRAMES = 64;
+const QUALITY_FRAMES = 64, FULL_READS = [0, 1, QUALITY_FRAMES - 1];
 
 /**
- * What the full route costs in error where the rule picks it: full and sparse ¼ on the same still view,
- * read at frame 64 against the converged reference (the full route through 32 stratified sub-pixel
- * positions). The full route has no history, so its error is the same in every frame: one ray through
- * each pixel centre. It must be within the default budget; the sparse route, 4 samples a pixel by then,
- * misses it, so the measurement can fail.
+ * What the full route costs in error where the rule picks it: full and sparse ¼ on the same still view
+ * against the same march converged (the full route through 32 stratified sub-pixel positions), the
+ * reference lesson 08's route budget is stated against. The full route has no history: each frame is a
+ * fresh estimate, one ray through each pixel centre (its blue-noise offset changes), so it is read at
+ * frames 1, 2 and 64 and the worst must be within that budget; the sparse route at frame 64, 4 samples
+ * a pixel by then, misses it, so the measurement can fail. (The tiers' budgets, lesson 10, are against
+ * a finer march: this is the route's part of the error, not the tier's.)
  */
 async function routeQuality(seq, grid, size) {
   const gates = [], rows = [];
   for (const target of QUALITY_FRACTIONS) {
     const distance = distanceFor(target, size), [full, sparse] = ['full', 'sparse'].map((r) => routeConfig(r, distance, size));
     const reference = { config: { ...full, temporal: { ...full.temporal, pixelJitter: 'stratified' } }, offsets: 32 };
-    const { runs } = await seq([full, sparse], still(full, QUALITY_FRAMES, [QUALITY_FRAMES - 1]), reference);
-    const [fullErr, sparseErr] = runs.map((r) => temporalError(r.reads[0].out, r.reads[0].ref).L);
-    const fraction = configFraction(full).fraction, tag = `${size.join('x')}-bound-${Math.round(100 * target)}`, b = TIER_BUDGETS.default;
-    gates.push(gate(`${tag}-full-route-within-default-budget`, `the full route (picked here): relative RMSE of L vs the converged reference, frame ${QUALITY_FRAMES} (budget ${b})`, fullErr, b, fullErr <= b));
-    gates.push(gate(`${tag}-sparse-after-64-misses-budget`, `the sparse ¼ route at frame ${QUALITY_FRAMES} (4 samples a pixel): the same error (must exceed ${b}, or the measurement could not fail)`, sparseErr, b, sparseErr > b));
-    rows.push({ bound: `${(100 * fraction).toFixed(1)} %`, fullRoute: sig(fullErr), sparseRoute: sig(sparseErr), budget: b });
+    const { runs } = await seq([full, sparse], still(full, QUALITY_FRAMES, FULL_READS), reference);
+    const fullErrs = runs[0].reads.map((r) => temporalError(r.out, r.ref).L), fullErr = Math.max(...fullErrs);
+    const sparseErr = temporalError(runs[1].reads.at(-1).out, runs[1].reads.at(-1).ref).L;
+    const fraction = configFraction(full).fraction, tag = `${size.join('x')}-bound-${Math.round(100 * target)}`, b = STATIC_BUDGET;
+    gates.push(gate(`${tag}-full-route-within-route-budget`, `the full route (picked here): worst relative RMSE of L at frames 1, 2 and ${QUALITY_FRAMES} vs the same march converged (lesson 08's route budget ${b})`, fullErr, b, fullErr <= b));
+    gates.push(gate(`${tag}-sparse-at-64-misses-route-budget`, `the sparse ¼ route at frame ${QUALITY_FRAMES} (4 samples a pixel): the same error (must exceed ${b}, or the measurement could not fail)`, sparseErr, b, sparseErr > b));
+    rows.push({ bound: `${(100 * fraction).toFixed(1)} %`, fullRouteFrames1And2And64: fullErrs.map(sig).join(' / '), sparseRouteFrame64: sig(sparseErr), routeBudget: b });
   }
-  return { gates, table: { title: `temporal.route "auto": the error where the rule picks the full route (blob grid, default tier, ${size.join('×')}, still camera, frame ${QUALITY_FRAMES}; relative RMSE of L vs the converged reference: 32 stratified sub-pixel positions)`, rows } };
+  return { gates, table: { title: `temporal.route "auto": the error where the rule picks the full route (blob grid, default tier, ${size.join('×')}, still camera; relative RMSE of L vs the same march converged: 32 stratified sub-pixel positions)`, rows } };
 }

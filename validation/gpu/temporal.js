@@ -93,7 +93,7 @@ export const TEMPORAL_SCENARIOS = {
     const tests = configs.map((c) => { const t = makeFrame(renderer, c, data, scene, counters); t.sky.frameDeltaTime = dt; return t; });
     const ref = reference ? makeFrame(renderer, reference.config, data, scene, false) : null;
     const out = new RenderTarget(W, H, { type: FloatType, depthBuffer: false });
-    const runs = configs.map(() => ({ reads: [], ms: [], cpuMs: [], fetches: [] }));
+    const runs = configs.map(() => ({ reads: [], ms: [], cpuMs: [], switchesAt: [], fetches: [] }));
     const refs = [];
     for (let k = 0; k < frames.length; k++) {
       const f = frames[k];
@@ -110,7 +110,7 @@ export const TEMPORAL_SCENARIOS = {
         const t0 = performance.now();
         test.render(out);
         run.cpuMs.push(performance.now() - t0);   // main-thread time of the frame's encoding (a rebuild's node build and pipeline creation land here)
-        run.switchesAt ??= []; run.switchesAt.push(test.sky.info.routeSwitches ?? 0);
+        run.switchesAt.push(test.sky.info.routeSwitches ?? 0);
         run.ms.push(await frameMs(renderer));
         if (f.nan) test.sky.sunIrradiance.value.copy(irradiance);
         if (counters && f.count) {

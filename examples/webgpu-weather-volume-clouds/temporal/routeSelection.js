@@ -2,9 +2,9 @@
 // a small part of the image, the sparse route otherwise. The sparse route marches 1/s² of the pixels
 // but pays a resolve at every output pixel and a temporal error; the full route pays a march only
 // where a ray meets the bound (a ray that misses costs a depth load and a box test) and has no
-// temporal error: its error, a pixel-centre ray's, is the same every frame. So below some projected
-// fraction the full route is cheaper and within the default tier's budget from its first frame (lesson 10
-// gates both where the rule picks it; the sparse route is still above the budget 64 frames in). The limit
+// temporal error: each frame is a fresh pixel-centre estimate. So below some projected fraction the
+// full route is cheaper and, from its first frame, within the routes' budget against the same march
+// converged (lesson 10 gates both where the rule picks it; the sparse route is still above it 64 frames in). The limit
 // is the crossover of paired A/B frame timings (ROUTE_AB_EVIDENCE), re-measured by every run of the
 // lesson-10 gates, which fail when the rule picks the route its own paired frames show slower (outside
 // the hysteresis band about the limit, where the routes tie by construction).
