@@ -100,6 +100,25 @@ describe('clouds(): inputs, uniforms and rebuilds', () => {
     sky.dispose();
   });
 
+  it('refuses data the CLI would refuse from a file: a NaN or negative density, a coverage outside [0, 1], naming the field and index', () => {
+    const n = 4, grid = (v, at) => { const d = new Float32Array(n * n * n).fill(0.5); d[at] = v; return { medium: { density: { kind: 'grid', dims: [n, n, n], data: d, boundsMin: [0, 0, 0], boundsMax: [1, 1, 1] } } }; };
+    for (const [v, at] of [[NaN, 5], [-1e-3, 0], [Infinity, 63]]) {
+      const r = validateCloudParams(grid(v, at));
+      expect(r.ok).toBe(false);
+      expect(r.errors).toEqual([expect.objectContaining({ path: 'medium.density.data', code: 'bad-value' })]);
+      expect(r.errors[0].message).toContain(`at index ${at}`);
+    }
+    expect(validateCloudParams(grid(100, 7)).ok).toBe(true);     // ρ > 1 is a density (the stress matrix goes to 100)
+    const weather = (v, at) => { const w = new Float32Array(8 * 8 * 4).fill(0.5); w[at] = v; return { medium: { density: { kind: 'weather', weatherMap: { data: w, size: [8, 8], extent: [1000, 1000] }, layers: [{ preset: 'cumulus' }] } } }; };
+    for (const [v, at, texel, ch] of [[NaN, 2, 0, 'b'], [1.5, 13, 3, 'g'], [-0.1, 255, 63, 'a']]) {
+      const r = validateCloudParams(weather(v, at));
+      expect(r.errors).toEqual([expect.objectContaining({ path: 'medium.density.weatherMap.data', code: 'bad-value' })]);
+      expect(r.errors[0].message).toContain(`texel ${texel} channel ${ch}`);
+    }
+    expect(validateCloudParams(weather(1, 9)).ok).toBe(true);
+    expect(() => clouds(null, camera(), grid(NaN, 1))).toThrow(CloudParamsError);
+  });
+
   it('a rebuild keeps the data textures of the same source (grid, its majorant, weather map); a new array replaces them', () => {
     const n = 16, data = new Float32Array(n * n * n).fill(0.5);
     const grid = (d) => ({ medium: { density: { kind: 'grid', dims: [n, n, n], data: d, boundsMin: [0, 0, 0], boundsMax: [1000, 1000, 1000] } } });

@@ -9,6 +9,7 @@ import { LIMITS } from './schema.js';
 import { describe } from './structure.js';
 import { SHADOW_MIN_SUN_UP } from '../shadow/shadowLayout.js';
 import { filePath } from './paths.js';
+import { firstBadValue, isDensity } from './dataValues.js';
 import { weatherDensity } from './weatherRules.js';
 import { worstSunFluxRatio } from '../medium/energy.js';
 import { scatteringOctaves, escapeKappa } from '../medium/shell.js';
@@ -109,6 +110,8 @@ export function density(R, d, options, mode, betaT) {
     if (d.data !== undefined) {
       const need = d.dims[0] * d.dims[1] * d.dims[2];
       if (!(d.data instanceof Float32Array) || d.data.length !== need) { R.error(`${P}.data`, 'bad-length', `must be a Float32Array of ${need} densities (dims ${d.dims.join('×')}), got ${describe(d.data)}`); return null; }
+      const bad = firstBadValue(d.data, 'density', isDensity);
+      if (bad >= 0) { R.error(`${P}.data`, 'bad-value', `value ${d.data[bad]} at index ${bad} is not a finite non-negative density`); return null; }
       return { ...grid, data: d.data };
     }
     if (mode === 'params') { R.error(d.file === undefined ? `${P}.data` : `${P}.file`, d.file === undefined ? 'required' : 'unsupported', 'clouds() needs the grid as data (a Float32Array of dims[0]·dims[1]·dims[2] densities); files are read by the render CLI'); return null; }

@@ -5,6 +5,7 @@ import { LAYER_DEFAULTS, LAYER_PRESETS, profileColumn, NODE_SHAPE_NOISE_SIZE } f
 import { LIMITS } from './schema.js';
 import { describe } from './structure.js';
 import { filePath } from './paths.js';
+import { firstBadValue, isCoverage } from './dataValues.js';
 
 const idx = (base, i) => `${base}[${i}]`;
 const clone = (v) => (v && typeof v === 'object' && !ArrayBuffer.isView(v) && !v.isTexture ? structuredClone(v) : v);
@@ -105,6 +106,8 @@ function weatherMap(R, wm, P, options, mode) {
   if (wm.data !== undefined) {
     const need = 4 * wm.size[0] * wm.size[1];
     if (!(wm.data instanceof Float32Array) || wm.data.length !== need) { R.error(`${P}.data`, 'bad-length', `must be a Float32Array of ${need} values (size ${wm.size.join('×')} × rgba), got ${describe(wm.data)}${wm.data?.length !== undefined ? ` of length ${wm.data.length}` : ''}`); return null; }
+    const bad = firstBadValue(wm.data, 'coverage', isCoverage);
+    if (bad >= 0) { R.error(`${P}.data`, 'bad-value', `value ${wm.data[bad]} at texel ${bad >> 2} channel ${'rgba'[bad & 3]} is not a coverage in [0, 1]`); return null; }
     out.data = wm.data;
   }
   if (wm.texture !== undefined) {
