@@ -10,7 +10,7 @@ import { PNG } from 'pngjs';
 import { gate } from './gates/common.js';
 import { settleLessonExample } from './site-check.js';
 
-const FRAMES = 30, SETTLE = 16;
+const FRAMES = 30, SETTLE_MIN = 2;
 // Frames at a quarter of the page's resolution (1/16 of its pixels: SwiftShader is slow; the probes, drag and toggles read
 // means and counts, which need no detail), the screenshot at the site's thumbnail size (171×96 CSS px).
 const SCALE = 0.25, THUMB = [171, 96];
@@ -73,14 +73,16 @@ export async function checkViewers({ browser, baseUrl, pages, log, onThumb }) {
       // Screenshot vs readback of the same frame.
       // At scale 1 the drawing buffer is the CSS box; the canvas at the thumbnail's size and aspect (the camera
       // follows; the quickstart's canvas is the whole window), pinned to whole pixels at the page's corner.
-      const cap = await page.evaluate(([h, [tw, th], SETTLE]) => Promise.resolve(window[h]).then(async (v) => {
+      const cap = await page.evaluate(([h, [tw, th], SETTLE_MIN]) => Promise.resolve(window[h]).then(async (v) => {
         const c = v.renderer.domElement; c.dataset.style = c.getAttribute('style') ?? '';
         v.setScale(1); v.renderer.setSize(tw, th); v.camera.aspect = tw / th; v.camera.updateProjectionMatrix();
-        // The resize restarts the history: one 4×4 cycle of the sparse route settles the thumbnail.
-        await v.waitFrames(SETTLE);
+        // The resize restarts the history: one cycle of the route's sub-pixel lattice (scale² frames: 16 at ¼,
+        // 4 at ½, none without history) settles the thumbnail; at least 2 frames either way.
+        const s = v.sky.history?.scale ?? 1;
+        await v.waitFrames(Math.max(SETTLE_MIN, s * s));
         Object.assign(c.style, { position: 'fixed', left: '0px', top: '0px', zIndex: 99 });
         return v.capture();
-      }), [p.handle, THUMB, SETTLE]);
+      }), [p.handle, THUMB, SETTLE_MIN]);
       const shot = await page.screenshot({ clip: { x: 0, y: 0, width: cap.css[0], height: cap.css[1] } });
       // The canvas's own style, and the viewer's own size and aspect again (its resize handler).
       await page.evaluate(() => { const c = document.querySelector('canvas'); c.setAttribute('style', c.dataset.style); dispatchEvent(new Event('resize')); });
