@@ -1,7 +1,7 @@
 // temporal.route "auto" (temporal/routeSelection.js): the projected bound is conservative, the limit is
 // the crossover of its recorded A/B evidence, the hysteresis holds a decision near the limit, and the
 // node decides, logs why and switches route as its camera moves.
-import { describe, it, expect } from 'vitest';
+import { describe, it, expect, vi } from 'vitest';
 import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { PerspectiveCamera, Vector3 } from 'three/webgpu';
@@ -131,21 +131,47 @@ describe('clouds() with temporal.route "auto"', () => {
     sky.dispose();
   });
 
-  it('follows the camera: moving close switches to sparse once (a rebuild), moving away back to full', () => {
+  it('follows the camera: moving close switches to sparse once, moving away back to full, swapping two built routes (no rebuild)', () => {
     const cam = look([0, 1500, 30000], [0, 1500, 0]), sky = clouds(null, cam, boxParams());
     sky.setSize(160, 90);
-    const builds = sky.info.builds;
+    const builds = sky.info.builds, fullKernel = sky.marchKernel, fullTarget = sky.radianceTarget;
+    // The spare (the sparse route) is built with the node and listed among its resources.
+    const sparseKernel = sky._spare.kernel, sparseHistory = sky._spare.history;
+    expect(sky._spare.route).toBe('sparse'); expect(sparseHistory).not.toBeNull();
+    expect(sky.resources().filter((r) => r.owner === 'CloudHistory').length).toBe(5);
     sky._followRoute();
     expect(sky.info.routeSwitches).toBe(0);
     cam.position.set(0, 1500, 1500); cam.updateMatrixWorld();
     sky._followRoute(); sky._followRoute();
     expect(sky.params.temporal.route).toBe('sparse');
-    expect(sky.info.routeSwitches).toBe(1); expect(sky.info.builds).toBe(builds + 1);
-    expect(sky.history).not.toBeNull();
+    expect(sky.info.routeSwitches).toBe(1); expect(sky.info.builds).toBe(builds);
+    expect(sky.marchKernel).toBe(sparseKernel); expect(sky.history).toBe(sparseHistory);
+    expect(sky.history.width).toBe(160); expect(sky.radianceTarget.image.width).toBe(40);   // fitted to the lattice of 160×90 at ¼
+    expect(sky.outputTarget).toBe(sparseHistory.outputTexture);
     cam.position.set(0, 1500, 30000); cam.updateMatrixWorld();
     sky._followRoute();
     expect(sky.params.temporal.route).toBe('full'); expect(sky.history).toBeNull();
-    expect(sky.info.routeSwitches).toBe(2);
+    expect(sky.marchKernel).toBe(fullKernel); expect(sky.radianceTarget).toBe(fullTarget);
+    expect(sky.info.routeSwitches).toBe(2); expect(sky.info.builds).toBe(builds);
+    // Back to sparse: the same history again, reset (the camera moved while it was the spare).
+    cam.position.set(0, 1500, 1500); cam.updateMatrixWorld();
+    sky._followRoute();
+    expect(sky.history).toBe(sparseHistory); expect(sky.history._forceReset).toBe('route-switch');
+    // A structural change rebuilds both: the old kernels and the spare's target are released; the active
+    // route's history is kept (its route and block size stay), reset as a tier change.
+    const spareBefore = sky._spare, released = [vi.spyOn(sparseKernel, 'dispose'), vi.spyOn(fullKernel, 'dispose'), vi.spyOn(fullTarget, 'dispose'), vi.spyOn(sparseHistory, 'dispose')];
+    sky.setParams({ ...boxParams(), debug: { counters: true } });
+    expect(sky.info.builds).toBe(builds + 1);
+    expect(sky._spare).not.toBe(spareBefore); expect(sky._spare.route).toBe('full'); expect(sky.marchKernel).not.toBe(sparseKernel);
+    expect(released.map((f) => f.mock.calls.length)).toEqual([1, 1, 1, 0]);
+    expect(sky.history).toBe(sparseHistory); expect(sky.history._forceReset).toBe('tier-change');
+    sky.dispose();
+    expect(sky._spare).toBeNull();
+  });
+
+  it('a route that is not "auto" keeps no spare', () => {
+    const sky = clouds(null, look([0, 1500, 30000], [0, 1500, 0]), { ...boxParams(), temporal: { route: 'sparse', scale: 4 } });
+    expect(sky._spare).toBeNull();
     sky.dispose();
   });
 

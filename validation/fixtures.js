@@ -4,6 +4,7 @@ import { dirname, resolve, basename } from 'node:path';
 import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 import { REPO_ROOT } from './harness.js';
 import { proceduralWeatherMap } from '../examples/webgpu-weather-volume-clouds/noise/weatherMap.js';
+import { firstBadValue, isDensity, isCoverage } from '../examples/webgpu-weather-volume-clouds/config/dataValues.js';
 
 export class ConfigError extends Error {
   constructor(errors) { super(errors.map((e) => e.message).join('\n')); this.errors = errors; }
@@ -39,7 +40,9 @@ export function loadConfigObject(raw, baseDir, id) {
         message: `medium.density.file: ${file} has ${gridBytes.byteLength} bytes; dims ${dims.join('×')} of float32 need ${expected}` }]);
     }
     grid = new Float32Array(gridBytes.slice().buffer);
-    for (let i = 0; i < grid.length; i++) if (!Number.isFinite(grid[i]) || grid[i] < 0) {
+    // The same test clouds() applies to an app's array (config/dataValues.js).
+    const i = firstBadValue(grid, 'density', isDensity);
+    if (i >= 0) {
       throw new ConfigError([{ path: 'medium.density.file', code: 'bad-value',
         message: `medium.density.file: value ${grid[i]} at index ${i} is not a finite non-negative density` }]);
     }
@@ -62,7 +65,8 @@ export function loadConfigObject(raw, baseDir, id) {
         message: `medium.density.weatherMap.file: ${file} has ${bytes.byteLength} bytes; an rgba32float map of ${size.join('×')} needs ${expected}` }]);
     }
     weatherMap = new Float32Array(bytes.slice().buffer);
-    for (let i = 0; i < weatherMap.length; i++) if (!(weatherMap[i] >= 0 && weatherMap[i] <= 1)) {
+    const i = firstBadValue(weatherMap, 'coverage', isCoverage);
+    if (i >= 0) {
       throw new ConfigError([{ path: 'medium.density.weatherMap.file', code: 'bad-value',
         message: `medium.density.weatherMap.file: value ${weatherMap[i]} at texel ${i >> 2} channel ${'rgba'[i & 3]} is not a coverage in [0, 1]` }]);
     }

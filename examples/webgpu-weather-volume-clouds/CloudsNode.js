@@ -26,10 +26,8 @@ import { decideAutoRoutes } from './majorant/selection.js';
 import { marchedBound, projectedBoundFraction, decideTemporalRoute } from './temporal/routeSelection.js';
 import { gridMajorant } from './medium/gridMajorant.js';
 import { CloudShadowMap } from './shadow/CloudShadowMap.js';
-import { buildMarchKernel } from './march/marchKernel.js';
 import { compositeCloudOverScene } from './composite/cloudComposite.js';
-import { CloudHistory } from './temporal/CloudHistory.js';
-import { latticeSize } from './temporal/jitter.js';
+import { buildRouteParts, fitRouteParts, warmRouteParts, disposeRouteParts, otherRoute } from './temporal/routeParts.js';
 import { CameraViewPublisher, checkCameraView } from './boundary/presentation.js';
 import { physicsInstant } from './boundary/time.js';
 import { followBoundary, standaloneSnapshots, boundaryPhysics } from './boundary/nodeBinding.js';
@@ -107,6 +105,8 @@ export class CloudsNode extends TempNode {
     /** builds: structural (re)compiles; resizes: target reallocations; dispatches: march kernels run; routeSwitches: temporal.route "auto" changes. */
     this.info = { builds: 0, resizes: 0, dispatches: 0, routeSwitches: 0, width: 0, height: 0 };
     this._parts = null;
+    /** temporal.route "auto": the route not in use, built and warm (temporal/routeParts.js); a switch swaps it in. */
+    this._spare = null;
     /** Bound to an environment boundary (bindBoundary): wind, clock and sun come from its committed state. */
     this.boundary = null;
     /**
@@ -161,7 +161,9 @@ export class CloudsNode extends TempNode {
     if (this.boundary) this.boundary.setParams(params, { transition });
     const before = this.params;
     this.rawParams = params; this.params = this._decideRoutes(r.normalized, !!r.sunLight); this.sunLight = r.sunLight; this.skyLight = r.skyLight;
-    if (structureKey(this.params) === this._builtKey) { this.state.setParams(this.params); this._parts.macro?.setDensity(this.params.medium.density); this.history?.setParams(this.params.temporal); }
+    const key = structureKey(this.params);
+    if (key !== this._builtKey && key === this._spare?.key) { this._swapRoute(); this.info.routeSwitches++; }   // "auto" decided the other route
+    if (key === this._builtKey) { this.state.setParams(this.params); this._parts.macro?.setDensity(this.params.medium.density); this.history?.setParams(this.params.temporal); }
     else this._build();
     const d0 = before.medium.density, d1 = this.params.medium.density, u = this.state.uniforms;
     if (d1.kind === 'weather' && d0.kind === 'weather') {
@@ -199,14 +201,39 @@ export class CloudsNode extends TempNode {
     return decideTemporalRoute(b.fraction, current === 'full' || current === 'sparse' ? current : null, b.why);
   }
 
-  /** Per frame, for temporal.route "auto": switch route (a rebuild, counted in info.routeSwitches) when the decision changes. */
+  /**
+   * Per frame, for temporal.route "auto": when the decision changes, swap in the spare route (built
+   * with the node, its kernels compiled on the first frame): no build, counted in info.routeSwitches.
+   */
   _followRoute() {
     const d = this._routeDecision(this.params, this.info.width, this.info.height, this.params.temporal.route);
     if (d.reason !== this.lastDecision.temporalRoute?.reason) this.lastDecision = Object.freeze({ ...this.lastDecision, temporalRoute: d });
     if (d.choice === this.params.temporal.route) return;
     this.params = { ...this.params, temporal: { ...this.params.temporal, route: d.choice } };
-    this._build();
+    if (this._spare?.route === d.choice) this._swapRoute(); else this._build();
     this.info.routeSwitches++;
+  }
+
+  /** The active route's parts, as routeParts.js holds them. */
+  get _route() {
+    return { route: this.history?.params.route ?? 'full', kernel: this._parts.kernel, history: this.history, radianceTarget: this.radianceTarget, counterTarget: this.counterTarget, warm: true };
+  }
+
+  _setRoute(r) {
+    this._parts.kernel = r.kernel; this.history = r.history; this.radianceTarget = r.radianceTarget; this.counterTarget = r.counterTarget;
+  }
+
+  /** Make the spare route the active one (this.params already name it) and keep the active one as the spare. */
+  _swapRoute() {
+    const spare = this._spare;
+    this._spare = { ...this._route, key: this._builtKey };
+    this._setRoute(spare);
+    // Its history was last written when this route was left (or never): the camera has moved since.
+    this.history?.setParams(this.params.temporal);
+    this.history?.reset('route-switch');
+    fitRouteParts(spare, Math.max(1, this.info.width), Math.max(1, this.info.height));
+    this._builtKey = structureKey(this.params);
+    this._pointLookups();
   }
 
   get quality() { return this.params.quality; }
@@ -216,12 +243,8 @@ export class CloudsNode extends TempNode {
   setSize(width, height) {
     if (width === this.info.width && height === this.info.height) return;
     // Temporal routes march one pixel per scale×scale block: the march targets are the lattice's size.
-    const [mw, mh] = this.history ? latticeSize(width, height, this.history.scale) : [width, height];
-    this.radianceTarget.setSize(mw, mh);
-    this.counterTarget?.setSize(mw, mh);
-    this.history?.setSize(width, height);
+    if (this._parts) fitRouteParts(this._route, width, height);
     this.state.uniforms.size.value.set(width, height);
-    if (this._parts) this._parts.kernel.count = mw * mh;
     this.info.width = width; this.info.height = height; this.info.resizes++;
   }
 
@@ -264,30 +287,20 @@ export class CloudsNode extends TempNode {
     if (d.kind === 'weather' && p.shadow.mode === 'map') {
       shadow = old?.shadow && old.shadow.layoutKey === CloudShadowMap.layoutKey(p) ? old.shadow.rebuild(p, field, textures.weatherMap) : new CloudShadowMap(p, field, state, textures.weatherMap);
     }
-    // The temporal state: kept across rebuilds while its route and block size stay (its kernels are remade).
-    const t = p.temporal ?? { route: 'full' };
-    if (t.route === 'full') { this.history?.dispose(); this.history = null; }
-    else if (!this.history || this.history.scale !== t.scale || this.history.params.route !== t.route) { this.history?.dispose(); this.history = new CloudHistory(t, state); }
-    else { this.history.params = t; this.history.setParams(t); this.history.reset('tier-change'); }
+    // The route's parts: the temporal state is kept across rebuilds while its route and block size stay (its kernels are remade).
+    const medium = { field, textures, macro, shadow }, depthTexture = this.depthNode?.value ?? null;
     const W = Math.max(1, this.info.width), H = Math.max(1, this.info.height);
-    const [mw, mh] = this.history ? latticeSize(W, H, this.history.scale) : [W, H];
-    // Reference quality is the offline verification route: its radiance is kept at float32 (a half
-    // float holds ~5e-4 relative and flushes small radiance to 0); the real-time tiers write half floats.
-    const radianceName = p.quality === 'reference' ? 'cloudRadianceReference' : 'cloudRadiance';
-    let retired = null;
-    if (this.radianceTarget.userData.resource !== radianceName) { retired = this.radianceTarget; this.radianceTarget = createResource(radianceName, [mw, mh]); }
-    this.radianceTarget.setSize(mw, mh);
-    const counters = p.debug.counters ? createResource('cloudCounters', [mw, mh]) : null;
-    const kernel = buildMarchKernel({ params: p, state, field, textures, depthTexture: this.depthNode?.value ?? null,
-      targets: { radiance: this.radianceTarget, counters, depth: this.history?.sampleDepth ?? null }, macro, shadow, lattice: this.history?.lattice ?? null });
-    kernel.count = mw * mh;
-    this.history?.build(this.radianceTarget, this.depthNode?.value ?? null);
-    this.history?.setSize(W, H);
+    const route = buildRouteParts({ params: p, state, medium, depthTexture, width: W, height: H, reuse: { history: this.history, radianceTarget: this.radianceTarget } });
+    if (this.history && this.history !== route.history) this.history.dispose();
+    const retired = this.radianceTarget !== route.radianceTarget ? this.radianceTarget : null;
     if (old) this._disposeParts(shadow, new Set(owned));
+    this.history = route.history; this.radianceTarget = route.radianceTarget;
     this._pointLookups();
     retired?.dispose();
-    this.counterTarget = counters;
-    this._parts = { textures, owned, inputs, noise, field, macro, shadow, kernel };
+    this.counterTarget = route.counterTarget;
+    this._parts = { textures, owned, inputs, noise, field, macro, shadow, kernel: route.kernel };
+    // temporal.route "auto": the other route built now beside it, sharing the medium's parts; its kernels compile on the first frame.
+    if (this._autoRoute) this._spare = { ...buildRouteParts({ params: otherRoute(p), state, medium, depthTexture, width: W, height: H }), key: structureKey(otherRoute(p)) };
     this._builtKey = structureKey(p);
     this.info.builds++;
   }
@@ -359,6 +372,7 @@ export class CloudsNode extends TempNode {
     renderer.compute(kernel);
     this.info.dispatches++;
     if (this.history) this.history.resolve(renderer);
+    if (this._spare && !this._spare.warm) warmRouteParts(this._spare, renderer);
     this._pointLookups();
   }
 
@@ -429,6 +443,9 @@ export class CloudsNode extends TempNode {
       if (this._parts.macro) out.push(...this._parts.macro.resources());
       if (this._parts.shadow) out.push(...this._parts.shadow.resources());
       if (this.history) out.push(...this.history.resources());
+      // temporal.route "auto": the spare route's targets are allocated too.
+      const sp = this._spare;
+      if (sp) out.push(...[sp.radianceTarget, sp.counterTarget].filter(Boolean).map((t) => describeTexture(t, 'CloudsNode')), ...(sp.history?.resources() ?? []));
     }
     return out;
   }
@@ -441,6 +458,7 @@ export class CloudsNode extends TempNode {
     for (const e of noise) noiseVolumes.release(e);
     macro?.dispose(); if (shadow !== keep) shadow?.dispose(); kernel.dispose();
     this.counterTarget?.dispose(); this.counterTarget = null;
+    if (this._spare) { disposeRouteParts(this._spare); this._spare = null; }
     this._parts = null;
   }
 

@@ -67,7 +67,8 @@ export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
     // No switch (the gate below fails on it) or one on the last frame: the costs are not there to read.
     const at = run.switchesAt.findIndex((n) => n > 0), others = run.cpuMs.filter((_, k) => k > 0 && k !== at && k !== at + 1);
     const ms = (k) => (k >= 0 && k < run.cpuMs.length ? sig(run.cpuMs[k]) : null);
-    return { run, frames: DOLLY, cost: { switchFrame: at, switchFrameCpuMs: ms(at), nextFrameCpuMs: at >= 0 ? ms(at + 1) : null, otherFramesCpuMsP50: sig(percentile(others, 50)), otherFramesCpuMsMax: sig(Math.max(...others)) } };
+    return { run, frames: DOLLY, cost: { nodeBuildMs: sig(run.buildMs), firstFrameCpuMs: ms(0), switchFrame: at, switchFrameCpuMs: ms(at), nextFrameCpuMs: at >= 0 ? ms(at + 1) : null,
+      otherFramesCpuMsP50: sig(percentile(others, 50)), otherFramesCpuMsMax: sig(Math.max(...others)) } };
   };
   const firstDolly = await dollyRun();
   for (const size of sizes) {
@@ -105,6 +106,9 @@ export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
     const dl = d.run;
     gates.push(gate(tag, `route switches of the auto node over a ${d.frames}-frame dolly from 2 % to 80 % of the image (must be 1); then non-finite values in its image`, dl.info.routeSwitches, 1, dl.info.routeSwitches === 1 && nonFinite(dl.reads[0].out) === 0));
   }
+  // The switch swaps in the route the node built beside the one it runs (temporal/routeParts.js): no
+  // kernel build after the node's own (a switch that rebuilt, as before, counts 2).
+  gates.push(gate('dolly-switch-builds-nothing', `kernel builds of the auto node over the dolly, its switch included (1 = the node's own)`, firstDolly.run.info.builds, 1, firstDolly.run.info.builds === 1));
   const lim = FULL_ROUTE_BOUND_LIMIT, dA = distanceFor(lim * 0.9, size), dB = distanceFor(lim * 1.1, size);
   const osc = Array.from({ length: 16 }, (_, k) => ({ position: eyeAt(k % 2 ? dB : dA), target: CENTRE, up: base.camera.up, time: 0, frameIndex: k, read: false }));
   const os = (await seq([routeConfig('auto', dA, size)], osc)).runs[0];
@@ -112,7 +116,7 @@ export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
   const quality = await routeQuality(seq, grid, size);
   gates.push(...quality.gates); tables.push(quality.table);
   // What a switch costs the main thread (reported: SwiftShader compiles on the CPU, so this is relative work).
-  tables.push({ title: 'temporal.route "auto": what a switch costs the main thread (the dolly\'s frames, render() wall time in ms, SwiftShader; the switching frame, the one after it, and the others but frame 0, which builds the node)',
+  tables.push({ title: 'temporal.route "auto": what a switch costs the main thread (the dolly: the node\'s construction, which builds both routes, and its frames\' render() wall time in ms, SwiftShader; frame 0, which compiles both routes\' kernels, the switching frame, the one after it, and the others)',
     rows: [{ dolly: 'first (kernels new to this lesson)', ...firstDolly.cost }, { dolly: 'again (the same kernels built by the A/B)', ...againDolly.cost }] });
   tables.push({ title: 'temporal.route "auto": the A/B evidence by size (ROUTE_AB_EVIDENCE holds a run of these; the limit is the mean of the sizes\' crossovers)',
     rows: evidence.map((e) => ({ size: `${e.width}×${e.height}`, crossover: e.crossover, points: JSON.stringify(e.points) })) });

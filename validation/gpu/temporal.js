@@ -90,10 +90,12 @@ export const TEMPORAL_SCENARIOS = {
     scene.background = new Color().setRGB(...configs[0].background, LinearSRGBColorSpace);
     const mesh = box ? new Mesh(new BoxGeometry(...box), new MeshBasicMaterial({ color: 0x404040 })) : null;
     if (mesh) { mesh.position.set(0, -1e7, 0); scene.add(mesh); }
-    const tests = configs.map((c) => { const t = makeFrame(renderer, c, data, scene, counters); t.sky.frameDeltaTime = dt; return t; });
+    // Main-thread time of each node's construction (its kernels' node graphs; the pipelines compile on its first frame).
+    const buildMs = [];
+    const tests = configs.map((c) => { const t0 = performance.now(), t = makeFrame(renderer, c, data, scene, counters); buildMs.push(performance.now() - t0); t.sky.frameDeltaTime = dt; return t; });
     const ref = reference ? makeFrame(renderer, reference.config, data, scene, false) : null;
     const out = new RenderTarget(W, H, { type: FloatType, depthBuffer: false });
-    const runs = configs.map(() => ({ reads: [], ms: [], cpuMs: [], switchesAt: [], fetches: [] }));
+    const runs = configs.map((_, v) => ({ reads: [], ms: [], cpuMs: [], buildMs: buildMs[v], switchesAt: [], fetches: [] }));
     const refs = [];
     for (let k = 0; k < frames.length; k++) {
       const f = frames[k];
