@@ -9,6 +9,7 @@ import {
   marchedBound, projectedBoundFraction, decideTemporalRoute, routeCrossover, ROUTE_AB_EVIDENCE, FULL_ROUTE_BOUND_LIMIT, ROUTE_HYSTERESIS,
 } from '../examples/webgpu-weather-volume-clouds/temporal/routeSelection.js';
 import { clouds } from '../examples/webgpu-weather-volume-clouds/CloudsNode.js';
+import { scissorRouteParts } from '../examples/webgpu-weather-volume-clouds/temporal/routeParts.js';
 import { validateCloudParams } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 import { PAIRS, SIGN_LIMIT } from '../validation/gates/lesson-05.js';
 
@@ -167,6 +168,32 @@ describe('clouds() with temporal.route "auto"', () => {
     expect(sky.history).toBe(sparseHistory); expect(sky.history._forceReset).toBe('tier-change');
     sky.dispose();
     expect(sky._spare).toBeNull();
+  });
+
+  it('the full route dispatches the bound\'s rectangle and its union with the last frame\'s, so the pixels it left are cleared', () => {
+    const cam = look([0, 1500, 30000], [0, 1500, 0]), sky = clouds(null, cam, boxParams('full'));
+    sky.setSize(160, 90);
+    const sc = sky._parts.scissor, W = 160, H = 90;
+    expect(sc).not.toBeNull();
+    const step = (rect) => scissorRouteParts(sky._parts, rect, W, H);
+    // First frame: the whole image (the target's contents are undefined), marching the rectangle only.
+    expect(step([70, 40, 90, 50])).toBe(W * H);
+    expect(sc.marched.value.toArray()).toEqual([70, 40, 90, 50]);
+    expect(step([70, 40, 90, 50])).toBe(20 * 10);
+    expect(sky.marchKernel.count).toBe(200);
+    // The bound moves right: the union is dispatched, the new rectangle marched.
+    expect(step([80, 40, 100, 50])).toBe(30 * 10);
+    expect([sc.origin.value.x, sc.origin.value.y, sc.size.value.x, sc.size.value.y]).toEqual([70, 40, 30, 10]);
+    // Gone from view: the last rectangle is cleared once, then a single pixel is dispatched.
+    expect(step([])).toBe(200); expect(sc.marched.value.toArray()).toEqual([0, 0, 0, 0]);
+    expect(step([])).toBe(1);
+    // A resize reallocates the target: the whole image again.
+    sky.setSize(80, 45);
+    expect(scissorRouteParts(sky._parts, [10, 10, 20, 20], 80, 45)).toBe(80 * 45);
+    // The naive march (no skipping) and the temporal routes are not scissored.
+    expect(clouds(null, cam, { ...boxParams('full'), march: { emptySpaceSkipping: 'none' } })._parts.scissor).toBeNull();
+    expect(clouds(null, cam, boxParams('sparse'))._parts.scissor).toBeNull();
+    sky.dispose();
   });
 
   it('a route that is not "auto" keeps no spare', () => {

@@ -27,7 +27,7 @@ import { marchedBound, projectedBoundFraction, decideTemporalRoute } from './tem
 import { gridMajorant } from './medium/gridMajorant.js';
 import { CloudShadowMap } from './shadow/CloudShadowMap.js';
 import { compositeCloudOverScene } from './composite/cloudComposite.js';
-import { buildRouteParts, fitRouteParts, warmRouteParts, disposeRouteParts, otherRoute } from './temporal/routeParts.js';
+import { buildRouteParts, fitRouteParts, warmRouteParts, disposeRouteParts, otherRoute, scissorRouteParts } from './temporal/routeParts.js';
 import { CameraViewPublisher, checkCameraView } from './boundary/presentation.js';
 import { physicsInstant } from './boundary/time.js';
 import { followBoundary, standaloneSnapshots, boundaryPhysics } from './boundary/nodeBinding.js';
@@ -102,8 +102,11 @@ export class CloudsNode extends TempNode {
     this.frameDeltaTime = null;
     /** The composite's lookup: the march target (route "full") or the latest history. */
     this._outputNode = texture(this.radianceTarget, screenUV);
-    /** builds: structural (re)compiles; resizes: target reallocations; dispatches: march kernels run; routeSwitches: temporal.route "auto" changes. */
-    this.info = { builds: 0, resizes: 0, dispatches: 0, routeSwitches: 0, width: 0, height: 0 };
+    /**
+     * builds: structural (re)compiles; resizes: target reallocations; dispatches: march kernels run; routeSwitches: temporal.route "auto"
+     * changes; dispatchedPixels: the last march's invocations (the full route's scissor rectangle, or the lattice, or every pixel).
+     */
+    this.info = { builds: 0, resizes: 0, dispatches: 0, routeSwitches: 0, dispatchedPixels: 0, width: 0, height: 0 };
     this._parts = null;
     /** temporal.route "auto": the route not in use, built and warm (temporal/routeParts.js); a switch swaps it in. */
     this._spare = null;
@@ -195,18 +198,21 @@ export class CloudsNode extends TempNode {
   }
 
   /** The temporal route for this camera and size (temporal.route "auto"; temporal/routeSelection.js). */
-  _routeDecision(p, width, height, current) {
-    const box = marchedBound(p.medium.density, p.march, this.camera.getWorldPosition(_a).toArray());
-    const b = projectedBoundFraction(box, this.camera, width, height);
+  _routeDecision(p, width, height, current, b = this._projectedBound(p, width, height)) {
     return decideTemporalRoute(b.fraction, current === 'full' || current === 'sparse' ? current : null, b.why);
+  }
+
+  /** The image rectangle of what a ray can march, and its fraction (temporal/routeSelection.js): the auto route's evidence and the full route's scissor. */
+  _projectedBound(p, width, height) {
+    return projectedBoundFraction(marchedBound(p.medium.density, p.march, this.camera.getWorldPosition(_a).toArray()), this.camera, width, height);
   }
 
   /**
    * Per frame, for temporal.route "auto": when the decision changes, swap in the spare route (built
    * with the node, its kernels compiled on the first frame): no build, counted in info.routeSwitches.
    */
-  _followRoute() {
-    const d = this._routeDecision(this.params, this.info.width, this.info.height, this.params.temporal.route);
+  _followRoute(bound) {
+    const d = this._routeDecision(this.params, this.info.width, this.info.height, this.params.temporal.route, bound);
     if (d.reason !== this.lastDecision.temporalRoute?.reason) this.lastDecision = Object.freeze({ ...this.lastDecision, temporalRoute: d });
     if (d.choice === this.params.temporal.route) return;
     this.params = { ...this.params, temporal: { ...this.params.temporal, route: d.choice } };
@@ -216,11 +222,11 @@ export class CloudsNode extends TempNode {
 
   /** The active route's parts, as routeParts.js holds them. */
   get _route() {
-    return { route: this.history?.params.route ?? 'full', kernel: this._parts.kernel, history: this.history, radianceTarget: this.radianceTarget, counterTarget: this.counterTarget, warm: true };
+    return { route: this.history?.params.route ?? 'full', kernel: this._parts.kernel, scissor: this._parts.scissor, history: this.history, radianceTarget: this.radianceTarget, counterTarget: this.counterTarget, warm: true };
   }
 
   _setRoute(r) {
-    this._parts.kernel = r.kernel; this.history = r.history; this.radianceTarget = r.radianceTarget; this.counterTarget = r.counterTarget;
+    Object.assign(this._parts, { kernel: r.kernel, scissor: r.scissor }); this.history = r.history; this.radianceTarget = r.radianceTarget; this.counterTarget = r.counterTarget;
   }
 
   /** Make the spare route the active one (this.params already name it) and keep the active one as the spare. */
@@ -298,7 +304,7 @@ export class CloudsNode extends TempNode {
     this._pointLookups();
     retired?.dispose();
     this.counterTarget = route.counterTarget;
-    this._parts = { textures, owned, inputs, noise, field, macro, shadow, kernel: route.kernel };
+    this._parts = { textures, owned, inputs, noise, field, macro, shadow, kernel: route.kernel, scissor: route.scissor };
     // temporal.route "auto": the other route built now beside it, sharing the medium's parts; its kernels compile on the first frame.
     if (this._autoRoute) this._spare = { ...buildRouteParts({ params: otherRoute(p), state, medium, depthTexture, width: W, height: H }), key: structureKey(otherRoute(p)) };
     this._builtKey = structureKey(p);
@@ -350,8 +356,10 @@ export class CloudsNode extends TempNode {
     if (this.boundary) { followBoundary(this); this._checkIrradiance(null); } else this._followSun();
     this.state.setCamera(this.camera);
     if (this.advanceFrameIndex) this.state.setFrameIndex(frame.frameId);
-    if (this._autoRoute) this._followRoute();
-    const { noise, macro, shadow, kernel } = this._parts;
+    const W = this.info.width, H = this.info.height;
+    const bound = this._autoRoute || this._parts.scissor ? this._projectedBound(this.params, W, H) : null;
+    if (this._autoRoute) this._followRoute(bound);
+    const { noise, macro, shadow, kernel, scissor } = this._parts;
     if (this.history) {
       const d = this.params.medium.density;
       if (!this.cameraView && this._lastCameraView) this._cameraPublisher.cut();   // the app stopped publishing: no stale previous view
@@ -369,6 +377,8 @@ export class CloudsNode extends TempNode {
     macro?.update(renderer);
     shadow?.update(renderer);
     if (this.boundary && shadow) this.shadowOutput = this.boundary.noteShadowOutput();
+    // The full route marches the bound's rectangle only (a box or grid seen from outside; a slab around the eye is the whole image).
+    this.info.dispatchedPixels = scissor ? scissorRouteParts(this._parts, bound.rect ?? (bound.fraction === 0 ? [] : null), W, H) : kernel.count;
     renderer.compute(kernel);
     this.info.dispatches++;
     if (this.history) this.history.resolve(renderer);

@@ -22,7 +22,7 @@ export const ROUTE_SIZES = [[160, 90], [320, 180]];
 export const ROUTE_FRACTIONS = [0.02, 0.05, 0.1, 0.2, 0.4, 0.8];
 const WARM = 8, FIXTURE = 'validation/fixtures/blob.json';
 const CENTRE = [500, 500, 1500], AWAY = new Vector3(-0.55, -0.8, 0.24).normalize().toArray();   // from the blob's centre to the eye
-const ROUTES = { full: { route: 'full' }, sparse: { route: 'sparse', scale: 4 }, auto: { route: 'auto', scale: 4 } };
+const ROUTES = { full: { route: 'full' }, sparse: { route: 'sparse', scale: 4 }, auto: { route: 'auto', scale: 4 }, fullNoScissor: { route: 'full' } };
 
 /** The eye at `distance` m from the blob's centre. */
 const eyeAt = (distance) => CENTRE.map((c, i) => c + AWAY[i] * distance);
@@ -33,6 +33,8 @@ export function routeConfig(route, distance, [W, H] = ROUTE_SIZE) {
   const { fovXDeg: _f, ...cam } = raw.camera;
   raw.camera = { ...cam, width: W, height: H, fovYDeg: 50, position: eyeAt(distance), target: CENTRE, near: 1 };
   raw.quality = 'default'; raw.temporal = { ...ROUTES[route] };
+  // Skipping off: the full route dispatches every pixel (no scissor to the bound's rectangle); nothing else changes for a grid.
+  if (route === 'fullNoScissor') raw.march = { ...raw.march, emptySpaceSkipping: 'none' };
   const r = validateCloudConfig(raw, { baseDir: 'validation/fixtures' });
   if (!r.ok) throw new Error(r.errors.map((e) => e.message).join('; '));
   return r.normalized;
@@ -74,7 +76,7 @@ export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
   for (const size of sizes) {
     const rows = [], points = [], at = size.join('x');
     for (const target of ROUTE_FRACTIONS) {
-      const distance = distanceFor(target, size), cfg = ['full', 'sparse', 'auto'].map((r) => routeConfig(r, distance, size));
+      const distance = distanceFor(target, size), cfg = ['full', 'sparse', 'auto', 'fullNoScissor'].map((r) => routeConfig(r, distance, size));
       const { fraction } = configFraction(cfg[0]), rule = decideTemporalRoute(fraction, null, 'projected corners').choice;
       log(`  route A/B ${size.join('×')}: bound ${(100 * fraction).toFixed(1)} % of the image (${Math.round(distance)} m)`);
       const n = WARM + PAIRS, { runs } = await seq(cfg, still(cfg[0], n, [n - 1]));
@@ -93,7 +95,11 @@ export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
       gates.push(gate(`${tag}-node-decides-as-rule`, `the node's route (${chosen}) is the rule's (${rule}); |fraction_node − fraction_rule|`, Math.abs(nodeF - fraction), 1e-3, chosen === rule && Math.abs(nodeF - fraction) <= 1e-3));
       const dSame = maxAbsError(auto.reads[0].out, runs[same].reads[0].out), dOther = maxAbsError(auto.reads[0].out, runs[1 - same].reads[0].out);
       gates.push(gate(`${tag}-auto-image-is-chosen-route`, `max |auto − ${rule}| of the read frame (rgba); against the other route it is ${sig(dOther)}`, dSame, 1e-6, dSame <= 1e-6));
-      rows.push({ bound: `${(100 * fraction).toFixed(1)} %`, distanceM: Math.round(distance), fullP50: sig(p50.full), fullP95: sig(percentile(full, 95)), sparseP50: sig(p50.sparse), sparseP95: sig(percentile(sparse, 95)),
+      // The scissor changes no pixel: the full route against itself dispatching every pixel.
+      const dScissor = maxAbsError(runs[0].reads[0].out, runs[3].reads[0].out);
+      gates.push(gate(`${tag}-scissor-same-image`, 'max |full − full without the scissor| of the read frame (rgba)', dScissor, 0, dScissor === 0));
+      rows.push({ bound: `${(100 * fraction).toFixed(1)} %`, distanceM: Math.round(distance), fullP50: sig(p50.full), fullP95: sig(percentile(full, 95)),
+        fullNoScissorP50: sig(percentile(runs[3].ms.slice(WARM), 50)), sparseP50: sig(p50.sparse), sparseP95: sig(percentile(sparse, 95)),
         ratio: sig(ratio), faster: ratio < 1 ? 'full' : 'sparse', ruleChooses: rule, pairsThePickLost: `${slowerPairs}/${PAIRS}`, signTest: inBand ? 'reported (within the hysteresis band: a tie)' : 'gated', autoVsOtherRoute: sig(dOther) });
     }
     const crossover = routeCrossover([{ points }]);
@@ -113,6 +119,7 @@ export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
   const osc = Array.from({ length: 16 }, (_, k) => ({ position: eyeAt(k % 2 ? dB : dA), target: CENTRE, up: base.camera.up, time: 0, frameIndex: k, read: false }));
   const os = (await seq([routeConfig('auto', dA, size)], osc)).runs[0];
   gates.push(gate('oscillation-does-not-switch', `route switches over 16 frames alternating between 0.9× and 1.1× the limit (${sig(lim)}; hysteresis ×${ROUTE_HYSTERESIS}; must be 0)`, os.info.routeSwitches, 0, os.info.routeSwitches === 0));
+  gates.push(...await scissorMotion(lab, grid, size));
   const quality = await routeQuality(seq, grid, size);
   gates.push(...quality.gates); tables.push(quality.table);
   // What a switch costs the main thread (reported: SwiftShader compiles on the CPU, so this is relative work).
@@ -123,8 +130,33 @@ export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
   return { gates, tables, evidence };
 }
 
+/**
+ * The scissor while the bound moves: the camera turns so the blob jumps a quarter of the image every
+ * 3 frames. The scissored full route must equal the full route dispatching every pixel at each frame
+ * after a jump; marching only the rectangle's central half, or forgetting the last frame's rectangle
+ * (the pixels the bound left keep their cloud), must not.
+ */
+async function scissorMotion(lab, grid, size) {
+  const distance = distanceFor(0.05, size), cfg = ['full', 'fullNoScissor', 'full', 'full'].map((r) => routeConfig(r, distance, size));
+  const eye = cfg[0].camera.position, aside = CENTRE.map((c, i) => c + [0.25, -0.25, 0][i] * distance);
+  const frames = Array.from({ length: 12 }, (_, k) => ({ position: eye, target: Math.floor(k / 3) % 2 ? aside : CENTRE, up: cfg[0].camera.up, time: 0, frameIndex: k, read: k % 3 === 0 && k > 0 }));
+  const { runs } = await lab.scenario('temporalSequence', { variants: cfg, data: grid, frames, dt: DT, scissorFaults: [null, null, 'inset', 'noUnion'] });
+  const worst = (v) => Math.max(...runs[v].reads.map((r, i) => maxAbsError(r.out, runs[1].reads[i].out)));
+  const [same, inset, noUnion] = [0, 2, 3].map(worst);
+  return [
+    gate('scissor-moving-bound-same-image', `max |full − full without the scissor| at the 3 frames after the bound jumps a quarter of the image (${size.join('×')}, 5 % bound)`, same, 0, same === 0),
+    gate('scissor-inset-is-caught', 'the same with only the rectangle\'s central half marched (must exceed 0.01)', inset, 0.01, inset > 0.01),
+    gate('scissor-without-union-is-caught', 'the same with the last frame\'s rectangle forgotten (must exceed 0.01)', noUnion, 0.01, noUnion > 0.01),
+  ];
+}
+
 /** Bounds at which the rule picks the full route (below FULL_ROUTE_BOUND_LIMIT), where its error is read. */
-export const QUALITY_FRACTIONS = [0.02, 0.05];
+export const QUALITY_FRACTIONS = [0.02, 0.05, 0.1];
+/**
+ * Bounds at which the sparse route is still above the budget at frame 64, the witness that the
+ * measurement can exceed it (at 10 % it is within: 3.6 % in the first run, so there it is reported).
+ */
+const WITNESS_FRACTIONS = [0.02, 0.05];
 const QUALITY_FRAMES = 64, FULL_READS = [0, 1, QUALITY_FRAMES - 1];
 
 /**
@@ -132,8 +164,8 @@ const QUALITY_FRAMES = 64, FULL_READS = [0, 1, QUALITY_FRAMES - 1];
  * against the same march converged (the full route through 32 stratified sub-pixel positions), the
  * reference lesson 08's route budget is stated against. The full route has no history: each frame is a
  * fresh estimate, one ray through each pixel centre (its blue-noise offset changes), so it is read at
- * frames 1, 2 and 64 and the worst must be within that budget; the sparse route at frame 64, 4 samples
- * a pixel by then, misses it, so the measurement can fail. (The tiers' budgets, lesson 10, are against
+ * frames 1, 2 and 64 and the worst must be within that budget and below the sparse route's at frame 64
+ * (4 samples a pixel by then), which at 2 % and 5 % misses the budget, so the measurement can fail. (The tiers' budgets, lesson 10, are against
  * a finer march: this is the route's part of the error, not the tier's.)
  */
 async function routeQuality(seq, grid, size) {
@@ -146,7 +178,8 @@ async function routeQuality(seq, grid, size) {
     const sparseErr = temporalError(runs[1].reads.at(-1).out, runs[1].reads.at(-1).ref).L;
     const fraction = configFraction(full).fraction, tag = `${size.join('x')}-bound-${Math.round(100 * target)}`, b = STATIC_BUDGET;
     gates.push(gate(`${tag}-full-route-within-route-budget`, `the full route (picked here): worst relative RMSE of L at frames 1, 2 and ${QUALITY_FRAMES} vs the same march converged (lesson 08's route budget ${b})`, fullErr, b, fullErr <= b));
-    gates.push(gate(`${tag}-sparse-at-64-misses-route-budget`, `the sparse ¼ route at frame ${QUALITY_FRAMES} (4 samples a pixel): the same error (must exceed ${b}, or the measurement could not fail)`, sparseErr, b, sparseErr > b));
+    gates.push(gate(`${tag}-full-route-beats-sparse`, `the full route's worst error ÷ the sparse ¼ route's at frame ${QUALITY_FRAMES} (must be < 1)`, fullErr / sparseErr, 1, fullErr < sparseErr));
+    if (WITNESS_FRACTIONS.includes(target)) gates.push(gate(`${tag}-sparse-at-64-misses-route-budget`, `the sparse ¼ route at frame ${QUALITY_FRAMES} (4 samples a pixel): the same error (must exceed ${b}, or the measurement could not fail)`, sparseErr, b, sparseErr > b));
     rows.push({ bound: `${(100 * fraction).toFixed(1)} %`, fullRouteFrames1And2And64: fullErrs.map(sig).join(' / '), sparseRouteFrame64: sig(sparseErr), routeBudget: b });
   }
   return { gates, table: { title: `temporal.route "auto": the error where the rule picks the full route (blob grid, default tier, ${size.join('×')}, still camera; relative RMSE of L vs the same march converged: 32 stratified sub-pixel positions)`, rows } };

@@ -21,6 +21,17 @@ function makeFrame(renderer, config, data, scene, counters) {
   return frame;
 }
 
+/** Wrap a node's bound (a harness fault, never the library's): see temporalSequence's scissorFaults. */
+function scissorFault(sky, fault) {
+  const bound = sky._projectedBound.bind(sky);
+  sky._projectedBound = (...a) => {
+    const b = bound(...a), r = b.rect;
+    if (fault === 'inset' && r) { const qx = (r[2] - r[0]) >> 2, qy = (r[3] - r[1]) >> 2; b.rect = [r[0] + qx, r[1] + qy, r[2] - qx, r[3] - qy]; }
+    if (fault === 'noUnion' && sky._parts.scissor) sky._parts.scissor.last = [];
+    return b;
+  };
+}
+
 /** GPU ms of the last submitted frame: every compute and render pass. */
 async function frameMs(renderer) {
   await gpuDone(renderer);
@@ -82,7 +93,7 @@ export const TEMPORAL_SCENARIOS = {
    * @param {{ config, data, frames: Array<{ position, target, up?, time, frameIndex, read?, reset?, nan?, box? }>,
    *   reference?: { config, offsets: number }, box?: number[], dt: number, counters?: boolean }} a
    */
-  async temporalSequence(renderer, { config, variants = null, data, frames, reference = null, box = null, dt, counters = false }) {
+  async temporalSequence(renderer, { config, variants = null, data, frames, reference = null, box = null, dt, counters = false, scissorFaults = null }) {
     const configs = variants ?? [config];
     const { width: W, height: H } = configs[0].camera;
     renderer.setSize(W, H, false);
@@ -93,6 +104,9 @@ export const TEMPORAL_SCENARIOS = {
     // Main-thread time of each node's construction (its kernels' node graphs; the pipelines compile on its first frame).
     const buildMs = [];
     const tests = configs.map((c) => { const t0 = performance.now(), t = makeFrame(renderer, c, data, scene, counters); buildMs.push(performance.now() - t0); t.sky.frameDeltaTime = dt; return t; });
+    // Wrong variants of the full route's scissor (lesson 10), per variant: "inset" marches only the central
+    // half of the bound's rectangle; "noUnion" forgets the last frame's, so the pixels the bound left keep it.
+    tests.forEach((t, v) => { const fault = scissorFaults?.[v]; if (fault) scissorFault(t.sky, fault); });
     const ref = reference ? makeFrame(renderer, reference.config, data, scene, false) : null;
     const out = new RenderTarget(W, H, { type: FloatType, depthBuffer: false });
     const runs = configs.map((_, v) => ({ reads: [], ms: [], cpuMs: [], buildMs: buildMs[v], switchesAt: [], fetches: [] }));

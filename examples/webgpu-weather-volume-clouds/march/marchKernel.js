@@ -21,11 +21,13 @@ import { fixedWalker, macrocellWalker, adaptiveWalker } from './walkers.js';
  * @param {import('three/webgpu').Texture | null} o.depthTexture the app's opaque depth
  * @param {{ radiance, counters?, depth? }} o.targets storage textures written by the kernel (depth: the lattice's representative depth)
  * @param {{ size: Node, jitter: Node, scale: number } | null} [o.lattice] march one pixel of each scale×scale block (lesson 08), or every pixel
+ * @param {{ origin: Node, size: Node, marched: Node } | null} [o.scissor] route "full" (lesson 10): dispatch only the rectangle
+ *   origin + [0, size) of the image, march the pixels inside `marched` (x0, y0, x1, y1) and clear the rest to T = 1, L = 0
  * @param {import('../majorant/MacrocellGrid.js').MacrocellGrid | null} o.macro
  * @param {import('../shadow/CloudShadowMap.js').CloudShadowMap | null} o.shadow
  * @returns {import('three/webgpu').ComputeNode} dispatch count = pixels (set by the owner on resize)
  */
-export function buildMarchKernel({ params, state, field, textures, depthTexture, targets, macro, shadow, lattice = null }) {
+export function buildMarchKernel({ params, state, field, textures, depthTexture, targets, macro, shadow, lattice = null, scissor = null }) {
   const march = params.march, u = state.uniforms, d = params.medium.density;
   // The kernel marches the bands the skipping policy allows (all merged bands, or one spanning band).
   const density = d.kind === 'weather' ? { ...d, bands: marchedBands(d, march) } : d;
@@ -51,11 +53,21 @@ export function buildMarchKernel({ params, state, field, textures, depthTexture,
   return Fn(() => {
     // The dispatch is rounded up to whole workgroups; surplus invocations must not store.
     // Lattice (lesson 08): invocation (i, k) marches pixel (i·s + jx, k·s + jy) of the full image.
-    const GW = uint(lattice ? lattice.size.x : u.size.x), GH = uint(lattice ? lattice.size.y : u.size.y);
+    // Scissor (lesson 10): invocation i of a w×h rectangle at (x0, y0) is pixel (x0 + i mod w, y0 + ⌊i/w⌋).
+    const grid = lattice ? lattice.size : scissor ? scissor.size : u.size, GW = uint(grid.x), GH = uint(grid.y);
     If(instanceIndex.greaterThanEqual(GW.mul(GH)), () => { Return(); });
-    const gx = instanceIndex.mod(GW), gy = instanceIndex.div(GW);
+    const gx = scissor ? instanceIndex.mod(GW).add(uint(scissor.origin.x)) : instanceIndex.mod(GW), gy = scissor ? instanceIndex.div(GW).add(uint(scissor.origin.y)) : instanceIndex.div(GW);
     const x = lattice ? min(gx.mul(lattice.scale).add(uint(lattice.jitter.x)), uint(u.size.x).sub(1)) : gx;
     const y = lattice ? min(gy.mul(lattice.scale).add(uint(lattice.jitter.y)), uint(u.size.y).sub(1)) : gy;
+    if (scissor) {
+      // Outside the bound's rectangle no ray meets the medium: what a missed ray would write, without the ray.
+      const m = scissor.marched;
+      If(x.lessThan(uint(m.x)).or(y.lessThan(uint(m.y))).or(x.greaterThanEqual(uint(m.z))).or(y.greaterThanEqual(uint(m.w))), () => {
+        textureStore(targets.radiance, uvec2(x, y), vec4(0, 0, 0, 1)).toWriteOnly();
+        if (counting) textureStore(targets.counters, uvec2(x, y), vec4(0)).toWriteOnly();
+        Return();
+      });
+    }
     const depthMoments = targets.depth ? { w: float(0).toVar(), wt: float(0).toVar(), wt2: float(0).toVar(), tMid: float(0).toVar() } : null;
     const counters = { fetches: float(0).toVar(), probes: float(0).toVar(), occupiedSkipped: float(0).toVar(), skipped: float(0).toVar() };
     if (counting) ctx.count = (name, n) => counters[name].addAssign(n);

@@ -4,6 +4,8 @@
 // shared. `temporal.route: "auto"` keeps the route it is not using built (a spare) and swaps the two
 // when its decision changes, so a switch compiles nothing: before, each switch rebuilt the kernels on
 // the main thread (35–114 ms for that frame on SwiftShader, lesson 10).
+import { Vector2, Vector4 } from 'three/webgpu';
+import { uniform } from 'three/tsl';
 import { createResource } from '../resources.js';
 import { buildMarchKernel } from '../march/marchKernel.js';
 import { CloudHistory } from './CloudHistory.js';
@@ -15,7 +17,7 @@ import { latticeSize } from './jitter.js';
  * tier change, its kernels remade), the march target when its resource (precision) stays.
  * @param {{ params: object, state: object, medium: { field, textures, macro, shadow }, depthTexture: object|null,
  *   width: number, height: number, reuse?: { history?: CloudHistory|null, radianceTarget?: object } }} a
- * @returns {{ route: string, kernel: object, history: CloudHistory|null, radianceTarget: object, counterTarget: object|null, warm: boolean }}
+ * @returns {{ route: string, kernel: object, history: CloudHistory|null, radianceTarget: object, counterTarget: object|null, scissor: object|null, warm: boolean }}
  */
 export function buildRouteParts({ params: p, state, medium, depthTexture, width, height, reuse = {} }) {
   const t = p.temporal ?? { route: 'full' };
@@ -32,13 +34,38 @@ export function buildRouteParts({ params: p, state, medium, depthTexture, width,
   const radianceTarget = reuse.radianceTarget?.userData.resource === radianceName ? reuse.radianceTarget : createResource(radianceName, [mw, mh]);
   radianceTarget.setSize(mw, mh);
   const counterTarget = p.debug.counters ? createResource('cloudCounters', [mw, mh]) : null;
+  // The full route dispatches only the projected bound's rectangle (scissorRouteParts), unless skipping is off ("none": the naive march).
+  const scissor = history || p.march.emptySpaceSkipping === 'none' ? null
+    : { origin: uniform(new Vector2()), size: uniform(new Vector2(width, height)), marched: uniform(new Vector4(0, 0, width, height)), last: null, pixels: width * height };
   const kernel = buildMarchKernel({ params: p, state, field: medium.field, textures: medium.textures, depthTexture,
-    targets: { radiance: radianceTarget, counters: counterTarget, depth: history?.sampleDepth ?? null }, macro: medium.macro, shadow: medium.shadow, lattice: history?.lattice ?? null });
+    targets: { radiance: radianceTarget, counters: counterTarget, depth: history?.sampleDepth ?? null }, macro: medium.macro, shadow: medium.shadow, lattice: history?.lattice ?? null, scissor });
   kernel.count = mw * mh;
   history?.build(radianceTarget, depthTexture);
   history?.setSize(width, height);
-  return { route: t.route, kernel, history, radianceTarget, counterTarget, warm: false };
+  return { route: t.route, kernel, history, radianceTarget, counterTarget, scissor, warm: false };
 }
+
+/**
+ * Per frame, a scissored full route: march the pixels of `rect` (x0, y0, x1, y1; the projected bound's
+ * pixels, temporal/routeSelection.js; null: the whole image, [] : none) and dispatch its union with the
+ * last frame's, so that the pixels the bound left are cleared (T = 1, L = 0) and the target stays a whole
+ * image for every reader. After a resize or a swap (`last` null) the whole image is dispatched once.
+ * @returns {number} pixels dispatched
+ */
+// #region lesson-10-scissor
+export function scissorRouteParts(r, rect, width, height) {
+  const sc = r.scissor, cur = rect ?? [0, 0, width, height], prev = sc.last ?? [0, 0, width, height];
+  const empty = (q) => q.length < 4 || q[2] <= q[0] || q[3] <= q[1];
+  const parts = [cur, prev].filter((q) => !empty(q));
+  // Nothing to march and nothing to clear: one pixel, cleared again (a dispatch of none is not asked of three).
+  const d = parts.length ? [Math.min(...parts.map((q) => q[0])), Math.min(...parts.map((q) => q[1])), Math.max(...parts.map((q) => q[2])), Math.max(...parts.map((q) => q[3]))] : [0, 0, 1, 1];
+  sc.origin.value.set(d[0], d[1]); sc.size.value.set(d[2] - d[0], d[3] - d[1]);
+  if (empty(cur)) sc.marched.value.set(0, 0, 0, 0); else sc.marched.value.set(...cur);
+  r.kernel.count = (d[2] - d[0]) * (d[3] - d[1]);
+  sc.last = empty(cur) ? [] : cur;
+  return (sc.pixels = r.kernel.count);
+}
+// #endregion
 
 /** Size a route's targets for a full-resolution width × height (the lattice's on a temporal route); the kernel's dispatch count follows. */
 export function fitRouteParts(r, width, height) {
@@ -47,6 +74,8 @@ export function fitRouteParts(r, width, height) {
   r.counterTarget?.setSize(mw, mh);
   r.history?.setSize(width, height);
   r.kernel.count = mw * mh;
+  // A scissored route's target is reallocated (or was another route's spare): dispatch all of it next frame.
+  if (r.scissor) { r.scissor.last = null; r.scissor.origin.value.set(0, 0); r.scissor.size.value.set(width, height); r.scissor.marched.value.set(0, 0, width, height); }
 }
 
 /**

@@ -3,7 +3,7 @@
 // but pays a resolve at every output pixel and a temporal error; the full route pays a march only
 // where a ray meets the bound (a ray that misses costs a depth load and a box test) and has no
 // temporal error: each frame is a fresh pixel-centre estimate. So below some projected fraction the
-// full route is cheaper and, from its first frame, within the routes' budget against the same march
+// full route is cheaper (it dispatches only the bound's pixel rectangle: temporal/routeParts.js) and, from its first frame, within the routes' budget against the same march
 // converged (lesson 10 gates both where the rule picks it; the sparse route is still above it 64 frames in). The limit
 // is the crossover of paired A/B frame timings (ROUTE_AB_EVIDENCE), re-measured by every run of the
 // lesson-10 gates, which fail when the rule picks the route its own paired frames show slower (outside
@@ -14,20 +14,21 @@ import { crossoverOccupancy } from '../majorant/selection.js';
 
 /**
  * Per image size, [projected bound fraction, p50 full ÷ p50 sparse] of the lesson-10 route A/B run the
- * limit was derived from (validation/gates/route-selection.js, 2026-12-17; every gate run rewrites the
- * table in validation/evidence/10-error-bounded-tiers.json): crossovers 0.103 at 160×90 and 0.102 at 320×180.
- * Runs made while another browser job shared the machine crossed at 0.083 and 0.12: measure alone.
+ * limit was derived from (validation/gates/route-selection.js, 2026-12-21, the full route scissored to
+ * the bound's rectangle; every gate run rewrites the table in validation/evidence/10-error-bounded-tiers.json):
+ * crossovers 0.173 at 160×90 and 0.149 at 320×180. Before the scissor (2026-12-17) they were 0.103 and
+ * 0.102 (limit 0.10). Runs made while another browser job shared the machine crossed at 0.083 and 0.12: measure alone.
  */
 export const ROUTE_AB_EVIDENCE = Object.freeze([
-  { width: 160, height: 90, points: [[0.02, 0.577], [0.0488, 0.718], [0.0975, 0.977], [0.2022, 1.402], [0.3957, 2.168], [0.8, 4.155]] },
-  { width: 320, height: 180, points: [[0.0194, 0.603], [0.0506, 0.758], [0.0989, 0.984], [0.2004, 1.443], [0.4008, 2.282], [0.8, 4.268]] },
+  { width: 160, height: 90, points: [[0.02, 0.24], [0.0488, 0.385], [0.0975, 0.551], [0.2022, 1.175], [0.3957, 2.025], [0.8, 4.301]] },
+  { width: 320, height: 180, points: [[0.0194, 0.207], [0.0506, 0.367], [0.0989, 0.737], [0.2004, 1.269], [0.4008, 2.143], [0.8, 4.267]] },
 ]);
 
 /** The limit from A/B evidence: the mean over sizes of where p50 full ÷ p50 sparse first reaches 1 (piecewise linear in the fraction). */
 export const routeCrossover = (evidence) => evidence.reduce((a, e) => a + crossoverOccupancy(e.points), 0) / evidence.length;
 
 /** Projected bound fraction below which the full route is cheaper (routeCrossover of the evidence, to 0.01). */
-export const FULL_ROUTE_BOUND_LIMIT = 0.1;
+export const FULL_ROUTE_BOUND_LIMIT = 0.16;
 
 /** A decision is only reversed when the fraction moves this factor past the limit (no flicker between routes). */
 export const ROUTE_HYSTERESIS = 1.25;
