@@ -196,6 +196,15 @@ describe('clouds() with temporal.route "auto"', () => {
     sky.dispose();
   });
 
+  it('the default tier is "auto": a far grid or box gets the full route and a built spare; the default slab sky, sparse and no spare', () => {
+    const far = clouds(null, look([0, 1500, 30000], [0, 1500, 0]), { medium: boxParams().medium });
+    expect(far.params.temporal.route).toBe('full'); expect(far._spare?.route).toBe('sparse');
+    const sky = clouds(null, look([0, 50, 0], [0, 600, -1000]));
+    expect(sky.params.temporal).toMatchObject({ route: 'sparse', scale: 4 }); expect(sky.lastDecision.temporalRoute.choice).toBe('sparse');
+    expect(sky._spare).toBeNull();
+    far.dispose(); sky.dispose();
+  });
+
   it('a route that is not "auto" keeps no spare', () => {
     const sky = clouds(null, look([0, 1500, 30000], [0, 1500, 0]), { ...boxParams(), temporal: { route: 'sparse', scale: 4 } });
     expect(sky._spare).toBeNull();

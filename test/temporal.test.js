@@ -80,8 +80,8 @@ describe('history reset causes', () => {
 });
 
 describe('temporal params', () => {
-  it('clouds() defaults to the sparse route at ¼; reference quality keeps full and refuses the others', () => {
-    expect(validateCloudParams({}).normalized.temporal).toMatchObject({ route: 'sparse', scale: 4 });
+  it('clouds() defaults to route "auto" at ¼ (sparse for a slab sky, lesson 10); reference quality keeps full and refuses the others', () => {
+    expect(validateCloudParams({}).normalized.temporal).toMatchObject({ route: 'auto', scale: 4 });
     expect(validateCloudParams({ quality: 'reference' }).normalized.temporal.route).toBe('full');
     const bad = validateCloudParams({ quality: 'reference', temporal: { route: 'sparse' } });
     expect(bad.ok).toBe(false);

@@ -12,11 +12,11 @@ describe('quality tiers', () => {
       expect(QUALITY_PRESETS[t].lighting.multipleScattering.enabled).toBe(true);
     }
   });
-  it('the node runs ½ linear for ultra and high, ¼ for default and reduced, full for reference; an app\'s temporal fields win, field by field', () => {
+  it('the node runs ½ linear for ultra and high, ¼ for default ("auto": full for a small box or grid) and reduced, full for reference; an app\'s temporal fields win, field by field', () => {
     const scale = (quality, extra = {}) => validateCloudParams({ quality, ...extra }).normalized.temporal;
     expect(scale('ultra')).toMatchObject({ route: 'sparse', scale: 2 });
     expect(scale('high')).toMatchObject({ route: 'sparse', scale: 2 });
-    expect(scale('default')).toMatchObject({ route: 'sparse', scale: 4 });
+    expect(scale('default')).toMatchObject({ route: 'auto', scale: 4 });
     expect(scale('reduced')).toMatchObject({ route: 'sparse', scale: 4 });
     expect(scale('reference')).toMatchObject({ route: 'full' });
     // The ½-linear tiers drop history resampled under motion twice as fast (lesson 10); default and reduced keep the frame bench's 4 px.
@@ -25,7 +25,7 @@ describe('quality tiers', () => {
     // One field given keeps the rest of the tier's section (not the config defaults' route "full" in silence).
     expect(scale('ultra', { temporal: { historyFilter: 'catmullRom' } })).toMatchObject({ route: 'sparse', scale: 2, motionPixels: 2, historyFilter: 'catmullRom' });
     expect(scale('ultra', { temporal: { historyFilter: undefined } }).historyFilter).toBe('keys6');   // undefined: not given
-    expect(scale('default', { temporal: { scale: 2 } })).toMatchObject({ route: 'sparse', scale: 2, motionPixels: 4, historyFilter: 'catmullRom' });
+    expect(scale('default', { temporal: { scale: 2 } })).toMatchObject({ route: 'auto', scale: 2, motionPixels: 4, historyFilter: 'catmullRom' });
     const shadow = (quality, extra = {}) => validateCloudParams({ quality, ...extra });
     expect(shadow('ultra', { shadow: { resolution: 512 } }).normalized.shadow).toMatchObject({ mode: 'auto', cascades: 3, resolution: 512, shortSteps: 8, extents: [3000, 12000, 48000] });
     // Fewer cascades than the tier's extents: a clear error naming the field, not a silent default.

@@ -306,7 +306,8 @@ export class CloudsNode extends TempNode {
     this.counterTarget = route.counterTarget;
     this._parts = { textures, owned, inputs, noise, field, macro, shadow, kernel: route.kernel, scissor: route.scissor };
     // temporal.route "auto": the other route built now beside it, sharing the medium's parts; its kernels compile on the first frame.
-    if (this._autoRoute) this._spare = { ...buildRouteParts({ params: otherRoute(p), state, medium, depthTexture, width: W, height: H }), key: structureKey(otherRoute(p)) };
+    // Only for a box or grid: a slab's or a shell's bound surrounds the eye (the whole image), so it stays sparse (and would rebuild if not).
+    if (this._autoRoute && (d.kind === 'box' || d.kind === 'grid')) this._spare = { ...buildRouteParts({ params: otherRoute(p), state, medium, depthTexture, width: W, height: H }), key: structureKey(otherRoute(p)) };
     this._builtKey = structureKey(p);
     this.info.builds++;
   }

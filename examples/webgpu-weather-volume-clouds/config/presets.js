@@ -127,7 +127,10 @@ export const TIER_TEMPORAL = deepFreeze({
   // bench path at 64×36 (8.54 → 7.36 %) and on lesson 08's 192×112 fixture (6.48 → 6.10 %; npm run bench:transport)
   ultra: { route: 'sparse', scale: 2, motionPixels: 2, historyFilter: 'keys6' },
   high: { route: 'sparse', scale: 2, motionPixels: 2, historyFilter: 'keys6' }, // as ultra (bench path 11.0 → 8.8 % for the count decay)
-  default: { route: 'sparse', scale: 4 }, // ¼ linear: 16-frame phase; the count decay stays at 4 px, the route npm run bench:frame measured (2 px: 14.4 → 13.6 % on the bench path, not shipped until that bench is rerun)
+  // ¼ linear: 16-frame phase; the count decay stays at 4 px, the route npm run bench:frame measured (2 px: 14.4 → 13.6 % on the bench path,
+  // not shipped until that bench is rerun). "auto": the full route while a box or grid covers < FULL_ROUTE_BOUND_LIMIT of the image (the
+  // lesson-10 A/B of this tier: cheaper, and 0.6–3.4 % against 3.6–8.8 % for sparse 64 frames in); a slab sky stays sparse.
+  default: { route: 'auto', scale: 4 },
   reduced: { route: 'sparse', scale: 4 }, // as default
 });
 
