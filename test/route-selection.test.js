@@ -6,7 +6,7 @@ import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { PerspectiveCamera, Vector3 } from 'three/webgpu';
 import {
-  marchedBound, projectedBoundFraction, decideTemporalRoute, routeCrossover, ROUTE_AB_EVIDENCE, FULL_ROUTE_BOUND_LIMIT, ROUTE_HYSTERESIS,
+  marchedBound, projectedBoundFraction, decideTemporalRoute, routeCrossover, ROUTE_AB_EVIDENCE, FULL_ROUTE_BOUND_LIMIT, ROUTE_HYSTERESIS, longestRay,
 } from '../examples/webgpu-weather-volume-clouds/temporal/routeSelection.js';
 import { clouds } from '../examples/webgpu-weather-volume-clouds/CloudsNode.js';
 import { scissorRouteParts } from '../examples/webgpu-weather-volume-clouds/temporal/routeParts.js';
@@ -57,6 +57,23 @@ describe('projected bound', () => {
     expect(projectedBoundFraction(b, look([0, 50, 0], [0, 600, -1000]), 160, 90).fraction).toBe(1);
     const sphere = validateCloudParams({ medium: { density: { kind: 'weather', shell: { kind: 'sphere', planetRadius: 6.371e6 }, weatherMap: { procedural: {}, size: [64, 64], extent: [8000, 8000] }, layers: [{ preset: 'cumulus' }] } } }).normalized;
     expect(marchedBound(sphere.medium.density, sphere.march, [0, 0, 0])).toBeNull();
+  });
+
+  it('a slab\'s bound holds what its longest ray reaches: maxDistance is a view depth, so a corner ray runs maxDistance / cos θ', () => {
+    // From 7000 m, 45° down, maxDistance 5000 m: the layer at 1500–2000 m is beyond 5000 m straight ahead
+    // (a bound with maxDistance alone is empty) but the bottom rays reach it.
+    const cam = look([0, 7000, 0], [0, 0, -7000], 60, 16 / 9);
+    const n = validateCloudParams({}).normalized, p = { ...n, march: { ...n.march, maxDistance: 5000 } }, d = { ...n.medium.density, bands: [[1500, 2000]] };
+    expect(marchedBound(d, p.march, [0, 7000, 0]).empty).toBe(true);
+    const R = longestRay(p.march, cam), tanY = Math.tan(Math.PI / 6), tanX = tanY * 16 / 9;
+    expect(R).toBeCloseTo(5000 * Math.sqrt(1 + tanX * tanX + tanY * tanY), 6);
+    const b = marchedBound(d, { ...p.march, maxDistance: R }, [0, 7000, 0]);
+    expect(b.empty).toBeUndefined();
+    expect(projectedBoundFraction(b, cam, 160, 90).fraction).toBeGreaterThan(0);
+    // The bottom-centre ray: it meets 2000 m before its view depth reaches 5000 m / cos θ.
+    const bottom = new Vector3(0, -1, 0.5).applyMatrix4(cam.projectionMatrixInverse).normalize();
+    const t = 5000 / -bottom.z, y = 7000 + bottom.clone().transformDirection(cam.matrixWorld).y * t;
+    expect(y).toBeLessThan(2000);
   });
 });
 
@@ -203,6 +220,45 @@ describe('clouds() with temporal.route "auto"', () => {
     expect(sky.params.temporal).toMatchObject({ route: 'sparse', scale: 4 }); expect(sky.lastDecision.temporalRoute.choice).toBe('sparse');
     expect(sky._spare).toBeNull();
     far.dispose(); sky.dispose();
+  });
+
+  it('a swap moves the sub-pixel cycle to the incoming route (stratified on sparse, the centre on full)', () => {
+    const cam = look([0, 1500, 30000], [0, 1500, 0]), sky = clouds(null, cam, boxParams());
+    sky.setSize(160, 90);
+    expect(sky.params.temporal.route).toBe('full'); expect(sky.state.subpixelPeriod).toBeFalsy();
+    cam.position.set(0, 1500, 1500); cam.updateMatrixWorld(); sky._followRoute();
+    expect(sky.params.temporal.route).toBe('sparse'); expect(sky.state.subpixelPeriod).toBe(16);
+    expect(sky.state.params.temporal.route).toBe('sparse');
+    cam.position.set(0, 1500, 30000); cam.updateMatrixWorld(); sky._followRoute();
+    expect(sky.state.subpixelPeriod).toBeFalsy(); expect(sky.state.uniforms.pixelOffset.value.toArray()).toEqual([0.5, 0.5]);
+    sky.dispose();
+  });
+
+  it('the spare follows the params: rebuilt when a sparse-only field changes, dropped when the route stops being "auto", built when it becomes "auto"', () => {
+    const cam = look([0, 1500, 30000], [0, 1500, 0]), sky = clouds(null, cam, boxParams());
+    sky.setSize(160, 90);
+    const builds = sky.info.builds, spare = sky._spare, dispose = vi.spyOn(spare.kernel, 'dispose');
+    // The full route's structure does not hold temporal.scale: no rebuild, but the sparse spare must follow it.
+    sky.setParams({ ...boxParams(), temporal: { route: 'auto', scale: 2 } });
+    expect(sky.info.builds).toBe(builds); expect(dispose).toHaveBeenCalledTimes(1);
+    expect(sky._spare.history.scale).toBe(2);
+    cam.position.set(0, 1500, 1500); cam.updateMatrixWorld(); sky._followRoute();
+    expect(sky.history.scale).toBe(2); expect(sky.info.builds).toBe(builds);
+    // An explicit route: no spare (and no swap counted).
+    const switches = sky.info.routeSwitches;
+    sky.setParams({ ...boxParams('sparse'), temporal: { route: 'sparse', scale: 2 } });
+    expect(sky._spare).toBeNull(); expect(sky.info.routeSwitches).toBe(switches);
+    sky.setParams({ ...boxParams(), temporal: { route: 'auto', scale: 2 } });
+    expect(sky._spare?.route).toBe('full');
+    sky.dispose();
+  });
+
+  it('a route swapped out before it ever ran stays cold, so it is warmed as a spare', () => {
+    const cam = look([0, 1500, 30000], [0, 1500, 0]), sky = clouds(null, cam, boxParams());
+    sky.setSize(160, 90);
+    cam.position.set(0, 1500, 1500); cam.updateMatrixWorld(); sky._followRoute();
+    expect(sky._spare.route).toBe('full'); expect(sky._spare.warm).toBe(false);
+    sky.dispose();
   });
 
   it('a route that is not "auto" keeps no spare', () => {

@@ -23,7 +23,7 @@ import { blueNoiseTile } from './noise/blueNoise.js';
 import { proceduralWeatherMap } from './noise/weatherMap.js';
 import { MacrocellGrid } from './majorant/MacrocellGrid.js';
 import { decideAutoRoutes } from './majorant/selection.js';
-import { marchedBound, projectedBoundFraction, decideTemporalRoute } from './temporal/routeSelection.js';
+import { marchedBound, projectedBoundFraction, decideTemporalRoute, longestRay } from './temporal/routeSelection.js';
 import { gridMajorant } from './medium/gridMajorant.js';
 import { CloudShadowMap } from './shadow/CloudShadowMap.js';
 import { compositeCloudOverScene } from './composite/cloudComposite.js';
@@ -165,8 +165,8 @@ export class CloudsNode extends TempNode {
     const before = this.params;
     this.rawParams = params; this.params = this._decideRoutes(r.normalized, !!r.sunLight); this.sunLight = r.sunLight; this.skyLight = r.skyLight;
     const key = structureKey(this.params);
-    if (key !== this._builtKey && key === this._spare?.key) { this._swapRoute(); this.info.routeSwitches++; }   // "auto" decided the other route
-    if (key === this._builtKey) { this.state.setParams(this.params); this._parts.macro?.setDensity(this.params.medium.density); this.history?.setParams(this.params.temporal); }
+    if (this._autoRoute && key !== this._builtKey && key === this._spare?.key) { this._swapRoute(); this.info.routeSwitches++; }   // "auto" decided the other route
+    if (key === this._builtKey) { this.state.setParams(this.params); this._parts.macro?.setDensity(this.params.medium.density); this.history?.setParams(this.params.temporal); this._syncSpare(); }
     else this._build();
     const d0 = before.medium.density, d1 = this.params.medium.density, u = this.state.uniforms;
     if (d1.kind === 'weather' && d0.kind === 'weather') {
@@ -204,7 +204,9 @@ export class CloudsNode extends TempNode {
 
   /** The image rectangle of what a ray can march, and its fraction (temporal/routeSelection.js): the auto route's evidence and the full route's scissor. */
   _projectedBound(p, width, height) {
-    return projectedBoundFraction(marchedBound(p.medium.density, p.march, this.camera.getWorldPosition(_a).toArray()), this.camera, width, height);
+    // A slab's bound holds what the longest ray reaches (the corners' maxDistance / cos θ), not maxDistance alone.
+    const reach = { ...p.march, maxDistance: longestRay(p.march, this.camera) };
+    return projectedBoundFraction(marchedBound(p.medium.density, reach, this.camera.getWorldPosition(_a).toArray()), this.camera, width, height);
   }
 
   /**
@@ -216,17 +218,33 @@ export class CloudsNode extends TempNode {
     if (d.reason !== this.lastDecision.temporalRoute?.reason) this.lastDecision = Object.freeze({ ...this.lastDecision, temporalRoute: d });
     if (d.choice === this.params.temporal.route) return;
     this.params = { ...this.params, temporal: { ...this.params.temporal, route: d.choice } };
-    if (this._spare?.route === d.choice) this._swapRoute(); else this._build();
+    if (this._spare && this._spare.key === structureKey(this.params)) this._swapRoute(); else this._build();
     this.info.routeSwitches++;
+  }
+
+  /**
+   * temporal.route "auto" on a box or grid keeps the route it is not running built (the spare), for the
+   * params as they are now; any other node keeps none. A slab's or a shell's bound surrounds the eye
+   * (the whole image) in all but rare views, so it runs sparse, keeps no spare, and a switch there rebuilds.
+   */
+  _syncSpare() {
+    const p = this.params, d = p.medium.density;
+    const want = this._autoRoute && (d.kind === 'box' || d.kind === 'grid') ? structureKey(otherRoute(p)) : null;
+    if (this._spare?.key === want) return;
+    if (this._spare) { disposeRouteParts(this._spare); this._spare = null; }
+    if (want === null) return;
+    const { field, textures, macro, shadow } = this._parts;
+    this._spare = { ...buildRouteParts({ params: otherRoute(p), state: this.state, medium: { field, textures, macro, shadow }, depthTexture: this.depthNode?.value ?? null,
+      width: Math.max(1, this.info.width), height: Math.max(1, this.info.height) }), key: want };
   }
 
   /** The active route's parts, as routeParts.js holds them. */
   get _route() {
-    return { route: this.history?.params.route ?? 'full', kernel: this._parts.kernel, scissor: this._parts.scissor, history: this.history, radianceTarget: this.radianceTarget, counterTarget: this.counterTarget, warm: true };
+    return { route: this.history?.params.route ?? 'full', kernel: this._parts.kernel, scissor: this._parts.scissor, history: this.history, radianceTarget: this.radianceTarget, counterTarget: this.counterTarget, warm: this._parts.warm };
   }
 
   _setRoute(r) {
-    Object.assign(this._parts, { kernel: r.kernel, scissor: r.scissor }); this.history = r.history; this.radianceTarget = r.radianceTarget; this.counterTarget = r.counterTarget;
+    Object.assign(this._parts, { kernel: r.kernel, scissor: r.scissor, warm: r.warm }); this.history = r.history; this.radianceTarget = r.radianceTarget; this.counterTarget = r.counterTarget;
   }
 
   /** Make the spare route the active one (this.params already name it) and keep the active one as the spare. */
@@ -234,6 +252,7 @@ export class CloudsNode extends TempNode {
     const spare = this._spare;
     this._spare = { ...this._route, key: this._builtKey };
     this._setRoute(spare);
+    this.state.setRoute(this.params);               // the sub-pixel cycle is the route's (temporal.pixelJitter)
     // Its history was last written when this route was left (or never): the camera has moved since.
     this.history?.setParams(this.params.temporal);
     this.history?.reset('route-switch');
@@ -250,6 +269,7 @@ export class CloudsNode extends TempNode {
     if (width === this.info.width && height === this.info.height) return;
     // Temporal routes march one pixel per scale×scale block: the march targets are the lattice's size.
     if (this._parts) fitRouteParts(this._route, width, height);
+    if (this._spare) fitRouteParts(this._spare, width, height);     // so its warm-up and resources() see this size
     this.state.uniforms.size.value.set(width, height);
     this.info.width = width; this.info.height = height; this.info.resizes++;
   }
@@ -304,10 +324,9 @@ export class CloudsNode extends TempNode {
     this._pointLookups();
     retired?.dispose();
     this.counterTarget = route.counterTarget;
-    this._parts = { textures, owned, inputs, noise, field, macro, shadow, kernel: route.kernel, scissor: route.scissor };
+    this._parts = { textures, owned, inputs, noise, field, macro, shadow, kernel: route.kernel, scissor: route.scissor, warm: false };
     // temporal.route "auto": the other route built now beside it, sharing the medium's parts; its kernels compile on the first frame.
-    // Only for a box or grid: a slab's or a shell's bound surrounds the eye (the whole image), so it stays sparse (and would rebuild if not).
-    if (this._autoRoute && (d.kind === 'box' || d.kind === 'grid')) this._spare = { ...buildRouteParts({ params: otherRoute(p), state, medium, depthTexture, width: W, height: H }), key: structureKey(otherRoute(p)) };
+    this._syncSpare();
     this._builtKey = structureKey(p);
     this.info.builds++;
   }
@@ -381,6 +400,7 @@ export class CloudsNode extends TempNode {
     // The full route marches the bound's rectangle only (a box or grid seen from outside; a slab around the eye is the whole image).
     this.info.dispatchedPixels = scissor ? scissorRouteParts(this._parts, bound.rect ?? (bound.fraction === 0 ? [] : null), W, H) : kernel.count;
     renderer.compute(kernel);
+    this._parts.warm = true;
     this.info.dispatches++;
     if (this.history) this.history.resolve(renderer);
     if (this._spare && !this._spare.warm) warmRouteParts(this._spare, renderer);

@@ -27,7 +27,8 @@ function scissorFault(sky, fault) {
   sky._projectedBound = (...a) => {
     const b = bound(...a), r = b.rect;
     if (fault === 'inset' && r) { const qx = (r[2] - r[0]) >> 2, qy = (r[3] - r[1]) >> 2; b.rect = [r[0] + qx, r[1] + qy, r[2] - qx, r[3] - qy]; }
-    if (fault === 'noUnion' && sky._parts.scissor) sky._parts.scissor.last = [];
+    // After the first whole-image dispatch: only the union with the last rectangle is dropped.
+    if (fault === 'noUnion' && sky._parts.scissor?.last) sky._parts.scissor.last = [];
     return b;
   };
 }

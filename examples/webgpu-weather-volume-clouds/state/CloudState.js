@@ -101,12 +101,21 @@ export class CloudState {
     u.radianceBudget.value = march.radianceBudget; u.emptyDensity.value = march.emptyDensity; u.maxStepStretch.value = march.maxStepStretch;
     u.maxStepOpticalDepth.value = march.maxStepOpticalDepth; u.maxSubsteps.value = march.maxSubsteps;
     u.maxDistance.value = march.maxDistance;
-    this.subpixelPeriod = subpixelPeriod(params.temporal);
-    this.setFrameIndex(this.frameIndex ?? march.frameIndex ?? 0);
+    this.setRoute(params);
     const sl = params.lighting.skyLight;
     u.skyDiffusion.value = sl.diffusion; u.skyG.value = sl.anisotropy * phaseMeanCosine(m.phase);
     if (params.sky) this.setSky(params.sky);
     return this;
+  }
+
+  /**
+   * The temporal route's part of the params: where this frame's one ray per pixel goes (the sub-pixel
+   * cycle of temporal.pixelJitter). Alone on a route swap (CloudsNode, "auto"), which changes nothing else.
+   */
+  setRoute(params) {
+    this.params = params;
+    this.subpixelPeriod = subpixelPeriod(params.temporal);
+    this.setFrameIndex(this.frameIndex ?? params.march.frameIndex ?? 0);
   }
 
   /** The sky: { radiance, groundAlbedo | groundRadiance } (normalized); the ground follows the sun each frame (updateSky). */

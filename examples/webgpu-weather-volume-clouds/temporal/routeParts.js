@@ -34,8 +34,10 @@ export function buildRouteParts({ params: p, state, medium, depthTexture, width,
   const radianceTarget = reuse.radianceTarget?.userData.resource === radianceName ? reuse.radianceTarget : createResource(radianceName, [mw, mh]);
   radianceTarget.setSize(mw, mh);
   const counterTarget = p.debug.counters ? createResource('cloudCounters', [mw, mh]) : null;
-  // The full route dispatches only the projected bound's rectangle (scissorRouteParts), unless skipping is off ("none": the naive march).
-  const scissor = history || p.march.emptySpaceSkipping === 'none' ? null
+  // The full route dispatches only the projected bound's rectangle (scissorRouteParts) of a box or grid, whose bound is its
+  // own bounds (a slab's surrounds the eye: the whole image), unless skipping is off ("none": the naive march).
+  const bounded = p.medium.density.kind === 'box' || p.medium.density.kind === 'grid';
+  const scissor = history || !bounded || p.march.emptySpaceSkipping === 'none' ? null
     : { origin: uniform(new Vector2()), size: uniform(new Vector2(width, height)), marched: uniform(new Vector4(0, 0, width, height)), last: null, pixels: width * height };
   const kernel = buildMarchKernel({ params: p, state, field: medium.field, textures: medium.textures, depthTexture,
     targets: { radiance: radianceTarget, counters: counterTarget, depth: history?.sampleDepth ?? null }, macro: medium.macro, shadow: medium.shadow, lattice: history?.lattice ?? null, scissor });

@@ -35,10 +35,11 @@ export const ROUTE_HYSTERESIS = 1.25;
 
 /**
  * World-space box that holds every point a primary ray can march: the density's bounds (box, grid),
- * or for a slab the occupied altitude range within maxDistance of the eye. Null for a planet shell
+ * or for a slab the occupied altitude range within `march.maxDistance` of the eye, which the caller
+ * gives as the longest ray's length (longestRay: maxDistance is a view depth). Null for a planet shell
  * (no finite screen bound is worth computing: its rays reach the shell in every direction above the horizon).
  * @param {object} density normalized density
- * @param {{ maxDistance: number }} march
+ * @param {{ maxDistance: number }} march the longest ray's length as maxDistance
  * @param {number[]} eye camera position (m, world)
  * @returns {{ min: number[], max: number[] } | null}
  */
@@ -51,6 +52,20 @@ export function marchedBound(density, march, eye) {
 }
 
 const _p = /*@__PURE__*/ new Vector3();
+
+/**
+ * The longest primary ray (m) a camera's pixels can march: the march stops at a view depth of
+ * maxDistance (march/cameraRays.js), so a ray at angle θ to the forward axis runs maxDistance / cos θ,
+ * longest through the image's corners (view offsets included: the corners come from the inverse projection).
+ */
+export function longestRay(march, camera) {
+  let cosMin = 1;
+  for (let k = 0; k < 4; k++) {
+    _p.set(k & 1 ? 1 : -1, k & 2 ? 1 : -1, 0.5).applyMatrix4(camera.projectionMatrixInverse);
+    cosMin = Math.min(cosMin, -_p.z / _p.length());
+  }
+  return march.maxDistance / Math.max(cosMin, 1e-6);
+}
 
 /**
  * Fraction of the W×H image a box can cover, from its 8 projected corners (the box is convex: its
