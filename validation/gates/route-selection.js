@@ -60,19 +60,23 @@ export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
   const grid = loadConfigFile(FIXTURE).grid, gates = [], tables = [], evidence = [];
   const seq = (variants, frames, reference = null) => lab.scenario('temporalSequence', { variants, data: grid, frames, reference, dt: DT });
   // A dolly from 2 % to 80 % crosses the limit once: one switch. Run first, so that its switch builds
-  // kernels nothing in this lesson built before (the first switch an app meets), and again after the A/B
-  // below has built the same kernels (the code then comes from three's pipeline cache).
-  const dollyRun = async () => {
-    const size = sizes[0], d0 = distanceFor(0.02, size), d1 = distanceFor(0.8, size), DOLLY = 24, base = routeConfig('auto', d0, size);
+  // kernels nothing in this lesson built before (the first switch an app meets), and back from 80 % to
+  // 2 % after the A/B below has built the same kernels (the code then comes from three's pipeline cache).
+  // From the switch on, the auto node must render what a node of the incoming route started at the
+  // switching frame renders, bit for bit: the swapped-in route is that route, with its own sub-pixel cycle.
+  const dollyRun = async (from, to) => {
+    const size = sizes[0], d0 = distanceFor(from, size), d1 = distanceFor(to, size), DOLLY = 24, base = routeConfig('auto', d0, size);
     const frames = Array.from({ length: DOLLY }, (_, k) => ({ position: eyeAt(d0 * (d1 / d0) ** (k / (DOLLY - 1))), target: CENTRE, up: base.camera.up, time: 0, frameIndex: k, read: k === DOLLY - 1 }));
     const run = (await seq([base], frames)).runs[0];
     // No switch (the gate below fails on it) or one on the last frame: the costs are not there to read.
     const at = run.switchesAt.findIndex((n) => n > 0), others = run.cpuMs.filter((_, k) => k > 0 && k !== at && k !== at + 1);
     const ms = (k) => (k >= 0 && k < run.cpuMs.length ? sig(run.cpuMs[k]) : null);
-    return { run, frames: DOLLY, cost: { nodeBuildMs: sig(run.buildMs), firstFrameCpuMs: ms(0), switchFrame: at, switchFrameCpuMs: ms(at), nextFrameCpuMs: at >= 0 ? ms(at + 1) : null,
-      otherFramesCpuMsP50: sig(percentile(others, 50)), otherFramesCpuMsMax: sig(Math.max(...others)) } };
+    const fresh = at >= 0 ? (await seq([routeConfig(run.info.route, d0, size)], frames.slice(at))).runs[0] : null;
+    return { run, frames: DOLLY, from, to, afterSwitch: fresh ? maxAbsError(run.reads[0].out, fresh.reads[0].out) : Infinity, route: run.info.route,
+      cost: { nodeBuildMs: sig(run.buildMs), firstFrameCpuMs: ms(0), switchFrame: at, switchFrameCpuMs: ms(at), nextFrameCpuMs: at >= 0 ? ms(at + 1) : null,
+        otherFramesCpuMsP50: sig(percentile(others, 50)), otherFramesCpuMsMax: sig(Math.max(...others)) } };
   };
-  const firstDolly = await dollyRun();
+  const firstDolly = await dollyRun(0.02, 0.8);
   for (const size of sizes) {
     const rows = [], points = [], at = size.join('x');
     for (const target of ROUTE_FRACTIONS) {
@@ -107,10 +111,11 @@ export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
     tables.push({ title: `temporal.route "auto": full route against sparse ¼ by projected bound (blob grid, default tier, ${size.join('×')}; ${PAIRS} paired frames after ${WARM}; limit ${sig(FULL_ROUTE_BOUND_LIMIT)}, this run's crossover ${sig(crossover)})`, rows });
   }
   // The dolly again, its kernels built by now; an oscillation of ±10 % about the limit: no switch (the hysteresis).
-  const size = sizes[0], againDolly = await dollyRun(), base = routeConfig('auto', distanceFor(0.02, size), size);
+  const size = sizes[0], againDolly = await dollyRun(0.8, 0.02), base = routeConfig('auto', distanceFor(0.02, size), size);
   for (const [tag, d] of [['dolly-switches-once', firstDolly], ['dolly-again-switches-once', againDolly]]) {
-    const dl = d.run;
-    gates.push(gate(tag, `route switches of the auto node over a ${d.frames}-frame dolly from 2 % to 80 % of the image (must be 1); then non-finite values in its image`, dl.info.routeSwitches, 1, dl.info.routeSwitches === 1 && nonFinite(dl.reads[0].out) === 0));
+    const dl = d.run, span = `${Math.round(100 * d.from)} % to ${Math.round(100 * d.to)} %`;
+    gates.push(gate(tag, `route switches of the auto node over a ${d.frames}-frame dolly from ${span} of the image (must be 1); then non-finite values in its image`, dl.info.routeSwitches, 1, dl.info.routeSwitches === 1 && nonFinite(dl.reads[0].out) === 0));
+    gates.push(gate(`${tag.replace('-switches-once', '')}-after-switch-is-${d.route}-route`, `max |auto − a ${d.route}-route node started at the switching frame| at the dolly's last frame (rgba; bit for bit)`, d.afterSwitch, 0, d.afterSwitch === 0));
   }
   // The switch swaps in the route the node built beside the one it runs (temporal/routeParts.js): no
   // kernel build after the node's own (a switch that rebuilt, as before, counts 2).
@@ -124,7 +129,7 @@ export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
   gates.push(...quality.gates); tables.push(quality.table);
   // What a switch costs the main thread (reported: SwiftShader compiles on the CPU, so this is relative work).
   tables.push({ title: 'temporal.route "auto": what a switch costs the main thread (the dolly: the node\'s construction, which builds both routes, and its frames\' render() wall time in ms, SwiftShader; frame 0, which compiles both routes\' kernels, the switching frame, the one after it, and the others)',
-    rows: [{ dolly: 'first (kernels new to this lesson)', ...firstDolly.cost }, { dolly: 'again (the same kernels built by the A/B)', ...againDolly.cost }] });
+    rows: [{ dolly: 'first, 2 % → 80 % (kernels new to this lesson)', ...firstDolly.cost }, { dolly: 'again, 80 % → 2 % (the same kernels built by the A/B)', ...againDolly.cost }] });
   tables.push({ title: 'temporal.route "auto": the A/B evidence by size (ROUTE_AB_EVIDENCE holds a run of these; the limit is the mean of the sizes\' crossovers)',
     rows: evidence.map((e) => ({ size: `${e.width}×${e.height}`, crossover: e.crossover, points: JSON.stringify(e.points) })) });
   return { gates, tables, evidence };
