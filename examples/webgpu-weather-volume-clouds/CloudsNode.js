@@ -397,7 +397,7 @@ export class CloudsNode extends TempNode {
     macro?.update(renderer);
     shadow?.update(renderer);
     if (this.boundary && shadow) this.shadowOutput = this.boundary.noteShadowOutput();
-    // The full route marches the bound's rectangle only (a box or grid seen from outside; a slab around the eye is the whole image).
+    // The full route of a box or grid marches the bound's rectangle only (slabs and shells are not scissored: routeParts.js).
     this.info.dispatchedPixels = scissor ? scissorRouteParts(this._parts, bound.rect ?? (bound.fraction === 0 ? [] : null), W, H) : kernel.count;
     renderer.compute(kernel);
     this._parts.warm = true;

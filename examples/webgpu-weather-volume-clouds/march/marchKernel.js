@@ -25,7 +25,7 @@ import { fixedWalker, macrocellWalker, adaptiveWalker } from './walkers.js';
  *   origin + [0, size) of the image, march the pixels inside `marched` (x0, y0, x1, y1) and clear the rest to T = 1, L = 0
  * @param {import('../majorant/MacrocellGrid.js').MacrocellGrid | null} o.macro
  * @param {import('../shadow/CloudShadowMap.js').CloudShadowMap | null} o.shadow
- * @returns {import('three/webgpu').ComputeNode} dispatch count = pixels (set by the owner on resize)
+ * @returns {import('three/webgpu').ComputeNode} dispatch count = pixels (set by the owner on resize; with a scissor, its rectangle each frame)
  */
 export function buildMarchKernel({ params, state, field, textures, depthTexture, targets, macro, shadow, lattice = null, scissor = null }) {
   const march = params.march, u = state.uniforms, d = params.medium.density;

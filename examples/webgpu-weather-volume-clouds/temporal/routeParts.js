@@ -1,8 +1,8 @@
 // What one temporal route owns inside a clouds() node: its march target (the lattice's size on a
 // temporal route), the counter target, the march kernel and the history. The medium's parts (density
 // field, data textures, noise volumes, macrocells, shadow product) do not depend on the route and are
-// shared. `temporal.route: "auto"` keeps the route it is not using built (a spare) and swaps the two
-// when its decision changes, so a switch compiles nothing: before, each switch rebuilt the kernels on
+// shared. `temporal.route: "auto"` on a box or grid keeps the route it is not using built (a spare) and
+// swaps the two when its decision changes, so a switch compiles nothing: before, each switch rebuilt the kernels on
 // the main thread (35–114 ms for that frame on SwiftShader, lesson 10).
 import { Vector2, Vector4 } from 'three/webgpu';
 import { uniform } from 'three/tsl';
@@ -38,7 +38,7 @@ export function buildRouteParts({ params: p, state, medium, depthTexture, width,
   // own bounds (a slab's surrounds the eye: the whole image), unless skipping is off ("none": the naive march).
   const bounded = p.medium.density.kind === 'box' || p.medium.density.kind === 'grid';
   const scissor = history || !bounded || p.march.emptySpaceSkipping === 'none' ? null
-    : { origin: uniform(new Vector2()), size: uniform(new Vector2(width, height)), marched: uniform(new Vector4(0, 0, width, height)), last: null, pixels: width * height };
+    : { origin: uniform(new Vector2()), size: uniform(new Vector2(width, height)), marched: uniform(new Vector4(0, 0, width, height)), last: null };
   const kernel = buildMarchKernel({ params: p, state, field: medium.field, textures: medium.textures, depthTexture,
     targets: { radiance: radianceTarget, counters: counterTarget, depth: history?.sampleDepth ?? null }, macro: medium.macro, shadow: medium.shadow, lattice: history?.lattice ?? null, scissor });
   kernel.count = mw * mh;
@@ -47,6 +47,7 @@ export function buildRouteParts({ params: p, state, medium, depthTexture, width,
   return { route: t.route, kernel, history, radianceTarget, counterTarget, scissor, warm: false };
 }
 
+// #region lesson-10-scissor
 /**
  * Per frame, a scissored full route: march the pixels of `rect` (x0, y0, x1, y1; the projected bound's
  * pixels, temporal/routeSelection.js; null: the whole image, [] : none) and dispatch its union with the
@@ -54,7 +55,6 @@ export function buildRouteParts({ params: p, state, medium, depthTexture, width,
  * image for every reader. After a resize or a swap (`last` null) the whole image is dispatched once.
  * @returns {number} pixels dispatched
  */
-// #region lesson-10-scissor
 export function scissorRouteParts(r, rect, width, height) {
   const sc = r.scissor, cur = rect ?? [0, 0, width, height], prev = sc.last ?? [0, 0, width, height];
   const empty = (q) => q.length < 4 || q[2] <= q[0] || q[3] <= q[1];
@@ -65,7 +65,7 @@ export function scissorRouteParts(r, rect, width, height) {
   if (empty(cur)) sc.marched.value.set(0, 0, 0, 0); else sc.marched.value.set(...cur);
   r.kernel.count = (d[2] - d[0]) * (d[3] - d[1]);
   sc.last = empty(cur) ? [] : cur;
-  return (sc.pixels = r.kernel.count);
+  return r.kernel.count;
 }
 // #endregion
 

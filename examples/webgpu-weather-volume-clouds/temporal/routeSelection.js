@@ -3,8 +3,10 @@
 // but pays a resolve at every output pixel and a temporal error; the full route pays a march only
 // where a ray meets the bound (a ray that misses costs a depth load and a box test) and has no
 // temporal error: each frame is a fresh pixel-centre estimate. So below some projected fraction the
-// full route is cheaper (it dispatches only the bound's pixel rectangle: temporal/routeParts.js) and, from its first frame, within the routes' budget against the same march
-// converged (lesson 10 gates both where the rule picks it; the sparse route is still above it 64 frames in). The limit
+// full route is cheaper (for a box or grid it dispatches only the bound's pixel rectangle:
+// temporal/routeParts.js) and, from its first frame, within the routes' budget against the same march
+// converged (lesson 10 gates both where the rule picks it; at its 2 % and 5 % bounds the sparse route
+// is still above the budget 64 frames in, at 10 % within it but above the full route). The limit
 // is the crossover of paired A/B frame timings (ROUTE_AB_EVIDENCE), re-measured by every run of the
 // lesson-10 gates, which fail when the rule picks the route its own paired frames show slower (outside
 // the hysteresis band about the limit, where the routes tie by construction).
