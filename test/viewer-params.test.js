@@ -5,7 +5,8 @@ import { mergeParams, UNSET } from '../examples/viewer/viewer.js';
 import { TIER_SHADOW } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 import { withNodeDefaults } from '../examples/webgpu-weather-volume-clouds/config/rules.js';
 import { validateCloudParams } from '../examples/webgpu-weather-volume-clouds/config/index.js';
-import { sunRoute, lightSamples, columnSamples, historyFilter } from '../lessons/10-error-bounded-tiers/viewer.js';
+import { sunRoute, lightSamples, columnSamples, historyFilter, showScene, cumulusDensity, CUMULUS } from '../lessons/10-error-bounded-tiers/viewer.js';
+import { NODE_DEFAULTS } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 
 /** The light-sample placement clouds() runs for these params (validated and normalized as the node does). */
 const lightOffsetOf = (p) => { const r = validateCloudParams(p); if (!r.ok) throw new Error(r.errors.map((e) => e.message).join('; ')); return r.normalized.march.lightOffset; };
@@ -66,5 +67,43 @@ describe('mergeParams', () => {
     expect(filterOf(p)).toBe('keys6');
     expect(filterOf(mergeParams(p, historyFilter('Catmull–Rom (4×4)')))).toBe('catmullRom');
     expect(() => historyFilter('keys6')).toThrow(/history filter: must be one of/);
+  });
+});
+
+describe('lesson 10: the scene switch (the sky, or one cumulus for the auto route)', () => {
+  /** A stand-in for the viewer: update() merges and validates as viewer.update does (clouds() rejects what the schema does). */
+  const fakeViewer = () => {
+    const v = { params: mergeParams({ quality: 'default' }, { medium: { density: { ...structuredClone(NODE_DEFAULTS.medium.density), advection: [10, 0, 0] } } }), errors: [],
+      controls: { target: { fromArray: (a) => { v.target = a; } }, update() {}, reset() { v.target = 'lesson view'; } },
+      windPatch: () => ({ medium: { density: { advection: [3, 0, 4] } } }) };
+    v.update = (patch) => { const next = mergeParams(v.params, patch), r = validateCloudParams(next); if (!r.ok) { v.errors.push(...r.errors); return false; } v.params = next; return true; };
+    return v;
+  };
+  it('the cumulus replaces the weather density whole (no weather key left), turns the view to it, and the sky comes back under the current wind', () => {
+    const v = fakeViewer(), weather = v.params.medium.density;
+    expect(showScene(v, 'one cumulus (a 32³ grid, 1.6 km)')).toBe(true);
+    expect(v.errors).toEqual([]);
+    expect(Object.keys(v.params.medium.density).sort()).toEqual(['boundsMax', 'boundsMin', 'data', 'dims', 'kind']);
+    expect(v.target).toEqual(CUMULUS.centre);
+    expect(showScene(v, 'the sky (weather layers)')).toBe(true);
+    expect(v.errors).toEqual([]);
+    expect(v.params.medium.density).toEqual({ ...weather, advection: [3, 0, 4] });
+    expect(v.target).toBe('lesson view');
+  });
+  it('an unknown scene is refused by name', () => {
+    expect(() => showScene(fakeViewer(), 'two cumuli')).toThrow(/scene: must be one of/);
+  });
+  it('the cumulus density lies in [0, 1], is empty on every face of its box (the field ends inside) and fills 5–30 % of it', () => {
+    const g = cumulusDensity(), n = g.dims[0];
+    let filled = 0, onFace = 0;
+    for (let k = 0; k < n; k++) for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
+      const x = g.data[i + n * (j + n * k)];
+      expect(x >= 0 && x <= 1).toBe(true);
+      if (x > 0) filled++;
+      if (x > 0 && [i, j, k].some((c) => c === 0 || c === n - 1)) onFace++;
+    }
+    expect(onFace).toBe(0);
+    expect(filled / n ** 3).toBeGreaterThan(0.05);
+    expect(filled / n ** 3).toBeLessThan(0.3);
   });
 });

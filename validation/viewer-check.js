@@ -3,6 +3,7 @@
 // agrees with a RenderTarget readback of the same frame after the same output transform (and the
 // readback without the output transform — the wrong variant — does not); a drag orbits the camera
 // and changes the image; the lesson's panel parameter changes the image the way the lesson says;
+// the lesson's own checks of its viewer pass (`checks` in its options);
 // toggling every panel control there and back leaves renderer.info.memory where it started. The
 // screenshots are the site's thumbnails. A lesson page's live example (its self-checks) is settled
 // here once and handed to the site check, which would otherwise run it again.
@@ -11,9 +12,10 @@ import { gate } from './gates/common.js';
 import { settleLessonExample } from './site-check.js';
 
 const FRAMES = 30, SETTLE_MIN = 2;
-// Frames at a quarter of the page's resolution (1/16 of its pixels: SwiftShader is slow; the probes, drag and toggles read
-// means and counts, which need no detail), the screenshot at the site's thumbnail size (171×96 CSS px).
-const SCALE = 0.25, THUMB = [171, 96];
+// Frames at an eighth of the page's resolution (1/64 of its pixels, the floor of the viewer's own dynamic resolution:
+// SwiftShader is slow and a frame's cost is its pixels; the probes, drag and toggles read means and counts, which need
+// no detail), the screenshot at the site's thumbnail size (171×96 CSS px).
+const SCALE = 0.125, THUMB = [171, 96];
 const MEMORY_KEYS = ['textures', 'texturesSize', 'renderTargets', 'geometries', 'uniformBuffers', 'storageAttributes'];
 
 /** Mean and 99th percentile of |Δ| (8-bit levels, rgb) between a screenshot and an rgba readback of the same size. */
@@ -120,6 +122,10 @@ export async function checkViewers({ browser, baseUrl, pages, log, onThumb }) {
         rows.push([id, probe.label, probe.expect, r.what]);
       }
 
+      // The lesson's own checks of its running viewer (e.g. lesson 10: the auto route follows a dolly).
+      const own = await page.evaluate((h) => Promise.resolve(window[h]).then((v) => (v.options.checks ? v.options.checks(v) : [])), p.handle);
+      for (const c of own) gates.push(gate(`${id}-${c.id}`, c.metric, c.value, c.threshold, c.pass, c.note));
+
       lap('probe');
       // Every panel control toggled there and back leaves the GPU memory where it started.
       if (!p.quickstart) {
@@ -138,5 +144,5 @@ export async function checkViewers({ browser, baseUrl, pages, log, onThumb }) {
     await page.close();
   }
   await context.close();
-  return { gates, examples, tables: rows.length ? [{ title: 'What each lesson\'s panel parameter does, measured in its viewer (phone-width viewport, render scale ¼)', columns: ['viewer', 'parameter', 'the lesson says', 'measured'], rows }] : [] };
+  return { gates, examples, tables: rows.length ? [{ title: 'What each lesson\'s panel parameter does, measured in its viewer (phone-width viewport, render scale ⅛)', columns: ['viewer', 'parameter', 'the lesson says', 'measured'], rows }] : [] };
 }

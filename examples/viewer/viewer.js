@@ -42,6 +42,8 @@ export const mergeParams = (a, b) => (isObj(b) ? Object.fromEntries([...new Set(
  * @param {(viewer: object, dt: number) => void} [o.beforeRender] every frame before the render (e.g. an environment coordinator's tick)
  * @param {{ label: string, low: number, high: number, apply: (viewer: object, value: number) => void, expect: string }} [o.probe]
  *   one panel parameter and what the lesson says it does (checked by the viewer gates)
+ * @param {(viewer: object) => Promise<Array<{ id: string, metric: string, value: number, threshold: number, pass: boolean }>>} [o.checks]
+ *   the lesson's own checks of the running viewer (run by the viewer gates after the probe; the viewer must be left as found)
  */
 export async function createViewer(container, o = {}) {
   const wrap = document.createElement('div'); wrap.className = 'viewer';
@@ -105,7 +107,7 @@ export async function createViewer(container, o = {}) {
   const sky = clouds(scenePass.getTextureNode('depth'), camera, { ...viewer.params, sun, sky: hemisphere });
   const pipeline = new THREE.RenderPipeline(renderer);
   pipeline.outputNode = sky.over(scenePass.getTextureNode());
-  Object.assign(viewer, { scene, camera, controls, sun, hemisphere, skyMesh, sky, scenePass, pipeline, placeSun });
+  Object.assign(viewer, { scene, camera, controls, sun, hemisphere, skyMesh, sky, scenePass, pipeline, placeSun, windPatch });
   /**
    * Apply a params patch (merged); the node decides whether it is a uniform change or a rebuild.
    * Invalid params (e.g. layers moved into each other) are shown under the canvas and not applied.
@@ -127,8 +129,10 @@ export async function createViewer(container, o = {}) {
   anim.add(viewer, 'paused').name('pause');
   anim.add(viewer, 'timeSpeed', 0, 200, 1).name('time speed (×)');
   if ((viewer.params.medium?.density?.kind ?? 'weather') === 'weather') {
-    anim.add(viewer.wind, 'speed', 0, 60, 1).name('wind (m/s)').onChange(() => viewer.update(windPatch()));
-    anim.add(viewer.wind, 'direction', 0, 360, 1).name('wind direction (°)').onChange(() => viewer.update(windPatch()));
+    // The wind blows a weather density; a lesson may swap in a box or grid (lesson 10), which has none.
+    const blow = () => viewer.params.medium.density.kind === 'weather' && viewer.update(windPatch());
+    anim.add(viewer.wind, 'speed', 0, 60, 1).name('wind (m/s)').onChange(blow);
+    anim.add(viewer.wind, 'direction', 0, 360, 1).name('wind direction (°)').onChange(blow);
   }
   if (o.altitude) {   // a fly control for lessons about being below, inside or above the clouds
     const cam = gui.addFolder('Camera');
