@@ -7,6 +7,7 @@ import fc from 'fast-check';
 import { PerspectiveCamera, Vector3 } from 'three/webgpu';
 import {
   marchedBound, projectedBoundFraction, decideTemporalRoute, routeCrossover, ROUTE_AB_EVIDENCE, FULL_ROUTE_BOUND_LIMIT, ROUTE_HYSTERESIS, longestRay,
+  REDUCED_ROUTE_AB_EVIDENCE, TIER_ROUTE_BOUND_LIMITS, routeBoundLimit,
 } from '../examples/webgpu-weather-volume-clouds/temporal/routeSelection.js';
 import { clouds } from '../examples/webgpu-weather-volume-clouds/CloudsNode.js';
 import { scissorRouteParts } from '../examples/webgpu-weather-volume-clouds/temporal/routeParts.js';
@@ -88,9 +89,9 @@ describe('the decision', () => {
 
   // The committed lesson-10 run: per size and bound, the pairs the rule's pick lost. A limit is refuted
   // when, at some bound, the route it would pick lost ≥ SIGN_LIMIT of PAIRS pairs (the gate's sign test).
-  const committedAB = () => {
+  const committedAB = (tier = 'default') => {
     const ev = JSON.parse(readFileSync(new URL('../validation/evidence/10-error-bounded-tiers.json', import.meta.url), 'utf8'));
-    return ev.tables.filter((t) => t.title.startsWith('temporal.route "auto": full route against sparse')).flatMap((t) => t.rows.map((r) => {
+    return ev.tables.filter((t) => t.title.startsWith('temporal.route "auto": full route against sparse') && t.title.includes(`, ${tier} tier,`)).flatMap((t) => t.rows.map((r) => {
       const [lost, pairs] = r.pairsThePickLost.split('/').map(Number);
       return { fraction: parseFloat(r.bound) / 100, chosen: r.ruleChooses, lost, pairs, ratio: r.ratio };
     }));
@@ -107,6 +108,15 @@ describe('the decision', () => {
     for (const e of ROUTE_AB_EVIDENCE) for (const [f] of e.points) expect(rows.some((r) => Math.abs(r.fraction - f) < 0.001), `bound ${f}`).toBe(true);
     for (const r of rows) expect(r.pairs).toBe(PAIRS);
     expect(refuted(FULL_ROUTE_BOUND_LIMIT, rows)).toEqual([]);
+  });
+
+  it('the reduced tier: its limit is the crossover of its evidence, the committed run (160×90) does not refute it, and it refutes the default tier\'s', () => {
+    expect(Math.abs(routeCrossover(REDUCED_ROUTE_AB_EVIDENCE) - TIER_ROUTE_BOUND_LIMITS.reduced)).toBeLessThan(0.01);
+    const rows = committedAB('reduced');
+    expect(rows.length).toBeGreaterThanOrEqual(5);
+    expect(refuted(TIER_ROUTE_BOUND_LIMITS.reduced, rows)).toEqual([]);
+    // The default tier's limit would run sparse at the 20 % bound, where the full route won the pairs.
+    expect(refuted(FULL_ROUTE_BOUND_LIMIT, rows).some((f) => Math.abs(f - 0.2) < 0.01)).toBe(true);
   });
 
   it('the same test refutes the routes as they were (always sparse) and always full', () => {
@@ -126,6 +136,31 @@ describe('the decision', () => {
     expect(decideTemporalRoute(L * ROUTE_HYSTERESIS * 1.01, 'full').choice).toBe('sparse');
     expect(decideTemporalRoute(L / ROUTE_HYSTERESIS / 1.01, 'sparse').choice).toBe('full');
     expect(decideTemporalRoute(L * 1.1, null).reason).not.toMatch(/kept/);
+  });
+});
+
+describe('the limit per tier', () => {
+  it('ultra and high: 0, so "auto" always runs sparse and says why; the default and reduced tiers have their measured limits; an unknown quality is refused', () => {
+    for (const q of ['ultra', 'high']) {
+      expect(routeBoundLimit(q)).toBe(0);
+      const d = decideTemporalRoute(0.001, 'full', 'projected corners', routeBoundLimit(q));
+      expect(d.choice).toBe('sparse'); expect(d.reason).toMatch(/jittered per frame/);
+    }
+    expect(routeBoundLimit('default')).toBe(FULL_ROUTE_BOUND_LIMIT);
+    expect(routeBoundLimit('reduced')).toBe(0.29);
+    expect(() => routeBoundLimit('reference')).toThrow(/no route limit for quality "reference"/);
+  });
+  it('a node: the reduced tier runs full at 23 % of the image (the default tier sparse), keeping the other route built; high runs sparse with no spare', () => {
+    // The box seen from where it covers 23 % of a 160×90 image.
+    const at = (quality) => { const sky = clouds(null, look([0, 1500, 1900], [0, 1500, 0]), { ...boxParams(), quality }); sky.setSize(160, 90); sky._followRoute(); return sky; };
+    const reduced = at('reduced'), dflt = at('default'), high = at('high');
+    const f = reduced.lastDecision.temporalRoute.evidence.projectedBoundFraction;
+    expect(f).toBeGreaterThan(0.16 * ROUTE_HYSTERESIS); expect(f).toBeLessThan(0.3 / ROUTE_HYSTERESIS);
+    expect(reduced.params.temporal.route).toBe('full'); expect(reduced._spare?.route).toBe('sparse');
+    expect(dflt.params.temporal.route).toBe('sparse');
+    expect(high.params.temporal.route).toBe('sparse'); expect(high._spare).toBeNull();
+    expect(high.lastDecision.temporalRoute.evidence.limit).toBe(0);
+    for (const s of [reduced, dflt, high]) s.dispose();
   });
 });
 

@@ -12,12 +12,12 @@ describe('quality tiers', () => {
       expect(QUALITY_PRESETS[t].lighting.multipleScattering.enabled).toBe(true);
     }
   });
-  it('the node runs ½ linear for ultra and high, ¼ for default ("auto": full for a small box or grid) and reduced, full for reference; an app\'s temporal fields win, field by field', () => {
+  it('the node runs ½ linear for ultra and high, ¼ for default and reduced ("auto": full for a small box or grid, each at its own limit), full for reference; an app\'s temporal fields win, field by field', () => {
     const scale = (quality, extra = {}) => validateCloudParams({ quality, ...extra }).normalized.temporal;
     expect(scale('ultra')).toMatchObject({ route: 'sparse', scale: 2 });
     expect(scale('high')).toMatchObject({ route: 'sparse', scale: 2 });
     expect(scale('default')).toMatchObject({ route: 'auto', scale: 4 });
-    expect(scale('reduced')).toMatchObject({ route: 'sparse', scale: 4 });
+    expect(scale('reduced')).toMatchObject({ route: 'auto', scale: 4 });
     expect(scale('reference')).toMatchObject({ route: 'full' });
     // The ½-linear tiers drop history resampled under motion twice as fast (lesson 10); default and reduced keep the frame bench's 4 px.
     expect(['ultra', 'high', 'default', 'reduced'].map((q) => scale(q).motionPixels)).toEqual([2, 2, 4, 4]);

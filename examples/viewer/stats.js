@@ -43,7 +43,8 @@ export function createStats(el, { renderer, sky, viewer }) {
       const gpu = stats.gpuMs === null ? (timestamps ? '…' : 'n/a (no timestamp-query)') : `${stats.gpuMs.toFixed(1)} ms`;
       const fetches = stats.fetchesPerPixel === null ? '…' : stats.fetchesPerPixel.toFixed(0);
       // The route this frame ran and, under temporal.route "auto", the evidence it was chosen on (sky.lastDecision).
-      const auto = sky.lastDecision?.temporalRoute, route = `route ${sky.params.temporal?.route ?? 'full'}${auto ? ` (auto: ${auto.reason.split(':')[0]})` : ''}`;
+      const auto = sky.lastDecision?.temporalRoute?.evidence, pct = (x) => `${(100 * x).toFixed(1)} %`;
+      const route = `route ${sky.params.temporal?.route ?? 'full'}${auto ? ` (auto: bound ${pct(auto.projectedBoundFraction)} of the image, limit ${pct(auto.limit)})` : ''}`;
       el.textContent = `GPU ${gpu} · ${fetches} density fetches / px · render scale ${viewer.scale.toFixed(2)} · clouds ${sky.info.width}×${sky.info.height} · ${sky.params.quality} · ${route}` +
         (viewer.lastError ? ` · not applied: ${viewer.lastError}` : '');
     },

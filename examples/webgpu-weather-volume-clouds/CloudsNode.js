@@ -23,7 +23,7 @@ import { blueNoiseTile } from './noise/blueNoise.js';
 import { proceduralWeatherMap } from './noise/weatherMap.js';
 import { MacrocellGrid } from './majorant/MacrocellGrid.js';
 import { decideAutoRoutes } from './majorant/selection.js';
-import { marchedBound, projectedBoundFraction, decideTemporalRoute, longestRay } from './temporal/routeSelection.js';
+import { marchedBound, projectedBoundFraction, decideTemporalRoute, longestRay, routeBoundLimit } from './temporal/routeSelection.js';
 import { gridMajorant } from './medium/gridMajorant.js';
 import { CloudShadowMap } from './shadow/CloudShadowMap.js';
 import { compositeCloudOverScene } from './composite/cloudComposite.js';
@@ -199,7 +199,7 @@ export class CloudsNode extends TempNode {
 
   /** The temporal route for this camera and size (temporal.route "auto"; temporal/routeSelection.js). */
   _routeDecision(p, width, height, current, b = this._projectedBound(p, width, height)) {
-    return decideTemporalRoute(b.fraction, current === 'full' || current === 'sparse' ? current : null, b.why);
+    return decideTemporalRoute(b.fraction, current === 'full' || current === 'sparse' ? current : null, b.why, routeBoundLimit(p.quality));
   }
 
   /** The image rectangle of what a ray can march, and its fraction (temporal/routeSelection.js): the auto route's evidence and the full route's scissor. */
@@ -229,7 +229,8 @@ export class CloudsNode extends TempNode {
    */
   _syncSpare() {
     const p = this.params, d = p.medium.density;
-    const want = this._autoRoute && (d.kind === 'box' || d.kind === 'grid') ? structureKey(otherRoute(p)) : null;
+    // A tier whose limit is 0 (ultra, high) never runs the full route: nothing to keep built.
+    const want = this._autoRoute && (d.kind === 'box' || d.kind === 'grid') && routeBoundLimit(p.quality) > 0 ? structureKey(otherRoute(p)) : null;
     if (this._spare?.key === want) return;
     if (this._spare) { disposeRouteParts(this._spare); this._spare = null; }
     if (want === null) return;

@@ -6,7 +6,7 @@
 // the history filter (`temporal.historyFilter`, "What the history loses by being carried"): the tier's
 // own (ultra, high Keys' cubic; default, reduced Catmull–Rom), or one filter for every tier.
 // And the scene: the sky, or one cumulus (a 32³ grid, 1.6 km across) for `temporal.route: "auto"`
-// ("Which route, decided per frame"): seen from afar it covers a few per cent of the image and runs the
+// ("Choosing the route from the projected bound"): seen from afar it covers a few per cent of the image and runs the
 // full route; scroll to dolly toward it and past 20 % (the 16 % limit × the 1.25 hysteresis) it swaps
 // to the sparse route, back out below 12.8 % to full (the stats line shows the route and its evidence, sky.lastDecision).
 // The probe: going from ultra to reduced cuts the density fetches per pixel. The viewer's own checks:
@@ -69,6 +69,7 @@ function eyeAtCumulus(v, distance) {
  */
 export async function routeChecks(v) {
   const quality = v.params.quality, scene = v.params.medium.density.kind === 'grid' ? 'cumulus' : 'sky';
+  const eye = v.camera.position.toArray(), target = v.controls.target.toArray();
   const name = (s) => Object.keys(SCENES).find((k) => SCENES[k] === s);
   v.update({ quality: 'default' });
   showScene(v, name('cumulus'));
@@ -81,7 +82,8 @@ export async function routeChecks(v) {
   // An explicit route is the app's: the high tier's sparse route is kept from afar, with no decision logged.
   v.update({ quality: 'high' });
   const kept = await read(7000), keptDecision = v.sky.lastDecision.temporalRoute;
-  showScene(v, name(scene)); v.update({ quality }); v.controls.reset();
+  showScene(v, name(scene)); v.update({ quality });
+  v.camera.position.fromArray(eye); v.controls.target.fromArray(target); v.controls.update();
   const pct = (x) => `${(x * 100).toFixed(1)} %`;
   return [
     { id: 'far-cumulus-runs-full-route', metric: `default tier, cumulus from 7 km: projected bound ${pct(far.fraction)} of the image; route ${far.route} (must be full, the bound below the 16 % limit)`, value: far.fraction, threshold: 0.16, pass: far.route === 'full' && far.fraction < 0.16 },

@@ -120,6 +120,14 @@ export async function runGates({ lab, log }) {
           return { tier: r.tier ?? m.tier, size: `${r.width}×${r.height}`, path: r.path, variant: r.variant, relRmse: r.relRmse, historyKept: `${((100 * kept) / n).toFixed(1)} %`, clippedPixels: r.reasons['6'] ?? 0, pixels: n,
             relRmseBox3: r.relRmseBox3 ?? null, relRmseVsBlurredReference: r.relRmseVsBlurredReference ?? null }; }) });
     }
+    // Where the tiers' route limits come from (npm run bench:tier-routes, not rerun here; the default tier's A/B is rerun above).
+    const routesFile = join(REPO_ROOT, 'validation', 'evidence', 'tier-routes.json');
+    if (existsSync(routesFile)) {
+      const tr = JSON.parse(readFileSync(routesFile, 'utf8')), pct = (x) => `${(100 * x).toFixed(1)} %`;
+      tables.push({ title: `temporal.route "auto" per tier (${tr.command}, ${tr.generatedAt.slice(0, 10)}; the blob grid; p50 full ÷ p50 sparse by bound over ${tr.pairs} paired frames, and the error of each route where the full route would be picked, against the same march converged; SwiftShader: relative work)`,
+        rows: tr.rows.map((r) => ({ tier: r.tier, size: `${r.width}×${r.height}`, sparse: `${r.sparse.route} 1/${r.sparse.scale}`, crossover: r.crossover, ratios: r.ab.map((a) => `${pct(a.bound)}: ${a.ratio}`).join(', '),
+          fullRouteWorst: r.quality.map((q) => `${pct(q.bound)}: ${pct(Math.max(...q.fullFrames1And2And64))}`).join(', '), sparseFrame64: r.quality.map((q) => `${pct(q.bound)}: ${pct(q.sparseFrame64)}`).join(', '), budget: r.budget })) });
+    }
     // What the clouds add to an app's frame (npm run bench:marginal, not rerun here).
     const marginalFile = join(REPO_ROOT, 'validation', 'evidence', 'marginal-cost.json');
     if (existsSync(marginalFile)) {

@@ -9,7 +9,7 @@
 import { PerspectiveCamera, Vector3 } from 'three/webgpu';
 import { loadConfigFile } from '../fixtures.js';
 import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
-import { marchedBound, projectedBoundFraction, decideTemporalRoute, routeCrossover, FULL_ROUTE_BOUND_LIMIT, ROUTE_HYSTERESIS } from '../../examples/webgpu-weather-volume-clouds/temporal/routeSelection.js';
+import { marchedBound, projectedBoundFraction, decideTemporalRoute, routeCrossover, routeBoundLimit, FULL_ROUTE_BOUND_LIMIT, ROUTE_HYSTERESIS } from '../../examples/webgpu-weather-volume-clouds/temporal/routeSelection.js';
 import { gate, sig } from './common.js';
 import { percentile, maxAbsError } from '../metrics.js';
 import { PAIRS, SIGN_LIMIT } from './lesson-05.js';
@@ -20,6 +20,8 @@ export const ROUTE_SIZE = [160, 90];
 /** The A/B runs at two sizes: the crossover moves with the image size (lesson 10). */
 export const ROUTE_SIZES = [[160, 90], [320, 180]];
 export const ROUTE_FRACTIONS = [0.02, 0.05, 0.1, 0.2, 0.4, 0.8];
+/** The reduced tier's A/B bounds (its limit 0.29; the hysteresis band 0.232–0.3625 holds none of them). */
+export const REDUCED_FRACTIONS = [0.05, 0.1, 0.2, 0.4, 0.8];
 const WARM = 8, FIXTURE = 'validation/fixtures/blob.json';
 const CENTRE = [500, 500, 1500], AWAY = new Vector3(-0.55, -0.8, 0.24).normalize().toArray();   // from the blob's centre to the eye
 const ROUTES = { full: { route: 'full' }, sparse: { route: 'sparse', scale: 4 }, auto: { route: 'auto', scale: 4 }, fullNoScissor: { route: 'full' } };
@@ -27,12 +29,15 @@ const ROUTES = { full: { route: 'full' }, sparse: { route: 'sparse', scale: 4 },
 /** The eye at `distance` m from the blob's centre. */
 const eyeAt = (distance) => CENTRE.map((c, i) => c + AWAY[i] * distance);
 
-/** The blob (1 km cube of a 32³ grid) at the default tier, `route` of ROUTES, seen from `distance` m. */
-export function routeConfig(route, distance, [W, H] = ROUTE_SIZE) {
+/**
+ * The blob (1 km cube of a 32³ grid) at `tier` (default and reduced both march sparse at ¼), `route` of
+ * ROUTES, seen from `distance` m; `temporal` replaces the route's section (bench:tier-routes: a ½ tier's own).
+ */
+export function routeConfig(route, distance, [W, H] = ROUTE_SIZE, tier = 'default', temporal = null) {
   const raw = structuredClone(loadConfigFile(FIXTURE).raw);
   const { fovXDeg: _f, ...cam } = raw.camera;
   raw.camera = { ...cam, width: W, height: H, fovYDeg: 50, position: eyeAt(distance), target: CENTRE, near: 1 };
-  raw.quality = 'default'; raw.temporal = { ...ROUTES[route] };
+  raw.quality = tier; raw.temporal = temporal ?? { ...ROUTES[route] };
   // Skipping off: the full route dispatches every pixel (no scissor to the bound's rectangle); nothing else changes for a grid.
   if (route === 'fullNoScissor') raw.march = { ...raw.march, emptySpaceSkipping: 'none' };
   const r = validateCloudConfig(raw, { baseDir: 'validation/fixtures' });
@@ -78,37 +83,8 @@ export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
   };
   const firstDolly = await dollyRun(0.02, 0.8);
   for (const size of sizes) {
-    const rows = [], points = [], at = size.join('x');
-    for (const target of ROUTE_FRACTIONS) {
-      const distance = distanceFor(target, size), cfg = ['full', 'sparse', 'auto', 'fullNoScissor'].map((r) => routeConfig(r, distance, size));
-      const { fraction } = configFraction(cfg[0]), rule = decideTemporalRoute(fraction, null, 'projected corners').choice;
-      log(`  route A/B ${size.join('×')}: bound ${(100 * fraction).toFixed(1)} % of the image (${Math.round(distance)} m)`);
-      const n = WARM + PAIRS, { runs } = await seq(cfg, still(cfg[0], n, [n - 1]));
-      const [full, sparse] = [runs[0].ms.slice(WARM), runs[1].ms.slice(WARM)];
-      const p50 = { full: percentile(full, 50), sparse: percentile(sparse, 50) }, ratio = p50.full / p50.sparse;
-      points.push([+fraction.toFixed(4), +ratio.toFixed(3)]);
-      const mine = rule === 'full' ? full : sparse, other = rule === 'full' ? sparse : full;
-      const slowerPairs = mine.filter((v, k) => v > other[k]).length;
-      const tag = `${at}-bound-${Math.round(100 * target)}`;
-      // Within the hysteresis band about the limit the two routes tie by construction (the limit is their
-      // crossover), and a sign test at a tie fails 3.9 % of runs by chance: reported there, gated outside it.
-      const inBand = fraction > FULL_ROUTE_BOUND_LIMIT / ROUTE_HYSTERESIS && fraction < FULL_ROUTE_BOUND_LIMIT * ROUTE_HYSTERESIS;
-      if (!inBand) gates.push(gate(`${tag}-selection-follows-measurement`, `paired frames (of ${PAIRS}) in which the picked route (${rule}) is slower; wrong at ≥ ${SIGN_LIMIT} (sign test)`, slowerPairs, SIGN_LIMIT, slowerPairs < SIGN_LIMIT));
-      // The node decides itself (its camera in the browser): the same route as the rule here, and the image of that route.
-      const auto = runs[2], chosen = auto.info.route, same = rule === 'full' ? 0 : 1, nodeF = auto.info.routeDecision?.evidence.projectedBoundFraction ?? NaN;
-      gates.push(gate(`${tag}-node-decides-as-rule`, `the node's route (${chosen}) is the rule's (${rule}); |fraction_node − fraction_rule|`, Math.abs(nodeF - fraction), 1e-3, chosen === rule && Math.abs(nodeF - fraction) <= 1e-3));
-      const dSame = maxAbsError(auto.reads[0].out, runs[same].reads[0].out), dOther = maxAbsError(auto.reads[0].out, runs[1 - same].reads[0].out);
-      gates.push(gate(`${tag}-auto-image-is-chosen-route`, `max |auto − ${rule}| of the read frame (rgba); against the other route it is ${sig(dOther)}`, dSame, 1e-6, dSame <= 1e-6));
-      // The scissor changes no pixel: the full route against itself dispatching every pixel.
-      const dScissor = maxAbsError(runs[0].reads[0].out, runs[3].reads[0].out);
-      gates.push(gate(`${tag}-scissor-same-image`, 'max |full − full without the scissor| of the read frame (rgba)', dScissor, 0, dScissor === 0));
-      rows.push({ bound: `${(100 * fraction).toFixed(1)} %`, distanceM: Math.round(distance), fullP50: sig(p50.full), fullP95: sig(percentile(full, 95)),
-        fullNoScissorP50: sig(percentile(runs[3].ms.slice(WARM), 50)), sparseP50: sig(p50.sparse), sparseP95: sig(percentile(sparse, 95)),
-        ratio: sig(ratio), faster: ratio < 1 ? 'full' : 'sparse', ruleChooses: rule, pairsThePickLost: `${slowerPairs}/${PAIRS}`, signTest: inBand ? 'reported (within the hysteresis band: a tie)' : 'gated', autoVsOtherRoute: sig(dOther) });
-    }
-    const crossover = routeCrossover([{ points }]);
-    evidence.push({ width: size[0], height: size[1], points, crossover: +crossover.toFixed(4) });
-    tables.push({ title: `temporal.route "auto": full route against sparse ¼ by projected bound (blob grid, default tier, ${size.join('×')}; ${PAIRS} paired frames after ${WARM}; limit ${sig(FULL_ROUTE_BOUND_LIMIT)}, this run's crossover ${sig(crossover)})`, rows });
+    const ab = await routeAB(seq, log, size, 'default', ROUTE_FRACTIONS);
+    gates.push(...ab.gates); tables.push(ab.table); evidence.push(ab.evidence);
   }
   // The dolly again, its kernels built by now; an oscillation of ±10 % about the limit: no switch (the hysteresis).
   const size = sizes[0], againDolly = await dollyRun(0.8, 0.02), base = routeConfig('auto', distanceFor(0.02, size), size);
@@ -125,14 +101,61 @@ export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
   const os = (await seq([routeConfig('auto', dA, size)], osc)).runs[0];
   gates.push(gate('oscillation-does-not-switch', `route switches over 16 frames alternating between 0.9× and 1.1× the limit (${sig(lim)}; hysteresis ×${ROUTE_HYSTERESIS}; must be 0)`, os.info.routeSwitches, 0, os.info.routeSwitches === 0));
   gates.push(...await scissorMotion(lab, grid, size));
-  const quality = await routeQuality(seq, grid, size);
+  const quality = await routeQuality(seq, size);
   gates.push(...quality.gates); tables.push(quality.table);
+  // The reduced tier's own limit (TIER_ROUTE_BOUND_LIMITS): its A/B and its error where the rule picks the full route, at the first size.
+  const reduced = await routeAB(seq, log, size, 'reduced', REDUCED_FRACTIONS);
+  gates.push(...reduced.gates); tables.push(reduced.table); evidence.push(reduced.evidence);
+  const reducedQuality = await routeQuality(seq, size, 'reduced');
+  gates.push(...reducedQuality.gates); tables.push(reducedQuality.table);
   // What a switch costs the main thread (reported: SwiftShader compiles on the CPU, so this is relative work).
   tables.push({ title: 'temporal.route "auto": what a switch costs the main thread (the dolly: the node\'s construction, which builds both routes, and its frames\' render() wall time in ms, SwiftShader; frame 0, which compiles both routes\' kernels, the switching frame, the one after it, and the others)',
     rows: [{ dolly: 'first, 2 % → 80 % (kernels new to this lesson)', ...firstDolly.cost }, { dolly: 'again, 80 % → 2 % (the same kernels built by the A/B)', ...againDolly.cost }] });
-  tables.push({ title: 'temporal.route "auto": the A/B evidence by size (ROUTE_AB_EVIDENCE holds a run of these; the limit is the mean of the sizes\' crossovers)',
-    rows: evidence.map((e) => ({ size: `${e.width}×${e.height}`, crossover: e.crossover, points: JSON.stringify(e.points) })) });
+  tables.push({ title: 'temporal.route "auto": the A/B evidence by tier and size (ROUTE_AB_EVIDENCE and REDUCED_ROUTE_AB_EVIDENCE hold runs of these; a tier\'s limit is the mean of its sizes\' crossovers)',
+    rows: evidence.map((e) => ({ tier: e.tier, size: `${e.width}×${e.height}`, crossover: e.crossover, points: JSON.stringify(e.points) })) });
   return { gates, tables, evidence };
+}
+
+/**
+ * The route A/B at one size for `tier`: per bound fraction, the full route, the tier's sparse route, the
+ * auto node and the unscissored full route in paired frames; gates: the rule's pick is not the slower
+ * route (sign test, outside the hysteresis band about the tier's limit), the node decides as the rule and
+ * renders the chosen route's image, the scissor changes no pixel.
+ */
+async function routeAB(seq, log, size, tier, fractions) {
+  const gates = [], limit = routeBoundLimit(tier), prefix = tier === 'default' ? '' : `${tier}-`;
+  const rows = [], points = [], at = size.join('x');
+  for (const target of fractions) {
+    const distance = distanceFor(target, size), cfg = ['full', 'sparse', 'auto', 'fullNoScissor'].map((r) => routeConfig(r, distance, size, tier));
+    const { fraction } = configFraction(cfg[0]), rule = decideTemporalRoute(fraction, null, 'projected corners', limit).choice;
+    log(`  route A/B ${tier === 'default' ? '' : tier + ' '}${size.join('×')}: bound ${(100 * fraction).toFixed(1)} % of the image (${Math.round(distance)} m)`);
+    const n = WARM + PAIRS, { runs } = await seq(cfg, still(cfg[0], n, [n - 1]));
+    const [full, sparse] = [runs[0].ms.slice(WARM), runs[1].ms.slice(WARM)];
+    const p50 = { full: percentile(full, 50), sparse: percentile(sparse, 50) }, ratio = p50.full / p50.sparse;
+    points.push([+fraction.toFixed(4), +ratio.toFixed(3)]);
+    const mine = rule === 'full' ? full : sparse, other = rule === 'full' ? sparse : full;
+    const slowerPairs = mine.filter((v, k) => v > other[k]).length;
+    const tag = `${prefix}${at}-bound-${Math.round(100 * target)}`;
+    // Within the hysteresis band about the limit the two routes tie by construction (the limit is their
+    // crossover), and a sign test at a tie fails 3.9 % of runs by chance: reported there, gated outside it.
+    const inBand = fraction > limit / ROUTE_HYSTERESIS && fraction < limit * ROUTE_HYSTERESIS;
+    if (!inBand) gates.push(gate(`${tag}-selection-follows-measurement`, `paired frames (of ${PAIRS}) in which the picked route (${rule}) is slower; wrong at ≥ ${SIGN_LIMIT} (sign test)`, slowerPairs, SIGN_LIMIT, slowerPairs < SIGN_LIMIT));
+    // The node decides itself (its camera in the browser): the same route as the rule here, and the image of that route.
+    const auto = runs[2], chosen = auto.info.route, same = rule === 'full' ? 0 : 1, nodeF = auto.info.routeDecision?.evidence.projectedBoundFraction ?? NaN;
+    gates.push(gate(`${tag}-node-decides-as-rule`, `the node's route (${chosen}) is the rule's (${rule}); |fraction_node − fraction_rule|`, Math.abs(nodeF - fraction), 1e-3, chosen === rule && Math.abs(nodeF - fraction) <= 1e-3));
+    const dSame = maxAbsError(auto.reads[0].out, runs[same].reads[0].out), dOther = maxAbsError(auto.reads[0].out, runs[1 - same].reads[0].out);
+    gates.push(gate(`${tag}-auto-image-is-chosen-route`, `max |auto − ${rule}| of the read frame (rgba); against the other route it is ${sig(dOther)}`, dSame, 1e-6, dSame <= 1e-6));
+    // The scissor changes no pixel: the full route against itself dispatching every pixel.
+    const dScissor = maxAbsError(runs[0].reads[0].out, runs[3].reads[0].out);
+    gates.push(gate(`${tag}-scissor-same-image`, 'max |full − full without the scissor| of the read frame (rgba)', dScissor, 0, dScissor === 0));
+    rows.push({ bound: `${(100 * fraction).toFixed(1)} %`, distanceM: Math.round(distance), fullP50: sig(p50.full), fullP95: sig(percentile(full, 95)),
+      fullNoScissorP50: sig(percentile(runs[3].ms.slice(WARM), 50)), sparseP50: sig(p50.sparse), sparseP95: sig(percentile(sparse, 95)),
+      ratio: sig(ratio), faster: ratio < 1 ? 'full' : 'sparse', ruleChooses: rule, pairsThePickLost: `${slowerPairs}/${PAIRS}`, signTest: inBand ? 'reported (within the hysteresis band: a tie)' : 'gated', autoVsOtherRoute: sig(dOther) });
+  }
+  const crossover = routeCrossover([{ points }]);
+  const ev = { tier, width: size[0], height: size[1], points, crossover: +crossover.toFixed(4) };
+  const table = { title: `temporal.route "auto": full route against sparse ¼ by projected bound (blob grid, ${tier} tier, ${size.join('×')}; ${PAIRS} paired frames after ${WARM}; limit ${sig(limit)}, this run's crossover ${sig(crossover)})`, rows };
+  return { gates, table, evidence: ev };
 }
 
 /**
@@ -155,13 +178,15 @@ async function scissorMotion(lab, grid, size) {
   ];
 }
 
-/** Bounds at which the rule picks the full route (below FULL_ROUTE_BOUND_LIMIT), where its error is read. */
+/** Bounds at which the rule picks the full route (below the default tier's limit, and the reduced tier's), where its error is read. */
 export const QUALITY_FRACTIONS = [0.02, 0.05, 0.1];
 /**
  * Bounds at which the sparse route is still above the budget at frame 64, the witness that the
  * measurement can exceed it (at 10 % it is within: 3.6 % in the first run, so there it is reported).
  */
-const WITNESS_FRACTIONS = [0.02, 0.05];
+const WITNESS_FRACTIONS = { default: [0.02, 0.05], reduced: [0.02] };
+/** The route budget per tier: lesson 08's for the default tier; the reduced tier's is twice it, as its tier budget is (8 % against 4 %). */
+const ROUTE_BUDGETS = { default: STATIC_BUDGET, reduced: 2 * STATIC_BUDGET };
 const QUALITY_FRAMES = 64, FULL_READS = [0, 1, QUALITY_FRAMES - 1];
 
 /**
@@ -170,22 +195,22 @@ const QUALITY_FRAMES = 64, FULL_READS = [0, 1, QUALITY_FRAMES - 1];
  * reference lesson 08's route budget is stated against. The full route has no history: each frame is a
  * fresh estimate, one ray through each pixel centre (its blue-noise offset changes), so it is read at
  * frames 1, 2 and 64 and the worst must be within that budget and below the sparse route's at frame 64
- * (4 samples a pixel by then), which at 2 % and 5 % misses the budget, so the measurement can fail. (The tiers' budgets, lesson 10, are against
+ * (4 samples a pixel by then), which misses the budget at 2 % and 5 % (the default tier) and at 2 % (the reduced tier, whose route budget is twice the default's), so the measurement can fail. (The tiers' budgets, lesson 10, are against
  * a finer march: this is the route's part of the error, not the tier's.)
  */
-async function routeQuality(seq, grid, size) {
-  const gates = [], rows = [];
+async function routeQuality(seq, size, tier = 'default') {
+  const gates = [], rows = [], prefix = tier === 'default' ? '' : `${tier}-`;
   for (const target of QUALITY_FRACTIONS) {
-    const distance = distanceFor(target, size), [full, sparse] = ['full', 'sparse'].map((r) => routeConfig(r, distance, size));
+    const distance = distanceFor(target, size), [full, sparse] = ['full', 'sparse'].map((r) => routeConfig(r, distance, size, tier));
     const reference = { config: { ...full, temporal: { ...full.temporal, pixelJitter: 'stratified' } }, offsets: 32 };
     const { runs } = await seq([full, sparse], still(full, QUALITY_FRAMES, FULL_READS), reference);
     const fullErrs = runs[0].reads.map((r) => temporalError(r.out, r.ref).L), fullErr = Math.max(...fullErrs);
     const sparseErr = temporalError(runs[1].reads.at(-1).out, runs[1].reads.at(-1).ref).L;
-    const fraction = configFraction(full).fraction, tag = `${size.join('x')}-bound-${Math.round(100 * target)}`, b = STATIC_BUDGET;
-    gates.push(gate(`${tag}-full-route-within-route-budget`, `the full route (picked here): worst relative RMSE of L at frames 1, 2 and ${QUALITY_FRAMES} vs the same march converged (lesson 08's route budget ${b})`, fullErr, b, fullErr <= b));
+    const fraction = configFraction(full).fraction, tag = `${prefix}${size.join('x')}-bound-${Math.round(100 * target)}`, b = ROUTE_BUDGETS[tier];
+    gates.push(gate(`${tag}-full-route-within-route-budget`, `the full route (picked here): worst relative RMSE of L at frames 1, 2 and ${QUALITY_FRAMES} vs the same march converged (the ${tier} tier's route budget ${b})`, fullErr, b, fullErr <= b));
     gates.push(gate(`${tag}-full-route-beats-sparse`, `the full route's worst error ÷ the sparse ¼ route's at frame ${QUALITY_FRAMES} (must be < 1)`, fullErr / sparseErr, 1, fullErr < sparseErr));
-    if (WITNESS_FRACTIONS.includes(target)) gates.push(gate(`${tag}-sparse-at-64-misses-route-budget`, `the sparse ¼ route at frame ${QUALITY_FRAMES} (4 samples a pixel): the same error (must exceed ${b}, or the measurement could not fail)`, sparseErr, b, sparseErr > b));
+    if (WITNESS_FRACTIONS[tier].includes(target)) gates.push(gate(`${tag}-sparse-at-64-misses-route-budget`, `the sparse ¼ route at frame ${QUALITY_FRAMES} (4 samples a pixel): the same error (must exceed ${b}, or the measurement could not fail)`, sparseErr, b, sparseErr > b));
     rows.push({ bound: `${(100 * fraction).toFixed(1)} %`, fullRouteFrames1And2And64: fullErrs.map(sig).join(' / '), sparseRouteFrame64: sig(sparseErr), routeBudget: b });
   }
-  return { gates, table: { title: `temporal.route "auto": the error where the rule picks the full route (blob grid, default tier, ${size.join('×')}, still camera; relative RMSE of L vs the same march converged: 32 stratified sub-pixel positions)`, rows } };
+  return { gates, table: { title: `temporal.route "auto": the error where the rule picks the full route (blob grid, ${tier} tier, ${size.join('×')}, still camera; relative RMSE of L vs the same march converged: 32 stratified sub-pixel positions)`, rows } };
 }

@@ -131,7 +131,9 @@ export const TIER_TEMPORAL = deepFreeze({
   // not shipped until that bench is rerun). "auto": the full route while a box or grid covers < FULL_ROUTE_BOUND_LIMIT of the image (the
   // lesson-10 A/B of this tier: cheaper, and 0.6–3.4 % against 3.6–8.8 % for sparse 64 frames in); a slab sky stays sparse.
   default: { route: 'auto', scale: 4 },
-  reduced: { route: 'sparse', scale: 4 }, // as default
+  // "auto" as default, with its own limit: the full route while a box or grid covers < 0.29 of the image (its A/B,
+  // temporal/routeSelection.js: 32 steps make the full route cheaper for longer; 0.2–3.5 % against 1.7–8.8 % for sparse 64 frames in).
+  reduced: { route: 'auto', scale: 4 },
 });
 
 /**

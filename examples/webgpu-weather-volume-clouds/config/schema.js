@@ -185,7 +185,7 @@ const march = object({
 
 const T = TEMPORAL_DEFAULTS;
 const temporal = object({
-  route: oneOfValues(['full', 'reduced', 'sparse', 'auto'], { default: T.route, description: '"full": every pixel every frame, no history; "reduced": a 1/scale grid upsampled by depth each frame, no history; "sparse": one jittered pixel of each scale×scale block per frame, full-resolution history with reprojection; "auto" (clouds() node): "full" while the clouds\' projected bound covers less of the image than the measured crossover, else "sparse", decided every frame and logged in sky.lastDecision.temporalRoute (temporal/routeSelection.js).' }),
+  route: oneOfValues(['full', 'reduced', 'sparse', 'auto'], { default: T.route, description: '"full": every pixel every frame, no history; "reduced": a 1/scale grid upsampled by depth each frame, no history; "sparse": one jittered pixel of each scale×scale block per frame, full-resolution history with reprojection; "auto" (clouds() node): "full" while the clouds\' projected bound covers less of the image than the tier\'s measured limit (TIER_ROUTE_BOUND_LIMITS: default 0.16, reduced 0.29; ultra and high 0, always "sparse"), else "sparse", decided every frame and logged in sky.lastDecision.temporalRoute (temporal/routeSelection.js).' }),
   scale: oneOfValues([2, 4], { default: T.scale, description: 'Linear divisor of the marched grid (2: ¼ of the pixels, 4: 1/16).' }),
   responseTime: positive(' (s, the history time constant τ of α = 1 − e^{−Δt/τ})', { default: T.responseTime }),
   clipGamma: nonNegative(' (width of the variance-clip box in standard deviations)', { default: T.clipGamma }),

@@ -7,8 +7,8 @@
 // temporal/routeParts.js) and, from its first frame, within the routes' budget against the same march
 // converged (lesson 10 gates both where the rule picks it; at its 2 % and 5 % bounds the sparse route
 // is still above the budget 64 frames in, at 10 % within it but above the full route). The limit
-// is the crossover of paired A/B frame timings (ROUTE_AB_EVIDENCE), re-measured by every run of the
-// lesson-10 gates, which fail when the rule picks the route its own paired frames show slower (outside
+// is per tier (TIER_ROUTE_BOUND_LIMITS), the crossover of paired A/B frame timings (ROUTE_AB_EVIDENCE,
+// REDUCED_ROUTE_AB_EVIDENCE), re-measured by every run of the lesson-10 gates, which fail when the rule picks the route its own paired frames show slower (outside
 // the hysteresis band about the limit, where the routes tie by construction).
 import { Vector3 } from 'three/webgpu';
 import { shellAxes } from '../majorant/axes.js';
@@ -26,11 +26,40 @@ export const ROUTE_AB_EVIDENCE = Object.freeze([
   { width: 320, height: 180, points: [[0.0194, 0.207], [0.0506, 0.367], [0.0989, 0.737], [0.2004, 1.269], [0.4008, 2.143], [0.8, 4.267]] },
 ]);
 
+/**
+ * The same A/B for the reduced tier (32 steps, sparse ¼): npm run bench:tier-routes, 2026-12-22
+ * (validation/evidence/tier-routes.json; the lesson-10 gates rerun it at 160×90): crossovers 0.289 at
+ * 160×90 and 0.284 at 320×180. Fewer steps make the full route's march cheaper while the sparse route's
+ * resolve at every pixel costs the same, so the full route stays cheaper to a larger bound.
+ */
+export const REDUCED_ROUTE_AB_EVIDENCE = Object.freeze([
+  { width: 160, height: 90, points: [[0.0488, 0.257], [0.0975, 0.443], [0.2022, 0.693], [0.3022, 1.047], [0.3957, 1.273], [0.8, 2.828]] },
+  { width: 320, height: 180, points: [[0.0506, 0.268], [0.0989, 0.447], [0.2004, 0.761], [0.3022, 1.051], [0.4008, 1.331], [0.8, 2.912]] },
+]);
+
 /** The limit from A/B evidence: the mean over sizes of where p50 full ÷ p50 sparse first reaches 1 (piecewise linear in the fraction). */
 export const routeCrossover = (evidence) => evidence.reduce((a, e) => a + crossoverOccupancy(e.points), 0) / evidence.length;
 
-/** Projected bound fraction below which the full route is cheaper (routeCrossover of the evidence, to 0.01). */
-export const FULL_ROUTE_BOUND_LIMIT = 0.16;
+/**
+ * Per tier, the projected bound fraction below which "auto" runs the full route (routeCrossover of the
+ * tier's evidence, to 0.01). Ultra and high: 0, the full route never. Their light samples are jittered
+ * per frame (march.lightOffset "blueNoise") and the full route keeps no history, so its frames are as
+ * noisy as one sample. In npm run bench:tier-routes (2026-12-22), at 2–10 % bounds and both sizes, the
+ * high tier's full route read 17–19 % against the same march converged and its sparse ½ route 2.1–2.4 %
+ * 64 frames in (budget 2 %); ultra's 11–12 % and 1.3–1.6 % (budget 1 %). So they stay sparse even where
+ * their full route is the cheaper one (crossovers: high 0.233 and 0.214, ultra 0.116 and 0.107).
+ */
+export const TIER_ROUTE_BOUND_LIMITS = Object.freeze({ ultra: 0, high: 0, default: 0.16, reduced: 0.29 });
+
+/** The default tier's limit (the one lesson 10's route A/B and its gates are built around). */
+export const FULL_ROUTE_BOUND_LIMIT = TIER_ROUTE_BOUND_LIMITS.default;
+
+/** The "auto" limit of a tier (TIER_ROUTE_BOUND_LIMITS); reference quality refuses "auto" (config/rules.js). */
+export function routeBoundLimit(quality) {
+  const limit = TIER_ROUTE_BOUND_LIMITS[quality];
+  if (limit === undefined) throw new Error(`routeBoundLimit: no route limit for quality "${quality}" (one of ${Object.keys(TIER_ROUTE_BOUND_LIMITS).join(', ')})`);
+  return limit;
+}
 
 /** A decision is only reversed when the fraction moves this factor past the limit (no flicker between routes). */
 export const ROUTE_HYSTERESIS = 1.25;
@@ -105,6 +134,10 @@ export function projectedBoundFraction(box, camera, width, height) {
  * @returns {{ choice: 'full' | 'sparse', evidence: object, reason: string }}
  */
 export function decideTemporalRoute(fraction, current = null, why = '', limit = FULL_ROUTE_BOUND_LIMIT) {
+  if (limit === 0) {
+    return { choice: 'sparse', evidence: { projectedBoundFraction: +fraction.toFixed(4), limit, hysteresis: ROUTE_HYSTERESIS, boundBy: why },
+      reason: 'no bound is small enough for this tier (limit 0): its full route, with light samples jittered per frame and no history, misses the tier\'s budget (lesson 10): the sparse route (a pixel of each block per frame, with history)' };
+  }
   const toFull = current === 'full' ? limit * ROUTE_HYSTERESIS : current === 'sparse' ? limit / ROUTE_HYSTERESIS : limit;
   const choice = fraction < toFull ? 'full' : 'sparse';
   const kept = current !== null && choice === current && (fraction < limit) !== (choice === 'full');
