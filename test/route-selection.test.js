@@ -119,6 +119,25 @@ describe('the decision', () => {
     expect(refuted(FULL_ROUTE_BOUND_LIMIT, rows).some((f) => Math.abs(f - 0.2) < 0.01)).toBe(true);
   });
 
+  it('the limits per tier are the committed bench:tier-routes run: the reduced evidence is its points, and lesson 10\'s table quotes its crossovers and error ranges', () => {
+    const bench = JSON.parse(readFileSync(new URL('../validation/evidence/tier-routes.json', import.meta.url), 'utf8'));
+    const rowsOf = (tier) => bench.rows.filter((r) => r.tier === tier);
+    expect(rowsOf('reduced').map((r) => ({ width: r.width, height: r.height, points: r.points }))).toEqual(REDUCED_ROUTE_AB_EVIDENCE.map((e) => ({ ...e })));
+    const lesson = readFileSync(new URL('../lessons/10-error-bounded-tiers/README.md', import.meta.url), 'utf8');
+    const pct = (x, d) => (100 * x).toFixed(d);
+    // Decimals of the table's ranges: full route min, full route max, sparse route (high's "17–19 %", reduced's "0.20–3.5 %").
+    for (const [tier, [dMin, dMax, dSparse]] of [['reduced', [2, 1, 1]], ['high', [0, 0, 1]], ['ultra', [0, 0, 1]]]) {
+      const rows = rowsOf(tier), full = rows.flatMap((r) => r.quality.flatMap((q) => q.fullFrames1And2And64)), sparse = rows.flatMap((r) => r.quality.map((q) => q.sparseFrame64));
+      const line = lesson.split('\n').find((l) => l.startsWith(`| ${tier} |`));
+      expect(line, tier).toBeDefined();
+      for (const r of rows) expect(line).toContain(` ${r.crossover.toFixed(3)} |`);
+      expect(line).toContain(`${pct(Math.min(...full), dMin)}–${pct(Math.max(...full), dMax)} %`);
+      expect(line).toContain(`${pct(Math.min(...sparse), dSparse)}–${pct(Math.max(...sparse), dSparse)} %`);
+      // Why ultra and high get 0: their full route misses the tier's budget wherever it would be picked.
+      if (tier !== 'reduced') { expect(routeBoundLimit(tier)).toBe(0); expect(Math.min(...full)).toBeGreaterThan(rows[0].budget); }
+    }
+  });
+
   it('the same test refutes the routes as they were (always sparse) and always full', () => {
     const rows = committedAB();
     expect(refuted(0, rows)).toContain(0.02);     // sparse where full wins every pair

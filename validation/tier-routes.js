@@ -10,7 +10,7 @@ import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { openLab, REPO_ROOT } from './harness.js';
 import { loadConfigFile } from './fixtures.js';
-import { routeConfig, distanceFor, configFraction } from './gates/route-selection.js';
+import { routeConfig, distanceFor, configFraction, still } from './gates/route-selection.js';
 import { TIER_TEMPORAL } from '../examples/webgpu-weather-volume-clouds/config/index.js';
 import { routeCrossover } from '../examples/webgpu-weather-volume-clouds/temporal/routeSelection.js';
 import { TIER_BUDGETS } from './tier-measure.js';
@@ -21,7 +21,6 @@ import { PAIRS } from './gates/lesson-05.js';
 const TIERS = (process.argv[2] ?? 'reduced,high,ultra').split(','), SIZES = [[160, 90], [320, 180]], WARM = 8;
 const FRACTIONS = [0.05, 0.1, 0.2, 0.3, 0.4, 0.8], QUALITY_FRACTIONS = [0.02, 0.05, 0.1], QUALITY_FRAMES = 64;
 const grid = loadConfigFile('validation/fixtures/blob.json').grid;
-const still = (c, n, reads) => Array.from({ length: n }, (_, k) => ({ position: c.camera.position, target: c.camera.target, up: c.camera.up, time: 0, frameIndex: k, read: reads.includes(k) }));
 const sig = (x) => +x.toPrecision(3);
 
 const lab = await openLab();

@@ -7,7 +7,7 @@
 // own (ultra, high Keys' cubic; default, reduced Catmull–Rom), or one filter for every tier.
 // And the scene: the sky, or one cumulus (a 32³ grid, 1.6 km across) for `temporal.route: "auto"`
 // ("Choosing the route from the projected bound"): seen from afar it covers a few per cent of the image and runs the
-// full route; scroll to dolly toward it and past 20 % (the 16 % limit × the 1.25 hysteresis) it swaps
+// full route; scroll to dolly toward it and past 20 % (at the default tier: the 16 % limit × the 1.25 hysteresis) it swaps
 // to the sparse route, back out below 12.8 % to full (the stats line shows the route and its evidence, sky.lastDecision).
 // The probe: going from ultra to reduced cuts the density fetches per pixel. The viewer's own checks:
 // the auto route follows a dolly toward the cumulus, swapping routes without a rebuild.

@@ -59,7 +59,8 @@ export function distanceFor(fraction, size = ROUTE_SIZE) {
   return Math.sqrt(lo * hi);
 }
 
-const still = (config, n, reads = []) => Array.from({ length: n }, (_, k) => ({ position: config.camera.position, target: config.camera.target, up: config.camera.up, time: 0, frameIndex: k, read: reads.includes(k) }));
+/** `n` still frames of a config's view, read at `reads`. */
+export const still = (config, n, reads = []) => Array.from({ length: n }, (_, k) => ({ position: config.camera.position, target: config.camera.target, up: config.camera.up, time: 0, frameIndex: k, read: reads.includes(k) }));
 
 export async function routeSelectionGates({ lab, log, sizes = ROUTE_SIZES }) {
   const grid = loadConfigFile(FIXTURE).grid, gates = [], tables = [], evidence = [];
