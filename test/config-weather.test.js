@@ -268,6 +268,7 @@ describe('weather density: bad inputs give exact path + code', () => {
     ['size length 3', (c) => (c.medium.density.weatherMap.size = [64, 64, 1]), 'medium.density.weatherMap.size', 'bad-length'],
     ['extent [0, 1000]', (c) => (c.medium.density.weatherMap.extent = [0, 1000]), 'medium.density.weatherMap.extent[0]', 'not-positive'],
     ['weather file missing', (c) => delete c.medium.density.weatherMap.file, 'medium.density.weatherMap.file', 'required'],
+    ['procedural map 128×64 (the generator makes square maps)', (c) => { delete c.medium.density.weatherMap.file; c.medium.density.weatherMap.procedural = { seed: 3 }; c.medium.density.weatherMap.size = [128, 64]; }, 'medium.density.weatherMap.size', 'not-square'],
     ['weather file empty', (c) => (c.medium.density.weatherMap.file = ''), 'medium.density.weatherMap.file', 'empty'],
     ['overlapping layers', (c) => (c.medium.density.layers[1].top = 5500), `${L}[1].base`, 'overlap'],
     ['layer inside another', (c) => (c.medium.density.layers[1] = { channel: 'r', base: 6000, top: 7000, shapeScale: 1, detailScale: 1 }), `${L}[1].base`, 'overlap'],

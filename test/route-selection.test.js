@@ -327,3 +327,15 @@ describe('clouds() with temporal.route "auto"', () => {
     expect(r.errors.map((e) => e.path)).toContain('temporal.route');
   });
 });
+
+describe('the names the docs use are importable', () => {
+  it('TIER_ROUTE_BOUND_LIMITS, routeBoundLimit, TIER_TEMPORAL and TIER_SHADOW from the main entry; the fits from ./config', async () => {
+    const main = await import('../examples/webgpu-weather-volume-clouds/index.js');
+    const config = await import('../examples/webgpu-weather-volume-clouds/config/index.js');
+    expect(main.TIER_ROUTE_BOUND_LIMITS).toEqual({ ultra: 0, high: 0, default: 0.16, reduced: 0.29 });
+    expect(main.routeBoundLimit('reduced')).toBe(main.TIER_ROUTE_BOUND_LIMITS.reduced);
+    expect(main.TIER_TEMPORAL).toBe(config.TIER_TEMPORAL);
+    expect(main.TIER_SHADOW).toBe(config.TIER_SHADOW);
+    for (const k of ['MULTIPLE_SCATTERING_FIT', 'SKY_LIGHT_FIT', 'LAYER_PRESET_OPTICAL_DEPTH']) expect(Object.isFrozen(config[k])).toBe(true);
+  });
+});

@@ -1,34 +1,39 @@
 #!/usr/bin/env node
 // npm run memory — the memory and bandwidth table (Derived: formats × sizes). Writes
 // references/memory-and-bandwidth.md and validation/evidence/memory.json from the shipped fixtures'
-// configs and from 1920×1080 at the tier scales. The rows are what the library's node allocates for
-// each route (CloudsNode#resources(), read in Node), so the table follows the code.
+// configs, from 1920×1080 per route on the coverage-30 fixture, and from 1920×1080 per tier as clouds()
+// builds it with its own defaults. The rows are what the library's node allocates (CloudsNode#resources(),
+// read in Node), so the table follows the code.
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { REPO_ROOT } from './harness.js';
 import { loadConfigFile } from './fixtures.js';
 import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config/index.js';
-import { NODE_SHAPE_NOISE_SIZE } from '../examples/webgpu-weather-volume-clouds/config/presets.js';
+import { NODE_SHAPE_NOISE_SIZE, TIER_TEMPORAL } from '../examples/webgpu-weather-volume-clouds/config/presets.js';
 import { macrocellLayout } from '../examples/webgpu-weather-volume-clouds/majorant/macrocellLayout.js';
 import { shadowLayout } from '../examples/webgpu-weather-volume-clouds/shadow/shadowLayout.js';
 import { BYTES_PER_TEXEL } from '../examples/webgpu-weather-volume-clouds/resources.js';
 import { resourcesOf, hostRows } from './resources-of.js';
+import { PerspectiveCamera } from 'three/webgpu';
+import { CloudsNode } from '../examples/webgpu-weather-volume-clouds/CloudsNode.js';
 
 const BPT = BYTES_PER_TEXEL;
 /** The routes at 1920×1080 output: every pixel, and the sparse temporal route at ½ and ¼ (lesson 08). */
-export const ROUTES = [['full (every pixel, no history)', { route: 'full' }], ['sparse ½ (history)', { route: 'sparse', scale: 2 }], ['sparse ¼ (history; the clouds() default)', { route: 'sparse', scale: 4 }], ['sparse ¼, Lanczos-3 history (temporal.historyFilter)', { route: 'sparse', scale: 4, historyFilter: 'lanczos3' }]];
+export const ROUTES = [['full (every pixel, no history)', { route: 'full' }], ['sparse ½ (history)', { route: 'sparse', scale: 2 }], ['sparse ¼ (history)', { route: 'sparse', scale: 4 }], ['sparse ¼, Lanczos-3 history (temporal.historyFilter)', { route: 'sparse', scale: 4, historyFilter: 'lanczos3' }]];
 
 /**
  * Every texture and target of a config's route — what the library's node allocates for it
  * (resources()) plus the CLI's host pass — with format, size and bytes; and bytes per dispatch.
  * @param {{ counters?: boolean }} [opts] whether the debug counters are compiled (the CLI and gates do)
  */
-export function memoryRows(config, cloudW, cloudH, hostW = cloudW, hostH = cloudH, { counters = true } = {}) {
+export function memoryRows(config, cloudW, cloudH, hostW = cloudW, hostH = cloudH, { counters = true, resources = null } = {}) {
   const d = config.medium.density;
-  const rows = [...resourcesOf(config, { width: cloudW, height: cloudH, counters }), ...hostRows(hostW, hostH)]
+  const rows = [...(resources ?? resourcesOf(config, { width: cloudW, height: cloudH, counters })), ...hostRows(hostW, hostH)]
     .map((r) => ({ name: r.label, format: r.format, size: r.size.join('×'), bytes: r.bytes, owner: r.owner }));
-  const t = config.temporal ?? { route: 'full' }, sc = t.route === 'full' ? 1 : t.scale;
+  // "auto" runs sparse for a weather sky (its bound reaches behind the eye: temporal/routeSelection.js).
+  const t0 = config.temporal ?? { route: 'full' }, t = t0.route === 'auto' && d.kind === 'weather' ? { ...t0, route: 'sparse' } : t0, sc = t.route === 'full' ? 1 : t.scale;
+  if (t.route === 'auto') throw new Error('memory: temporal.route "auto" on a box or grid holds both routes; give the route');
   const px = Math.ceil(cloudW / sc) * Math.ceil(cloudH / sc), full = cloudW * cloudH;
   const perDispatch = [
     { pass: `march: writes ${config.quality === 'reference' ? 'cloudRadianceReference' : 'cloudRadiance'}${t.route === 'full' ? '' : ' + cloudSampleDepth'}${counters ? ' + cloudCounters' : ''} (${px} marched pixels)`, bytes: px * ((config.quality === 'reference' ? BPT.rgba32float : BPT.rgba16float) + (t.route === 'full' ? 0 : BPT.rgba16float) + (counters ? BPT.rgba32float : 0)) },
@@ -48,13 +53,26 @@ export function memoryRows(config, cloudW, cloudH, hostW = cloudW, hostH = cloud
   perDispatch.push({ pass: `composite: reads host colour + ${t.route === 'full' ? 'cloudRadiance' : 'history'}, writes output (rgba16float)`, bytes: hostW * hostH * 3 * BPT.rgba16float });
   if (d.kind === 'weather' && config.shadow.mode === 'map') {
     const L = shadowLayout(config);
-    perDispatch.push({ pass: `shadow: one cascade refresh writes (${config.shadow.update === 'roundRobin' ? 'one per frame, round robin' : 'every cascade per frame'})`, bytes: L.res * L.res * L.slices * BPT.r32float });
+    perDispatch.push({ pass: `shadow: one cascade refresh writes (${config.shadow.update === 'roundRobin' ? 'at most one per frame, an out-of-date one' : 'every cascade per frame'})`, bytes: L.res * L.res * L.slices * BPT.r32float });
   }
   if (d.kind === 'weather' && config.march.emptySpaceSkipping === 'macrocells') {
     const cells = macrocellLayout(d, config.march).cells;
     perDispatch.push({ pass: 'macrocells: rebuild writes (when the time window, map or coverage changes)', bytes: cells.reduce((a, b) => a * b, 1) * BPT.r32float });
   }
   return { rows, perDispatch, total: rows.reduce((s, r) => s + r.bytes, 0) };
+}
+
+/**
+ * What `clouds(depth, camera, { quality })` allocates with its own defaults (NODE_DEFAULTS, the tier's
+ * TIER_TEMPORAL and TIER_SHADOW) at width×height, without the debug counters, and its bytes per dispatch.
+ */
+export function nodeTierRows(quality, width, height) {
+  const sky = new CloudsNode(null, new PerspectiveCamera(60, width / height, 1, 1e5), { quality });
+  sky.setSize(width, height);
+  const resources = sky.resources(), params = sky.params;
+  sky.dispose();
+  // The shadow layout centres its cascades on the camera: the one above, at the origin.
+  return { params, ...memoryRows({ ...params, camera: { position: [0, 0, 0] } }, width, height, width, height, { counters: false, resources }) };
 }
 
 const mib = (b) => (b / 1048576).toFixed(3);
@@ -86,13 +104,19 @@ export function memoryDocument() {
   for (const [name, temporal] of ROUTES) {
     const m = memoryRows(validateCloudConfig({ ...c, temporal }).normalized, 1920, 1080, 1920, 1080, { counters: false });
     out.sections.push({ title: `1920×1080, ${name}`, ...m });
-    md += `\n## 1920×1080 output, ${name}\n\n${table(m)}\n`;
+    md += `\n## 1920×1080 output, weather-coverage-30 (macrocells + shadow map), ${name}\n\n${table(m)}\n`;
   }
   // What clouds() allocates with its own defaults: the 128³ Perlin–Worley shape volume (configs keep 64³).
   const d = structuredClone(cfg); d.medium.density.noise = { ...d.medium.density.noise, shape: { ...d.medium.density.noise.shape, size: NODE_SHAPE_NOISE_SIZE } };
   const nodeCfg = validateCloudConfig(d).normalized, mNode = memoryRows(nodeCfg, 1920, 1080, 1920, 1080, { counters: false });
   out.sections.push({ title: `1920×1080, clouds() defaults (${NODE_SHAPE_NOISE_SIZE}³ shape noise)`, ...mNode });
   md += `\n## 1920×1080 output, full resolution, clouds() default noise (${NODE_SHAPE_NOISE_SIZE}³ shape, ${nodeCfg.medium.density.noise.detail.size}³ detail)\n\n${table(mNode)}\n`;
+  for (const q of ['ultra', 'high', 'default', 'reduced']) {
+    const m = nodeTierRows(q, 1920, 1080), t = m.params.temporal;
+    const asked = TIER_TEMPORAL[q].route, what = `${asked}${asked === t.route ? '' : ` (${t.route} for this sky)`} 1/${t.scale}, ${t.historyFilter ?? 'catmullRom'} history, shadow ${m.params.shadow.mode}`;
+    out.sections.push({ title: `1920×1080, clouds() at quality "${q}"`, route: what, rows: m.rows, perDispatch: m.perDispatch, total: m.total });
+    md += `\n## 1920×1080 output, clouds() at quality "${q}" (its own defaults: ${what})\n\n${table(m)}\n`;
+  }
   md += '\nDepth beyond 65 504 m is never written to a half float here: host depth is depth32float, the march converts it to metres in\n' +
     'registers, and the temporal routes store logarithms of distances (cloudSampleDepth, historyAux).\n';
   return { md, out };

@@ -11,8 +11,9 @@
 export { clouds, CloudsNode, structureKey } from './CloudsNode.js';
 export {
   validateCloudConfig, validateCloudParams, CloudParamsError, QUALITY_PRESETS, LAYER_PRESETS, CLOUD_PRESETS, LAYER_DEFAULTS, NODE_DEFAULTS,
-  SHADOW_DEFAULTS, MACROCELL_DEFAULTS, CONFIG_SCHEMA, PARAMS_SCHEMA, canonicalJSON,
+  SHADOW_DEFAULTS, MACROCELL_DEFAULTS, CONFIG_SCHEMA, PARAMS_SCHEMA, canonicalJSON, TIER_TEMPORAL, TIER_SHADOW,
 } from './config/index.js';
+export { TIER_ROUTE_BOUND_LIMITS, routeBoundLimit } from './temporal/routeSelection.js';
 export { CloudCapabilityError, CloudDeviceLostError, assertWebGPUBackend, createCloudRenderer, watchDeviceLoss, deviceLostError } from './capability.js';
 export { proceduralWeatherMap, makeWeatherMap } from './noise/weatherMap.js';
 export { RESOURCES } from './resources.js';

@@ -92,9 +92,11 @@ export async function runGates({ lab, log }) {
     rows.push({ case: MOTION_CASE, variant: motionVariants[i][1], relRmseL: sig(x.e), relRmseCover: sig(x.cover) });
     return x;
   });
-  // The aim (≤ 2× the static budget) is reported in the table; this fixture's horizon rows keep one
-  // sample ~40 % noisy, so the gate is what reprojection must prove: ≥ 3× below same-UV blending.
-  rows.push({ case: 'motion path: aim ≤ ' + MOTION_BUDGET, variant: 'sparse ¼, reprojected', relRmseL: sig(m.e), met: m.e <= MOTION_BUDGET ? 'yes' : 'no' });
+  // Issue 10's motion gate: ≤ 2× the static budget over the path (the runs are deterministic, so the
+  // value is the same every run; same-UV blending fails it below). And what reprojection must prove
+  // whatever the budget: ≥ 3× below same-UV blending.
+  rows.push({ case: 'motion path: budget ≤ ' + MOTION_BUDGET, variant: 'sparse ¼, reprojected', relRmseL: sig(m.e), met: m.e <= MOTION_BUDGET ? 'yes' : 'no' });
+  gates.push(gate('motion-path-within-budget', `motion-path error: RMS over frames 40, 80 and 120 of the relative RMSE of L vs each frame's converged reference (budget ${MOTION_BUDGET}, 2× the static)`, m.e, MOTION_BUDGET, m.e <= MOTION_BUDGET));
   gates.push(gate('motion-path-beats-same-uv', 'motion-path error: same-UV ÷ reprojected (must be ≥ 3)', sameUV.e / m.e, 3, sameUV.e / m.e >= 3));
   gates.push(gate('motion-no-reset', 'history resets during ordinary motion (after the first frame)', m.r.info.resets - 1, 0, m.r.info.resets === 1));
   gates.push(gate('motion-same-uv-fails', 'same-UV blend: the motion-path error (must exceed the budget)', sameUV.e, MOTION_BUDGET, sameUV.e > MOTION_BUDGET));

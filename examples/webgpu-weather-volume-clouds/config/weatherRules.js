@@ -102,7 +102,11 @@ function weatherMap(R, wm, P, options, mode) {
     return null;
   }
   if (wm.file !== undefined) { out.file = filePath(R, wm.file, `${P}.file`, options.baseDir); if (out.file === null) return null; }
-  if (wm.procedural !== undefined) out.procedural = { seed: 1, octaves: 4, cellsPerTile: 4, coverage: [0.45, 0.35, 0, 0], algorithm: 'pw-v2', ...clone(wm.procedural) };
+  if (wm.procedural !== undefined) {
+    // The generator tiles a square of noise cells (noise/weatherMap.js): a non-square size has no map.
+    if (wm.size[0] !== wm.size[1]) { R.error(`${P}.size`, 'not-square', `a procedural map is square: give size [n, n], got ${wm.size.join('×')}`); return null; }
+    out.procedural = { seed: 1, octaves: 4, cellsPerTile: 4, coverage: [0.45, 0.35, 0, 0], algorithm: 'pw-v2', ...clone(wm.procedural) };
+  }
   if (wm.data !== undefined) {
     const need = 4 * wm.size[0] * wm.size[1];
     if (!(wm.data instanceof Float32Array) || wm.data.length !== need) { R.error(`${P}.data`, 'bad-length', `must be a Float32Array of ${need} values (size ${wm.size.join('×')} × rgba), got ${describe(wm.data)}${wm.data?.length !== undefined ? ` of length ${wm.data.length}` : ''}`); return null; }
