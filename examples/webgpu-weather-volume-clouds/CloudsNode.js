@@ -33,6 +33,7 @@ import { physicsInstant } from './boundary/time.js';
 import { followBoundary, standaloneSnapshots, boundaryPhysics } from './boundary/nodeBinding.js';
 import { classifyChange } from './boundary/qualityTransition.js';
 import { CloudBoundaryError } from './boundary/errors.js';
+import { followedCamera, jitterScratch, nonFiniteCamera } from './state/hostJitter.js';
 
 const _size = /*@__PURE__*/ new Vector2();
 const _a = /*@__PURE__*/ new Vector3(), _b = /*@__PURE__*/ new Vector3();
@@ -104,9 +105,12 @@ export class CloudsNode extends TempNode {
     this._outputNode = texture(this.radianceTarget, screenUV);
     /**
      * builds: structural (re)compiles; resizes: target reallocations; dispatches: march kernels run; routeSwitches: temporal.route "auto"
-     * changes; dispatchedPixels: the last march's invocations (the full route's scissor rectangle, or the lattice, or every pixel).
+     * changes; dispatchedPixels: the last march's invocations (the full route's scissor rectangle, or the lattice, or every pixel);
+     * skippedFrames: frames not marched because the camera's projection or world matrix was not finite (lastSkip says why).
      */
-    this.info = { builds: 0, resizes: 0, dispatches: 0, routeSwitches: 0, dispatchedPixels: 0, width: 0, height: 0 };
+    this.info = { builds: 0, resizes: 0, dispatches: 0, routeSwitches: 0, dispatchedPixels: 0, skippedFrames: 0, width: 0, height: 0 };
+    /** The last frame skipped for a camera with no rays ({ frame: dispatches so far, reason }), or null. */
+    this.lastSkip = null;
     this._parts = null;
     /** temporal.route "auto": the route not in use, built and warm (temporal/routeParts.js); a switch swaps it in. */
     this._spare = null;
@@ -375,7 +379,14 @@ export class CloudsNode extends TempNode {
     if (this.depthNode) { const img = this.depthNode.value.image; this.state.uniforms.depthSize.value.set(img.width, img.height); }
     if (this.camera.parent === null && this.camera.matrixWorldAutoUpdate) this.camera.updateMatrixWorld();
     if (this.boundary) { followBoundary(this); this._checkIrradiance(null); } else this._followSun();
-    this.state.setCamera(this.camera);
+    // A host TAA's sub-pixel jitter is taken out (state/hostJitter.js): march and history follow the still camera.
+    const followed = followedCamera(this.camera, this.params.temporal?.hostJitter ?? 'remove', this._jitterScratch ??= jitterScratch());
+    // A camera whose projection is not finite has no rays: skip the frame (history and targets kept)
+    // rather than march NaN. three r185's TRAANode gives one on its first frame: it sets the view
+    // offset from its beauty target's size before that target has one, so camera.aspect is NaN.
+    const bad = nonFiniteCamera(followed);
+    if (bad) { this.info.skippedFrames++; this.lastSkip = Object.freeze({ frame: this.info.dispatches, reason: bad }); this._pointLookups(); return; }
+    this.state.setCamera(followed);
     if (this.advanceFrameIndex) this.state.setFrameIndex(frame.frameId);
     const W = this.info.width, H = this.info.height;
     const bound = this._autoRoute || this._parts.scissor ? this._projectedBound(this.params, W, H) : null;
@@ -387,7 +398,7 @@ export class CloudsNode extends TempNode {
       if (this.cameraView && this._usedCameraViews.has(this.cameraView)) {
         throw new CloudBoundaryError('cameraView', 'stale', `publication ${this.cameraView.publicationId} was already used in an earlier frame: publish one per frame (CameraViewPublisher.publish), or set sky.cameraView = null`);
       }
-      const view = this.cameraView ? checkCameraView(this.cameraView) : this._cameraPublisher.publish(this.camera, physicsInstant('render', this.state.uniforms.time.value));
+      const view = this.cameraView ? checkCameraView(this.cameraView) : this._cameraPublisher.publish(followed, physicsInstant('render', this.state.uniforms.time.value));
       this._lastCameraView = this.cameraView;
       if (this.cameraView) this._usedCameraViews.add(this.cameraView);
       kernel.count = this.history.beginFrame({ cameraView: view, width: this.info.width, height: this.info.height, frameIndex: this.state.frameIndex,

@@ -1,7 +1,8 @@
 // Lesson 09 gates: the depth-aware upsample at geometry silhouettes. The "reduced" route marches one
 // pixel per 4×4 block (no history) and upsamples with the scene depth as guide; blind bilinear is the
 // wrong variant. Both against the full-resolution march of the same frame (fixed offset: no noise),
-// over the pixels near a depth edge (a box in front of the clouds) and over the rest.
+// over the pixels near a depth edge (a box in front of the clouds) and over the rest. And the clouds
+// under a host TAA's jitter (host-jitter.js).
 import { gate, sig } from './common.js';
 import { benchConfig, pathFrames, DT } from './temporal-common.js';
 import { relativeRmse, splitRadianceT } from '../metrics.js';
@@ -10,6 +11,7 @@ import { join } from 'node:path';
 import { REPO_ROOT } from '../harness.js';
 import { scatterPlot } from '../plot.js';
 import { silhouetteBleed } from '../temporal-metrics.js';
+import { hostJitterGates } from './host-jitter.js';
 
 /** Route colours of the frame-bench plot (the caption names them). */
 const COLOURS = { naive: [0.85, 0.1, 0.1], 'default/full': [0.45, 0.45, 0.45], 'default/reduced-1/4': [1, 0.55, 0], 'default/sparse-1/2': [0.1, 0.35, 0.95], 'default/sparse-1/4 (default route)': [0.05, 0.65, 0.2] };
@@ -17,7 +19,7 @@ const COLOURS = { naive: [0.85, 0.1, 0.1], 'default/full': [0.45, 0.45, 0.45], '
 export const LESSON = '09-depth-aware-upsample';
 const W = 192, H = 112;
 
-export async function runGates({ lab }) {
+export async function runGates({ lab, log }) {
   const gates = [], rows = [];
   const cfg = (temporal) => benchConfig(W, H, () => ({ temporal, march: { offset: 'fixed' } }));
   const variants = [['depthAware', 'depth-aware (joint bilateral)'], ['bilinear', 'blind bilinear (wrong)']];
@@ -44,6 +46,9 @@ export async function runGates({ lab }) {
   // The sky side of the edge keeps the ¼ grid's own resolution error (a cloud rim behind the box): reported, not gated.
   rows.push({ variant: 'sky side: depth-aware ÷ bilinear', skyEdgeRelRmseCover: sig(da.skyCover / bl.skyCover) });
   const tables = [{ title: `Depth-aware upsample at silhouettes (reduced route ¼, ${W}×${H}, vs the full-resolution march)`, rows }], images = [];
+  // A host TAA after the clouds (three's TRAANode): its jitter taken out of the camera the clouds follow (host-jitter.js).
+  const jitter = await hostJitterGates({ lab, log });
+  gates.push(...jitter.gates); tables.push(...jitter.tables);
   // The frame bench (npm run bench:frame, not rerun here: it takes 1–2 h on SwiftShader): its table and plot.
   const benchFile = join(REPO_ROOT, 'validation', 'evidence', 'frame-bench.json');
   if (existsSync(benchFile)) {

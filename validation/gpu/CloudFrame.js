@@ -6,7 +6,8 @@ import {
   Scene, Color, LinearSRGBColorSpace, RenderTarget, FloatType, RenderPipeline, PerspectiveCamera, Vector3,
   AgXToneMapping, ACESFilmicToneMapping, NeutralToneMapping, NoToneMapping, SRGBColorSpace,
 } from 'three/webgpu';
-import { pass, renderOutput, toneMapping, uniform, vec4 } from 'three/tsl';
+import { pass, renderOutput, toneMapping, uniform, vec4, mrt, output, velocity } from 'three/tsl';
+import { traa } from 'three/addons/tsl/display/TRAANode.js';
 import { clouds } from '../../examples/webgpu-weather-volume-clouds/CloudsNode.js';
 import { readTexture } from './readback.js';
 
@@ -42,7 +43,7 @@ export class CloudFrame {
    * @param {object} config normalized config
    * @param {{ scene: Scene, densityData?: Float32Array, weatherMapData?: Float32Array, debugSkipped?: boolean }} options
    */
-  constructor(renderer, config, { scene, densityData = null, weatherMapData = null, debugSkipped = false, counters = true }) {
+  constructor(renderer, config, { scene, densityData = null, weatherMapData = null, debugSkipped = false, counters = true, hostTAA = false }) {
     this.renderer = renderer; this.config = config; this.scene = scene;
     this.camera = createConfigCamera(config.camera);
     this.scenePass = pass(scene, this.camera);
@@ -53,7 +54,11 @@ export class CloudFrame {
     this.pipeline.outputColorTransform = false;                       // renderOutput() below is the single output transform
     // three's ToneMappingNode returns its input unchanged for NoToneMapping, exposure included, so
     // "none" applies the exposure here (the numeric output-transform gate of lesson 01 caught it).
-    const mode = TONE_MAPPINGS[config.output.toneMapping], exposure = uniform(config.output.exposure), composite = this.sky.over(this.scenePass.getTextureNode());
+    // hostTAA: three's TRAANode after the clouds, as an app adds it (it jitters the camera before the pipeline).
+    if (hostTAA) this.scenePass.setMRT(mrt({ output, velocity }));
+    const over = this.sky.over(this.scenePass.getTextureNode('output'));
+    const composite = hostTAA === true ? traa(over, this.scenePass.getTextureNode('depth'), this.scenePass.getTextureNode('velocity'), this.camera) : over;
+    const mode = TONE_MAPPINGS[config.output.toneMapping], exposure = uniform(config.output.exposure);
     const mapped = mode === NoToneMapping ? vec4(composite.rgb.mul(exposure), composite.a) : toneMapping(mode, exposure, composite);
     this.pipeline.outputNode = renderOutput(mapped, NoToneMapping, SRGBColorSpace);
   }

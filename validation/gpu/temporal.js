@@ -11,12 +11,14 @@ const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
 function pose(camera, f) {
   camera.position.fromArray(f.position); if (f.up) camera.up.fromArray(f.up);
   camera.lookAt(new Vector3().fromArray(f.target)); camera.updateMatrixWorld();
+  // A host TAA's jitter as three's TRAANode sets it: a whole-frame view offset [width, height, dx, dy] (px).
+  if (f.viewOffset) { const [w, h, dx, dy] = f.viewOffset; camera.setViewOffset(w, h, dx, dy, w, h); } else if (camera.view?.enabled) camera.clearViewOffset();
 }
 
 /** A node of `config` over `scene`, stepped by hand: frame index, clock and Δt are the script's. */
-function makeFrame(renderer, config, data, scene, counters) {
+function makeFrame(renderer, config, data, scene, counters, hostTAA = false) {
   const weather = config.medium.density.kind === 'weather';
-  const frame = new CloudFrame(renderer, config, { scene, weatherMapData: weather ? data : null, densityData: weather ? null : data, counters });
+  const frame = new CloudFrame(renderer, config, { scene, weatherMapData: weather ? data : null, densityData: weather ? null : data, counters, hostTAA });
   frame.sky.advanceFrameIndex = false;
   return frame;
 }
@@ -94,7 +96,7 @@ export const TEMPORAL_SCENARIOS = {
    * @param {{ config, data, frames: Array<{ position, target, up?, time, frameIndex, read?, reset?, nan?, box? }>,
    *   reference?: { config, offsets: number }, box?: number[], dt: number, counters?: boolean }} a
    */
-  async temporalSequence(renderer, { config, variants = null, data, frames, reference = null, box = null, dt, counters = false, scissorFaults = null }) {
+  async temporalSequence(renderer, { config, variants = null, data, frames, reference = null, box = null, dt, counters = false, scissorFaults = null, hostTAA = null }) {
     const configs = variants ?? [config];
     const { width: W, height: H } = configs[0].camera;
     renderer.setSize(W, H, false);
@@ -104,7 +106,7 @@ export const TEMPORAL_SCENARIOS = {
     if (mesh) { mesh.position.set(0, -1e7, 0); scene.add(mesh); }
     // Main-thread time of each node's construction (its kernels' node graphs; the pipelines compile on its first frame).
     const buildMs = [];
-    const tests = configs.map((c) => { const t0 = performance.now(), t = makeFrame(renderer, c, data, scene, counters); buildMs.push(performance.now() - t0); t.sky.frameDeltaTime = dt; return t; });
+    const tests = configs.map((c, v) => { const t0 = performance.now(), t = makeFrame(renderer, c, data, scene, counters, hostTAA?.[v] ?? false); buildMs.push(performance.now() - t0); t.sky.frameDeltaTime = dt; return t; });
     // Wrong variants of the full route's scissor (lesson 10), per variant: "inset" marches only the central
     // half of the bound's rectangle; "noUnion" forgets the last frame's, so the pixels the bound left keep it.
     tests.forEach((t, v) => { const fault = scissorFaults?.[v]; if (fault) scissorFault(t.sky, fault); });
@@ -172,8 +174,8 @@ export const TEMPORAL_SCENARIOS = {
           halfDiff: n > 1 && !(reference.config.temporal?.pixelJitter === 'stratified' && n % 32) ? Float32Array.from(halves[0], (a, i) => (a / nA - halves[1][i] / nB) / 2) : null });
       }
     }
-    runs.forEach((run, v) => { run.reads.forEach((r, i) => { if (refs[i]) { r.ref = refs[i].mean; r.refNoise = refs[i].halfDiff; } }); run.info = { resets: tests[v].sky.history?.info.resets ?? 0, builds: tests[v].sky.info.builds,
-      route: tests[v].sky.params.temporal?.route ?? 'full', routeSwitches: tests[v].sky.info.routeSwitches, routeDecision: tests[v].sky.lastDecision?.temporalRoute ?? null }; });
+    runs.forEach((run, v) => { run.reads.forEach((r, i) => { if (refs[i]) { r.ref = refs[i].mean; r.refNoise = refs[i].halfDiff; } }); run.info = { resets: tests[v].sky.history?.info.resets ?? 0, builds: tests[v].sky.info.builds, dispatches: tests[v].sky.info.dispatches,
+      route: tests[v].sky.params.temporal?.route ?? 'full', routeSwitches: tests[v].sky.info.routeSwitches, routeDecision: tests[v].sky.lastDecision?.temporalRoute ?? null, skippedFrames: tests[v].sky.info.skippedFrames, lastSkip: tests[v].sky.lastSkip?.reason ?? null }; });
     for (const t of tests) t.dispose();
     ref?.dispose(); out.dispose();
     if (mesh) { mesh.geometry.dispose(); mesh.material.dispose(); }

@@ -198,6 +198,7 @@ const temporal = object({
   layerMotion: bool(T.layerMotion, 'Reproject each weather layer\'s clouds with its own drift relative to the air (motion.weather) on top of the common advection; false uses the advection only (a wrong variant, for teaching).'),
   reprojection: bool(T.reprojection, 'Reproject history along the cloud\'s own motion; false blends the same UV (a wrong variant, for teaching).'),
   upsample: oneOfValues(['depthAware', 'bilinear'], { default: T.upsample, description: '"bilinear" ignores scene depth (a wrong variant, for teaching).' }),
+  hostJitter: oneOfValues(['remove', 'follow'], { default: T.hostJitter, description: 'A host TAA\'s jitter (a whole-frame view offset under one pixel, as three\'s TRAANode sets with camera.setViewOffset): "remove" follows the camera without it, so a still camera keeps a still cloud history; "follow" marches and reprojects with it (a wrong variant, for teaching: the history is resampled by the jitter every frame). A view offset over a part of a larger frame is always followed.' }),
   teleportDistance: positive(' (m per frame)', { default: T.teleportDistance }), cutAngleDeg: open(0, 180, ' (degrees per frame)', { default: T.cutAngleDeg }),
   sunJumpDeg: open(0, 180, ' (degrees per frame)', { default: T.sunJumpDeg }), timeJump: positive(' (s per frame)', { default: T.timeJump }),
 }, [], { description: 'Temporal reconstruction (lessons 08–09): which pixels are marched per frame and how history is reprojected and rejected.' });

@@ -5724,7 +5724,7 @@ return errors === 0;
 }
 validate65.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
-const schema27 = {"$id":"cloud-temporal","type":"object","additionalProperties":false,"properties":{"route":{"enum":["full","reduced","sparse","auto"],"x-kind":"enum","default":"full"},"scale":{"enum":[2,4],"x-kind":"enum","default":4},"responseTime":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (s, the history time constant τ of α = 1 − e^{−Δt/τ})","default":2},"clipGamma":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (width of the variance-clip box in standard deviations)","default":3},"depthTolerance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (relative change of the ray end that is a disocclusion)","default":0.1},"maxVelocity":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (pixels per frame)","default":64},"motionPixels":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (pixels: the reprojection distance over which a history's sample count decays by e)","default":4},"historyFilter":{"enum":["catmullRom","lanczos3","keys6","cardinal6","cardinal8"],"x-kind":"enum","default":"catmullRom"},"clipPixels":{"enum":["all","fresh"],"x-kind":"enum","default":"fresh"},"pixelJitter":{"enum":["auto","stratified","centre"],"x-kind":"enum","default":"auto"},"layerMotion":{"type":"boolean","default":true},"reprojection":{"type":"boolean","default":true},"upsample":{"enum":["depthAware","bilinear"],"x-kind":"enum","default":"depthAware"},"teleportDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m per frame)","default":500},"cutAngleDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees per frame)","default":30},"sunJumpDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees per frame)","default":5},"timeJump":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (s per frame)","default":10}},"required":[]};
+const schema27 = {"$id":"cloud-temporal","type":"object","additionalProperties":false,"properties":{"route":{"enum":["full","reduced","sparse","auto"],"x-kind":"enum","default":"full"},"scale":{"enum":[2,4],"x-kind":"enum","default":4},"responseTime":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (s, the history time constant τ of α = 1 − e^{−Δt/τ})","default":2},"clipGamma":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (width of the variance-clip box in standard deviations)","default":3},"depthTolerance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (relative change of the ray end that is a disocclusion)","default":0.1},"maxVelocity":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (pixels per frame)","default":64},"motionPixels":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (pixels: the reprojection distance over which a history's sample count decays by e)","default":4},"historyFilter":{"enum":["catmullRom","lanczos3","keys6","cardinal6","cardinal8"],"x-kind":"enum","default":"catmullRom"},"clipPixels":{"enum":["all","fresh"],"x-kind":"enum","default":"fresh"},"pixelJitter":{"enum":["auto","stratified","centre"],"x-kind":"enum","default":"auto"},"layerMotion":{"type":"boolean","default":true},"reprojection":{"type":"boolean","default":true},"upsample":{"enum":["depthAware","bilinear"],"x-kind":"enum","default":"depthAware"},"hostJitter":{"enum":["remove","follow"],"x-kind":"enum","default":"remove"},"teleportDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m per frame)","default":500},"cutAngleDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees per frame)","default":30},"sunJumpDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees per frame)","default":5},"timeJump":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (s per frame)","default":10}},"required":[]};
 
 function validate67(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
 /*# sourceURL="cloud-temporal" */;
@@ -5977,11 +5977,10 @@ vErrors.push(err18);
 errors++;
 }
 }
-if(data.teleportDistance !== undefined){
-let data13 = data.teleportDistance;
-if((typeof data13 == "number") && (isFinite(data13))){
-if(data13 <= 0 || isNaN(data13)){
-const err19 = {instancePath:instancePath+"/teleportDistance",schemaPath:"#/properties/teleportDistance/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data.hostJitter !== undefined){
+let data13 = data.hostJitter;
+if(!((data13 === "remove") || (data13 === "follow"))){
+const err19 = {instancePath:instancePath+"/hostJitter",schemaPath:"#/properties/hostJitter/enum",keyword:"enum",params:{allowedValues: schema27.properties.hostJitter.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err19];
 }
@@ -5991,8 +5990,11 @@ vErrors.push(err19);
 errors++;
 }
 }
-else {
-const err20 = {instancePath:instancePath+"/teleportDistance",schemaPath:"#/properties/teleportDistance/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.teleportDistance !== undefined){
+let data14 = data.teleportDistance;
+if((typeof data14 == "number") && (isFinite(data14))){
+if(data14 <= 0 || isNaN(data14)){
+const err20 = {instancePath:instancePath+"/teleportDistance",schemaPath:"#/properties/teleportDistance/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err20];
 }
@@ -6002,11 +6004,8 @@ vErrors.push(err20);
 errors++;
 }
 }
-if(data.cutAngleDeg !== undefined){
-let data14 = data.cutAngleDeg;
-if((typeof data14 == "number") && (isFinite(data14))){
-if(data14 >= 180 || isNaN(data14)){
-const err21 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
+else {
+const err21 = {instancePath:instancePath+"/teleportDistance",schemaPath:"#/properties/teleportDistance/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err21];
 }
@@ -6015,8 +6014,12 @@ vErrors.push(err21);
 }
 errors++;
 }
-if(data14 <= 0 || isNaN(data14)){
-const err22 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data.cutAngleDeg !== undefined){
+let data15 = data.cutAngleDeg;
+if((typeof data15 == "number") && (isFinite(data15))){
+if(data15 >= 180 || isNaN(data15)){
+const err22 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
 if(vErrors === null){
 vErrors = [err22];
 }
@@ -6025,9 +6028,8 @@ vErrors.push(err22);
 }
 errors++;
 }
-}
-else {
-const err23 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data15 <= 0 || isNaN(data15)){
+const err23 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err23];
 }
@@ -6037,11 +6039,8 @@ vErrors.push(err23);
 errors++;
 }
 }
-if(data.sunJumpDeg !== undefined){
-let data15 = data.sunJumpDeg;
-if((typeof data15 == "number") && (isFinite(data15))){
-if(data15 >= 180 || isNaN(data15)){
-const err24 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
+else {
+const err24 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err24];
 }
@@ -6050,8 +6049,12 @@ vErrors.push(err24);
 }
 errors++;
 }
-if(data15 <= 0 || isNaN(data15)){
-const err25 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data.sunJumpDeg !== undefined){
+let data16 = data.sunJumpDeg;
+if((typeof data16 == "number") && (isFinite(data16))){
+if(data16 >= 180 || isNaN(data16)){
+const err25 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
 if(vErrors === null){
 vErrors = [err25];
 }
@@ -6060,9 +6063,8 @@ vErrors.push(err25);
 }
 errors++;
 }
-}
-else {
-const err26 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data16 <= 0 || isNaN(data16)){
+const err26 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err26];
 }
@@ -6072,11 +6074,8 @@ vErrors.push(err26);
 errors++;
 }
 }
-if(data.timeJump !== undefined){
-let data16 = data.timeJump;
-if((typeof data16 == "number") && (isFinite(data16))){
-if(data16 <= 0 || isNaN(data16)){
-const err27 = {instancePath:instancePath+"/timeJump",schemaPath:"#/properties/timeJump/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err27 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err27];
 }
@@ -6086,8 +6085,11 @@ vErrors.push(err27);
 errors++;
 }
 }
-else {
-const err28 = {instancePath:instancePath+"/timeJump",schemaPath:"#/properties/timeJump/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.timeJump !== undefined){
+let data17 = data.timeJump;
+if((typeof data17 == "number") && (isFinite(data17))){
+if(data17 <= 0 || isNaN(data17)){
+const err28 = {instancePath:instancePath+"/timeJump",schemaPath:"#/properties/timeJump/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err28];
 }
@@ -6097,14 +6099,25 @@ vErrors.push(err28);
 errors++;
 }
 }
-}
 else {
-const err29 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err29 = {instancePath:instancePath+"/timeJump",schemaPath:"#/properties/timeJump/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err29];
 }
 else {
 vErrors.push(err29);
+}
+errors++;
+}
+}
+}
+else {
+const err30 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err30];
+}
+else {
+vErrors.push(err30);
 }
 errors++;
 }

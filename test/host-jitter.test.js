@@ -1,0 +1,52 @@
+// A host TAA's jitter (three's TRAANode: a whole-frame view offset under a pixel) is taken out of the
+// camera the clouds follow; a tile of a larger frame is not; the app's camera is never touched.
+import { describe, it, expect } from 'vitest';
+import { PerspectiveCamera } from 'three/webgpu';
+import { isHostJitter, followedCamera, jitterScratch, nonFiniteCamera } from '../examples/webgpu-weather-volume-clouds/state/hostJitter.js';
+import { clouds } from '../examples/webgpu-weather-volume-clouds/CloudsNode.js';
+
+const camera = () => { const c = new PerspectiveCamera(60, 16 / 9, 1, 1e5); c.position.set(10, 500, 20); c.lookAt(1000, 900, 0); c.updateMatrixWorld(); return c; };
+
+describe('host jitter', () => {
+  it('a sub-pixel whole-frame view offset is a jitter; a tile or a larger shift is not', () => {
+    const c = camera();
+    expect(isHostJitter(c)).toBe(false);
+    c.setViewOffset(640, 360, 0.3, -0.4, 640, 360); expect(isHostJitter(c)).toBe(true);
+    c.setViewOffset(1280, 360, 640, 0, 640, 360); expect(isHostJitter(c)).toBe(false);   // the right half of a wider frame
+    c.setViewOffset(640, 360, 3, 0, 640, 360); expect(isHostJitter(c)).toBe(false);
+  });
+  it('"remove" follows the camera without the offset and leaves the app\'s camera jittered', () => {
+    const c = camera(), plain = camera();
+    c.setViewOffset(640, 360, 0.37, -0.21, 640, 360);
+    const before = c.projectionMatrix.clone();
+    const f = followedCamera(c, 'remove', jitterScratch());
+    expect(f).not.toBe(c);
+    expect(f.projectionMatrix.elements.map((x, i) => Math.abs(x - plain.projectionMatrix.elements[i])).every((d) => d < 1e-12)).toBe(true);
+    expect(f.matrixWorld.equals(c.matrixWorld)).toBe(true);
+    expect(c.projectionMatrix.equals(before)).toBe(true);
+    expect(c.view.enabled).toBe(true);
+    // the jittered projection differs from the plain one in its offset terms only (P02, P12)
+    expect(Math.abs(before.elements[8] - plain.projectionMatrix.elements[8])).toBeGreaterThan(1e-4);
+  });
+  it('"follow" and a tile keep the app\'s camera', () => {
+    const c = camera(); c.setViewOffset(640, 360, 0.37, -0.21, 640, 360);
+    expect(followedCamera(c, 'follow', jitterScratch())).toBe(c);
+    c.setViewOffset(1280, 360, 640, 0, 640, 360);
+    expect(followedCamera(c, 'remove', jitterScratch())).toBe(c);
+  });
+  it('clouds() defaults to "remove"; "follow" is accepted; anything else is refused by name', () => {
+    expect(clouds(null, camera()).params.temporal.hostJitter).toBe('remove');
+    expect(clouds(null, camera(), { temporal: { hostJitter: 'follow' } }).params.temporal.hostJitter).toBe('follow');
+    expect(() => clouds(null, camera(), { temporal: { hostJitter: 'sometimes' } })).toThrow(/temporal\.hostJitter/);
+  });
+  it('a camera with no rays is named: camera.aspect NaN (three r185 TRAANode\'s first frame) or a non-finite world matrix', () => {
+    const c = camera();
+    expect(nonFiniteCamera(c)).toBe(null);
+    c.setViewOffset(undefined, undefined, 0, -0.17, undefined, undefined);     // what TRAANode does before its beauty target has a size
+    expect(c.aspect).toBeNaN();
+    expect(isHostJitter(c)).toBe(true);
+    expect(nonFiniteCamera(followedCamera(c, 'remove', jitterScratch()))).toMatch(/camera\.projectionMatrix is not finite \(camera\.aspect NaN/);
+    const d = camera(); d.matrixWorld.elements[12] = NaN;
+    expect(nonFiniteCamera(d)).toBe('camera.matrixWorld is not finite');
+  });
+});
