@@ -10,19 +10,24 @@ const camera = () => { const c = new PerspectiveCamera(60, 16 / 9, 1, 1e5); c.po
 describe('host jitter', () => {
   it('a sub-pixel whole-frame view offset is a jitter; a tile or a larger shift is not', () => {
     const c = camera();
-    expect(isHostJitter(c)).toBe(false);
-    c.setViewOffset(640, 360, 0.3, -0.4, 640, 360); expect(isHostJitter(c)).toBe(true);
-    c.setViewOffset(1280, 360, 640, 0, 640, 360); expect(isHostJitter(c)).toBe(false);   // the right half of a wider frame
-    c.setViewOffset(640, 360, 3, 0, 640, 360); expect(isHostJitter(c)).toBe(false);
+    expect(isHostJitter(c, 640, 360)).toBe(false);
+    c.setViewOffset(640, 360, 0.3, -0.4, 640, 360); expect(isHostJitter(c, 640, 360)).toBe(true);
+    c.setViewOffset(1280, 360, 640, 0, 640, 360); expect(isHostJitter(c, 640, 360)).toBe(false);   // the right half of a wider frame
+    c.setViewOffset(640, 360, 3, 0, 640, 360); expect(isHostJitter(c, 640, 360)).toBe(false);
+    c.setViewOffset(1, 1, 0.25, 0, 1, 1); expect(isHostJitter(c, 640, 360)).toBe(false);    // a quarter of the frame in units of 1: 160 px
+    c.setViewOffset(1280, 720, 0.9, 0, 1280, 720); expect(isHostJitter(c, 640, 360)).toBe(true); // TRAANode at pixel ratio 2: under a pixel
   });
   it('"remove" follows the camera without the offset and leaves the app\'s camera jittered', () => {
     const c = camera(), plain = camera();
     c.setViewOffset(640, 360, 0.37, -0.21, 640, 360);
     const before = c.projectionMatrix.clone();
-    const f = followedCamera(c, 'remove', jitterScratch());
+    const f = followedCamera(c, 'remove', jitterScratch(), 640, 360);
     expect(f).not.toBe(c);
     expect(f.projectionMatrix.elements.map((x, i) => Math.abs(x - plain.projectionMatrix.elements[i])).every((d) => d < 1e-12)).toBe(true);
     expect(f.matrixWorld.equals(c.matrixWorld)).toBe(true);
+    // a camera whose userData cannot be cloned (Object3D.copy would JSON it) is still followed
+    const cyc = {}; cyc.self = cyc; c.userData = cyc;
+    expect(() => followedCamera(c, 'remove', jitterScratch(), 640, 360)).not.toThrow();
     expect(c.projectionMatrix.equals(before)).toBe(true);
     expect(c.view.enabled).toBe(true);
     // the jittered projection differs from the plain one in its offset terms only (P02, P12)
@@ -30,9 +35,9 @@ describe('host jitter', () => {
   });
   it('"follow" and a tile keep the app\'s camera', () => {
     const c = camera(); c.setViewOffset(640, 360, 0.37, -0.21, 640, 360);
-    expect(followedCamera(c, 'follow', jitterScratch())).toBe(c);
+    expect(followedCamera(c, 'follow', jitterScratch(), 640, 360)).toBe(c);
     c.setViewOffset(1280, 360, 640, 0, 640, 360);
-    expect(followedCamera(c, 'remove', jitterScratch())).toBe(c);
+    expect(followedCamera(c, 'remove', jitterScratch(), 640, 360)).toBe(c);
   });
   it('clouds() defaults to "remove"; "follow" is accepted; anything else is refused by name', () => {
     expect(clouds(null, camera()).params.temporal.hostJitter).toBe('remove');
@@ -42,10 +47,10 @@ describe('host jitter', () => {
   it('a camera with no rays is named: camera.aspect NaN (three r185 TRAANode\'s first frame) or a non-finite world matrix', () => {
     const c = camera();
     expect(nonFiniteCamera(c)).toBe(null);
-    c.setViewOffset(undefined, undefined, 0, -0.17, undefined, undefined);     // what TRAANode does before its beauty target has a size
+    c.setViewOffset(null, null, 0, -0.17, null, null);     // what TRAANode does before its beauty target has a size (its RTT's width is null)
     expect(c.aspect).toBeNaN();
-    expect(isHostJitter(c)).toBe(true);
-    expect(nonFiniteCamera(followedCamera(c, 'remove', jitterScratch()))).toMatch(/camera\.projectionMatrix is not finite \(camera\.aspect NaN/);
+    expect(isHostJitter(c, 640, 360)).toBe(false);   // no frame size: not a jitter the node can take out, so the camera is followed as it is
+    expect(nonFiniteCamera(followedCamera(c, 'remove', jitterScratch(), 640, 360))).toMatch(/camera\.projectionMatrix is not finite \(camera\.aspect NaN/);
     const d = camera(); d.matrixWorld.elements[12] = NaN;
     expect(nonFiniteCamera(d)).toBe('camera.matrixWorld is not finite');
   });

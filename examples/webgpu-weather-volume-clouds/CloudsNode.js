@@ -33,7 +33,7 @@ import { physicsInstant } from './boundary/time.js';
 import { followBoundary, standaloneSnapshots, boundaryPhysics } from './boundary/nodeBinding.js';
 import { classifyChange } from './boundary/qualityTransition.js';
 import { CloudBoundaryError } from './boundary/errors.js';
-import { followedCamera, jitterScratch, nonFiniteCamera } from './state/hostJitter.js';
+import { followedCamera, jitterScratch, nonFiniteCamera, noCloudTexture } from './state/hostJitter.js';
 
 const _size = /*@__PURE__*/ new Vector2();
 const _a = /*@__PURE__*/ new Vector3(), _b = /*@__PURE__*/ new Vector3();
@@ -109,7 +109,7 @@ export class CloudsNode extends TempNode {
      * skippedFrames: frames not marched because the camera's projection or world matrix was not finite (lastSkip says why).
      */
     this.info = { builds: 0, resizes: 0, dispatches: 0, routeSwitches: 0, dispatchedPixels: 0, skippedFrames: 0, width: 0, height: 0 };
-    /** The last frame skipped for a camera with no rays ({ frame: dispatches so far, reason }), or null. */
+    /** The last frame skipped for a camera with no rays ({ frameId, dispatches: marches before it, reason }), or null. */
     this.lastSkip = null;
     this._parts = null;
     /** temporal.route "auto": the route not in use, built and warm (temporal/routeParts.js); a switch swaps it in. */
@@ -380,12 +380,18 @@ export class CloudsNode extends TempNode {
     if (this.camera.parent === null && this.camera.matrixWorldAutoUpdate) this.camera.updateMatrixWorld();
     if (this.boundary) { followBoundary(this); this._checkIrradiance(null); } else this._followSun();
     // A host TAA's sub-pixel jitter is taken out (state/hostJitter.js): march and history follow the still camera.
-    const followed = followedCamera(this.camera, this.params.temporal?.hostJitter ?? 'remove', this._jitterScratch ??= jitterScratch());
+    const followed = followedCamera(this.camera, this.params.temporal?.hostJitter ?? 'remove', this._jitterScratch ??= jitterScratch(), this.info.width, this.info.height);
     // A camera whose projection is not finite has no rays: skip the frame (history and targets kept)
     // rather than march NaN. three r185's TRAANode gives one on its first frame: it sets the view
     // offset from its beauty target's size before that target has one, so camera.aspect is NaN.
     const bad = nonFiniteCamera(followed);
-    if (bad) { this.info.skippedFrames++; this.lastSkip = Object.freeze({ frame: this.info.dispatches, reason: bad }); this._pointLookups(); return; }
+    if (bad) {
+      this.info.skippedFrames++; this.lastSkip = Object.freeze({ frameId: frame.frameId, dispatches: this.info.dispatches, reason: bad });
+      this._pointLookups();
+      // Nothing marched into these targets yet (first frame, resize, rebuild): show no cloud, not their zeros (T = 0 is black).
+      if (this._marchedKey !== this._targetsKey()) this._outputNode.value = (this._noCloud ??= noCloudTexture());
+      return;
+    }
     this.state.setCamera(followed);
     if (this.advanceFrameIndex) this.state.setFrameIndex(frame.frameId);
     const W = this.info.width, H = this.info.height;
@@ -414,6 +420,7 @@ export class CloudsNode extends TempNode {
     renderer.compute(kernel);
     this._parts.warm = true;
     this.info.dispatches++;
+    this._marchedKey = this._targetsKey();
     if (this.history) this.history.resolve(renderer);
     if (this._spare && !this._spare.warm) warmRouteParts(this._spare, renderer);
     this._pointLookups();
@@ -424,6 +431,9 @@ export class CloudsNode extends TempNode {
    * and right after a build: a lookup left on a texture a rebuild disposed is re-created by three when
    * the next material compiles (a leaked texture per route change).
    */
+  /** Which targets the output reads: they change on a resize, a rebuild and a route switch. */
+  _targetsKey() { return `${this.info.resizes}/${this.info.builds}/${this.info.routeSwitches}`; }
+
   _pointLookups() {
     this._outputNode.value = this.outputTarget;
     if (this._auxNode) this._auxNode.value = this.history ? this.history.auxTexture : this.radianceTarget;
@@ -509,6 +519,7 @@ export class CloudsNode extends TempNode {
     this._disposeParts();
     this.history?.dispose(); this.history = null;
     this.radianceTarget.dispose();
+    this._noCloud?.dispose(); this._noCloud = null;
     super.dispose();
   }
 }

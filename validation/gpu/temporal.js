@@ -140,9 +140,11 @@ export const TEMPORAL_SCENARIOS = {
           (run.shadowFetches ??= []).push(sm ? (sm.lastRefreshed * sm.fetchesPerCascade) / (W * H) : 0);
         }
         if (!f.read) continue;
-        const r = { index: k, out: await readTexture(renderer, test.sky.outputTarget, W, H), lastReset: test.sky.history?.info.lastReset ?? null };
+        // A node that has not marched yet (a skipped first frame) has written no output target: nothing to read there.
+        const r = { index: k, out: test.sky.info.dispatches ? await readTexture(renderer, test.sky.outputTarget, W, H) : null, lastReset: test.sky.history?.info.lastReset ?? null };
+        if (f.readFinal) r.final = await readTexture(renderer, out.texture, W, H);    // the frame as the app shows it (after the composite and any host TAA)
         if (f.nan) r.latticeNonFinite = (await readTexture(renderer, test.sky.radianceTarget, test.sky.radianceTarget.image.width, test.sky.radianceTarget.image.height)).reduce((n, x) => n + (Number.isFinite(x) ? 0 : 1), 0);
-        if (test.sky.history) {
+        if (test.sky.history && r.out) {
           const aux = await readTexture(renderer, test.sky.history.auxTexture, W, H);
           const reasons = new Float32Array(W * H), lnEnd = new Float32Array(W * H); for (let i = 0; i < W * H; i++) { reasons[i] = aux[4 * i + 2]; lnEnd[i] = aux[4 * i]; }
           r.reasons = reasons; r.lnEnd = lnEnd;
@@ -175,7 +177,7 @@ export const TEMPORAL_SCENARIOS = {
       }
     }
     runs.forEach((run, v) => { run.reads.forEach((r, i) => { if (refs[i]) { r.ref = refs[i].mean; r.refNoise = refs[i].halfDiff; } }); run.info = { resets: tests[v].sky.history?.info.resets ?? 0, builds: tests[v].sky.info.builds, dispatches: tests[v].sky.info.dispatches,
-      route: tests[v].sky.params.temporal?.route ?? 'full', routeSwitches: tests[v].sky.info.routeSwitches, routeDecision: tests[v].sky.lastDecision?.temporalRoute ?? null, skippedFrames: tests[v].sky.info.skippedFrames, lastSkip: tests[v].sky.lastSkip?.reason ?? null }; });
+      route: tests[v].sky.params.temporal?.route ?? 'full', routeSwitches: tests[v].sky.info.routeSwitches, routeDecision: tests[v].sky.lastDecision?.temporalRoute ?? null, skippedFrames: tests[v].sky.info.skippedFrames, lastSkip: tests[v].sky.lastSkip?.reason ?? null, lastSkipDispatches: tests[v].sky.lastSkip?.dispatches ?? null }; });
     for (const t of tests) t.dispose();
     ref?.dispose(); out.dispose();
     if (mesh) { mesh.geometry.dispose(); mesh.material.dispose(); }
