@@ -165,8 +165,9 @@ export class CloudState {
   }
 
   /**
-   * Follow a three camera: basis, projection (ray scale and offset, so view offsets and jitter are
-   * honoured), near, and the camera-relative geometry and texture phases (float64).
+   * Follow a three camera: basis, projection (ray scale and offset, so view offsets are honoured; the
+   * node passes a host TAA's jittered camera without its jitter, state/hostJitter.js), near, and the
+   * camera-relative geometry and texture phases (float64).
    * @param {import('three/webgpu').PerspectiveCamera} camera world matrix and projection up to date
    */
   setCamera(camera) {
