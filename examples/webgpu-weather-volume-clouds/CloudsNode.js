@@ -426,14 +426,14 @@ export class CloudsNode extends TempNode {
     this._pointLookups();
   }
 
+  /** Which targets the output reads: they change on a resize, a rebuild and a route switch. */
+  _targetsKey() { return `${this.info.resizes}/${this.info.builds}/${this.info.routeSwitches}`; }
+
   /**
    * Point the composite's and the debug views' lookups at live textures. Called every frame (ping-pong)
    * and right after a build: a lookup left on a texture a rebuild disposed is re-created by three when
    * the next material compiles (a leaked texture per route change).
    */
-  /** Which targets the output reads: they change on a resize, a rebuild and a route switch. */
-  _targetsKey() { return `${this.info.resizes}/${this.info.builds}/${this.info.routeSwitches}`; }
-
   _pointLookups() {
     this._outputNode.value = this.outputTarget;
     if (this._auxNode) this._auxNode.value = this.history ? this.history.auxTexture : this.radianceTarget;
