@@ -54,4 +54,23 @@ describe('host jitter', () => {
     const d = camera(); d.matrixWorld.elements[12] = NaN;
     expect(nonFiniteCamera(d)).toBe('camera.matrixWorld is not finite');
   });
+  it('the scissor rectangle and the "auto" bound are the followed camera\'s: the jitter removed, the eye where the app\'s camera is', () => {
+    // A grid-sized box whose projected right edge sits just inside a pixel: a ½-px jitter moves it across.
+    const sky = clouds(null, camera(), { medium: { density: { kind: 'box', boundsMin: [900, 800, -200], boundsMax: [1400, 1100, 200] } } });
+    const plain = camera(), c = camera(), W = 64, H = 36;
+    const still = sky._projectedBound(sky.params, W, H, plain);
+    let moved = null;
+    for (const dx of [-0.5, -0.25, 0.25, 0.5]) {
+      c.setViewOffset(W, H, dx, 0.5, W, H);
+      const jittered = sky._projectedBound(sky.params, W, H, c);
+      const followed = followedCamera(c, 'remove', jitterScratch(), W, H);
+      const f = sky._projectedBound(sky.params, W, H, followed);
+      expect(followed.matrixWorld.equals(c.matrixWorld)).toBe(true);   // not recomposed from the copy's identity pose (getWorldPosition would)
+      expect(f.rect).toEqual(still.rect);
+      expect(f.fraction).toBe(still.fraction);
+      if (String(jittered.rect) !== String(still.rect)) moved = jittered.rect;
+    }
+    expect(still.rect).not.toBe(null);
+    expect(moved).not.toBe(null);     // the jittered camera's rectangle differs at some offset: the equality above is not vacuous
+  });
 });

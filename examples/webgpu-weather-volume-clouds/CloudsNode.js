@@ -206,11 +206,17 @@ export class CloudsNode extends TempNode {
     return decideTemporalRoute(b.fraction, current === 'full' || current === 'sparse' ? current : null, b.why, routeBoundLimit(p.quality));
   }
 
-  /** The image rectangle of what a ray can march, and its fraction (temporal/routeSelection.js): the auto route's evidence and the full route's scissor. */
-  _projectedBound(p, width, height) {
+  /**
+   * The image rectangle of what a ray can march, and its fraction (temporal/routeSelection.js): the auto
+   * route's evidence and the full route's scissor. Per frame, of the camera the march follows (a host
+   * TAA's jitter removed: state/hostJitter.js), so the rectangle is the marched rays'.
+   */
+  _projectedBound(p, width, height, camera = this.camera) {
     // A slab's bound holds what the longest ray reaches (the corners' maxDistance / cos θ), not maxDistance alone.
-    const reach = { ...p.march, maxDistance: longestRay(p.march, this.camera) };
-    return projectedBoundFraction(marchedBound(p.medium.density, reach, this.camera.getWorldPosition(_a).toArray()), this.camera, width, height);
+    // The followed copy's world matrix is copied, not composed: getWorldPosition would recompose it from its identity pose.
+    const eye = camera === this.camera ? camera.getWorldPosition(_a) : _a.setFromMatrixPosition(camera.matrixWorld);
+    const reach = { ...p.march, maxDistance: longestRay(p.march, camera) };
+    return projectedBoundFraction(marchedBound(p.medium.density, reach, eye.toArray()), camera, width, height);
   }
 
   /**
@@ -395,7 +401,7 @@ export class CloudsNode extends TempNode {
     this.state.setCamera(followed);
     if (this.advanceFrameIndex) this.state.setFrameIndex(frame.frameId);
     const W = this.info.width, H = this.info.height;
-    const bound = this._autoRoute || this._parts.scissor ? this._projectedBound(this.params, W, H) : null;
+    const bound = this._autoRoute || this._parts.scissor ? this._projectedBound(this.params, W, H, followed) : null;
     if (this._autoRoute) this._followRoute(bound);
     const { noise, macro, shadow, kernel, scissor } = this._parts;
     if (this.history) {
