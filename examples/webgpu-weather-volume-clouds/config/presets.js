@@ -310,7 +310,7 @@ export const TEMPORAL_DEFAULTS = deepFreeze({
   reprojection: true, // false: same-UV blend (the wrong variant the gates show failing)
   layerMotion: true, // each weather layer's own drift (motion.weather) moves its clouds' history; false: the common advection only (the wrong variant)
   upsample: 'depthAware', // "bilinear": the blind variant the gates show failing at silhouettes
-  hostJitter: 'remove', // a host TAA's sub-pixel view offset (TRAANode: camera.setViewOffset with Halton offsets) is taken out of the camera the clouds follow, so their history is not resampled by it every frame ("follow": the wrong variant the clouds-node gates show drifting)
+  hostJitter: 'remove', // a host TAA's sub-pixel view offset (TRAANode: camera.setViewOffset with Halton offsets) is taken out of the camera the clouds follow, so their history is not resampled by it every frame ("follow": the wrong variant lesson 09's gates show missing the still budget)
   teleportDistance: 500, // m per frame: the eye moving farther is a camera cut
   cutAngleDeg: 30, // degrees per frame: the view turning farther is a camera cut
   sunJumpDeg: 5, // degrees per frame: the sun moving farther resets history
