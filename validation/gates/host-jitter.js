@@ -36,9 +36,10 @@ export async function hostJitterGates({ lab, log }) {
   // TRAANode's first frame as view offsets (no frame size: camera.aspect NaN), read as the app shows it, after the
   // composite and the output transform: the skipped frame must show the scene, not the zeroed target (T = 0: black).
   const firstFrames = jittered.slice(0, 2).map((f, k) => ({ ...f, read: k === 0, readFinal: k === 0, ...(k === 0 ? { viewOffset: [null, null, 0, JITTER[0][1]] } : {}) }));
-  const firstRun = await seq({ config: cfg('remove'), frames: firstFrames });
-  const fin = firstRun.reads[0].final; let darkest = Infinity;
-  for (let i = 0; i < fin.length; i += 4) darkest = Math.min(darkest, 0.2126 * fin[i] + 0.7152 * fin[i + 1] + 0.0722 * fin[i + 2]);
+  // The wrong variant beside it: the zeroed target shown instead of no cloud (zeroedFirst, a harness fault).
+  const firstRun = await seq({ variants: [cfg('remove'), cfg('remove')], zeroedFirst: [false, true], frames: firstFrames });
+  const darkestOf = (fin) => { let d = Infinity; for (let i = 0; i < fin.length; i += 4) d = Math.min(d, 0.2126 * fin[i] + 0.7152 * fin[i + 1] + 0.0722 * fin[i + 2]); return d; };
+  const [darkest, darkestZeroed] = firstRun.runs.map((r) => darkestOf(r.reads[0].final));
   const dRemoved = maxAbs(removedRun.out, P), dFollowed = maxAbs(followedRun.out, P);
   const eRemoved = temporalError(removedRun.out, removedRun.ref, removedRun.refNoise), eFollowed = temporalError(followed.reads[0].out, followed.reads[0].ref, followed.reads[0].refNoise);
   const CASE = `still camera, TRAANode after the clouds, frame ${STILL}`;
@@ -47,7 +48,8 @@ export async function hostJitterGates({ lab, log }) {
   rows.push({ case: `still camera, TRAANode's offsets as view offsets, frame ${STILL}`, variant: 'hostJitter "follow" (wrong), against a reference jittered as its read frame', relRmseL: sig(eFollowed.L), relRmseLWithoutReferenceNoise: sig(eFollowed.Lcorrected) });
   gates.push(gate('traa-clouds-equal-no-taa', `max |Δ| of the clouds' output (sky.outputTarget) with three's TRAANode after them and with no TAA, ${W}×${H} after ${STILL} still frames`, dRemoved, 0, dRemoved === 0));
   gates.push(gate('traa-skips-at-most-the-first-frame', `frames the node skipped under TRAANode: at most one, before its first march (r185's first frame has camera.aspect NaN; lastSkip "${taa.runs[0].info.lastSkip}")`, skips, 1, skips === 0 || skippedFirst));
-  gates.push(gate('traa-first-frame-not-black', `TRAANode's first frame (camera.aspect NaN) as shown after the composite and output transform: its darkest pixel's luminance (skipped frames ${firstRun.info.skippedFrames}; the zeroed target would show black)`, darkest, 0.01, darkest > 0.01));
+  gates.push(gate('traa-first-frame-not-black', `TRAANode's first frame (camera.aspect NaN) as shown after the composite and output transform: its darkest pixel's luminance (skipped frames ${firstRun.runs[0].info.skippedFrames}; the zeroed target would show black)`, darkest, 0.01, darkest > 0.01));
+  gates.push(gate('traa-first-frame-zeroed-is-black', `wrong variant: the same frame showing the zeroed target instead of no cloud (skipped frames ${firstRun.runs[1].info.skippedFrames}; must be ≤ 0.01: the gate above can fail)`, darkestZeroed, 0.01, darkestZeroed <= 0.01 && firstRun.runs[1].info.skippedFrames === 1));
   gates.push(gate('traa-jitter-reaches-the-camera', 'wrong variant ("follow"): the same difference (must exceed 0.05: TRAANode does jitter the camera the node reads)', dFollowed, 0.05, dFollowed > 0.05));
   gates.push(gate('traa-clouds-within-budget', 'relative RMSE of L of the clouds under TRAANode vs the converged reference (the default route\'s 4 % static budget)', eRemoved.Lcorrected, 0.04, eRemoved.Lcorrected <= 0.04));
   gates.push(gate('host-jitter-followed-misses-budget', 'wrong variant ("follow") under TRAANode\'s offsets, against a reference jittered as its read frame (must exceed 4 %)', eFollowed.Lcorrected, 0.04, eFollowed.Lcorrected > 0.04));

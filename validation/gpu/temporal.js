@@ -5,6 +5,7 @@
 import { Scene, Color, Mesh, BoxGeometry, MeshBasicMaterial, RenderTarget, FloatType, LinearSRGBColorSpace, Vector3 } from 'three/webgpu';
 import { CloudFrame } from './CloudFrame.js';
 import { readTexture, gpuDone } from './readback.js';
+import { noCloudTexture } from '../../examples/webgpu-weather-volume-clouds/state/hostJitter.js';
 
 const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
 
@@ -33,6 +34,16 @@ function scissorFault(sky, fault) {
     if (fault === 'noUnion' && sky._parts.scissor?.last) sky._parts.scissor.last = [];
     return b;
   };
+}
+
+/**
+ * The wrong variant of the skipped-frame lookup (a harness fault, never the library's): before its
+ * first march the node would show a zeroed target (L = 0, T = 0) instead of no cloud (T = 1). The
+ * node makes its no-cloud texture once (`_noCloud`), so a zeroed one set beforehand is what it shows.
+ */
+function zeroedFirstFrame(sky) {
+  const t = noCloudTexture(); t.image.data.fill(0); t.name = 'zeroedTarget'; t.needsUpdate = true;
+  sky._noCloud = t;
 }
 
 /** GPU ms of the last submitted frame: every compute and render pass. */
@@ -96,7 +107,7 @@ export const TEMPORAL_SCENARIOS = {
    * @param {{ config, data, frames: Array<{ position, target, up?, time, frameIndex, read?, reset?, nan?, box? }>,
    *   reference?: { config, offsets: number }, box?: number[], dt: number, counters?: boolean }} a
    */
-  async temporalSequence(renderer, { config, variants = null, data, frames, reference = null, box = null, dt, counters = false, scissorFaults = null, hostTAA = null }) {
+  async temporalSequence(renderer, { config, variants = null, data, frames, reference = null, box = null, dt, counters = false, scissorFaults = null, hostTAA = null, zeroedFirst = null }) {
     const configs = variants ?? [config];
     const { width: W, height: H } = configs[0].camera;
     renderer.setSize(W, H, false);
@@ -109,7 +120,7 @@ export const TEMPORAL_SCENARIOS = {
     const tests = configs.map((c, v) => { const t0 = performance.now(), t = makeFrame(renderer, c, data, scene, counters, hostTAA?.[v] ?? false); buildMs.push(performance.now() - t0); t.sky.frameDeltaTime = dt; return t; });
     // Wrong variants of the full route's scissor (lesson 10), per variant: "inset" marches only the central
     // half of the bound's rectangle; "noUnion" forgets the last frame's, so the pixels the bound left keep it.
-    tests.forEach((t, v) => { const fault = scissorFaults?.[v]; if (fault) scissorFault(t.sky, fault); });
+    tests.forEach((t, v) => { const fault = scissorFaults?.[v]; if (fault) scissorFault(t.sky, fault); if (zeroedFirst?.[v]) zeroedFirstFrame(t.sky); });
     const ref = reference ? makeFrame(renderer, reference.config, data, scene, false) : null;
     const out = new RenderTarget(W, H, { type: FloatType, depthBuffer: false });
     const runs = configs.map((_, v) => ({ reads: [], ms: [], cpuMs: [], buildMs: buildMs[v], switchesAt: [], fetches: [] }));
