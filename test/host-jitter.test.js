@@ -73,4 +73,31 @@ describe('host jitter', () => {
     expect(still.rect).not.toBe(null);
     expect(moved).not.toBe(null);     // the jittered camera's rectangle differs at some offset: the equality above is not vacuous
   });
+  it('per frame, the node takes its bound from the camera it marches with (updateBefore, jittered app camera)', () => {
+    // A stub renderer up to the bound: the spy records the camera and stops the frame there (no GPU).
+    const W = 64, H = 36, app = camera();
+    const renderer = { backend: { isWebGPUBackend: true }, getDrawingBufferSize: (v) => v.set(W, H) };
+    const stop = new Error('stop after the bound');
+    for (const [hostJitter, expectFollowed] of [['remove', true], ['follow', false]]) {
+      const sky = clouds(null, app, { medium: { density: { kind: 'box', boundsMin: [900, 800, -200], boundsMax: [1400, 1100, 200] } }, temporal: { route: 'full', hostJitter } });
+      let seen = null, offsetTerm = NaN, world = null;
+      sky._projectedBound = (p, w, h, cam) => { seen = cam; offsetTerm = cam.projectionMatrix.elements[8]; world = cam.matrixWorld.clone(); throw stop; };
+      app.setViewOffset(W, H, 0.37, -0.21, W, H);
+      expect(() => sky.updateBefore({ renderer, frameId: 1 })).toThrow(stop);
+      app.clearViewOffset();
+      expect(seen).not.toBe(null);
+      // "remove": the node's jitter-free copy (offset term 0, the app's pose); "follow": the app's camera as it is.
+      expect(seen === app).toBe(!expectFollowed);
+      expect(Math.abs(offsetTerm) > 1e-4).toBe(!expectFollowed);
+      expect(world.equals(app.matrixWorld)).toBe(true);
+      // what the march follows is what the bound saw
+      expect(sky.state.uniforms.rayOffset.value.x).toBeCloseTo(offsetTerm, 12);
+    }
+  });
+  it('a slab\'s reach (longestRay) and its eye come from the followed copy', () => {
+    const sky = clouds(null, camera()), c = camera(), plain = camera(), W = 64, H = 36;
+    c.setViewOffset(W, H, 0.5, 0.5, W, H);
+    const f = followedCamera(c, 'remove', jitterScratch(), W, H);
+    expect(sky._projectedBound(sky.params, W, H, f)).toEqual(sky._projectedBound(sky.params, W, H, plain));
+  });
 });

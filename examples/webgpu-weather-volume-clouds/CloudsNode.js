@@ -211,10 +211,13 @@ export class CloudsNode extends TempNode {
    * route's evidence and the full route's scissor. Per frame, of the camera the march follows (a host
    * TAA's jitter removed: state/hostJitter.js), so the rectangle is the marched rays'.
    */
-  _projectedBound(p, width, height, camera = this.camera) {
+  _projectedBound(p, width, height, camera = null) {
+    // Per frame (a camera given): the eye from the world matrix the march read (state.setCamera); the
+    // followed copy's is copied, not composed, so getWorldPosition would recompose it from its identity
+    // pose. At a build (none given): the app's camera, whose pose may not be composed yet.
+    const eye = camera ? _a.setFromMatrixPosition(camera.matrixWorld) : this.camera.getWorldPosition(_a);
+    camera ??= this.camera;
     // A slab's bound holds what the longest ray reaches (the corners' maxDistance / cos θ), not maxDistance alone.
-    // The followed copy's world matrix is copied, not composed: getWorldPosition would recompose it from its identity pose.
-    const eye = camera === this.camera ? camera.getWorldPosition(_a) : _a.setFromMatrixPosition(camera.matrixWorld);
     const reach = { ...p.march, maxDistance: longestRay(p.march, camera) };
     return projectedBoundFraction(marchedBound(p.medium.density, reach, eye.toArray()), camera, width, height);
   }

@@ -18,7 +18,9 @@ const route = (on) => ({ temporal: on ? { route: 'reduced', scale: 4, upsample: 
  * TRAANode.dispose() leaves the render target traa() made for its input (convertToTexture) and its
  * previous-depth texture, so a node per toggle leaked a render target and 3 textures each time (the
  * viewer gate's memory check caught it). Turned on again, its history is stale until its colour clamp
- * and the depth test let it go (a few frames).
+ * and the depth test let it go (a few frames). Its targets are allocated on its first frame: the viewer
+ * gates run the checks below (which turn it on) before the panel's memory cycle, so the cycle compares
+ * like with like.
  */
 export function hostTAA(v) {
   v.scenePass.setMRT(mrt({ output, velocity }));
@@ -31,7 +33,10 @@ export function hostTAA(v) {
   return (on) => {
     if (on) node ??= traa(plain, depth, motion, v.camera);
     v.pipeline.outputNode = on ? node : plain;
-    v.pipeline.needsUpdate = true;
+    v.pipeline.needsUpdate = true;     // outputNode is a plain property: the pipeline rebuilds on this flag
+    // r185's setViewOffset sets camera.aspect to the jitter frame's ratio (NaN on TRAANode's first frame)
+    // and clearViewOffset leaves it: give the camera the canvas's aspect back, as the viewer's resize does.
+    if (!on) { const c = v.renderer.domElement; v.camera.aspect = (c.clientWidth || c.width) / (c.clientHeight || c.height); v.camera.updateProjectionMatrix(); }
   };
 }
 
@@ -43,7 +48,7 @@ export function hostTAA(v) {
  */
 export async function taaChecks(v) {
   const { camera, sky } = v, ui = v.taaUI, was = { on: ui.on, hostJitter: ui.hostJitter };
-  const setOffset = camera.setViewOffset;
+  const setOffset = camera.setViewOffset, own = Object.getOwnPropertyDescriptor(camera, 'setViewOffset');
   let cameraJitter = 0;
   camera.setViewOffset = function (...a) {
     setOffset.apply(this, a);
@@ -60,9 +65,11 @@ export async function taaChecks(v) {
     for (let k = 0; k < 6; k++) { await v.waitFrames(1); clouds = Math.max(clouds, marched()); }
     return { camera: cameraJitter, clouds, skipped: sky.info.skippedFrames - skipped };
   };
-  const remove = await run('remove'), follow = await run('follow');
-  delete camera.setViewOffset;   // the prototype's again
-  v.setTAA(false); v.update({ temporal: { hostJitter: was.hostJitter } }); v.setTAA(was.on);
+  let remove, follow;
+  try { remove = await run('remove'); follow = await run('follow'); } finally {
+    if (own) Object.defineProperty(camera, 'setViewOffset', own); else delete camera.setViewOffset;   // the camera's own method again
+    v.setTAA(false); v.update({ temporal: { hostJitter: was.hostJitter } }); v.setTAA(was.on);
+  }
   const e = (x) => x.toExponential(2);
   return [
     { id: 'taa-jitters-camera', metric: `largest projection offset term (P02, P12) of the camera while TRAANode jittered it, 6 frames (must be > 1e-4: the TAA is on)`, value: remove.camera, threshold: 1e-4, pass: remove.camera > 1e-4 },
