@@ -33,6 +33,34 @@ function errorScale(out, ref, W, H) {
     relRmseVsBlurredReference: +relativeRmse(A, filteredRgb(B, W, H, { sigma: 0.5 })).toFixed(4) };
 }
 
+// --scaling: the motion error's dependence on the image size. The ultra, high and default tiers at
+// 256×144 (4× the tiers bench's 64×36 in each axis) on the bench scene, still and over the whole path,
+// shipped settings, run as variants of one sequence (one converged reference for all three). Writes
+// validation/evidence/tier-motion-scaling.json and leaves tier-motion.json as it is.
+const SCALING = process.argv.includes('--scaling'), SCALING_SIZE = [256, 144], SCALING_TIERS = ['ultra', 'high', 'default'];
+if (SCALING) {
+  const [W, H] = SCALING_SIZE, lab = await openLab(), t0 = Date.now(), rows = [];
+  try {
+    const configs = SCALING_TIERS.map((t) => tierConfig(t, FIXTURE, W, H)), reference = { config: referenceConfig(FIXTURE, W, H), offsets: OFFSETS };
+    for (const path of ['none', 'all']) {
+      console.log(`[tier-motion --scaling] ${SCALING_TIERS.join(', ')} ${W}×${H} ${path}`);
+      const frames = pathFrames(configs[0], { settle: SETTLE, frames: FRAMES, ...PATHS[path], reads: [SETTLE + FRAMES - 1] });
+      const r = await lab.scenario('temporalSequence', { variants: configs, data: null, frames, reference, dt: DT });
+      r.runs.forEach((run, i) => {
+        const rd = run.reads[0], e = temporalError(rd.out, rd.ref, rd.refNoise);
+        rows.push({ tier: SCALING_TIERS[i], width: W, height: H, path, variant: 'shipped', relRmse: +e.Lcorrected.toFixed(4), relRmseRaw: +e.L.toFixed(4), referenceNoise: +e.refNoiseL.toFixed(4), ...errorScale(rd.out, rd.ref, W, H) });
+        console.log(JSON.stringify(rows.at(-1)));
+      });
+    }
+  } finally { await lab.close(); }
+  const out = { command: 'npm run bench:tier-motion -- --scaling', generatedAt: new Date().toISOString(), fixture: FIXTURE,
+    method: `validation/tier-motion.js --scaling: the ${SCALING_TIERS.join(', ')} tiers at their shipped settings on the ${FIXTURE} scene at ${W}×${H}, read after ${SETTLE} still frames + ${FRAMES} frames of nothing (still) or of the whole motion path (clock 20 m/s wind, yaw 0.25°/frame, dolly 1 m/frame), run as variants of one sequence, against the converged reference of that frame (${OFFSETS} offsets, its own noise taken out). The 64×36 and 128×72 rows of the same path: tier-motion.json.`,
+    paths: { none: PATHS.none, all: PATHS.all }, rows, durationS: Math.round((Date.now() - t0) / 1000) };
+  writeFileSync(join(REPO_ROOT, 'validation', 'evidence', 'tier-motion-scaling.json'), JSON.stringify(out, null, 1) + '\n');
+  console.log(`[tier-motion --scaling] wrote validation/evidence/tier-motion-scaling.json (${out.durationS} s)`);
+  process.exit(0);
+}
+
 const lab = await openLab();
 const t0 = Date.now(), rows = [];
 try {
