@@ -94,10 +94,17 @@ describe('host jitter', () => {
       expect(sky.state.uniforms.rayOffset.value.x).toBeCloseTo(offsetTerm, 12);
     }
   });
-  it('a slab\'s reach (longestRay) and its eye come from the followed copy', () => {
-    const sky = clouds(null, camera()), c = camera(), plain = camera(), W = 64, H = 36;
+  it('a slab\'s bound takes its eye from the followed copy\'s world matrix', () => {
+    // 50 km up with a 20 km march: no occupied altitude within reach, so the bound is empty. A slab's
+    // bound surrounds the eye (the whole image) whenever it is not empty, so only the eye decides here:
+    // read from the copy's identity pose (the origin) it would reach the layer and cover the image.
+    const high = () => { const c = new PerspectiveCamera(60, 16 / 9, 1, 1e5); c.position.set(10, 50000, 20); c.lookAt(1000, 0, 0); c.updateMatrixWorld(); return c; };
+    const sky = clouds(null, high(), { march: { maxDistance: 20000 } }), c = high(), W = 64, H = 36;
     c.setViewOffset(W, H, 0.5, 0.5, W, H);
     const f = followedCamera(c, 'remove', jitterScratch(), W, H);
-    expect(sky._projectedBound(sky.params, W, H, f)).toEqual(sky._projectedBound(sky.params, W, H, plain));
+    const b = sky._projectedBound(sky.params, W, H, f);
+    expect(b).toEqual(sky._projectedBound(sky.params, W, H, high()));
+    expect(b.fraction).toBe(0);
+    expect(b.why).toMatch(/no occupied altitude/);
   });
 });
