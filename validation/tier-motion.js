@@ -13,7 +13,7 @@
 // images 3×3-box filtered (what is left coarser than a pixel's neighbourhood) and against the reference
 // blurred by a Gaussian of ½ px (lower than the plain error where the image is a blurred copy of it).
 // Writes validation/evidence/tier-motion.json. SwiftShader: ≈ 34 min.
-import { writeFileSync } from 'node:fs';
+import { writeFileSync, readFileSync, existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { openLab, REPO_ROOT } from './harness.js';
 import { tierConfig, referenceConfig } from './tier-measure.js';
@@ -58,6 +58,49 @@ if (SCALING) {
     paths: { none: PATHS.none, all: PATHS.all }, rows, durationS: Math.round((Date.now() - t0) / 1000) };
   writeFileSync(join(REPO_ROOT, 'validation', 'evidence', 'tier-motion-scaling.json'), JSON.stringify(out, null, 1) + '\n');
   console.log(`[tier-motion --scaling] wrote validation/evidence/tier-motion-scaling.json (${out.durationS} s)`);
+  process.exit(0);
+}
+
+// --floor: what sets the ultra tier's motion floor (≈ 5 % at 128×72 and 256×144, flat in the image size).
+// Ultra at 128×72 on the bench scene over the whole path, variants run in the same frames: shipped; its sun
+// and column samples at their midpoints (march.lightOffset "fixed"); the count decay over 1 px, over 4 px and
+// none; and the full route (every pixel marched every frame, no history: the error of one frame's samples).
+// Still: shipped and the full route. Writes validation/evidence/tier-motion-floor.json.
+// --size=W×H, --tier=… and --variants=a,b (the whole path only) run another part of the same table; rows already in the file
+// for other sizes, tiers or variants are kept.
+const arg = (k) => process.argv.find((a) => a.startsWith(`--${k}=`))?.slice(k.length + 3);
+const FLOOR = process.argv.includes('--floor'), FLOOR_TIER = arg('tier') ?? 'ultra', FLOOR_SIZE = (arg('size') ?? '128x72').split(/[x×]/).map(Number);
+const FLOOR_VARIANTS = { shipped: {}, lightFixed: { march: { lightOffset: 'fixed' } }, countDecay1px: { temporal: { motionPixels: 1 } }, countDecay4px: { temporal: { motionPixels: 4 } },
+  countDecay8px: { temporal: { motionPixels: 8 } }, countDecay4pxLightFixed: { march: { lightOffset: 'fixed' }, temporal: { motionPixels: 4 } },
+  noCountDecay: { temporal: { motionPixels: 1e6 } }, fullRoute: { temporal: { route: 'full' } } };
+const FLOOR_RUNS = arg('variants') ? [{ path: 'all', variants: arg('variants').split(',') }]
+  : [{ path: 'all', variants: ['shipped', 'lightFixed', 'countDecay1px', 'countDecay4px', 'noCountDecay', 'fullRoute'] }, { path: 'none', variants: ['shipped', 'fullRoute'] }];
+for (const { variants } of FLOOR_RUNS) for (const v of variants) if (!(v in FLOOR_VARIANTS)) throw new Error(`--variants: "${v}" is not one of ${Object.keys(FLOOR_VARIANTS).join(', ')}`);
+if (FLOOR) {
+  const [W, H] = FLOOR_SIZE, lab = await openLab(), t0 = Date.now(), rows = [];
+  try {
+    const base = tierConfig(FLOOR_TIER, FIXTURE, W, H), reference = { config: referenceConfig(FIXTURE, W, H), offsets: OFFSETS };
+    for (const { path, variants } of FLOOR_RUNS) {
+      const configs = variants.map((v) => { const c = structuredClone(base), d = FLOOR_VARIANTS[v];
+        return { ...c, march: { ...c.march, ...d.march }, temporal: { ...c.temporal, ...d.temporal } }; });
+      console.log(`[tier-motion --floor] ${FLOOR_TIER} ${W}×${H} ${path}: ${variants.join(', ')}`);
+      const frames = pathFrames(base, { settle: SETTLE, frames: FRAMES, ...PATHS[path], reads: [SETTLE + FRAMES - 1] });
+      const r = await lab.scenario('temporalSequence', { variants: configs, data: null, frames, reference, dt: DT });
+      r.runs.forEach((run, i) => {
+        const rd = run.reads[0], e = temporalError(rd.out, rd.ref, rd.refNoise);
+        rows.push({ tier: FLOOR_TIER, width: W, height: H, path, variant: variants[i], relRmse: +e.Lcorrected.toFixed(4), relRmseRaw: +e.L.toFixed(4), referenceNoise: +e.refNoiseL.toFixed(4), ...errorScale(rd.out, rd.ref, W, H) });
+        console.log(JSON.stringify(rows.at(-1)));
+      });
+    }
+  } finally { await lab.close(); }
+  const file = join(REPO_ROOT, 'validation', 'evidence', 'tier-motion-floor.json'), key = (r) => [r.tier, r.width, r.height, r.path, r.variant].join();
+  const earlier = existsSync(file) ? JSON.parse(readFileSync(file, 'utf8')) : { rows: [], runs: [] }, now = new Set(rows.map(key));
+  const out = { command: 'npm run bench:tier-motion -- --floor [--tier=… --size=W×H --variants=…]', generatedAt: new Date().toISOString(), fixture: FIXTURE,
+    method: `validation/tier-motion.js --floor: a tier on the ${FIXTURE} scene, read after ${SETTLE} still frames + ${FRAMES} frames of the whole motion path (or of nothing), variants of one size run in the same frames, against the converged reference of that frame (${OFFSETS} offsets, its own noise taken out).`,
+    variants: FLOOR_VARIANTS, rows: [...earlier.rows.filter((r) => !now.has(key(r))), ...rows],
+    runs: [...(earlier.runs ?? []), { tier: FLOOR_TIER, width: W, height: H, variants: FLOOR_RUNS, at: new Date().toISOString(), durationS: Math.round((Date.now() - t0) / 1000) }] };
+  writeFileSync(file, JSON.stringify(out, null, 1) + '\n');
+  console.log(`[tier-motion --floor] wrote validation/evidence/tier-motion-floor.json (${out.runs.at(-1).durationS} s)`);
   process.exit(0);
 }
 
