@@ -19,18 +19,40 @@ describe('quality tiers', () => {
     expect(scale('default')).toMatchObject({ route: 'auto', scale: 4 });
     expect(scale('reduced')).toMatchObject({ route: 'auto', scale: 4 });
     expect(scale('reference')).toMatchObject({ route: 'full' });
-    // The ½-linear tiers drop history resampled under motion twice as fast (lesson 10); default and reduced keep the frame bench's 4 px.
-    expect(['ultra', 'high', 'default', 'reduced'].map((q) => scale(q).motionPixels)).toEqual([2, 2, 4, 4]);
+    // The ½-linear tiers give the count decay's length as an angle of view, 3.7° (2 px at 64×36 with a 60° field of view,
+    // growing with the image: bench:tier-motion --floor); default and reduced keep the frame bench's 4 px.
+    expect(['ultra', 'high', 'default', 'reduced'].map((q) => [scale(q).motionPixels, scale(q).motionDegrees])).toEqual([[undefined, 3.7], [undefined, 3.7], [4, undefined], [4, undefined]]);
     expect(scale('ultra', { temporal: { route: 'full' } })).toMatchObject({ route: 'full' });
     // One field given keeps the rest of the tier's section (not the config defaults' route "full" in silence).
-    expect(scale('ultra', { temporal: { historyFilter: 'catmullRom' } })).toMatchObject({ route: 'sparse', scale: 2, motionPixels: 2, historyFilter: 'catmullRom' });
+    expect(scale('ultra', { temporal: { historyFilter: 'catmullRom' } })).toMatchObject({ route: 'sparse', scale: 2, motionDegrees: 3.7, historyFilter: 'catmullRom' });
     expect(scale('ultra', { temporal: { historyFilter: undefined } }).historyFilter).toBe('keys6');   // undefined: not given
     expect(scale('default', { temporal: { scale: 2 } })).toMatchObject({ route: 'auto', scale: 2, motionPixels: 4, historyFilter: 'catmullRom' });
+    // The app's decay length in either unit replaces the tier's in the other; both at once is an error naming the field.
+    expect(scale('ultra', { temporal: { motionPixels: 3 } })).toMatchObject({ motionPixels: 3 });
+    expect(scale('ultra', { temporal: { motionPixels: 3 } }).motionDegrees).toBeUndefined();
+    expect(scale('default', { temporal: { motionDegrees: 2 } })).toMatchObject({ motionDegrees: 2 });
+    expect(scale('default', { temporal: { motionDegrees: 2 } }).motionPixels).toBeUndefined();
+    const both = validateCloudParams({ quality: 'ultra', temporal: { motionPixels: 3, motionDegrees: 2 } });
+    expect(both.ok).toBe(false);
+    expect(both.errors.map((e) => e.path)).toEqual(['temporal.motionDegrees']);
+    expect(validateCloudParams({ quality: 'ultra', temporal: { motionDegrees: 180 } }).errors.map((e) => e.path)).toEqual(['temporal.motionDegrees']);
     const shadow = (quality, extra = {}) => validateCloudParams({ quality, ...extra });
     expect(shadow('ultra', { shadow: { resolution: 512 } }).normalized.shadow).toMatchObject({ mode: 'auto', cascades: 3, resolution: 512, shortSteps: 8, extents: [3000, 12000, 48000] });
     // Fewer cascades than the tier's extents: a clear error naming the field, not a silent default.
     expect(shadow('ultra', { shadow: { cascades: 2 } }).errors.map((e) => e.path)).toEqual(['shadow.extents']);
     expect(Object.keys(TIER_TEMPORAL).sort()).toEqual(Object.keys(QUALITY_PRESETS).sort());
+  });
+  it('the count decay\'s length in pixels: motionPixels as given, motionDegrees through the focal length (2 px at 64×36, 4 at 128×72, 8.05 at 256×144 for 3.7° at 60°)', async () => {
+    const { countDecayPixels } = await import('../examples/webgpu-weather-volume-clouds/temporal/CloudHistory.js');
+    const p11 = 1 / Math.tan(Math.PI / 6);
+    expect(countDecayPixels({ motionPixels: 4 }, p11, 144)).toBe(4);
+    const px = [36, 72, 144].map((H) => countDecayPixels({ motionDegrees: 3.7 }, p11, H));
+    expect(px.map((x) => +x.toFixed(2))).toEqual([2.01, 4.03, 8.05]);
+    // A wrong variant: the half height taken as the focal length (no 1/tan) would give 1.16 px at 64×36.
+    expect(Math.abs(px[0] - 3.7 * Math.PI / 180 * 18)).toBeGreaterThan(0.5);
+    expect(() => countDecayPixels({ motionPixels: 2, motionDegrees: 3.7 }, p11, 36)).toThrow(/exactly one of motionPixels/);
+    expect(() => countDecayPixels({}, p11, 36)).toThrow(/exactly one of motionPixels/);
+    expect(() => countDecayPixels({ motionDegrees: 3.7 }, -p11, 36)).toThrow(/must be a finite length > 0/);
   });
   it('column samples per band (lesson 10): ultra 6, high 4, default 3, reduced 2', () => {
     expect(Object.fromEntries(['ultra', 'high', 'default', 'reduced'].map((t) => [t, QUALITY_PRESETS[t].lighting.columnSteps]))).toEqual({ ultra: 6, high: 4, default: 3, reduced: 2 });

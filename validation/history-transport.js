@@ -5,7 +5,7 @@
 // tier's own converged image of that frame (the full route, 4×4 stratified sub-pixel positions × blue-noise
 // offsets, 32 frames averaged): so a row's error is the temporal route's alone, not its march's.
 // Variants run interleaved in the same frames: shipped (Keys' six-point cubic resampling), Catmull–Rom
-// (the earlier default), no reprojection (same-UV blend), Lanczos-3 resampling, count decay over ¼ px (motionPixels 0.25; shipped 2), response
+// (the earlier default), no reprojection (same-UV blend), Lanczos-3 resampling, count decay over ¼ px (motionPixels 0.25; shipped 2 px when it ran, now 3.7° of view, 2.01 px here), response
 // times 1 s and ¼ s (shipped 2 s), the cardinal cubic spline over 6 taps (linear exact) and over 8 (cubic exact). `lag`: the output of the last frame against the converged images
 // 0, 8, 15, 30 and 60 frames earlier — an output that matches an earlier image better lags the clouds.
 // `dispersion`: the closed-form frequency response of one resample at fraction f of each filter — how fast
@@ -17,7 +17,7 @@
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { openLab, REPO_ROOT } from './harness.js';
-import { benchConfig, pathFrames, temporalError, rms, DT, LANCZOS_HISTORY } from './gates/temporal-common.js';
+import { benchConfig, pathFrames, temporalError, rms, DT, LANCZOS_HISTORY, patchTemporal } from './gates/temporal-common.js';
 import { tierConfig, referenceConfig, TIER_FIXTURES } from './tier-measure.js';
 import { dispersionTable } from './resample-response.js';
 import { TIER_SHADOW } from '../examples/webgpu-weather-volume-clouds/config/index.js';
@@ -36,7 +36,7 @@ try {
   const base = tierConfig(TIER, FIXTURE, W, H);
   // The tier's own march, converged: every pixel every frame, 4×4 stratified sub-pixel positions.
   const own = benchConfig(W, H, (raw) => ({ ...TIER_FIXTURES[FIXTURE].patch(raw), quality: TIER, temporal: { route: 'full', pixelJitter: 'stratified' }, shadow: { ...TIER_SHADOW[TIER] } }));
-  const configs = Object.values(VARIANTS).map((v) => ({ ...structuredClone(base), temporal: { ...base.temporal, ...v } }));
+  const configs = Object.values(VARIANTS).map((v) => ({ ...structuredClone(base), temporal: patchTemporal(base.temporal, v) }));
   for (const [path, p] of Object.entries(PATHS)) {
     const last = SETTLE + FRAMES - 1, reads = path === 'clock' ? LAGS.map((k) => last - k) : [last];
     console.log(`[transport] ${TIER} ${W}×${H} ${path}: ${Object.keys(VARIANTS).join(', ')}`);
@@ -53,7 +53,7 @@ try {
   // scene's converged reference: ultra on the bench path at 64×36 (tier-motion.js' read), and lesson 08's
   // 192×112 fixture (the ¼ sparse route of the bench scene, its motion gate's path and reads).
   const FILTER_ROWS = { catmullRom: { historyFilter: 'catmullRom' }, keys6: { historyFilter: 'keys6' }, lanczos3: LANCZOS_HISTORY, cardinal6: { historyFilter: 'cardinal6' }, cardinal8: { historyFilter: 'cardinal8' } };
-  const ultra = Object.values(FILTER_ROWS).map((v) => ({ ...structuredClone(base), temporal: { ...base.temporal, ...v } }));
+  const ultra = Object.values(FILTER_ROWS).map((v) => ({ ...structuredClone(base), temporal: patchTemporal(base.temporal, v) }));
   console.log(`[transport] ${TIER} ${W}×${H} whole path: ${Object.keys(FILTER_ROWS).join(', ')}`);
   const u = await lab.scenario('temporalSequence', { variants: ultra, data: null, dt: DT, reference: { config: referenceConfig(FIXTURE, W, H), offsets: OFFSETS },
     frames: pathFrames(base, { settle: SETTLE, frames: FRAMES, yawDeg: 0.25, dolly: 1, reads: [SETTLE + FRAMES - 1] }) });

@@ -17,7 +17,7 @@ import { writeFileSync, readFileSync, existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { openLab, REPO_ROOT } from './harness.js';
 import { tierConfig, referenceConfig } from './tier-measure.js';
-import { pathFrames, temporalError, DT, CLIP_ALL, LANCZOS_HISTORY } from './gates/temporal-common.js';
+import { pathFrames, temporalError, DT, CLIP_ALL, LANCZOS_HISTORY, patchTemporal } from './gates/temporal-common.js';
 import { relativeRmse, splitRadianceT, filteredRgb } from './metrics.js';
 
 const TIER = 'default', FIXTURE = 'bench', OFFSETS = 32, SETTLE = 32, FRAMES = 120;
@@ -61,20 +61,22 @@ if (SCALING) {
   process.exit(0);
 }
 
-// --floor: what sets the ultra tier's motion floor (≈ 5 % at 128×72 and 256×144, flat in the image size).
-// Ultra at 128×72 on the bench scene over the whole path, variants run in the same frames: shipped; its sun
-// and column samples at their midpoints (march.lightOffset "fixed"); the count decay over 1 px, over 4 px and
-// none; and the full route (every pixel marched every frame, no history: the error of one frame's samples).
-// Still: shipped and the full route. Writes validation/evidence/tier-motion-floor.json.
+// --floor: what set the ultra tier's motion floor (≈ 5 % at 128×72 and 256×144 with the count decay over 2 px,
+// flat in the image size): the decay's length, whose best value in pixels grows with the image.
+// Ultra at 128×72 on the bench scene over the whole path, variants run in the same frames: the count decay
+// over 2 px (shipped until its length became an angle, motionDegrees 3.7); its sun and column samples at
+// their midpoints (march.lightOffset "fixed"); the count decay over 1 px, over 4 px and none; and the full
+// route (every pixel marched every frame, no history: the error of one frame's samples). Still: 2 px and
+// the full route. Writes validation/evidence/tier-motion-floor.json.
 // --size=W×H, --tier=… and --variants=a,b (the whole path only) run another part of the same table; rows already in the file
 // for other sizes, tiers or variants are kept.
 const arg = (k) => process.argv.find((a) => a.startsWith(`--${k}=`))?.slice(k.length + 3);
 const FLOOR = process.argv.includes('--floor'), FLOOR_TIER = arg('tier') ?? 'ultra', FLOOR_SIZE = (arg('size') ?? '128x72').split(/[x×]/).map(Number);
-const FLOOR_VARIANTS = { shipped: {}, lightFixed: { march: { lightOffset: 'fixed' } }, countDecay1px: { temporal: { motionPixels: 1 } }, countDecay4px: { temporal: { motionPixels: 4 } },
+const FLOOR_VARIANTS = { shipped: {}, countDecay2px: { temporal: { motionPixels: 2 } }, lightFixed: { march: { lightOffset: 'fixed' } }, countDecay1px: { temporal: { motionPixels: 1 } }, countDecay4px: { temporal: { motionPixels: 4 } },
   countDecay8px: { temporal: { motionPixels: 8 } }, countDecay4pxLightFixed: { march: { lightOffset: 'fixed' }, temporal: { motionPixels: 4 } },
   noCountDecay: { temporal: { motionPixels: 1e6 } }, fullRoute: { temporal: { route: 'full' } } };
 const FLOOR_RUNS = arg('variants') ? [{ path: 'all', variants: arg('variants').split(',') }]
-  : [{ path: 'all', variants: ['shipped', 'lightFixed', 'countDecay1px', 'countDecay4px', 'noCountDecay', 'fullRoute'] }, { path: 'none', variants: ['shipped', 'fullRoute'] }];
+  : [{ path: 'all', variants: ['countDecay2px', 'lightFixed', 'countDecay1px', 'countDecay4px', 'noCountDecay', 'fullRoute'] }, { path: 'none', variants: ['countDecay2px', 'fullRoute'] }];
 for (const { variants } of FLOOR_RUNS) for (const v of variants) if (!(v in FLOOR_VARIANTS)) throw new Error(`--variants: "${v}" is not one of ${Object.keys(FLOOR_VARIANTS).join(', ')}`);
 if (FLOOR) {
   const [W, H] = FLOOR_SIZE, lab = await openLab(), t0 = Date.now(), rows = [];
@@ -82,7 +84,7 @@ if (FLOOR) {
     const base = tierConfig(FLOOR_TIER, FIXTURE, W, H), reference = { config: referenceConfig(FIXTURE, W, H), offsets: OFFSETS };
     for (const { path, variants } of FLOOR_RUNS) {
       const configs = variants.map((v) => { const c = structuredClone(base), d = FLOOR_VARIANTS[v];
-        return { ...c, march: { ...c.march, ...d.march }, temporal: { ...c.temporal, ...d.temporal } }; });
+        return { ...c, march: { ...c.march, ...d.march }, temporal: patchTemporal(c.temporal, d.temporal) }; });
       console.log(`[tier-motion --floor] ${FLOOR_TIER} ${W}×${H} ${path}: ${variants.join(', ')}`);
       const frames = pathFrames(base, { settle: SETTLE, frames: FRAMES, ...PATHS[path], reads: [SETTLE + FRAMES - 1] });
       const r = await lab.scenario('temporalSequence', { variants: configs, data: null, frames, reference, dt: DT });
@@ -97,7 +99,7 @@ if (FLOOR) {
   const earlier = existsSync(file) ? JSON.parse(readFileSync(file, 'utf8')) : { rows: [], runs: [] }, now = new Set(rows.map(key));
   const out = { command: 'npm run bench:tier-motion -- --floor [--tier=… --size=W×H --variants=…]', generatedAt: new Date().toISOString(), fixture: FIXTURE,
     method: `validation/tier-motion.js --floor: a tier on the ${FIXTURE} scene, read after ${SETTLE} still frames + ${FRAMES} frames of the whole motion path (or of nothing), variants of one size run in the same frames, against the converged reference of that frame (${OFFSETS} offsets, its own noise taken out).`,
-    variants: FLOOR_VARIANTS, rows: [...earlier.rows.filter((r) => !now.has(key(r))), ...rows],
+    ...(earlier.note ? { note: earlier.note } : {}), variants: FLOOR_VARIANTS, rows: [...earlier.rows.filter((r) => !now.has(key(r))), ...rows],
     runs: [...(earlier.runs ?? []), { tier: FLOOR_TIER, width: W, height: H, variants: FLOOR_RUNS, at: new Date().toISOString(), durationS: Math.round((Date.now() - t0) / 1000) }] };
   writeFileSync(file, JSON.stringify(out, null, 1) + '\n');
   console.log(`[tier-motion --floor] wrote validation/evidence/tier-motion-floor.json (${out.runs.at(-1).durationS} s)`);
@@ -109,7 +111,7 @@ const t0 = Date.now(), rows = [];
 try {
   for (const { tier, size: [W, H], paths, variants } of RUNS) {
     const base = tierConfig(tier, FIXTURE, W, H), reference = { config: referenceConfig(FIXTURE, W, H), offsets: OFFSETS };
-    const configs = variants.map((v) => ({ ...structuredClone(base), temporal: { ...base.temporal, ...VARIANTS[v] } }));
+    const configs = variants.map((v) => ({ ...structuredClone(base), temporal: patchTemporal(base.temporal, VARIANTS[v]) }));
     for (const path of paths) {
       console.log(`[tier-motion] ${tier} ${W}×${H} ${path}: ${variants.join(', ')}`);
       const frames = pathFrames(base, { settle: SETTLE, frames: FRAMES, ...PATHS[path], reads: [SETTLE + FRAMES - 1] });

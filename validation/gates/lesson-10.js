@@ -5,6 +5,7 @@
 // steps (the shipped shadow until this lesson), which must miss the default budget. Writes
 // validation/evidence/tiers.json and the Pareto plot (error against cost, per tier and fixture).
 import { gate, sig } from './common.js';
+import { patchTemporal } from './temporal-common.js';
 import { routeSelectionGates } from './route-selection.js';
 import { lightJitterGates } from './light-jitter.js';
 import { tierStillBudgetGates } from './tier-still-budgets.js';
@@ -44,7 +45,7 @@ const LIGHT_ROWS = TIERS.flatMap((tier) => (['ultra', 'high'].includes(tier)
     { name: `${tier}, product 128², short steps to 300 m (earlier default)`, tier, patch: (c) => { c.shadow = { ...c.shadow, ...EARLIER_PRODUCT }; } }]
   : [{ name: `${tier}, jittered light samples (candidate)`, tier, patch: (c) => { c.march = { ...c.march, lightOffset: 'blueNoise' }; } }]));
 // The count decay the ½-linear tiers shipped with before (TIER_TEMPORAL): history resampled under motion kept twice as long.
-const DECAY_ROWS = ['ultra', 'high'].map((tier) => ({ name: `${tier}, count decay over 4 px (earlier default)`, tier, patch: (c) => { c.temporal = { ...c.temporal, motionPixels: 4 }; } }));
+const DECAY_ROWS = ['ultra', 'high'].map((tier) => ({ name: `${tier}, count decay over 4 px (earlier default)`, tier, patch: (c) => { c.temporal = patchTemporal(c.temporal, { motionPixels: 4 }); } }));
 // The history filter ultra and high shipped with before (TIER_TEMPORAL; shipped: Keys' six-point cubic).
 const FILTER_ROWS = ['ultra', 'high'].map((tier) => ({ name: `${tier}, Catmull–Rom history (earlier default)`, tier, patch: (c) => { c.temporal = { ...c.temporal, historyFilter: 'catmullRom' }; } }));
 // The column sample counts ultra and high shipped with before (QUALITY_PRESETS lighting.columnSteps).

@@ -14,6 +14,16 @@ export const CLIP_ALL = Object.freeze({ clipPixels: 'all' });
 export const CLIP_ALL_NAME = 'clip on every pixel (earlier default)';
 export const LANCZOS_HISTORY = Object.freeze({ historyFilter: 'lanczos3' });
 export const LANCZOS_NAME = 'Lanczos-3 history (6×6)';
+/**
+ * A normalized temporal section with `patch` over it. A patched decay length (motionPixels or motionDegrees)
+ * replaces the other unit's: normalized params hold exactly one (the history throws on both).
+ */
+export function patchTemporal(temporal, patch = {}) {
+  const t = { ...temporal };
+  if (patch.motionPixels !== undefined) delete t.motionDegrees;
+  if (patch.motionDegrees !== undefined) delete t.motionPixels;
+  return { ...t, ...patch };
+}
 export const DT = 1 / 60;                                   // s per frame of every script (the clock and the response)
 
 /** The bench scene at width×height with `patch(raw)` applied; normalized. */

@@ -120,13 +120,17 @@ export const QUALITY_PRESETS = deepFreeze({
 export const TIER_TEMPORAL = deepFreeze({
   reference: { route: 'full' },
   // ½ linear: a pixel of each 2×2 block per frame, 4-frame phase. A fresh sample comes every 4 frames, so history
-  // resampled under motion is dropped twice as fast (count decay over 2 px, not 4): on the bench path 10.9 → 8.6 %
-  // (1.5 px: 8.5 %, 1 px: 9.4 %, noisier); tiers.json's "count decay over 4 px (earlier default)" rows (lesson 10)
+  // resampled under motion is dropped faster than default's: at 64×36 the count decay over 2 px, not 4, took the bench
+  // path 10.9 → 8.6 % (1.5 px: 8.5 %, 1 px: 9.4 %, noisier); tiers.json's "count decay over 4 px (earlier default)" rows (lesson 10)
   // Keys' six-point cubic carries the history instead of Catmull–Rom: it moves detail of a 4-px period at 0.85 of its
   // speed under small shifts, not 0.64, never gains (Lanczos-3 gains and lags smooth content), measured better on the
   // bench path at 64×36 (8.54 → 7.36 %) and on lesson 08's 192×112 fixture (6.48 → 6.10 %; npm run bench:transport)
-  ultra: { route: 'sparse', scale: 2, motionPixels: 2, historyFilter: 'keys6' },
-  high: { route: 'sparse', scale: 2, motionPixels: 2, historyFilter: 'keys6' }, // as ultra (bench path 11.0 → 8.8 % for the count decay)
+  // The count decay's length is an angle of view, 3.7° (2.01 px at 64×36 and a 60° field of view, 4.03 at 128×72, 8.05 at 256×144):
+  // the best length in pixels grows with the image (bench:tier-motion --floor, ultra on the bench path, best of 2 / 4 / 8 px: 2 px at 64×36,
+  // 7.36 against 8.74 % for 4 px; 4 px at 128×72, 5.25 → 4.53 %; 8 px at 256×144, 5.12 → 3.32 %), since the clouds' detail
+  // keeps its angle while the pixels shrink, and resampling lags detail near the pixel's scale.
+  ultra: { route: 'sparse', scale: 2, motionDegrees: 3.7, historyFilter: 'keys6' },
+  high: { route: 'sparse', scale: 2, motionDegrees: 3.7, historyFilter: 'keys6' }, // as ultra (bench path 11.0 → 8.8 % for 2 px against 4 px at 64×36)
   // ¼ linear: 16-frame phase; the count decay stays at 4 px, the route npm run bench:frame measured (2 px: 14.4 → 13.6 % on the bench path,
   // not shipped until that bench is rerun). "auto": the full route while a box or grid covers < FULL_ROUTE_BOUND_LIMIT of the image (the
   // lesson-10 A/B of this tier: cheaper, and 0.6–3.4 % against 3.6–8.8 % for sparse 64 frames in); a slab sky stays sparse.
@@ -302,7 +306,7 @@ export const TEMPORAL_DEFAULTS = deepFreeze({
   responseTime: 2, // s: α = 1 − e^{−Δt/τ} per fresh sample (frame-rate independent); ~15 samples deep at ¼ and 60 fps, since one sample of the default march is ~11 % noisy
   clipGamma: 3, // variance-clip box μ ± γσ of the 3×3 current samples that end where the pixel's ray does (widened to their min/max); a tighter box cuts well-averaged history towards single noisy samples (lesson 08's gate table shows γ 1.25 beside it)
   depthTolerance: 0.1, // relative change of the ray's end (scene depth) that marks a disocclusion
-  motionPixels: 4, // px: a history's sample count decays as e^{−|Δp|/λ} with the distance it was reprojected (resampling blurs it)
+  motionPixels: 4, // px: a history's sample count decays as e^{−|Δp|/λ} with the distance it was reprojected (resampling blurs it); motionDegrees (no default; ultra and high: 3.7) gives λ as an angle of view instead
   maxVelocity: 64, // px per frame: a reprojection moving farther is rejected
   historyFilter: 'catmullRom', // separable 4×4 interpolation of the reprojected history, the route bench:frame measured; "keys6" (6×6, ultra and high) is better at 64×36 and 192×112 (lesson 10); "lanczos3" (6×6) measured worse at 192×112 (lesson 08), "cardinal6" (the cardinal cubic spline, 6 taps) worse there, "cardinal8" (8 taps) better than Catmull–Rom there but not than "keys6" (lesson 10)
   clipPixels: 'fresh', // clip only the pixels marched this frame ("all": every pixel, the earlier default): a pixel between the samples keeps its history's detail (lesson 08: 7.61 → 6.48 % on the motion path at 192×112)

@@ -205,7 +205,15 @@ export function shadow(R, sh = {}) {
 
 /** The temporal section over its defaults. */
 export function temporal(R, t = {}) {
-  return R.ok('temporal') ? { ...TEMPORAL_DEFAULTS, ...t } : null;
+  if (!R.ok('temporal')) return null;
+  // One decay length: in pixels or as an angle, never both (one would be ignored in silence).
+  if (t.motionDegrees !== undefined && t.motionPixels !== undefined) {
+    R.error('temporal.motionDegrees', 'conflict', `gives the count decay's length as an angle (${t.motionDegrees}°) and temporal.motionPixels gives it in pixels (${t.motionPixels}); give one`);
+    return null;
+  }
+  const out = { ...TEMPORAL_DEFAULTS, ...t };
+  if (out.motionDegrees !== undefined) delete out.motionPixels;
+  return out;
 }
 
 /** Rules between sections, after each section normalized. */
@@ -264,6 +272,15 @@ export function irradianceBound(ph, lit, irradiance) {
   return Math.max(...irradiance) * peak * octaves;
 }
 
+/** The app's temporal fields over the tier's; the app's decay length, in either unit, replaces the tier's in the other. */
+function overTemporal(app, tier, over) {
+  const given = (k) => app && typeof app === 'object' && app[k] !== undefined;
+  const t = { ...tier };
+  if (given('motionPixels')) delete t.motionDegrees;
+  if (given('motionDegrees')) delete t.motionPixels;
+  return over(app, t);
+}
+
 /** Params of the clouds() node: the app's sections over NODE_DEFAULTS, section by section (only absent ones are filled); temporal and shadow field by field over the tier's. */
 export function withNodeDefaults(p) {
   const isObj = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
@@ -279,7 +296,7 @@ export function withNodeDefaults(p) {
     ...p,
     quality: pick(p.quality, NODE_DEFAULTS.quality),
     sun: pick(p.sun, NODE_DEFAULTS.sun),
-    temporal: over(p.temporal, TIER_TEMPORAL[p.quality ?? NODE_DEFAULTS.quality] ?? NODE_TEMPORAL),
+    temporal: overTemporal(p.temporal, TIER_TEMPORAL[p.quality ?? NODE_DEFAULTS.quality] ?? NODE_TEMPORAL, over),
     shadow: over(p.shadow, TIER_SHADOW[p.quality ?? NODE_DEFAULTS.quality] ?? TIER_SHADOW[NODE_DEFAULTS.quality]),
     medium: med === undefined ? clone(NODE_DEFAULTS.medium) : !isObj(med) ? med : {
       ...med, density: pick(med.density, NODE_DEFAULTS.medium.density), betaS: pick(med.betaS, NODE_DEFAULTS.medium.betaS),

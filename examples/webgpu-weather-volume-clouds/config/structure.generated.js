@@ -5724,7 +5724,7 @@ return errors === 0;
 }
 validate65.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
-const schema27 = {"$id":"cloud-temporal","type":"object","additionalProperties":false,"properties":{"route":{"enum":["full","reduced","sparse","auto"],"x-kind":"enum","default":"full"},"scale":{"enum":[2,4],"x-kind":"enum","default":4},"responseTime":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (s, the history time constant τ of α = 1 − e^{−Δt/τ})","default":2},"clipGamma":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (width of the variance-clip box in standard deviations)","default":3},"depthTolerance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (relative change of the ray end that is a disocclusion)","default":0.1},"maxVelocity":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (pixels per frame)","default":64},"motionPixels":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (pixels: the reprojection distance over which a history's sample count decays by e)","default":4},"historyFilter":{"enum":["catmullRom","lanczos3","keys6","cardinal6","cardinal8"],"x-kind":"enum","default":"catmullRom"},"clipPixels":{"enum":["all","fresh"],"x-kind":"enum","default":"fresh"},"pixelJitter":{"enum":["auto","stratified","centre"],"x-kind":"enum","default":"auto"},"layerMotion":{"type":"boolean","default":true},"reprojection":{"type":"boolean","default":true},"upsample":{"enum":["depthAware","bilinear"],"x-kind":"enum","default":"depthAware"},"hostJitter":{"enum":["remove","follow"],"x-kind":"enum","default":"remove"},"teleportDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m per frame)","default":500},"cutAngleDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees per frame)","default":30},"sunJumpDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees per frame)","default":5},"timeJump":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (s per frame)","default":10}},"required":[]};
+const schema27 = {"$id":"cloud-temporal","type":"object","additionalProperties":false,"properties":{"route":{"enum":["full","reduced","sparse","auto"],"x-kind":"enum","default":"full"},"scale":{"enum":[2,4],"x-kind":"enum","default":4},"responseTime":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (s, the history time constant τ of α = 1 − e^{−Δt/τ})","default":2},"clipGamma":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (width of the variance-clip box in standard deviations)","default":3},"depthTolerance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (relative change of the ray end that is a disocclusion)","default":0.1},"maxVelocity":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (pixels per frame)","default":64},"motionPixels":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (pixels: the reprojection distance over which a history's sample count decays by e; not with motionDegrees, and left out of the normalized params when that is given)","default":4},"motionDegrees":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees of view: the same decay length as an angle, turned into pixels every frame with the camera's focal length, so it grows with the image; given, it replaces motionPixels, and giving both is an error; no default, the ultra and high tiers set 3.7)"},"historyFilter":{"enum":["catmullRom","lanczos3","keys6","cardinal6","cardinal8"],"x-kind":"enum","default":"catmullRom"},"clipPixels":{"enum":["all","fresh"],"x-kind":"enum","default":"fresh"},"pixelJitter":{"enum":["auto","stratified","centre"],"x-kind":"enum","default":"auto"},"layerMotion":{"type":"boolean","default":true},"reprojection":{"type":"boolean","default":true},"upsample":{"enum":["depthAware","bilinear"],"x-kind":"enum","default":"depthAware"},"hostJitter":{"enum":["remove","follow"],"x-kind":"enum","default":"remove"},"teleportDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m per frame)","default":500},"cutAngleDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees per frame)","default":30},"sunJumpDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees per frame)","default":5},"timeJump":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (s per frame)","default":10}},"required":[]};
 
 function validate67(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
 /*# sourceURL="cloud-temporal" */;
@@ -5901,10 +5901,11 @@ vErrors.push(err12);
 errors++;
 }
 }
-if(data.historyFilter !== undefined){
-let data7 = data.historyFilter;
-if(!(((((data7 === "catmullRom") || (data7 === "lanczos3")) || (data7 === "keys6")) || (data7 === "cardinal6")) || (data7 === "cardinal8"))){
-const err13 = {instancePath:instancePath+"/historyFilter",schemaPath:"#/properties/historyFilter/enum",keyword:"enum",params:{allowedValues: schema27.properties.historyFilter.enum},message:"must be equal to one of the allowed values"};
+if(data.motionDegrees !== undefined){
+let data7 = data.motionDegrees;
+if((typeof data7 == "number") && (isFinite(data7))){
+if(data7 >= 180 || isNaN(data7)){
+const err13 = {instancePath:instancePath+"/motionDegrees",schemaPath:"#/properties/motionDegrees/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
 if(vErrors === null){
 vErrors = [err13];
 }
@@ -5913,11 +5914,8 @@ vErrors.push(err13);
 }
 errors++;
 }
-}
-if(data.clipPixels !== undefined){
-let data8 = data.clipPixels;
-if(!((data8 === "all") || (data8 === "fresh"))){
-const err14 = {instancePath:instancePath+"/clipPixels",schemaPath:"#/properties/clipPixels/enum",keyword:"enum",params:{allowedValues: schema27.properties.clipPixels.enum},message:"must be equal to one of the allowed values"};
+if(data7 <= 0 || isNaN(data7)){
+const err14 = {instancePath:instancePath+"/motionDegrees",schemaPath:"#/properties/motionDegrees/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err14];
 }
@@ -5927,10 +5925,8 @@ vErrors.push(err14);
 errors++;
 }
 }
-if(data.pixelJitter !== undefined){
-let data9 = data.pixelJitter;
-if(!(((data9 === "auto") || (data9 === "stratified")) || (data9 === "centre"))){
-const err15 = {instancePath:instancePath+"/pixelJitter",schemaPath:"#/properties/pixelJitter/enum",keyword:"enum",params:{allowedValues: schema27.properties.pixelJitter.enum},message:"must be equal to one of the allowed values"};
+else {
+const err15 = {instancePath:instancePath+"/motionDegrees",schemaPath:"#/properties/motionDegrees/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err15];
 }
@@ -5940,9 +5936,10 @@ vErrors.push(err15);
 errors++;
 }
 }
-if(data.layerMotion !== undefined){
-if(typeof data.layerMotion !== "boolean"){
-const err16 = {instancePath:instancePath+"/layerMotion",schemaPath:"#/properties/layerMotion/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data.historyFilter !== undefined){
+let data8 = data.historyFilter;
+if(!(((((data8 === "catmullRom") || (data8 === "lanczos3")) || (data8 === "keys6")) || (data8 === "cardinal6")) || (data8 === "cardinal8"))){
+const err16 = {instancePath:instancePath+"/historyFilter",schemaPath:"#/properties/historyFilter/enum",keyword:"enum",params:{allowedValues: schema27.properties.historyFilter.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err16];
 }
@@ -5952,9 +5949,10 @@ vErrors.push(err16);
 errors++;
 }
 }
-if(data.reprojection !== undefined){
-if(typeof data.reprojection !== "boolean"){
-const err17 = {instancePath:instancePath+"/reprojection",schemaPath:"#/properties/reprojection/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data.clipPixels !== undefined){
+let data9 = data.clipPixels;
+if(!((data9 === "all") || (data9 === "fresh"))){
+const err17 = {instancePath:instancePath+"/clipPixels",schemaPath:"#/properties/clipPixels/enum",keyword:"enum",params:{allowedValues: schema27.properties.clipPixels.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err17];
 }
@@ -5964,10 +5962,10 @@ vErrors.push(err17);
 errors++;
 }
 }
-if(data.upsample !== undefined){
-let data12 = data.upsample;
-if(!((data12 === "depthAware") || (data12 === "bilinear"))){
-const err18 = {instancePath:instancePath+"/upsample",schemaPath:"#/properties/upsample/enum",keyword:"enum",params:{allowedValues: schema27.properties.upsample.enum},message:"must be equal to one of the allowed values"};
+if(data.pixelJitter !== undefined){
+let data10 = data.pixelJitter;
+if(!(((data10 === "auto") || (data10 === "stratified")) || (data10 === "centre"))){
+const err18 = {instancePath:instancePath+"/pixelJitter",schemaPath:"#/properties/pixelJitter/enum",keyword:"enum",params:{allowedValues: schema27.properties.pixelJitter.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err18];
 }
@@ -5977,10 +5975,9 @@ vErrors.push(err18);
 errors++;
 }
 }
-if(data.hostJitter !== undefined){
-let data13 = data.hostJitter;
-if(!((data13 === "remove") || (data13 === "follow"))){
-const err19 = {instancePath:instancePath+"/hostJitter",schemaPath:"#/properties/hostJitter/enum",keyword:"enum",params:{allowedValues: schema27.properties.hostJitter.enum},message:"must be equal to one of the allowed values"};
+if(data.layerMotion !== undefined){
+if(typeof data.layerMotion !== "boolean"){
+const err19 = {instancePath:instancePath+"/layerMotion",schemaPath:"#/properties/layerMotion/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err19];
 }
@@ -5990,11 +5987,9 @@ vErrors.push(err19);
 errors++;
 }
 }
-if(data.teleportDistance !== undefined){
-let data14 = data.teleportDistance;
-if((typeof data14 == "number") && (isFinite(data14))){
-if(data14 <= 0 || isNaN(data14)){
-const err20 = {instancePath:instancePath+"/teleportDistance",schemaPath:"#/properties/teleportDistance/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data.reprojection !== undefined){
+if(typeof data.reprojection !== "boolean"){
+const err20 = {instancePath:instancePath+"/reprojection",schemaPath:"#/properties/reprojection/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err20];
 }
@@ -6004,8 +5999,10 @@ vErrors.push(err20);
 errors++;
 }
 }
-else {
-const err21 = {instancePath:instancePath+"/teleportDistance",schemaPath:"#/properties/teleportDistance/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.upsample !== undefined){
+let data13 = data.upsample;
+if(!((data13 === "depthAware") || (data13 === "bilinear"))){
+const err21 = {instancePath:instancePath+"/upsample",schemaPath:"#/properties/upsample/enum",keyword:"enum",params:{allowedValues: schema27.properties.upsample.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err21];
 }
@@ -6015,11 +6012,10 @@ vErrors.push(err21);
 errors++;
 }
 }
-if(data.cutAngleDeg !== undefined){
-let data15 = data.cutAngleDeg;
-if((typeof data15 == "number") && (isFinite(data15))){
-if(data15 >= 180 || isNaN(data15)){
-const err22 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
+if(data.hostJitter !== undefined){
+let data14 = data.hostJitter;
+if(!((data14 === "remove") || (data14 === "follow"))){
+const err22 = {instancePath:instancePath+"/hostJitter",schemaPath:"#/properties/hostJitter/enum",keyword:"enum",params:{allowedValues: schema27.properties.hostJitter.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err22];
 }
@@ -6028,8 +6024,12 @@ vErrors.push(err22);
 }
 errors++;
 }
+}
+if(data.teleportDistance !== undefined){
+let data15 = data.teleportDistance;
+if((typeof data15 == "number") && (isFinite(data15))){
 if(data15 <= 0 || isNaN(data15)){
-const err23 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err23 = {instancePath:instancePath+"/teleportDistance",schemaPath:"#/properties/teleportDistance/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err23];
 }
@@ -6040,7 +6040,7 @@ errors++;
 }
 }
 else {
-const err24 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err24 = {instancePath:instancePath+"/teleportDistance",schemaPath:"#/properties/teleportDistance/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err24];
 }
@@ -6050,11 +6050,11 @@ vErrors.push(err24);
 errors++;
 }
 }
-if(data.sunJumpDeg !== undefined){
-let data16 = data.sunJumpDeg;
+if(data.cutAngleDeg !== undefined){
+let data16 = data.cutAngleDeg;
 if((typeof data16 == "number") && (isFinite(data16))){
 if(data16 >= 180 || isNaN(data16)){
-const err25 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
+const err25 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
 if(vErrors === null){
 vErrors = [err25];
 }
@@ -6064,7 +6064,7 @@ vErrors.push(err25);
 errors++;
 }
 if(data16 <= 0 || isNaN(data16)){
-const err26 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err26 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err26];
 }
@@ -6075,7 +6075,7 @@ errors++;
 }
 }
 else {
-const err27 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err27 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err27];
 }
@@ -6085,11 +6085,11 @@ vErrors.push(err27);
 errors++;
 }
 }
-if(data.timeJump !== undefined){
-let data17 = data.timeJump;
+if(data.sunJumpDeg !== undefined){
+let data17 = data.sunJumpDeg;
 if((typeof data17 == "number") && (isFinite(data17))){
-if(data17 <= 0 || isNaN(data17)){
-const err28 = {instancePath:instancePath+"/timeJump",schemaPath:"#/properties/timeJump/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data17 >= 180 || isNaN(data17)){
+const err28 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
 if(vErrors === null){
 vErrors = [err28];
 }
@@ -6098,9 +6098,8 @@ vErrors.push(err28);
 }
 errors++;
 }
-}
-else {
-const err29 = {instancePath:instancePath+"/timeJump",schemaPath:"#/properties/timeJump/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data17 <= 0 || isNaN(data17)){
+const err29 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err29];
 }
@@ -6110,14 +6109,50 @@ vErrors.push(err29);
 errors++;
 }
 }
-}
 else {
-const err30 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err30 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err30];
 }
 else {
 vErrors.push(err30);
+}
+errors++;
+}
+}
+if(data.timeJump !== undefined){
+let data18 = data.timeJump;
+if((typeof data18 == "number") && (isFinite(data18))){
+if(data18 <= 0 || isNaN(data18)){
+const err31 = {instancePath:instancePath+"/timeJump",schemaPath:"#/properties/timeJump/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err31];
+}
+else {
+vErrors.push(err31);
+}
+errors++;
+}
+}
+else {
+const err32 = {instancePath:instancePath+"/timeJump",schemaPath:"#/properties/timeJump/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err32];
+}
+else {
+vErrors.push(err32);
+}
+errors++;
+}
+}
+}
+else {
+const err33 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err33];
+}
+else {
+vErrors.push(err33);
 }
 errors++;
 }

@@ -16,6 +16,25 @@ const MAX_LAYERS = LIMITS.maxLayers;
 
 const _m = /*@__PURE__*/ new Matrix4(), _p = /*@__PURE__*/ new Matrix4();
 
+/**
+ * The count decay's length λ in this image's pixels (resolveKernel.js: n·e^{−|Δp|/λ}): temporal.motionPixels,
+ * or temporal.motionDegrees of view turned into pixels at the image centre, λ = θ·f with f = P₁₁·H/2 the
+ * focal length in pixels. An angle keeps the decay's reach in the view, so it grows with the image: the
+ * best length measured for ultra was 2 px at 64×36, 4 at 128×72 and 8 or more at 256×144
+ * (validation/evidence/tier-motion-floor.json), one angle at a 60° field of view.
+ * @param {{ motionPixels?: number, motionDegrees?: number }} t normalized temporal params
+ * @param {number} p11 the projection's [1][1] (1 / tan of half the vertical field of view)
+ * @param {number} height the image's height (pixels)
+ */
+export function countDecayPixels(t, p11, height) {
+  // Normalized params hold one of the two (config/rules.js temporal): both means a caller patched one in beside the other.
+  if ((t.motionDegrees != null) === (t.motionPixels != null)) throw new TypeError(`temporal: exactly one of motionPixels (${t.motionPixels}) and motionDegrees (${t.motionDegrees}) must be set`);
+  const lambda = t.motionDegrees != null ? (t.motionDegrees * Math.PI / 180) * (p11 * height / 2) : t.motionPixels;
+  // A non-positive length would make the count grow with motion (or NaN): refuse it (a projection with P₁₁ ≤ 0).
+  if (!(lambda > 0 && Number.isFinite(lambda))) throw new RangeError(`temporal: the count decay's length is ${lambda} px (motionPixels ${t.motionPixels}, motionDegrees ${t.motionDegrees}, P11 ${p11}, height ${height}): it must be a finite length > 0`);
+  return lambda;
+}
+
 export class CloudHistory {
   /**
    * @param {object} temporal normalized temporal params (route "reduced" or "sparse")
@@ -48,7 +67,7 @@ export class CloudHistory {
 
   setParams(t) {
     this.params = t; const u = this.uniforms;
-    u.depthTolerance.value = t.depthTolerance; u.maxVelocity.value = t.maxVelocity; u.clipGamma.value = t.clipGamma; u.motionPixels.value = t.motionPixels;
+    u.depthTolerance.value = t.depthTolerance; u.maxVelocity.value = t.maxVelocity; u.clipGamma.value = t.clipGamma; u.motionPixels.value = t.motionPixels ?? u.motionPixels.value;
   }
 
   /** Build the two resolve kernels (A→B, B→A) for the march's sample target. */
@@ -109,6 +128,7 @@ export class CloudHistory {
     const D = record.displacement, D0 = prev.displacement;
     u.cloudShift.value.set(-(D[0] - D0[0]), -(D[1] - D0[1]), -(D[2] - D0[2]));
     this._setLayerShifts(record.time - prev.time);
+    u.motionPixels.value = countDecayPixels(t, cameraView.projectionMatrixCurrent[5], height);
     // A pixel is marched once every s² frames: its fresh-sample weight covers that much time.
     u.alphaFresh.value = t.route === 'sparse' ? 1 - Math.exp(-(s * s * Math.max(deltaTime, 0)) / t.responseTime) : 1;
     // #endregion

@@ -213,7 +213,7 @@ export function buildResolveKernel({ state, temporal: t, u, textures, depthTextu
     // #region lesson-08-blend
     const accepted = reason.equal(R.accepted).or(reason.equal(R.clipped));
     // Fresh samples behind the history (0: an upsample only). Resampling a moved history blurs it, so its
-    // count decays with the distance it moved: n·e^{−|Δp|/λ} (λ = temporal.motionPixels), and a moving
+    // count decays with the distance it moved: n·e^{−|Δp|/λ} (λ in pixels: CloudHistory.js countDecayPixels), and a moving
     // pixel's next fresh sample weighs more.
     const n = select(accepted, prevCount.mul(exp(moved.div(u.motionPixels).negate())), float(0)).toVar();
     const out = vec4(0).toVar();
