@@ -21,7 +21,7 @@ describe('tier-motion --floor in the docs', () => {
   it('lesson 10\'s table is the runs\', row by row', () => {
     const lines = [['count decay over 1 px', 'countDecay1px'], ['over 2 px (shipped until this bullet)', 'countDecay2px'], ['over 4 px', 'countDecay4px'], ['over 8 px', 'countDecay8px'],
       ['no count decay', 'noCountDecay'], ['2 px, sun and column samples at their midpoints', 'lightFixed'], ['4 px, sun and column samples at their midpoints', 'countDecay4pxLightFixed'],
-      ['full route: one frame\'s samples, no history', 'fullRoute'], ['3.7° of view (shipped since; 2.01 px at 64×36)', 'shipped']];
+      ['full route: one frame\'s samples, no history', 'fullRoute'], ['3.7° of view (shipped since: 2.01 / 4.03 px)', 'shipped']];
     for (const [label, v] of lines) expect(lesson).toContain(`| ${label} | ${[64, 128, 256].map((w) => cell('ultra', w, v)).join(' | ')} |`.replace(/\|  \|/g, '| |').replace(/\|  \|/g, '| |'));
     expect(lesson).toContain(`2 px sits at ${pct(row('ultra', 128, 'countDecay2px', 'none').relRmse)} % at 128×72`);
     expect(lesson).toContain(`one frame's samples at ${pct(row('ultra', 128, 'fullRoute', 'none').relRmse)} %`);
