@@ -2,6 +2,7 @@
 // size, route variants of it, scripted paths, and errors against a converged reference.
 import { loadConfigFile } from '../fixtures.js';
 import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
+import { withoutReplacedDecayLength } from '../../examples/webgpu-weather-volume-clouds/config/rules.js';
 import { splitRadianceT, relativeRmse } from '../metrics.js';
 
 export const BENCH_FIXTURE = 'validation/fixtures/frame-bench.json';
@@ -16,14 +17,9 @@ export const LANCZOS_HISTORY = Object.freeze({ historyFilter: 'lanczos3' });
 export const LANCZOS_NAME = 'Lanczos-3 history (6×6)';
 /**
  * A normalized temporal section with `patch` over it. A patched decay length (motionPixels or motionDegrees)
- * replaces the other unit's: normalized params hold exactly one (the history throws on both).
+ * replaces the other unit's, as an app's does over its tier's: normalized params hold exactly one (the history throws on both).
  */
-export function patchTemporal(temporal, patch = {}) {
-  const t = { ...temporal };
-  if (patch.motionPixels !== undefined) delete t.motionDegrees;
-  if (patch.motionDegrees !== undefined) delete t.motionPixels;
-  return { ...t, ...patch };
-}
+export const patchTemporal = (temporal, patch = {}) => ({ ...withoutReplacedDecayLength(temporal, patch), ...patch });
 export const DT = 1 / 60;                                   // s per frame of every script (the clock and the response)
 
 /** The bench scene at width×height with `patch(raw)` applied; normalized. */

@@ -272,13 +272,16 @@ export function irradianceBound(ph, lit, irradiance) {
   return Math.max(...irradiance) * peak * octaves;
 }
 
-/** The app's temporal fields over the tier's; the app's decay length, in either unit, replaces the tier's in the other. */
-function overTemporal(app, tier, over) {
-  const given = (k) => app && typeof app === 'object' && app[k] !== undefined;
-  const t = { ...tier };
-  if (given('motionPixels')) delete t.motionDegrees;
-  if (given('motionDegrees')) delete t.motionPixels;
-  return over(app, t);
+/**
+ * A temporal section without the count-decay length `given` replaces: a length in either unit
+ * (motionPixels, motionDegrees) replaces the other unit's, since a section holds one (temporal() above).
+ * @param {object} base a temporal section (a tier's, or normalized) @param {object} [given] the fields laid over it
+ */
+export function withoutReplacedDecayLength(base, given) {
+  const t = { ...base }, has = (k) => given !== null && typeof given === 'object' && given[k] !== undefined;
+  if (has('motionPixels')) delete t.motionDegrees;
+  if (has('motionDegrees')) delete t.motionPixels;
+  return t;
 }
 
 /** Params of the clouds() node: the app's sections over NODE_DEFAULTS, section by section (only absent ones are filled); temporal and shadow field by field over the tier's. */
@@ -296,7 +299,7 @@ export function withNodeDefaults(p) {
     ...p,
     quality: pick(p.quality, NODE_DEFAULTS.quality),
     sun: pick(p.sun, NODE_DEFAULTS.sun),
-    temporal: overTemporal(p.temporal, TIER_TEMPORAL[p.quality ?? NODE_DEFAULTS.quality] ?? NODE_TEMPORAL, over),
+    temporal: over(p.temporal, withoutReplacedDecayLength(TIER_TEMPORAL[p.quality ?? NODE_DEFAULTS.quality] ?? NODE_TEMPORAL, p.temporal)),
     shadow: over(p.shadow, TIER_SHADOW[p.quality ?? NODE_DEFAULTS.quality] ?? TIER_SHADOW[NODE_DEFAULTS.quality]),
     medium: med === undefined ? clone(NODE_DEFAULTS.medium) : !isObj(med) ? med : {
       ...med, density: pick(med.density, NODE_DEFAULTS.medium.density), betaS: pick(med.betaS, NODE_DEFAULTS.medium.betaS),

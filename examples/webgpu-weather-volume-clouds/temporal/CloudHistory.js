@@ -67,7 +67,7 @@ export class CloudHistory {
 
   setParams(t) {
     this.params = t; const u = this.uniforms;
-    u.depthTolerance.value = t.depthTolerance; u.maxVelocity.value = t.maxVelocity; u.clipGamma.value = t.clipGamma; u.motionPixels.value = t.motionPixels ?? u.motionPixels.value;
+    u.depthTolerance.value = t.depthTolerance; u.maxVelocity.value = t.maxVelocity; u.clipGamma.value = t.clipGamma;   // motionPixels: set every frame (beginFrame)
   }
 
   /** Build the two resolve kernels (A→B, B→A) for the march's sample target. */
