@@ -2,7 +2,7 @@
 // shipped route must equal the gate run's. The check, on the committed table and on wrong ones.
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { staleAblationRows, ABLATIONS_FILE, MOTION_CASE, DRIFT_CASE } from '../validation/gates/lesson-08.js';
+import { staleAblationRows, ABLATIONS_FILE, MOTION_CASE, DRIFT_CASE, WIND_ONLY_CASE } from '../validation/gates/lesson-08.js';
 
 const committed = JSON.parse(readFileSync(ABLATIONS_FILE, 'utf8'));
 const evidence = JSON.parse(readFileSync(new URL('../validation/evidence/08-temporal-reprojection.json', import.meta.url), 'utf8'));
@@ -11,7 +11,9 @@ describe('reprojection ablation table', () => {
   it('holds the shipped route, every ablation and the drift rows, and says which command wrote it', () => {
     expect(committed.command).toBe('npm run bench:reprojection');
     expect(committed.rows.filter((r) => r.case === MOTION_CASE).map((r) => r.variant)).toEqual(expect.arrayContaining(['sparse ¼, reprojected (shipped)', 'ablation: rays through pixel centres', 'ablation: clip γ 1.25']));
-    expect(committed.rows.filter((r) => r.case === DRIFT_CASE)).toHaveLength(2);
+    expect(committed.rows.filter((r) => r.case === DRIFT_CASE).map((r) => r.variant)).toEqual(expect.arrayContaining(['sparse ¼, each layer reprojected with its own drift (shipped)',
+      'ablation: count kept as the detail slides (driftPixels 1e6, earlier default)', 'ablation: count kept, τ 0.5 s', 'ablation: count kept, τ 8 s']));
+    expect(committed.rows.filter((r) => r.case === WIND_ONLY_CASE).map((r) => r.variant)).toEqual(['sparse ¼ (shipped)', 'ablation: τ 8 s']);
   });
 
   it('agrees with the committed gate run (shipped rows equal), and fails on a changed or missing row', () => {

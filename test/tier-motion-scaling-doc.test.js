@@ -21,7 +21,7 @@ describe('tier-motion --scaling in the docs', () => {
   });
   it('SKILL.md quotes the same rows', () => {
     const p = (t, path) => pct(row(t, path).relRmse);
-    expect(skill).toContain(`ultra and high stay at ${p('ultra', 'all')} / ${p('high', 'all')} %`);
+    expect(skill).toContain(`ultra and high, with that 2 px decay, stayed at ${p('ultra', 'all')} / ${p('high', 'all')} %`);
     expect(skill).toContain(`default falls to ${p('default', 'all')} %`);
     expect(skill).toContain(`(${p('ultra', 'none')} / ${p('high', 'none')} / ${p('default', 'none')} %)`);
   });

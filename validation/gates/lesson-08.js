@@ -26,6 +26,8 @@ const motionReads = [64 + 39, 64 + 79, 64 + 119];
 export const SPARSE = Object.freeze({ route: 'sparse', scale: 4 });
 export const MOTION_CASE = 'motion path (120 frames: yaw 0.25°/frame, dolly 1 m/frame, wind 20 m/s)';
 export const DRIFT_CASE = 'layer drift (cumulus +40 m/s relative to a 20 m/s wind, still camera, 15 fps; frames 128 and 160)';
+/** The same scene, clock and frames with the cumulus riding the wind alone (no relative drift): what the clock and the route leave. */
+export const WIND_ONLY_CASE = 'wind alone (no layer drift; 20 m/s wind, still camera, 15 fps; frames 128 and 160)';
 
 /**
  * The motion path with route variants (temporal sections over SPARSE) run in the same frames; per variant
@@ -42,12 +44,29 @@ export async function motionPath(lab, variants) {
  * the wind alone); camera still, a 15 fps clock, so the history must move each layer by its own speed.
  * Per variant: the RMS over frames 128 and 160 of the relative RMSE of L with the reference's own noise taken out.
  */
-export async function layerDrift(lab, variants) {
-  const DRIFT_DT = 1 / 15, drifting = (temporal) => benchConfig(W, H, (raw) => { raw.medium.density.layers[0].motion = { weather: [40, 0] }; return { temporal }; });
-  const driftFrames = pathFrames(drifting(SPARSE), { frames: 160, reads: [127, 159] }).map((f) => ({ ...f, time: f.time * (DRIFT_DT / DT) }));
+const DRIFT_DT = 1 / 15;
+/** The bench scene with the cumulus's motion set (route `temporal`), and a still camera's frames on the 15 fps clock. */
+const driftScene = (motion) => (temporal) => benchConfig(W, H, (raw) => { raw.medium.density.layers[0].motion = motion; return { temporal }; });
+const driftClock = (config, frames, reads) => pathFrames(config, { frames, reads }).map((f) => ({ ...f, time: f.time * (DRIFT_DT / DT) }));
+
+export async function layerDrift(lab, variants, weather = [40, 0]) {
+  const drifting = driftScene({ weather }), driftFrames = driftClock(drifting(SPARSE), 160, [127, 159]);
   const dv = await lab.scenario('temporalSequence', { variants: variants.map((t) => drifting(t)), data: null, dt: DRIFT_DT, frames: driftFrames,
     reference: { config: drifting({ route: 'full', pixelJitter: 'stratified' }), offsets: OFFSETS } });
   return dv.runs.map((r) => rms(r.reads.map((x) => temporalError(x.out, x.ref, x.refNoise).Lcorrected)));
+}
+
+/**
+ * The drift case's scene with the cumulus's noise riding its weather map (motion.shape = motion.detail = its
+ * drift, world x on this Y-up slab): the cloud translates whole, nothing slides against the outline, so the
+ * drift's count decay must change nothing. The shipped driftPixels and 1e6, 48 frames at 15 fps, read at the last.
+ */
+export async function riddenDrift(lab) {
+  const ridden = driftScene({ weather: [40, 0], shape: [40, 0, 0], detail: [40, 0, 0] }), frames = driftClock(ridden(SPARSE), 48, [47]);
+  const r = await lab.scenario('temporalSequence', { variants: [ridden(SPARSE), ridden({ ...SPARSE, driftPixels: 1e6 })], data: null, dt: DRIFT_DT, frames });
+  const [a, b] = r.runs.map((x) => x.reads[0].out);
+  let diff = 0; for (let i = 0; i < a.length; i++) diff = Math.max(diff, Math.abs(a[i] - b[i]));
+  return diff;
 }
 
 /** The ablation table npm run bench:reprojection writes (validation/reprojection-ablations.js), when it has run. */
@@ -134,8 +153,10 @@ export async function runGates({ lab, log }) {
 
   log('  a layer drifting relative to the air');
   // The wrong variant reprojects with the common advection only (temporal.layerMotion false).
-  const driftVariants = [[sparse, 'sparse ¼, each layer reprojected with its own drift'], [{ ...sparse, layerMotion: false }, 'common advection only (wrong)']];
-  const [dOwn, dCommon] = (await layerDrift(lab, driftVariants.map(([t]) => t))).map((e, i) => {
+  // The second wrong variant keeps the history's count when the drift slides the detail inside the layer's outline (driftPixels 1e6).
+  const driftVariants = [[sparse, 'sparse ¼, each layer reprojected with its own drift'], [{ ...sparse, layerMotion: false }, 'common advection only (wrong)'],
+    [{ ...sparse, driftPixels: 1e6 }, 'no count decay for the drift (wrong; the earlier default)']];
+  const [dOwn, dCommon, dKept] = (await layerDrift(lab, driftVariants.map(([t]) => t))).map((e, i) => {
     rows.push({ case: DRIFT_CASE, variant: driftVariants[i][1], relRmseLWithoutReferenceNoise: sig(e) });
     return e;
   });
@@ -143,6 +164,10 @@ export async function runGates({ lab, log }) {
   // The budget is the aim, reported: the first run measured 0.149 (common advection only 0.204).
   rows.push({ case: 'layer drift: aim ≤ ' + MOTION_BUDGET, variant: driftVariants[0][1], relRmseLWithoutReferenceNoise: sig(dOwn), met: dOwn <= MOTION_BUDGET ? 'yes' : 'no' });
   gates.push(gate('layer-drift-beats-common-advection', 'layer drifting relative to the air: error with the common advection only ÷ with each layer\'s own drift (must be > 1)', dCommon / dOwn, 1, dCommon / dOwn > 1));
+  // And where nothing slides it must do nothing: bit for bit (in the scene above the same two differ, by the ratio below).
+  const ridden = await riddenDrift(lab);
+  gates.push(gate('layer-drift-noise-riding-its-weather-unchanged', 'noise riding its layer\'s weather map (nothing slides): max |Δ| between driftPixels 0.25 and 1e6 after 48 frames', ridden, 0, ridden === 0));
+  gates.push(gate('layer-drift-decay-beats-kept-count', 'layer drifting relative to the air: error with the count kept as the detail slides (driftPixels 1e6) ÷ shipped (must be > 1)', dKept / dOwn, 1, dKept / dOwn > 1));
 
   log('  camera cut, NaN');
   // A cut at frame 20: the frame after it equals a node that never had history, bit for bit.
@@ -167,7 +192,7 @@ export async function runGates({ lab, log }) {
   gates.push(gate('nan-never-in-history', 'non-finite texels in the output on the poisoned frame, the next and 27 later', nanAfter, 0, nanAfter === 0));
   gates.push(gate('nan-does-not-persist', 'relative RMSE of L at frame 48 vs a run without the NaN frame', drift, 0.05, drift <= 0.05));
   tables.push({ title: 'Temporal reprojection (sparse route at ¼, 192×112, errors vs each frame\'s converged reference)', rows }, ...resample.tables);
-  // The ablations (npm run bench:reprojection, not rerun here: about 6 min on SwiftShader): its table, and
+  // The ablations (npm run bench:reprojection, not rerun here: about 9 min on SwiftShader): its table, and
   // a check that it is current: its own run of the shipped route must give this run's numbers (the runs
   // are deterministic), or the route changed since and the bench must be rerun.
   const b = existsSync(ABLATIONS_FILE) ? JSON.parse(readFileSync(ABLATIONS_FILE, 'utf8')) : { rows: [] };

@@ -121,7 +121,7 @@ export const TIER_TEMPORAL = deepFreeze({
   reference: { route: 'full' },
   // ½ linear: a pixel of each 2×2 block per frame, 4-frame phase. A fresh sample comes every 4 frames, so history
   // resampled under motion is dropped faster than default's: at 64×36 the count decay over 2 px, not 4, took the bench
-  // path 10.9 → 8.6 % (1.5 px: 8.5 %, 1 px: 9.4 %, noisier); tiers.json's "count decay over 4 px (earlier default)" rows (lesson 10)
+  // path 10.9 → 8.6 % in a development run with the Catmull–Rom history (1.5 px: 8.5 %, 1 px: 9.4 %, noisier; with Keys' cubic 8.74 → 7.36 %); tiers.json's "count decay over 4 px (earlier default)" rows (lesson 10)
   // Keys' six-point cubic carries the history instead of Catmull–Rom: it moves detail of a 4-px period at 0.85 of its
   // speed under small shifts, not 0.64, never gains (Lanczos-3 gains and lags smooth content), measured better on the
   // bench path at 64×36 (8.54 → 7.36 %) and on lesson 08's 192×112 fixture (6.48 → 6.10 %; npm run bench:transport)
@@ -130,7 +130,7 @@ export const TIER_TEMPORAL = deepFreeze({
   // 7.36 against 8.74 % for 4 px; 4 px at 128×72, 5.25 → 4.53 %; 8 px at 256×144, 5.12 → 3.32 %), since the clouds' detail
   // keeps its angle while the pixels shrink, and resampling lags detail near the pixel's scale.
   ultra: { route: 'sparse', scale: 2, motionDegrees: 3.7, historyFilter: 'keys6' },
-  high: { route: 'sparse', scale: 2, motionDegrees: 3.7, historyFilter: 'keys6' }, // as ultra (bench path 11.0 → 8.8 % for 2 px against 4 px at 64×36)
+  high: { route: 'sparse', scale: 2, motionDegrees: 3.7, historyFilter: 'keys6' }, // as ultra (bench path 8.86 → 7.57 % for 2 px against 4 px at 64×36, tiers.json)
   // ¼ linear: 16-frame phase; the count decay stays at 4 px, the route npm run bench:frame measured (2 px: 14.4 → 13.6 % on the bench path,
   // not shipped until that bench is rerun). "auto": the full route while a box or grid covers < FULL_ROUTE_BOUND_LIMIT of the image (the
   // lesson-10 A/B of this tier: cheaper, and 0.6–3.4 % against 3.6–8.8 % for sparse 64 frames in); a slab sky stays sparse.
@@ -298,7 +298,7 @@ export const SHADOW_DEFAULTS = deepFreeze({
 
 /**
  * Defaults of the temporal route (lessons 08–09). Configs keep route "full" (every pixel every
- * frame, no history: what the gates compare with the CPU reference); clouds() uses NODE_TEMPORAL.
+ * frame, no history: what the gates compare with the CPU reference); clouds() uses its tier's TIER_TEMPORAL (NODE_TEMPORAL where a tier has none).
  */
 export const TEMPORAL_DEFAULTS = deepFreeze({
   route: 'full',
@@ -308,6 +308,7 @@ export const TEMPORAL_DEFAULTS = deepFreeze({
   depthTolerance: 0.1, // relative change of the ray's end (scene depth) that marks a disocclusion
   motionPixels: 4, // px: a history's sample count decays as e^{−|Δp|/λ} with the distance it was reprojected (resampling blurs it); motionDegrees (no default; ultra and high: 3.7) gives λ as an angle of view instead
   maxVelocity: 64, // px per frame: a reprojection moving farther is rejected
+  driftPixels: 0.25, // px: a layer drifting relative to the air slides the detail inside its outline past the history; its count decays as e^{−|Δp_d|/λ_d} (lesson 08's drift case 16.4 → 12.4 %; 0.5 px 12.9, 0.125 px 12.3: npm run bench:reprojection)
   historyFilter: 'catmullRom', // separable 4×4 interpolation of the reprojected history, the route bench:frame measured; "keys6" (6×6, ultra and high) is better at 64×36 and 192×112 (lesson 10); "lanczos3" (6×6) measured worse at 192×112 (lesson 08), "cardinal6" (the cardinal cubic spline, 6 taps) worse there, "cardinal8" (8 taps) better than Catmull–Rom there but not than "keys6" (lesson 10)
   clipPixels: 'fresh', // clip only the pixels marched this frame ("all": every pixel, the earlier default): a pixel between the samples keeps its history's detail (lesson 08: 7.61 → 6.48 % on the motion path at 192×112)
   pixelJitter: 'auto', // sub-pixel ray position per visit (4×4 stratified, Bayer order) on the sparse route, so history converges to the pixel's area, not its centre
@@ -320,7 +321,7 @@ export const TEMPORAL_DEFAULTS = deepFreeze({
   sunJumpDeg: 5, // degrees per frame: the sun moving farther resets history
   timeJump: 10, // s per frame: the cloud clock jumping farther resets history
 });
-/** What clouds() runs unless told: the sparse route at ¼ (reference quality keeps "full"). */
+/** The node's fallback temporal section, the sparse route at ¼; a tier's own (TIER_TEMPORAL: default "auto" at ¼) replaces it (reference quality keeps "full"). */
 export const NODE_TEMPORAL = deepFreeze({ route: 'sparse', scale: 4 });
 
 /** The procedural weather map's default recipe (noise/weatherMap.js). */

@@ -5724,7 +5724,7 @@ return errors === 0;
 }
 validate65.evaluated = {"props":true,"dynamicProps":false,"dynamicItems":false};
 
-const schema27 = {"$id":"cloud-temporal","type":"object","additionalProperties":false,"properties":{"route":{"enum":["full","reduced","sparse","auto"],"x-kind":"enum","default":"full"},"scale":{"enum":[2,4],"x-kind":"enum","default":4},"responseTime":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (s, the history time constant τ of α = 1 − e^{−Δt/τ})","default":2},"clipGamma":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (width of the variance-clip box in standard deviations)","default":3},"depthTolerance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (relative change of the ray end that is a disocclusion)","default":0.1},"maxVelocity":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (pixels per frame)","default":64},"motionPixels":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (pixels: the reprojection distance over which a history's sample count decays by e; not with motionDegrees, and left out of the normalized params when that is given)","default":4},"motionDegrees":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees of view: the same decay length as an angle, turned into pixels every frame with the camera's focal length, so it grows with the image; given, it replaces motionPixels, and giving both is an error; no default, the ultra and high tiers set 3.7)"},"historyFilter":{"enum":["catmullRom","lanczos3","keys6","cardinal6","cardinal8"],"x-kind":"enum","default":"catmullRom"},"clipPixels":{"enum":["all","fresh"],"x-kind":"enum","default":"fresh"},"pixelJitter":{"enum":["auto","stratified","centre"],"x-kind":"enum","default":"auto"},"layerMotion":{"type":"boolean","default":true},"reprojection":{"type":"boolean","default":true},"upsample":{"enum":["depthAware","bilinear"],"x-kind":"enum","default":"depthAware"},"hostJitter":{"enum":["remove","follow"],"x-kind":"enum","default":"remove"},"teleportDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m per frame)","default":500},"cutAngleDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees per frame)","default":30},"sunJumpDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees per frame)","default":5},"timeJump":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (s per frame)","default":10}},"required":[]};
+const schema27 = {"$id":"cloud-temporal","type":"object","additionalProperties":false,"properties":{"route":{"enum":["full","reduced","sparse","auto"],"x-kind":"enum","default":"full"},"scale":{"enum":[2,4],"x-kind":"enum","default":4},"responseTime":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (s, the history time constant τ of α = 1 − e^{−Δt/τ})","default":2},"clipGamma":{"type":"number","minimum":0,"x-kind":"nonNegative","x-why":" (width of the variance-clip box in standard deviations)","default":3},"depthTolerance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (relative change of the ray end that is a disocclusion)","default":0.1},"maxVelocity":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (pixels per frame)","default":64},"driftPixels":{"type":"number","minimum":0.000001,"maximum":1000000,"x-kind":"interval","x-why":" (pixels: how far the noise inside a weather layer slides against its outline before a history's sample count decays by e; the layer's map (motion.weather) carries the outline, the air plus motion.shape or motion.detail the noise; no slide, no decay)","default":0.25},"motionPixels":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (pixels: the reprojection distance over which a history's sample count decays by e; not with motionDegrees, and left out of the normalized params when that is given)","default":4},"motionDegrees":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees of view: the same decay length as an angle, turned into pixels every frame with the camera's focal length, so it grows with the image; given, it replaces motionPixels, and giving both is an error; no default, the ultra and high tiers set 3.7)"},"historyFilter":{"enum":["catmullRom","lanczos3","keys6","cardinal6","cardinal8"],"x-kind":"enum","default":"catmullRom"},"clipPixels":{"enum":["all","fresh"],"x-kind":"enum","default":"fresh"},"pixelJitter":{"enum":["auto","stratified","centre"],"x-kind":"enum","default":"auto"},"layerMotion":{"type":"boolean","default":true},"reprojection":{"type":"boolean","default":true},"upsample":{"enum":["depthAware","bilinear"],"x-kind":"enum","default":"depthAware"},"hostJitter":{"enum":["remove","follow"],"x-kind":"enum","default":"remove"},"teleportDistance":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (m per frame)","default":500},"cutAngleDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees per frame)","default":30},"sunJumpDeg":{"type":"number","exclusiveMinimum":0,"exclusiveMaximum":180,"x-kind":"interval","x-why":" (degrees per frame)","default":5},"timeJump":{"type":"number","exclusiveMinimum":0,"x-kind":"positive","x-why":" (s per frame)","default":10}},"required":[]};
 
 function validate67(data, {instancePath="", parentData, parentDataProperty, rootData=data, dynamicAnchors={}}={}){
 /*# sourceURL="cloud-temporal" */;
@@ -5876,11 +5876,11 @@ vErrors.push(err10);
 errors++;
 }
 }
-if(data.motionPixels !== undefined){
-let data6 = data.motionPixels;
+if(data.driftPixels !== undefined){
+let data6 = data.driftPixels;
 if((typeof data6 == "number") && (isFinite(data6))){
-if(data6 <= 0 || isNaN(data6)){
-const err11 = {instancePath:instancePath+"/motionPixels",schemaPath:"#/properties/motionPixels/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data6 > 1000000 || isNaN(data6)){
+const err11 = {instancePath:instancePath+"/driftPixels",schemaPath:"#/properties/driftPixels/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000000},message:"must be <= 1000000"};
 if(vErrors === null){
 vErrors = [err11];
 }
@@ -5889,9 +5889,8 @@ vErrors.push(err11);
 }
 errors++;
 }
-}
-else {
-const err12 = {instancePath:instancePath+"/motionPixels",schemaPath:"#/properties/motionPixels/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data6 < 0.000001 || isNaN(data6)){
+const err12 = {instancePath:instancePath+"/driftPixels",schemaPath:"#/properties/driftPixels/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.000001},message:"must be >= 0.000001"};
 if(vErrors === null){
 vErrors = [err12];
 }
@@ -5901,11 +5900,8 @@ vErrors.push(err12);
 errors++;
 }
 }
-if(data.motionDegrees !== undefined){
-let data7 = data.motionDegrees;
-if((typeof data7 == "number") && (isFinite(data7))){
-if(data7 >= 180 || isNaN(data7)){
-const err13 = {instancePath:instancePath+"/motionDegrees",schemaPath:"#/properties/motionDegrees/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
+else {
+const err13 = {instancePath:instancePath+"/driftPixels",schemaPath:"#/properties/driftPixels/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err13];
 }
@@ -5914,8 +5910,12 @@ vErrors.push(err13);
 }
 errors++;
 }
+}
+if(data.motionPixels !== undefined){
+let data7 = data.motionPixels;
+if((typeof data7 == "number") && (isFinite(data7))){
 if(data7 <= 0 || isNaN(data7)){
-const err14 = {instancePath:instancePath+"/motionDegrees",schemaPath:"#/properties/motionDegrees/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err14 = {instancePath:instancePath+"/motionPixels",schemaPath:"#/properties/motionPixels/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err14];
 }
@@ -5926,7 +5926,7 @@ errors++;
 }
 }
 else {
-const err15 = {instancePath:instancePath+"/motionDegrees",schemaPath:"#/properties/motionDegrees/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err15 = {instancePath:instancePath+"/motionPixels",schemaPath:"#/properties/motionPixels/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err15];
 }
@@ -5936,10 +5936,11 @@ vErrors.push(err15);
 errors++;
 }
 }
-if(data.historyFilter !== undefined){
-let data8 = data.historyFilter;
-if(!(((((data8 === "catmullRom") || (data8 === "lanczos3")) || (data8 === "keys6")) || (data8 === "cardinal6")) || (data8 === "cardinal8"))){
-const err16 = {instancePath:instancePath+"/historyFilter",schemaPath:"#/properties/historyFilter/enum",keyword:"enum",params:{allowedValues: schema27.properties.historyFilter.enum},message:"must be equal to one of the allowed values"};
+if(data.motionDegrees !== undefined){
+let data8 = data.motionDegrees;
+if((typeof data8 == "number") && (isFinite(data8))){
+if(data8 >= 180 || isNaN(data8)){
+const err16 = {instancePath:instancePath+"/motionDegrees",schemaPath:"#/properties/motionDegrees/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
 if(vErrors === null){
 vErrors = [err16];
 }
@@ -5948,11 +5949,8 @@ vErrors.push(err16);
 }
 errors++;
 }
-}
-if(data.clipPixels !== undefined){
-let data9 = data.clipPixels;
-if(!((data9 === "all") || (data9 === "fresh"))){
-const err17 = {instancePath:instancePath+"/clipPixels",schemaPath:"#/properties/clipPixels/enum",keyword:"enum",params:{allowedValues: schema27.properties.clipPixels.enum},message:"must be equal to one of the allowed values"};
+if(data8 <= 0 || isNaN(data8)){
+const err17 = {instancePath:instancePath+"/motionDegrees",schemaPath:"#/properties/motionDegrees/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err17];
 }
@@ -5962,10 +5960,8 @@ vErrors.push(err17);
 errors++;
 }
 }
-if(data.pixelJitter !== undefined){
-let data10 = data.pixelJitter;
-if(!(((data10 === "auto") || (data10 === "stratified")) || (data10 === "centre"))){
-const err18 = {instancePath:instancePath+"/pixelJitter",schemaPath:"#/properties/pixelJitter/enum",keyword:"enum",params:{allowedValues: schema27.properties.pixelJitter.enum},message:"must be equal to one of the allowed values"};
+else {
+const err18 = {instancePath:instancePath+"/motionDegrees",schemaPath:"#/properties/motionDegrees/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err18];
 }
@@ -5975,9 +5971,10 @@ vErrors.push(err18);
 errors++;
 }
 }
-if(data.layerMotion !== undefined){
-if(typeof data.layerMotion !== "boolean"){
-const err19 = {instancePath:instancePath+"/layerMotion",schemaPath:"#/properties/layerMotion/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data.historyFilter !== undefined){
+let data9 = data.historyFilter;
+if(!(((((data9 === "catmullRom") || (data9 === "lanczos3")) || (data9 === "keys6")) || (data9 === "cardinal6")) || (data9 === "cardinal8"))){
+const err19 = {instancePath:instancePath+"/historyFilter",schemaPath:"#/properties/historyFilter/enum",keyword:"enum",params:{allowedValues: schema27.properties.historyFilter.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err19];
 }
@@ -5987,9 +5984,10 @@ vErrors.push(err19);
 errors++;
 }
 }
-if(data.reprojection !== undefined){
-if(typeof data.reprojection !== "boolean"){
-const err20 = {instancePath:instancePath+"/reprojection",schemaPath:"#/properties/reprojection/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data.clipPixels !== undefined){
+let data10 = data.clipPixels;
+if(!((data10 === "all") || (data10 === "fresh"))){
+const err20 = {instancePath:instancePath+"/clipPixels",schemaPath:"#/properties/clipPixels/enum",keyword:"enum",params:{allowedValues: schema27.properties.clipPixels.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err20];
 }
@@ -5999,10 +5997,10 @@ vErrors.push(err20);
 errors++;
 }
 }
-if(data.upsample !== undefined){
-let data13 = data.upsample;
-if(!((data13 === "depthAware") || (data13 === "bilinear"))){
-const err21 = {instancePath:instancePath+"/upsample",schemaPath:"#/properties/upsample/enum",keyword:"enum",params:{allowedValues: schema27.properties.upsample.enum},message:"must be equal to one of the allowed values"};
+if(data.pixelJitter !== undefined){
+let data11 = data.pixelJitter;
+if(!(((data11 === "auto") || (data11 === "stratified")) || (data11 === "centre"))){
+const err21 = {instancePath:instancePath+"/pixelJitter",schemaPath:"#/properties/pixelJitter/enum",keyword:"enum",params:{allowedValues: schema27.properties.pixelJitter.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err21];
 }
@@ -6012,10 +6010,9 @@ vErrors.push(err21);
 errors++;
 }
 }
-if(data.hostJitter !== undefined){
-let data14 = data.hostJitter;
-if(!((data14 === "remove") || (data14 === "follow"))){
-const err22 = {instancePath:instancePath+"/hostJitter",schemaPath:"#/properties/hostJitter/enum",keyword:"enum",params:{allowedValues: schema27.properties.hostJitter.enum},message:"must be equal to one of the allowed values"};
+if(data.layerMotion !== undefined){
+if(typeof data.layerMotion !== "boolean"){
+const err22 = {instancePath:instancePath+"/layerMotion",schemaPath:"#/properties/layerMotion/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err22];
 }
@@ -6025,11 +6022,9 @@ vErrors.push(err22);
 errors++;
 }
 }
-if(data.teleportDistance !== undefined){
-let data15 = data.teleportDistance;
-if((typeof data15 == "number") && (isFinite(data15))){
-if(data15 <= 0 || isNaN(data15)){
-const err23 = {instancePath:instancePath+"/teleportDistance",schemaPath:"#/properties/teleportDistance/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data.reprojection !== undefined){
+if(typeof data.reprojection !== "boolean"){
+const err23 = {instancePath:instancePath+"/reprojection",schemaPath:"#/properties/reprojection/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err23];
 }
@@ -6039,8 +6034,10 @@ vErrors.push(err23);
 errors++;
 }
 }
-else {
-const err24 = {instancePath:instancePath+"/teleportDistance",schemaPath:"#/properties/teleportDistance/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.upsample !== undefined){
+let data14 = data.upsample;
+if(!((data14 === "depthAware") || (data14 === "bilinear"))){
+const err24 = {instancePath:instancePath+"/upsample",schemaPath:"#/properties/upsample/enum",keyword:"enum",params:{allowedValues: schema27.properties.upsample.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err24];
 }
@@ -6050,11 +6047,10 @@ vErrors.push(err24);
 errors++;
 }
 }
-if(data.cutAngleDeg !== undefined){
-let data16 = data.cutAngleDeg;
-if((typeof data16 == "number") && (isFinite(data16))){
-if(data16 >= 180 || isNaN(data16)){
-const err25 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
+if(data.hostJitter !== undefined){
+let data15 = data.hostJitter;
+if(!((data15 === "remove") || (data15 === "follow"))){
+const err25 = {instancePath:instancePath+"/hostJitter",schemaPath:"#/properties/hostJitter/enum",keyword:"enum",params:{allowedValues: schema27.properties.hostJitter.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err25];
 }
@@ -6063,8 +6059,12 @@ vErrors.push(err25);
 }
 errors++;
 }
+}
+if(data.teleportDistance !== undefined){
+let data16 = data.teleportDistance;
+if((typeof data16 == "number") && (isFinite(data16))){
 if(data16 <= 0 || isNaN(data16)){
-const err26 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err26 = {instancePath:instancePath+"/teleportDistance",schemaPath:"#/properties/teleportDistance/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err26];
 }
@@ -6075,7 +6075,7 @@ errors++;
 }
 }
 else {
-const err27 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err27 = {instancePath:instancePath+"/teleportDistance",schemaPath:"#/properties/teleportDistance/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err27];
 }
@@ -6085,11 +6085,11 @@ vErrors.push(err27);
 errors++;
 }
 }
-if(data.sunJumpDeg !== undefined){
-let data17 = data.sunJumpDeg;
+if(data.cutAngleDeg !== undefined){
+let data17 = data.cutAngleDeg;
 if((typeof data17 == "number") && (isFinite(data17))){
 if(data17 >= 180 || isNaN(data17)){
-const err28 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
+const err28 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
 if(vErrors === null){
 vErrors = [err28];
 }
@@ -6099,7 +6099,7 @@ vErrors.push(err28);
 errors++;
 }
 if(data17 <= 0 || isNaN(data17)){
-const err29 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err29 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err29];
 }
@@ -6110,7 +6110,7 @@ errors++;
 }
 }
 else {
-const err30 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err30 = {instancePath:instancePath+"/cutAngleDeg",schemaPath:"#/properties/cutAngleDeg/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err30];
 }
@@ -6120,11 +6120,11 @@ vErrors.push(err30);
 errors++;
 }
 }
-if(data.timeJump !== undefined){
-let data18 = data.timeJump;
+if(data.sunJumpDeg !== undefined){
+let data18 = data.sunJumpDeg;
 if((typeof data18 == "number") && (isFinite(data18))){
-if(data18 <= 0 || isNaN(data18)){
-const err31 = {instancePath:instancePath+"/timeJump",schemaPath:"#/properties/timeJump/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data18 >= 180 || isNaN(data18)){
+const err31 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/exclusiveMaximum",keyword:"exclusiveMaximum",params:{comparison: "<", limit: 180},message:"must be < 180"};
 if(vErrors === null){
 vErrors = [err31];
 }
@@ -6133,9 +6133,8 @@ vErrors.push(err31);
 }
 errors++;
 }
-}
-else {
-const err32 = {instancePath:instancePath+"/timeJump",schemaPath:"#/properties/timeJump/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data18 <= 0 || isNaN(data18)){
+const err32 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err32];
 }
@@ -6145,14 +6144,50 @@ vErrors.push(err32);
 errors++;
 }
 }
-}
 else {
-const err33 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err33 = {instancePath:instancePath+"/sunJumpDeg",schemaPath:"#/properties/sunJumpDeg/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err33];
 }
 else {
 vErrors.push(err33);
+}
+errors++;
+}
+}
+if(data.timeJump !== undefined){
+let data19 = data.timeJump;
+if((typeof data19 == "number") && (isFinite(data19))){
+if(data19 <= 0 || isNaN(data19)){
+const err34 = {instancePath:instancePath+"/timeJump",schemaPath:"#/properties/timeJump/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err34];
+}
+else {
+vErrors.push(err34);
+}
+errors++;
+}
+}
+else {
+const err35 = {instancePath:instancePath+"/timeJump",schemaPath:"#/properties/timeJump/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err35];
+}
+else {
+vErrors.push(err35);
+}
+errors++;
+}
+}
+}
+else {
+const err36 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err36];
+}
+else {
+vErrors.push(err36);
 }
 errors++;
 }

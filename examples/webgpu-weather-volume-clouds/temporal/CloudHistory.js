@@ -46,11 +46,13 @@ export class CloudHistory {
     this.uniforms = {
       lattice: uniform(new Vector2(1, 1)), jitter: uniform(new Vector2()),
       previousViewProjection: uniform(new Matrix4()), eyeDelta: uniform(new Vector3()), cloudShift: uniform(new Vector3()),
-      depthTolerance: uniform(0.1), maxVelocity: uniform(64), clipGamma: uniform(3), alphaFresh: uniform(0.5), reset: uniform(1), motionPixels: uniform(2),
+      depthTolerance: uniform(0.1), maxVelocity: uniform(64), clipGamma: uniform(3), alphaFresh: uniform(0.5), reset: uniform(1), motionPixels: uniform(2), driftPixels: uniform(0.25),
       // Per weather layer: its altitude band (m) and its own drift relative to the air over the clock
       // step (m, world; −motion.weather·Δt on the shell's horizontal axes), added to cloudShift for the
       // pixels whose cloud point lies in that layer.
       layerBand: Array.from({ length: MAX_LAYERS }, () => uniform(new Vector2(0, -1))), layerShift: Array.from({ length: MAX_LAYERS }, () => uniform(new Vector3())),
+      // Per layer: how far its noise (shape or detail, whichever slides farther) moved against its outline over the step (m, world).
+      layerSlide: Array.from({ length: MAX_LAYERS }, () => uniform(new Vector3())),
     };
     this.sampleDepth = createResource('cloudSampleDepth', [1, 1]);
     this.histories = [createResource('history', [1, 1], null, 'history.0'), createResource('history', [1, 1], null, 'history.1')];
@@ -67,7 +69,9 @@ export class CloudHistory {
 
   setParams(t) {
     this.params = t; const u = this.uniforms;
-    u.depthTolerance.value = t.depthTolerance; u.maxVelocity.value = t.maxVelocity; u.clipGamma.value = t.clipGamma;   // motionPixels: set every frame (beginFrame)
+    // The kernel divides by it wherever a layer's noise slides: a length that is not finite and > 0 would put NaN in every accepted pixel.
+    if (!(Number.isFinite(t.driftPixels) && t.driftPixels >= 1e-6)) throw new RangeError(`CloudHistory: temporal.driftPixels must be a finite number ≥ 1e-6 px, got ${t.driftPixels}`);
+    u.depthTolerance.value = t.depthTolerance; u.maxVelocity.value = t.maxVelocity; u.clipGamma.value = t.clipGamma; u.driftPixels.value = t.driftPixels;   // motionPixels: set every frame (beginFrame)
   }
 
   /** Build the two resolve kernels (A→B, B→A) for the march's sample target. */
@@ -141,15 +145,18 @@ export class CloudHistory {
    * Each layer's drift relative to the air over a clock step dt (s): −(e_h0·v0 + e_h1·v1)·dt with
    * v = motion.weather (m/s) and e_h the shell's horizontal axes — the weather map moves the layer's
    * clouds, so their history moves with it (temporal.layerMotion false: the common advection only).
+   * And how far the noise inside the outline slid against it: (v_w − v_n)·dt, v_n = motion.shape or
+   * motion.detail (relative to the air, world axes), whichever is farther from the weather's drift.
    */
   _setLayerShifts(dt) {
     const d = this.state.params.medium.density, u = this.uniforms, on = this.params.layerMotion !== false && d.kind === 'weather';
     const ax = d.kind === 'weather' ? shellAxes(d.shell) : null;
     for (let k = 0; k < MAX_LAYERS; k++) {
       const L = on ? d.layers[k] : undefined;
-      if (!L) { u.layerBand[k].value.set(0, -1); u.layerShift[k].value.set(0, 0, 0); continue; }
-      const s = [0, 0, 0]; s[ax.h[0]] = 0 - L.motion.weather[0] * dt; s[ax.h[1]] = 0 - L.motion.weather[1] * dt;
-      u.layerBand[k].value.set(L.base, L.top); u.layerShift[k].value.fromArray(s);
+      if (!L) { u.layerBand[k].value.set(0, -1); u.layerShift[k].value.set(0, 0, 0); u.layerSlide[k].value.set(0, 0, 0); continue; }
+      const w = [0, 0, 0]; w[ax.h[0]] = L.motion.weather[0]; w[ax.h[1]] = L.motion.weather[1];
+      const slide = [L.motion.shape, L.motion.detail].map((n) => w.map((x, i) => (x - n[i]) * dt)).reduce((a, b) => (Math.hypot(...b) > Math.hypot(...a) ? b : a));
+      u.layerBand[k].value.set(L.base, L.top); u.layerShift[k].value.fromArray(w.map((x) => 0 - x * dt)); u.layerSlide[k].value.fromArray(slide);
     }
   }
 

@@ -154,17 +154,17 @@ export function buildResolveKernel({ state, temporal: t, u, textures, depthTextu
     const depth = min(exp(lnDepth), tEnd);
     // A layer drifting relative to the air (motion.weather) moves its clouds on top of the wind: the
     // layer whose altitude band holds the cloud point (the nearest band between layers) adds its shift.
-    const shift = u.cloudShift.toVar();
+    const shift = u.cloudShift.toVar(), drift = vec3(0).toVar(), slide = vec3(0).toVar();
     if (layers > 0) {
-      const h = altitudeNode(density.shell, state.geometry)(dir.mul(depth)), best = float(1e30).toVar(), drift = vec3(0).toVar();
+      const h = altitudeNode(density.shell, state.geometry)(dir.mul(depth)), best = float(1e30).toVar();
       for (let k = 0; k < layers; k++) {
         const band = u.layerBand[k], gap = max(band.x.sub(h), h.sub(band.y)).max(0);
-        If(gap.lessThan(best), () => { best.assign(gap); drift.assign(u.layerShift[k]); });
+        If(gap.lessThan(best), () => { best.assign(gap); drift.assign(u.layerShift[k]); slide.assign(u.layerSlide[k]); });
       }
       shift.addAssign(drift);
     }
-    const project = (distance) => {
-      const c = u.previousViewProjection.mul(vec4(dir.mul(distance).add(u.eyeDelta).add(shift), 1));
+    const project = (distance, by = shift) => {
+      const c = u.previousViewProjection.mul(vec4(dir.mul(distance).add(u.eyeDelta).add(by), 1));
       return { clip: c, p: vec2(c.x.div(c.w).add(1).mul(0.5).mul(su.size.x), float(1).sub(c.y.div(c.w)).mul(0.5).mul(su.size.y)) };
     };
     const { clip, p: reprojected } = project(depth);
@@ -173,6 +173,9 @@ export function buildResolveKernel({ state, temporal: t, u, textures, depthTextu
     // One depth stands for a spread of depths: where the spread moves the reprojection (parallax of a
     // broad or two-layer contribution), that distance counts as motion (the history is trusted less).
     const parallax = t.reprojection ? length(project(min(depth.mul(float(1).add(spread)), tEnd)).p.sub(reprojected)) : float(0);
+    // The drifting weather map carries the layer's outline, the air (and the noise's own drift) the noise
+    // inside it: the history follows the outline, so the detail it holds slid against it, in pixels.
+    const slid = t.reprojection && layers > 0, evolved = slid ? length(project(depth, shift.add(slide)).p.sub(reprojected)) : null;
     // #endregion
     const fetched = historyLoad(textures.historyIn, textures.auxIn, p, su.size, lnEnd, u.depthTolerance, t.historyFilter);
     const previous = fetched.value.toVar();
@@ -215,7 +218,8 @@ export function buildResolveKernel({ state, temporal: t, u, textures, depthTextu
     // Fresh samples behind the history (0: an upsample only). Resampling a moved history blurs it, so its
     // count decays with the distance it moved: n·e^{−|Δp|/λ} (λ in pixels: CloudHistory.js countDecayPixels), and a moving
     // pixel's next fresh sample weighs more.
-    const n = select(accepted, prevCount.mul(exp(moved.div(u.motionPixels).negate())), float(0)).toVar();
+    const decay = slid ? moved.div(u.motionPixels).add(evolved.div(u.driftPixels)) : moved.div(u.motionPixels);
+    const n = select(accepted, prevCount.mul(exp(decay.negate())), float(0)).toVar();
     const out = vec4(0).toVar();
     If(freshOk, () => {
       n.assign(min(n.add(1), 1024));
