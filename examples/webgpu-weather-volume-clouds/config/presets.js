@@ -303,7 +303,7 @@ export const SHADOW_DEFAULTS = deepFreeze({
 export const TEMPORAL_DEFAULTS = deepFreeze({
   route: 'full',
   scale: 4, // ¼ linear: one of every 16 pixels marched per frame (the specification's default tier)
-  responseTime: 2, // s: α = 1 − e^{−Δt/τ} per fresh sample (frame-rate independent); ~15 samples deep at ¼ and 60 fps, since one sample of the default march is ~11 % noisy
+  responseTime: 2, // s: α = 1 − e^{−Δt/τ} per fresh sample (frame-rate independent); ~15 samples deep at ¼ and 60 fps, since one sample of the default march is ~12 % noisy (lesson 08's 16-frame still row)
   clipGamma: 3, // variance-clip box μ ± γσ of the 3×3 current samples that end where the pixel's ray does (widened to their min/max); a tighter box cuts well-averaged history towards single noisy samples (lesson 08's gate table shows γ 1.25 beside it)
   depthTolerance: 0.1, // relative change of the ray's end (scene depth) that marks a disocclusion
   motionPixels: 4, // px: a history's sample count decays as e^{−|Δp|/λ} with the distance it was reprojected (resampling blurs it); motionDegrees (no default; ultra and high: 3.7) gives λ as an angle of view instead

@@ -191,7 +191,7 @@ export function buildResolveKernel({ state, temporal: t, u, textures, depthTextu
     If(finite4(previous).not().or(finite4(prevAux).not()), () => { reason.assign(R.nonFinite); });
     If(u.reset.greaterThan(0), () => { reason.assign(R.reset); });
     // Variance clip against the current samples of the 3×3 blocks around this pixel: four samples alone
-    // give a box too noisy to trust (one sample of the default march is ~10 % noisy, far more at the horizon),
+    // give a box too noisy to trust (one sample of the default march is ~12 % noisy, far more at the horizon),
     // so the clip would cut the history's well-averaged value towards a single noisy sample.
     const m1 = vec4(0).toVar(), m2 = vec4(0).toVar(), lo = vec4(1e30).toVar(), hi = vec4(-1e30).toVar(), nOk = float(0).toVar();
     const ic = int(floor(float(x).sub(u.jitter.x).div(s).add(0.5))), kc = int(floor(float(y).sub(u.jitter.y).div(s).add(0.5)));
