@@ -19,7 +19,7 @@ export const LESSON = '10-error-bounded-tiers';
 export const SIZE = [64, 36];
 /**
  * Two scopes. `npm run bench:tiers` (run-gates … --tiers-all): every tier on every fixture against its
- * budgets, written to validation/evidence/tiers.json with the Pareto plot (~47 min on SwiftShader with the earlier-default rows; it
+ * budgets, written to validation/evidence/tiers.json with the Pareto plot (47–72 min on SwiftShader with the earlier-default rows: 72 min on 2026-12-24; it
  * exits 1 while any tier misses its budget). npm test: the default tier and its wrong variant on the
  * bench scene, still camera (about a minute) — the shadow product must be at least 3× closer to the
  * reference than the marched sun; and the still budgets bench:tiers finds met, at 32×18 after 128

@@ -130,7 +130,7 @@ export const TIER_TEMPORAL = deepFreeze({
   // 7.36 against 8.74 % for 4 px; 4 px at 128×72, 5.25 → 4.53 %; 8 px at 256×144, 5.12 → 3.32 %), since the clouds' detail
   // keeps its angle while the pixels shrink, and resampling lags detail near the pixel's scale.
   ultra: { route: 'sparse', scale: 2, motionDegrees: 3.7, historyFilter: 'keys6' },
-  high: { route: 'sparse', scale: 2, motionDegrees: 3.7, historyFilter: 'keys6' }, // as ultra (bench path 8.86 → 7.57 % for 2 px against 4 px at 64×36, tiers.json)
+  high: { route: 'sparse', scale: 2, motionDegrees: 3.7, historyFilter: 'keys6' }, // as ultra (bench path 8.86 → 7.57 % for 3.7° (2.01 px) against 4 px at 64×36, tiers.json 2026-12-24; 2 px gave the same)
   // ¼ linear: 16-frame phase; the count decay stays at 4 px, the route npm run bench:frame measured (2 px: 14.4 → 13.6 % on the bench path,
   // not shipped until that bench is rerun). "auto": the full route while a box or grid covers < FULL_ROUTE_BOUND_LIMIT of the image (the
   // lesson-10 A/B of this tier: cheaper, and 0.6–3.4 % against 3.6–8.8 % for sparse 64 frames in); a slab sky stays sparse.
