@@ -21,11 +21,17 @@ const VARIANTS = {
   fixed: (n) => ({ primarySteps: n, lightSteps: LIGHT }),
   jittered: (n) => ({ primarySteps: n, lightSteps: LIGHT, offset: 'blueNoise' }),
   adaptive: (n) => ({ primarySteps: n, lightSteps: LIGHT, offset: 'blueNoise', adaptive: true, maxStepStretch: 8 }),
+  // Jittered with one source per step (lesson 01's wrong variant, thickSteps "midpoint"), scored against a
+  // reference marched the same way: the split step takes the sun's optical depth at the step's two ends,
+  // which do not move with the offset, so what the sun march misses there is the same every frame and an
+  // average of jittered frames keeps it (the horizon at 256 steps: jittered split 1.02 %, this 0.075 %).
+  midpointSource: (n) => ({ primarySteps: n, lightSteps: LIGHT, offset: 'blueNoise', thickSteps: 'midpoint' }),
 };
+const LABELS = { fixed: 'fixed', jittered: 'jittered', adaptive: 'adaptive', midpointSource: 'jittered, midpoint source' };
 
 function paretoSvg(results) {
-  const W = 800, H = 330, pad = 64, panelW = (W - 3 * pad) / 2;
-  const colors = { fixed: '#c0392b', jittered: '#2471a3', adaptive: '#229954' };
+  const W = 960, H = 330, pad = 64, panelW = (W - 3 * pad) / 2;
+  const colors = { fixed: '#c0392b', jittered: '#2471a3', adaptive: '#229954', midpointSource: '#8e44ad' };
   const dash = { 'weather-below': '', 'weather-horizon': '6 3', 'weather-above': '2 3' };
   const logScale = (v, lo, hi, a, b) => a + ((Math.log10(v) - Math.log10(lo)) / (Math.log10(hi) - Math.log10(lo))) * (b - a);
   const errs = results.map((r) => Math.max(r.rmse, 1e-5));
@@ -48,7 +54,7 @@ function paretoSvg(results) {
     }
   });
   let lx = pad;
-  for (const [v, c] of Object.entries(colors)) { svg += `<rect x="${lx}" y="${H - 22}" width="12" height="4" fill="${c}"/><text x="${lx + 16}" y="${H - 17}">${v}</text>\n`; lx += 90; }
+  for (const [v, c] of Object.entries(colors)) { svg += `<rect x="${lx}" y="${H - 22}" width="12" height="4" fill="${c}"/><text x="${lx + 16}" y="${H - 17}">${LABELS[v]}</text>\n`; lx += 28 + 6 * LABELS[v].length; }
   for (const [f, d] of Object.entries(dash)) { svg += `<line x1="${lx}" y1="${H - 20}" x2="${lx + 24}" y2="${H - 20}" stroke="#333" stroke-dasharray="${d}"/><text x="${lx + 28}" y="${H - 17}">${f}</text>\n`; lx += 130; }
   return svg + '</svg>\n';
 }
@@ -64,13 +70,14 @@ async function main() {
       const data = { weatherMap: fx.weatherMap, shape: probe.shape, detail: probe.detail };
       console.log(`[bench] ${name}: converged CPU reference (${REF_STEPS} steps)…`);
       const ref = await renderReferenceParallel(tierConfig(fx.config, VARIANTS.fixed(REF_STEPS)), data, { primarySteps: REF_STEPS, lightSteps: LIGHT, subpixel: 1 });
+      const refMidpoint = await renderReferenceParallel(tierConfig(fx.config, { ...VARIANTS.fixed(REF_STEPS), thickSteps: 'midpoint' }), data, { primarySteps: REF_STEPS, lightSteps: LIGHT, subpixel: 1 });
       for (const n of STEPS) {
         const configs = Object.values(VARIANTS).map((v) => tierConfig(fx.config, v(n)));
         const timings = await lab.timePaired(configs, fx.weatherMap, TIMING_FRAMES);
         for (const [k, v] of Object.keys(VARIANTS).entries()) {
           const g = await lab.render(configs[k], fx.weatherMap, v === 'fixed' ? {} : { frames: Array.from({ length: FRAMES }, (_, f) => f) });
           const image = v === 'fixed' ? g.radiance : averageFrames(g.frames);
-          const c = compareImages(image, ref);
+          const c = compareImages(image, v === 'midpointSource' ? refMidpoint : ref);
           const r = { fixture: name, variant: v, primarySteps: n, rmse: c.rmse, fetchesPerPixel: meanCounter(g.counters),
             probesPerPixel: meanCounter(g.probes), p50: percentile(timings[k], 50), p95: percentile(timings[k], 95) };
           results.push(r);
@@ -81,7 +88,7 @@ async function main() {
   } finally { await lab.close(); }
   const bench = {
     generatedAt: new Date().toISOString(), command: 'npm run bench', adapter: lab.adapter.description || lab.adapter.architecture,
-    method: { steps: STEPS, lightSteps: LIGHT, subpixel: 1, frames: FRAMES, timingFrames: TIMING_FRAMES, reference: `CPU float64, ${REF_STEPS} primary steps, same light steps`,
+    method: { steps: STEPS, lightSteps: LIGHT, subpixel: 1, frames: FRAMES, timingFrames: TIMING_FRAMES, reference: `CPU float64, ${REF_STEPS} primary steps, same light steps (midpointSource: a reference with thickSteps "midpoint" too)`,
       note: 'jittered and adaptive errors are of an 8-frame blue-noise average taken on the CPU from single-frame readbacks (what a converged history shows; route full shows one frame); the variants are the bench\'s own march overrides, not the shipped tiers; fixed is one frame (every frame is identical). Timings: GPU timestamp of the march dispatch, variants interleaved round-robin, SwiftShader relative work.' },
     results,
     table: { title: 'Run time against error (npm run bench; rel. RMSE vs converged CPU reference; ms are SwiftShader relative work, paired in one run)',
