@@ -28,4 +28,15 @@ describe('lesson 04 against the committed npm run bench', () => {
     expect(flat).toContain(`(${p('adaptive', 64)} / ${p('adaptive', 128)} % against ${p('jittered', 64)} / ${p('jittered', 128)} %)`);
     expect(flat).toContain(`worse at 256 (${p('adaptive', 256)} against ${p('jittered', 256)} %)`);
   });
+  it('the horizon figures at 256 steps quoted in lessons 01 and 04 and SKILL.md are bench.json\'s', () => {
+    const h = (v) => pct(at('weather-horizon', v, 256).rmse);
+    const flat = (rel) => readFileSync(new URL(rel, import.meta.url), 'utf8').replace(/\s+/g, ' ');
+    expect(flat('../lessons/04-blue-noise-adaptive/README.md')).toContain(`jittering takes ${h('fixed')} only to ${h('jittered')} at 256 steps, against ${h('midpointSource')} with one source per step`);
+    expect(flat('../lessons/01-beer-lambert/README.md')).toContain(`256 steps: ${h('jittered')} from its own converged image, against ${h('midpointSource')} with one source per step`);
+    expect(flat('../SKILL.md')).toContain(`sits ${h('jittered')} from its own 1024-step image, against ${h('midpointSource')} with one source per step`);
+  });
+  it('a changed digit is caught: the rows are built from bench.json, not copied from the lesson', () => {
+    const r = at('weather-horizon', 'jittered', 256);
+    expect(lesson).not.toContain(`| horizon, 256 | ${pct(at('weather-horizon', 'fixed', 256).rmse)} | ${pct(r.rmse * 1.01)} |`);
+  });
 });

@@ -1,9 +1,9 @@
 #!/usr/bin/env node
-// npm run bench — run time against error. Sweeps primary steps {8…256} × {fixed, jittered, adaptive}
+// npm run bench — run time against error. Sweeps primary steps {8…256} × {fixed, jittered, adaptive, midpointSource}
 // on the shipped weather fixtures (below, horizon, above) and writes validation/evidence/bench.json and
 // validation/evidence/bench-pareto.svg (relative RMSE vs the converged CPU reference against GPU
 // timestamp ms and against density fetches per pixel). Timings are paired: for each fixture and step
-// count the three variants' kernels are dispatched round-robin in one run; p50/p95 over the frames.
+// count the four variants' kernels are dispatched round-robin in one run; p50/p95 over the frames.
 // On SwiftShader, ms measure relative work, not GPU time.
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -23,8 +23,8 @@ const VARIANTS = {
   adaptive: (n) => ({ primarySteps: n, lightSteps: LIGHT, offset: 'blueNoise', adaptive: true, maxStepStretch: 8 }),
   // Jittered with one source per step (lesson 01's wrong variant, thickSteps "midpoint"), scored against a
   // reference marched the same way: the split step takes the sun's optical depth at the step's two ends,
-  // which do not move with the offset, so what the sun march misses there is the same every frame and an
-  // average of jittered frames keeps it (the horizon at 256 steps: jittered split 1.02 %, this 0.075 %).
+  // which do not move with the offset, and linear between them; its departure from that line is the same
+  // every frame, so an average of jittered frames keeps it (the horizon at 256 steps: jittered split 1.02 %, this 0.075 %).
   midpointSource: (n) => ({ primarySteps: n, lightSteps: LIGHT, offset: 'blueNoise', thickSteps: 'midpoint' }),
 };
 const LABELS = { fixed: 'fixed', jittered: 'jittered', adaptive: 'adaptive', midpointSource: 'jittered, midpoint source' };
@@ -89,7 +89,7 @@ async function main() {
   const bench = {
     generatedAt: new Date().toISOString(), command: 'npm run bench', adapter: lab.adapter.description || lab.adapter.architecture,
     method: { steps: STEPS, lightSteps: LIGHT, subpixel: 1, frames: FRAMES, timingFrames: TIMING_FRAMES, reference: `CPU float64, ${REF_STEPS} primary steps, same light steps (midpointSource: a reference with thickSteps "midpoint" too)`,
-      note: 'jittered and adaptive errors are of an 8-frame blue-noise average taken on the CPU from single-frame readbacks (what a converged history shows; route full shows one frame); the variants are the bench\'s own march overrides, not the shipped tiers; fixed is one frame (every frame is identical). Timings: GPU timestamp of the march dispatch, variants interleaved round-robin, SwiftShader relative work.' },
+      note: 'jittered, adaptive and midpointSource errors are of an 8-frame blue-noise average taken on the CPU from single-frame readbacks (what a converged history shows; route full shows one frame); the variants are the bench\'s own march overrides, not the shipped tiers; fixed is one frame (every frame is identical). Timings: GPU timestamp of the march dispatch, variants interleaved round-robin, SwiftShader relative work.' },
     results,
     table: { title: 'Run time against error (npm run bench; rel. RMSE vs converged CPU reference; ms are SwiftShader relative work, paired in one run)',
       columns: ['fixture', 'steps', 'variant', 'rel. RMSE', 'density fetches / px', 'probes / px', 'p50 ms', 'p95 ms'],

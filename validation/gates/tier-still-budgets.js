@@ -1,5 +1,5 @@
 // Lesson 10 gates (npm test scope): the still budgets that `npm run bench:tiers` finds met, held by
-// npm test at a smaller fixture, so a change that loses one fails here and not only in the 47-minute
+// npm test at a smaller fixture, so a change that loses one fails here and not only in the 47–72-minute
 // bench. Each tier at its shipped settings (validation/tier-measure.js), a still camera, read after
 // STILL frames against the converged reference of the bench (its own noise taken out).
 // The wrong variants: ultra and high with the column sample counts they shipped with before
