@@ -28,13 +28,54 @@ describe('thick steps (CPU reference)', () => {
     for (const b of [0.01, 0.03, 0.1, 0.3]) expect(Math.abs(render(b, 'above', q).err), `βt ${b}`).toBeLessThan(0.01);
   });
 
-  it('a split step costs m density samples and 2 sun marches; substeps stop at maxSubsteps', () => {
+  it('a split step costs m + 1 density samples and m sun marches (2 at the ends for splitEnds); substeps stop at maxSubsteps', () => {
     const model = { rho: () => 1, betaS: [1, 1, 1], betaT: 1, sunDir: [0, 0, 1], E: [1, 1, 1], phase: { kind: 'hg', g: 0 },
       primarySteps: 1, lightSteps: 2, segments: () => [[0, 1]], sunExit: () => 1, thick: { split: true, maxStepOpticalDepth: 0.25, maxSubsteps: 3 } };
-    // One step of optical depth 1: ⌈1/0.25⌉ = 4 substeps, capped at 3 → 1 + 3 density + 2 × 2 light fetches.
-    expect(integrateRay(model, [0, 0, 0], [0, 0, -1], 0, 1).fetches).toBe(1 + 3 + 2 * 2);
+    // One step of optical depth 1: ⌈1/0.25⌉ = 4 substeps, capped at 3 → 1 + 3 density + 3 × 2 light fetches.
+    expect(integrateRay(model, [0, 0, 0], [0, 0, -1], 0, 1).fetches).toBe(1 + 3 + 3 * 2);
+    expect(integrateRay({ ...model, thick: { ...model.thick, sunAtEnds: true } }, [0, 0, 0], [0, 0, -1], 0, 1).fetches).toBe(1 + 3 + 2 * 2);
     const mid = integrateRay({ ...model, thick: { ...model.thick, split: false } }, [0, 0, 0], [0, 0, -1], 0, 1);
     expect(mid.fetches).toBe(1 + 2);
+  });
+
+  it('marching the sun at every substep is exact for any first-sample offset where τ☉ is linear (the slab, camera above and below)', () => {
+    for (const side of ['above', 'below']) for (const b of [0.1, 0.3, 3]) for (const xi of [0.02, 0.3, 0.97]) {
+      const r = validateCloudConfig(thickSlabConfig(b, side, 'reference', { offset: 'fixed', adaptive: false, earlyExit: false }));
+      const c = { ...r.normalized, march: { ...r.normalized.march, subpixel: 1 } };
+      const ref = renderReference(c, null, { primarySteps: c.march.primarySteps, lightSteps: c.march.lightSteps, subpixel: 1, firstSampleOffset: () => xi });
+      expect(Math.abs(fluxError(ref.radiance, thickSlabClosedForm(c))), `βt ${b}, ${side}, ξ ${xi}`).toBeLessThan(0.01);
+    }
+  });
+
+  // τ☉ curved along the ray (a sun path whose length grows with depth): one chord between the step's fixed
+  // ends ("splitEnds") misses the same amount every frame, so the average over offsets keeps it (lesson 04,
+  // "The split step under jitter"); τ☉ marched at each substep's own sample leaves a fraction of it.
+  const curved = (sunAtEnds, N) => ({ rho: () => 1, betaS: [2, 2, 2], betaT: 2, sunDir: [1, 0, 0], E: [1, 1, 1], phase: { kind: 'hg', g: 0 },
+    primarySteps: N, lightSteps: 4, segments: () => [[0, 1]], sunExit: (x) => 1 + x[2] * x[2],
+    thick: { split: true, sunAtEnds, maxStepOpticalDepth: 0.25, maxSubsteps: 8 } });
+  const jitterAverage = (model, K = 64) => {
+    let s = 0;
+    for (let i = 0; i < K; i++) s += integrateRay(model, [0, 0, 0], [0, 0, -1], 0, 1, (i + 0.5) / K).L[0];
+    return s / K;
+  };
+  it('under jitter the sun marched per substep keeps under a third of the fixed-ends chord\'s error', () => {
+    const converged = integrateRay(curved(false, 4096), [0, 0, 0], [0, 0, -1], 0, 1).L[0];
+    for (const N of [1, 2, 4]) {
+      const perSubstep = jitterAverage(curved(false, N)) / converged - 1, ends = jitterAverage(curved(true, N)) / converged - 1;
+      expect(Math.abs(ends), `N ${N}: the wrong variant must keep its chord error`).toBeGreaterThan(0.015);
+      expect(Math.abs(perSubstep), `N ${N}`).toBeLessThan(Math.abs(ends) / 3);
+    }
+  });
+
+  it('the per-substep line is clamped at τ☉ ≥ 0 where it extrapolates below zero', () => {
+    // Sun path shrinking fast towards the top: the first substep's one-sided slope runs negative before its sample.
+    const model = { ...curved(false, 1), sunExit: (x) => Math.max(0.02 + 8 * x[2] * x[2], 0), thick: { split: true, maxStepOpticalDepth: 1, maxSubsteps: 2 } };
+    for (const xi of [0.9, 0.99]) {
+      const r = integrateRay(model, [0, 0, 0], [0, 0, -1], 0, 1, xi);
+      // Bound: no sun attenuation at all, T·σs·E·p over the step = (1 − e^{−2})/(4π).
+      expect(r.L[0]).toBeGreaterThan(0);
+      expect(r.L[0]).toBeLessThanOrEqual((1 - Math.exp(-2)) / (4 * Math.PI) * (1 + 1e-12));
+    }
   });
 
   it('stays finite where the sun optical depth falls across a step faster than σt grows it', () => {

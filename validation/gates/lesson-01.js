@@ -84,9 +84,11 @@ export async function runGates({ lab, log }) {
   // Cost and error against primary step count (light steps at the tier's 32): what the march buys.
   log('  step sweep');
   const sweep = [];
+  let coarse = null;
   for (const steps of [8, 16, 32, 64, 128]) {
     const c = structuredClone(blob.config); c.march.primarySteps = steps;
     const g = await lab.render(c, blob.grid, { timingFrames: 5 });
+    if (steps === 8) coarse = { config: c, gpu: g };
     const s = splitRadianceT(g.radiance);
     let f = 0; for (const v of g.counters) f += v;
     const ms = g.timings.samplesMs;
@@ -95,6 +97,17 @@ export async function runGates({ lab, log }) {
   }
   tables.push({ title: 'Primary steps vs error and cost on the voxel blob (light steps 32, 4×4 sub-pixel rays; ms are SwiftShader relative work, one run, 5 frames each)',
     columns: ['primary steps', 'density fetches / pixel', 'relative RMSE vs CPU', 'march p50 ms', 'march p95 ms'], rows: sweep });
+  // At 8 steps most of the blob's steps are split and its sun optical depth curves along them: the GPU's
+  // split (the sun marched at every substep) against the CPU's at the same steps, image and fetch count,
+  // and against the CPU's "splitEnds" (the sun at the step's two ends), which the same gate must reject.
+  const cpuAt = (config) => renderReferenceParallel(config, blob.grid, { primarySteps: 8, lightSteps: config.march.lightSteps, subpixel: config.march.subpixel });
+  const refSplit = await cpuAt(coarse.config), refEnds = await cpuAt({ ...coarse.config, march: { ...coarse.config.march, thickSteps: 'splitEnds' } });
+  const L8 = splitRadianceT(coarse.gpu.radiance).L, splitRmse = relativeRmse(L8, refSplit.radiance), endsRmse = relativeRmse(L8, refEnds.radiance);
+  let gpu8 = 0, cpu8 = 0; for (let i = 0; i < refSplit.fetches.length; i++) { gpu8 += coarse.gpu.counters[i]; cpu8 += refSplit.fetches[i]; }
+  const count8 = Math.abs(gpu8 - cpu8) / cpu8;
+  gates.push(gate('blob-8-steps-split-matches-cpu', 'relative RMSE of L, GPU vs CPU at 8 primary steps (split steps, the sun marched per substep)', splitRmse, 0.005, splitRmse <= 0.005));
+  gates.push(gate('blob-8-steps-fetch-counter-matches-cpu', '|GPU − CPU density fetches| / CPU at 8 primary steps', count8, 0.005, count8 <= 0.005));
+  gates.push(gate('blob-8-steps-sun-at-ends-is-caught', 'the same RMSE against the CPU with the sun at each split step\'s two ends ("splitEnds"; must exceed 0.005)', endsRmse, 0.005, endsRmse > 0.005));
 
   gates.push(...await thickStepGates(lab, log, tables));
   gates.push(...await outputTransformGates(lab, log, blob));

@@ -115,6 +115,23 @@ export async function runGates({ lab, log }) {
   tables.push({ title: `Early exit (weather-horizon, 64 steps, budget ${budget})`, columns: ['march', 'density fetches / pixel'],
     rows: [['full', Math.round(fFull)], ['early exit', Math.round(fExit)]] });
 
+  // 4b. The split step under jitter ("The split step under jitter"): an 8-frame blue-noise average at the
+  // horizon against the converged CPU march, with the sun marched at every substep's sample (shipped) and
+  // only at the step's two fixed ends ("splitEnds", the wrong variant, whose chord error the average keeps).
+  log('  split step under jitter (weather-horizon, 128 steps, 8 frames)');
+  const SPLIT_STEPS = 128, SPLIT_FRAMES = 8, SPLIT_BUDGET = 0.012;
+  const splitOf = (thickSteps) => tierConfig(hz.config, { primarySteps: SPLIT_STEPS, lightSteps: 8, offset: 'blueNoise', thickSteps });
+  const gSplit = await lab.render(splitOf('split'), hz.weatherMap, { readNoise: true, frames: Array.from({ length: SPLIT_FRAMES }, (_, k) => k) });
+  const gEnds = await lab.render(splitOf('splitEnds'), hz.weatherMap, { frames: Array.from({ length: SPLIT_FRAMES }, (_, k) => k) });
+  const refHz = await renderReferenceParallel(tierConfig(hz.config, { primarySteps: 1024, lightSteps: 8 }),
+    { weatherMap: hz.weatherMap, shape: gSplit.shape, detail: gSplit.detail }, { primarySteps: 1024, lightSteps: 8, subpixel: 1 });
+  const eSplit = compareImages(averageFrames(gSplit.frames), refHz).rmse, eEnds = compareImages(averageFrames(gEnds.frames), refHz).rmse;
+  gates.push(gate('split-jittered-average-converges', `rel. RMSE vs converged CPU (1024 steps), ${SPLIT_FRAMES}-frame jittered average at ${SPLIT_STEPS} steps, sun marched per substep (budget ${SPLIT_BUDGET})`, eSplit, SPLIT_BUDGET, eSplit <= SPLIT_BUDGET));
+  gates.push(gate('split-sun-at-ends-is-caught', `the same error with the sun marched only at a split step's ends ("splitEnds", the split before; must exceed ${SPLIT_BUDGET})`, eEnds, SPLIT_BUDGET, eEnds > SPLIT_BUDGET));
+  tables.push({ title: `The split step under jitter (weather-horizon, ${SPLIT_STEPS} steps, 8 light steps, ${SPLIT_FRAMES}-frame blue-noise average; reference: CPU 1024 steps)`,
+    columns: ['split step', 'rel. RMSE vs converged', 'density fetches / pixel'],
+    rows: [['sun marched at every substep\'s sample (shipped)', sig(eSplit), Math.round(meanCounter(gSplit.counters))], ['sun marched at the step\'s two ends ("splitEnds")', sig(eEnds), Math.round(meanCounter(gEnds.counters))]] });
+
   // 5. The run-time-vs-error benchmark (npm run bench) is published with this lesson.
   const benchFile = join(REPO_ROOT, 'validation', 'evidence', 'bench.json');
   if (existsSync(benchFile)) {

@@ -7,6 +7,7 @@ import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds
 import { buildMacrocellsCPU, cellOf } from '../../examples/webgpu-weather-volume-clouds/majorant/macrocellLayout.js';
 import { chooseEmptySpaceSkipping, occupiedCellFraction, MACROCELL_OCCUPANCY_LIMIT } from '../../examples/webgpu-weather-volume-clouds/majorant/selection.js';
 import { weatherDensitySampler } from '../reference/weather.js';
+import { renderReference } from '../reference/integrator.js';
 import { mulberry32 } from '../../examples/webgpu-weather-volume-clouds/noise/blueNoise.js';
 
 export const LESSON = '05-macrocells';
@@ -50,9 +51,19 @@ export async function runGates({ lab, log }) {
     gates.push(gate(`coverage-${cov}-no-occupied-sample-skipped`, 'skipped lattice samples with ρ > 0 (debug counter)', occSkipped, 0, occSkipped === 0));
     gates.push(gate(`coverage-${cov}-grid-gpu-equals-cpu`, 'max |bound_GPU − bound_CPU|', gridErr, 1e-5, gridErr <= 1e-5));
     gates.push(gate(`coverage-${cov}-bound-is-conservative`, 'random points with ρ above their cell bound (of 20000)', violations, 0, violations === 0));
-    if (cov === 30) gates.push(gate('coverage-30-fetch-reduction', 'densityFetchesPerPixel, altitudeIntervals ÷ macrocells (must be ≥ 2.5; 3 before thick steps were split)', ratio, 2.5, ratio >= 2.5));
+    // What the grid can remove: the interval route's lattice samples that lie in empty cells (CPU, the same
+    // lattice marched with ρ replaced by a count), against the fetches it removed (GPU counters). Work
+    // inside occupied cells (split steps, sun marches) is the same on both routes, so this share does not
+    // move when that work changes; the fetch ratio does (3× before thick steps were split, 2.5× before
+    // the sun was marched per substep).
+    let lattice = 0, inEmpty = 0;
+    const [cx, cy] = cpu.layout.cells;
+    renderReference(plain, { weatherMap: fx.weatherMap, shape: a.shape, detail: a.detail }, { primarySteps: plain.march.primarySteps, lightSteps: plain.march.lightSteps, subpixel: plain.march.subpixel,
+      mapModel: (m) => ({ ...m, rho: (p) => { const [i, j, l] = cellOf(cpu.layout, p); lattice++; if (!(cpu.majorants[i + cx * (j + cy * l)] > 0)) inEmpty++; return 0; } }) });
+    const px = plain.camera.width * plain.camera.height, saved = meanCounter(a.counters) - meanCounter(b.counters), removable = inEmpty / px;
+    if (cov === 30) gates.push(gate('coverage-30-empty-work-removed', `density fetches removed by the grid ÷ the interval route's lattice samples in empty cells (${sig(saved)} of ${sig(removable)} per pixel; must be ≥ 0.99)`, saved / removable, 0.99, saved / removable >= 0.99));
     const occ = occupiedCellFraction(cpu.majorants);
-    rows.push([`${cov} %`, sig(occ), Math.round(meanCounter(a.counters)), Math.round(meanCounter(b.counters)), sig(ratio), Math.round(meanCounter(b.probes)), sig(dL)]);
+    rows.push([`${cov} %`, sig(occ), Math.round(meanCounter(a.counters)), Math.round(meanCounter(b.counters)), sig(ratio), sig(inEmpty / lattice), sig(saved / removable), Math.round(meanCounter(b.probes)), sig(dL)]);
     // Paired A/B timing: the two routes dispatched round-robin in one run.
     const [tA, tB] = await lab.timePaired([plain, macro], fx.weatherMap, PAIRS);
     const p50 = { altitudeIntervals: percentile(tA, 50), macrocells: percentile(tB, 50) };
@@ -70,7 +81,7 @@ export async function runGates({ lab, log }) {
   }
   const tables = [
     { title: 'Macrocells against altitude intervals, by coverage (weather-coverage-* fixtures; high tier: 128 steps, 6 light steps, 1 sub-pixel ray)',
-      columns: ['coverage', 'occupied cells', 'fetches / px (intervals)', 'fetches / px (macrocells)', 'reduction', 'cell probes / px', 'rel. RMSE of L between them'], rows },
+      columns: ['coverage', 'occupied cells', 'fetches / px (intervals)', 'fetches / px (macrocells)', 'reduction', 'lattice samples in empty cells', 'of those, removed', 'cell probes / px', 'rel. RMSE of L between them'], rows },
     { title: `Paired A/B march timings (${PAIRS} frames round-robin, SwiftShader relative work) and the selection rule (limit ${MACROCELL_OCCUPANCY_LIMIT}, the crossover of the recorded run)`,
       columns: ['coverage', 'occupied cells', 'intervals p50 ms', 'intervals p95 ms', 'macrocells p50 ms', 'macrocells p95 ms', 'measured faster', 'rule chooses', 'pairs the pick lost'], rows: abRows },
   ];

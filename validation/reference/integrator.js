@@ -76,7 +76,8 @@ export function oneMinusExpOverX(x) {
  * energy-conserving update L += T·j·(1 − e^{−σtΔs})/σt, T *= e^{−σtΔs}.
  * Sun transmittance: M equal midpoint steps from the sample to where the sun ray leaves the medium
  * (zero when the planet blocks it). A step with σtΔs above march.maxStepOpticalDepth (while T > 1e-6)
- * is split into m ≤ maxSubsteps substeps with τ☉ marched at the step's two ends, linear between (march/scatteringStep.js).
+ * is split into m ≤ maxSubsteps substeps, τ☉ marched at each substep's sample and taken linear across the
+ * substep with the slope of its neighbours' difference (march/scatteringStep.js; "splitEnds": at the step's two ends, linear between).
  * @param {number} [xi] first-sample offset in [0, 1) (default ½)
  * @param {number} [xiLight] offset of the sun and column samples in their intervals, [0, 1) (default ½: midpoints; march/sunTransmittance.js)
  */
@@ -140,17 +141,21 @@ export function integrateRay(model, o, d, tMin, tMax, xi = 0.5, xiLight = 0.5) {
         addSample(x, r, ds, tl >= 0 ? tauSunAt(x, tl) : 0, tl, null);
         continue;
       }
-      // Thick step (march/scatteringStep.js): m substeps, each with its own sample; τ☉ marched at the step's ends, linear between.
+      // Thick step (march/scatteringStep.js): m substeps, each with its own density sample and τ☉ marched at
+      // that sample; across substep j, τ☉ on the line through τ_j with slope (τ_{j+1} − τ_{j−1})/(substeps between), ≥ 0.
       const m = Math.min(Math.ceil(r * betaT * ds / thick.maxStepOpticalDepth), thick.maxSubsteps), hs = ds / m, start = t - xi * ds;
       const at = (tt) => { q[0] = o[0] + d[0] * tt; q[1] = o[1] + d[1] * tt; q[2] = o[2] + d[2] * tt; return tauSunAt(q, model.sunExit(q)); };
-      const tauStart = at(start), tauEnd = at(start + ds), dTau = (tauEnd - tauStart) / m;
-      let tauA = tauStart;
+      const ends = thick.sunAtEnds ? [at(start), at(start + ds)] : null;
+      const tau = ends ? null : Array.from({ length: m }, (_, j) => at(start + (j + xi) * hs));
       for (let j = 0; j < m; j++) {
         const ts = start + (j + xi) * hs, xs = [o[0] + d[0] * ts, o[1] + d[1] * ts, o[2] + d[2] * ts];
         const rs = rho(xs); fetches++;
-        const tauB = tauStart + (j + 1) * dTau;
+        let tauA, tauB;
+        if (ends) { tauA = ends[0] + (j / m) * (ends[1] - ends[0]); tauB = ends[0] + ((j + 1) / m) * (ends[1] - ends[0]); } else {
+          const lo = Math.max(j - 1, 0), hi = Math.min(j + 1, m - 1), slope = hi > lo ? (tau[hi] - tau[lo]) / (hi - lo) : 0;
+          tauA = Math.max(tau[j] - slope * xi, 0); tauB = Math.max(tau[j] + slope * (1 - xi), 0);
+        }
         if (rs > 0) addSample(xs, rs, hs, tauA, model.sunExit(xs), tauB);
-        tauA = tauB;
       }
     }
   });
@@ -226,7 +231,7 @@ export function opticalModel(config, data, steps) {
   const m = config.medium, dens = m.density, sunDir = config.sun.directionToSun;
   const base = { betaS: m.betaS, betaT: greyExtinction(m), sunDir, E: config.sun.irradiance, phase: m.phase,
     primarySteps: steps.primarySteps, lightSteps: steps.lightSteps,
-    thick: config.march ? { split: config.march.thickSteps === 'split', maxStepOpticalDepth: config.march.maxStepOpticalDepth, maxSubsteps: config.march.maxSubsteps } : THICK_DEFAULTS,
+    thick: config.march ? { split: config.march.thickSteps === 'split' || config.march.thickSteps === 'splitEnds', sunAtEnds: config.march.thickSteps === 'splitEnds', maxStepOpticalDepth: config.march.maxStepOpticalDepth, maxSubsteps: config.march.maxSubsteps } : THICK_DEFAULTS,
     octaves: scatteringOctaves(config.lighting), powder: powderWeight(config.lighting),
     kappa: escapeKappa(config.lighting), columnSteps: config.lighting?.columnSteps ?? 3 };
   if (dens.kind === 'weather') {
@@ -255,6 +260,7 @@ export function opticalModel(config, data, steps) {
  * opts.opaqueViewDepth(px, py), optional: view-space depth (m, along the camera forward axis) of the
  * opaque scene at the pixel centre, or Infinity; rays stop there.
  * opts.firstSampleOffset(px, py), optional: first-sample offset ξ ∈ [0, 1) of the pixel (default ½, midpoints).
+ * opts.mapModel(model), optional: the optical model to march instead (e.g. one whose ρ counts the samples; validation/gates/lesson-05.js).
  * opts.firstSampleOffsets / opts.lightSampleOffsets, optional: ξ and ξ☉ per pixel (row-major arrays, so they
  *   cross to worker threads), e.g. the GPU's blue-noise offsets of one frame (validation/gates/light-jitter.js).
  * @returns {{ width, height, rowStart, rowEnd, radiance: Float64Array, transmittance: Float64Array, fetches: Float64Array }}
@@ -266,7 +272,8 @@ export function renderReference(config, data, opts) {
   const W = cam.width, H = cam.height;
   const rowStart = opts.rowStart ?? 0, rowEnd = opts.rowEnd ?? H;
   const basis = cameraBasis(cam);
-  const model = opticalModel(config, data, { primarySteps, lightSteps });
+  const base = opticalModel(config, data, { primarySteps, lightSteps });
+  const model = opts.mapModel ? opts.mapModel(base) : base;
   const offsets = stratifiedOffsets(subpixel);
   const n = (rowEnd - rowStart) * W;
   const radiance = new Float64Array(n * 3), transmittance = new Float64Array(n), fetches = new Float64Array(n);

@@ -174,7 +174,7 @@ const march = object({
   frameIndex: integer(0, Number.MAX_SAFE_INTEGER, { default: 0 }),
   adaptive: { type: 'boolean' }, maxStepStretch: closed(LIMITS.maxStepStretch[0], LIMITS.maxStepStretch[1], ' (largest step as a multiple of the base step)'),
   emptyDensity: nonNegative(), earlyExit: { type: 'boolean' }, radianceBudget: positive(),
-  thickSteps: oneOfValues(['split', 'midpoint'], { description: '"split": a step thicker than maxStepOpticalDepth is split, with the sun optical depth at both ends of each substep (lesson 01); "midpoint": one source per step (a wrong variant, for teaching).' }),
+  thickSteps: oneOfValues(['split', 'splitEnds', 'midpoint'], { description: '"split": a step thicker than maxStepOpticalDepth is split into substeps, each with its own density sample and sun march, the sun optical depth linear across each substep (lesson 01; lesson 04, "The split step under jitter"); "splitEnds": the same split with the sun marched only at the step\'s two fixed ends, whose error an average of jittered frames keeps, and "midpoint": one source per step (wrong variants, for teaching).' }),
   maxStepOpticalDepth: positive(' (optical depth σt·h above which a step is split)'),
   maxSubsteps: positiveInteger(LIMITS.maxSubsteps),
   emptySpaceSkipping: oneOfValues(['altitudeIntervals', 'macrocells', 'none', 'auto'], { description: '"auto": the clouds() node picks macrocells or altitude intervals from the occupied-cell fraction of the weather map (majorant/selection.js) and logs why in sky.lastDecision.' }), maxLightDistance: positive(' (m)'),

@@ -10,12 +10,17 @@
 // transmittance changes by e^{−Δτ☉}, so a source taken at one point is wrong by a factor that grows
 // with σt h (cloud tops seen from above went dark). A step with σt h > maxStepOpticalDepth (while
 // T > THICK_MIN_T) is split into m = min(⌈σt h/maxStepOpticalDepth⌉, maxSubsteps) substeps, each with
-// its own density sample; τ☉ is marched at the step's two ends and taken linear between them, so a
-// substep from τA to τB integrates as
+// its own density sample and its own sun march at that sample, and τ☉ is taken linear across each
+// substep through its sample with the slope of its neighbours' difference (one-sided at the step's
+// ends), so a substep from τA to τB integrates as
 //   ∫₀^h T e^{−σt s} σs E p e^{−a(τA + k s)} ds = T σs E p h · e^{−aτA − min(X,0)} (1 − e^{−|X|})/|X|,
 //   X = σt h + a(τB − τA),
-// which is exact for a homogeneous plane-parallel medium and second order otherwise.
-import { float, int, exp, select, If, length, abs, min, ceil, Loop } from 'three/tsl';
+// which is exact wherever τ☉ is linear along the ray (a homogeneous plane-parallel medium) and second
+// order otherwise. With τ☉ known at m points of the step instead of its two ends, each line spans one
+// substep, so where τ☉ curves its departure from the line is about m² smaller; it has one sign there, so
+// an average of jittered frames keeps what is left (lesson 04, "The split step under jitter").
+// "splitEnds", the wrong variant, marches the sun at the step's two fixed ends and takes τ☉ linear between them.
+import { float, int, exp, select, If, length, abs, min, max, ceil, Loop } from 'three/tsl';
 import { sunExitNode } from './segments.js';
 import { sunOpticalDepth } from './sunTransmittance.js';
 import { phaseDualLobeNode, phaseCornetteShanksNode } from '../medium/phaseNode.js';
@@ -66,9 +71,28 @@ export function scatteringStep(ctx, ray) {
     ray.depth.w.addAssign(w); ray.depth.wt.addAssign(w.mul(t)); ray.depth.wt2.addAssign(w.mul(t).mul(t));
   };
   // #region lesson-01-step
+  // One substep of length hs at xs with τ☉ from τA to τB: the closed form above, the sky term, T.
+  const integrateSubstep = (xs, rho, hs, tauA, tauB) => If(rho.greaterThan(0), () => {
+    const exitSun = sunExitNode(ctx.density, state, xs, sun, ctx.lightCap);
+    const col = column ? column(xs, ray.xiLight) : null, sigmaT = rho.mul(u.betaT).toVar();
+    // Octave a: h·e^{−aτA − min(X,0)}·(1 − e^{−|X|})/|X|, X = σt h + a(τB − τA) (stable for either sign of X).
+    let source = octaveSum(col ? escape(col) : null, (a) => {
+      const X = sigmaT.mul(hs).add(tauB.sub(tauA).mul(a)).toVar();
+      return exp(tauA.mul(-a).sub(min(X, 0))).mul(oneMinusExpOverX(abs(X)));
+    });
+    if (powder) source = source.mul(powderFactor(tauA.add(tauB).mul(0.5)));
+    source = select(exitSun.lessThan(0), float(0), source).mul(hs).mul(ray.T);        // the planet blocks the sun
+    const skyPart = sky ? sky(col, ray.dir).mul(ray.T.mul(hs).mul(oneMinusExpOverX(sigmaT.mul(hs)))) : null;
+    const lit = skyPart ? u.irradiance.mul(source).add(skyPart) : u.irradiance.mul(source);   // sun (per unit σs) + sky and ground
+    ray.L.addAssign(u.betaS.mul(lit).mul(rho));
+    depthMoments(xs, sigmaT, hs);
+    ray.T.mulAssign(exp(sigmaT.mul(hs).negate()));
+  });
+  const tauSunAt = (q) => float(opticalDepthToSun(q, sunExitNode(ctx.density, state, q, sun, ctx.lightCap), ray.xiLight));
   // One code path for thin and thick steps (one inlined sun march, one column): a thin step is one
-  // substep at the sample with τA = τB = τ☉(x), where the update below is exactly
-  // T·σs·E·p·e^{−aτ☉}(1 − e^{−σt h})/σt; a thick step has m substeps and τ☉ at the step's two ends.
+  // substep at the sample with τA = τB = τ☉(x), where the update is exactly T·σs·E·p·e^{−aτ☉}(1 − e^{−σt h})/σt;
+  // a thick step has m substeps, τ☉ marched at each one's sample. Iteration k marches the sun at sample k
+  // and integrates substep k − 1, whose neighbours' τ☉ are then known (tPrev, tCur, tNext).
   return (x, h) => {
     const rho0 = float(field.sample(x)).toVar();
     count('fetches', 1);
@@ -78,34 +102,35 @@ export function scatteringStep(ctx, ray) {
         ? sigmaT0.mul(h).greaterThan(u.maxStepOpticalDepth).and(ray.T.greaterThan(THICK_MIN_T)).toVar() : null;
       const m = thick ? int(select(thick, min(ceil(sigmaT0.mul(h).div(u.maxStepOpticalDepth)), float(u.maxSubsteps)), float(1))).toVar() : int(1);
       const hs = h.div(float(m)).toVar(), start = x.sub(ray.dir.mul(ray.xi.mul(h))).toVar();
-      // τ☉ at the sample (thin), or at the step's start and end (thick), linear between them.
-      const tau0 = float(0).toVar(), tau1 = float(0).toVar();
-      Loop({ start: int(0), end: thick ? select(thick, int(2), int(1)) : int(1), type: 'int', name: 'sunEnd' }, ({ sunEnd }) => {
-        const q = thick ? select(thick, start.add(ray.dir.mul(h.mul(float(sunEnd)))), x) : x;
-        const tau = float(opticalDepthToSun(q, sunExitNode(ctx.density, state, q, sun, ctx.lightCap), ray.xiLight)).toVar();
-        If(sunEnd.equal(0), () => { tau0.assign(tau); tau1.assign(tau); }).Else(() => { tau1.assign(tau); });
-      });
-      const dTau = tau1.sub(tau0).div(float(m)).toVar();
-      Loop({ start: int(0), end: m, type: 'int', name: 'sub' }, ({ sub }) => {
-        const xs = (thick ? select(thick, start.add(ray.dir.mul(float(sub).add(ray.xi).mul(hs))), x) : x).toVar();
-        const rho = rho0.toVar();
-        if (thick) If(thick, () => { rho.assign(field.sample(xs)); count('fetches', 1); });   // a thin step reuses its sample
-        const tauA = tau0.add(dTau.mul(float(sub))).toVar(), tauB = tauA.add(dTau);
-        If(rho.greaterThan(0), () => {
-          const exitSun = sunExitNode(ctx.density, state, xs, sun, ctx.lightCap);
-          const col = column ? column(xs, ray.xiLight) : null, sigmaT = rho.mul(u.betaT).toVar();
-          // Octave a: h·e^{−aτA − min(X,0)}·(1 − e^{−|X|})/|X|, X = σt h + a(τB − τA) (stable for either sign of X).
-          let source = octaveSum(col ? escape(col) : null, (a) => {
-            const X = sigmaT.mul(hs).add(tauB.sub(tauA).mul(a)).toVar();
-            return exp(tauA.mul(-a).sub(min(X, 0))).mul(oneMinusExpOverX(abs(X)));
-          });
-          if (powder) source = source.mul(powderFactor(tauA.add(tauB).mul(0.5)));
-          source = select(exitSun.lessThan(0), float(0), source).mul(hs).mul(ray.T);        // the planet blocks the sun
-          const skyPart = sky ? sky(col, ray.dir).mul(ray.T.mul(hs).mul(oneMinusExpOverX(sigmaT.mul(hs)))) : null;
-          const lit = skyPart ? u.irradiance.mul(source).add(skyPart) : u.irradiance.mul(source);   // sun (per unit σs) + sky and ground
-          ray.L.addAssign(u.betaS.mul(lit).mul(rho));
-          depthMoments(xs, sigmaT, hs);
-          ray.T.mulAssign(exp(sigmaT.mul(hs).negate()));
+      const sampleAt = (j) => (thick ? select(thick, start.add(ray.dir.mul(float(j).add(ray.xi).mul(hs))), x) : x);
+      if (ctx.sunAtStepEnds && thick) {
+        // The wrong variant ("splitEnds"): τ☉ at the step's fixed ends, linear between them.
+        const tau0 = tauSunAt(select(thick, start, x)).toVar(), tau1 = tau0.toVar();
+        If(thick, () => { tau1.assign(tauSunAt(start.add(ray.dir.mul(h)))); });
+        const dTau = tau1.sub(tau0).div(float(m)).toVar();
+        Loop({ start: int(0), end: m, type: 'int', name: 'sub' }, ({ sub }) => {
+          const xs = sampleAt(sub).toVar(), rho = rho0.toVar();
+          If(thick, () => { rho.assign(field.sample(xs)); count('fetches', 1); });
+          const tauA = tau0.add(dTau.mul(float(sub))).toVar();
+          integrateSubstep(xs, rho, hs, tauA, tauA.add(dTau));
+        });
+        return;
+      }
+      const tPrev = float(0).toVar(), tCur = float(0).toVar(), tNext = float(0).toVar();
+      Loop({ start: int(0), end: m.add(1), type: 'int', name: 'k' }, ({ k }) => {
+        const tau = float(0).toVar();
+        If(k.lessThan(m), () => { tau.assign(tauSunAt(sampleAt(k))); });
+        If(k.equal(0), () => { tPrev.assign(tau); tCur.assign(tau); tNext.assign(tau); })
+          .Else(() => { tPrev.assign(tCur); tCur.assign(tNext); tNext.assign(select(k.lessThan(m), tau, tNext)); });
+        If(k.greaterThan(0), () => {
+          const sub = k.sub(1), xs = sampleAt(sub).toVar(), rho = rho0.toVar();
+          if (thick) If(thick, () => { rho.assign(field.sample(xs)); count('fetches', 1); });   // a thin step reuses its sample
+          // τ☉ per substep: the neighbours' difference over the substeps between them (0 for a thin step);
+          // the line through this sample's τ☉ at the substep's ends, ≥ 0 as τ☉ is.
+          const span = select(sub.greaterThan(0), float(1), float(0)).add(select(k.lessThan(m), float(1), float(0)));
+          const slope = tNext.sub(tPrev).div(max(span, 1)).toVar();
+          const tauA = max(tCur.sub(slope.mul(ray.xi)), 0).toVar(), tauB = max(tCur.add(slope.mul(float(1).sub(ray.xi))), 0).toVar();
+          integrateSubstep(xs, rho, hs, tauA, tauB);
         });
       });
     });
