@@ -261,6 +261,19 @@ describe('validateCloudConfig: bad inputs give exact path + code', () => {
     expect(validateCloudConfig(c).errors[0].message).toMatch(/^camera\.width: must be a positive integer/);
   });
 
+  it('march.maxSubsteps below 2 is refused by name (a substep takes its sun slope from its neighbours)', () => {
+    for (const n of [1, 0]) {
+      const c = baseline();
+      c.march = { ...(c.march ?? {}), maxSubsteps: n };
+      const r = validateCloudConfig(c);
+      expect(r.ok).toBe(false);
+      expect(r.errors.map((e) => e.path)).toContain('march.maxSubsteps');
+    }
+    const c = baseline();
+    c.march = { ...(c.march ?? {}), maxSubsteps: 2 };
+    expect(validateCloudConfig(c).ok).toBe(true);
+  });
+
   it('collects all errors, not just the first', () => {
     const c = baseline();
     c.camera.width = 64.5;

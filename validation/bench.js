@@ -22,8 +22,9 @@ const VARIANTS = {
   jittered: (n) => ({ primarySteps: n, lightSteps: LIGHT, offset: 'blueNoise' }),
   adaptive: (n) => ({ primarySteps: n, lightSteps: LIGHT, offset: 'blueNoise', adaptive: true, maxStepStretch: 8 }),
   // Jittered with the split step's sun optical depths at the step's two fixed ends (thickSteps "splitEnds",
-  // lesson 04's wrong variant, the split before 2026-12-24): τ☉'s departure from that one chord is the same
-  // every frame, so an average of jittered frames keeps it; the shipped split marches the sun at each substep's sample.
+  // lesson 04's wrong variant, the split before 2026-12-24): one line over the whole step, whose departure
+  // from τ☉ is the same every frame and about m² larger than the shipped per-substep lines' (an average of
+  // jittered frames keeps either's, as both are one-signed where τ☉ curves).
   jitteredEnds: (n) => ({ primarySteps: n, lightSteps: LIGHT, offset: 'blueNoise', thickSteps: 'splitEnds' }),
   // Jittered with one source per step (lesson 01's wrong variant, thickSteps "midpoint"), scored against a
   // reference marched the same way: what a jittered average of the split leaves beside one source per step.

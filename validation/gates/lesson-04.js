@@ -117,7 +117,8 @@ export async function runGates({ lab, log }) {
 
   // 4b. The split step under jitter ("The split step under jitter"): an 8-frame blue-noise average at the
   // horizon against the converged CPU march, with the sun marched at every substep's sample (shipped) and
-  // only at the step's two fixed ends ("splitEnds", the wrong variant, whose chord error the average keeps).
+  // only at the step's two fixed ends ("splitEnds", the wrong variant: one line over the whole step, whose
+  // one-signed departure from the curved sun optical depth the average keeps, about m² more of it).
   log('  split step under jitter (weather-horizon, 128 steps, 8 frames)');
   const SPLIT_STEPS = 128, SPLIT_FRAMES = 8, SPLIT_BUDGET = 0.012;
   const splitOf = (thickSteps) => tierConfig(hz.config, { primarySteps: SPLIT_STEPS, lightSteps: 8, offset: 'blueNoise', thickSteps });

@@ -56,12 +56,14 @@ export async function runGates({ lab, log }) {
     // inside occupied cells (split steps, sun marches) is the same on both routes, so this share does not
     // move when that work changes; the fetch ratio does (3× before thick steps were split, 2.5× before
     // the sun was marched per substep).
+    // The CPU lattice is the GPU's only where neither route stretches, jitters or ends its rays early.
+    if (plain.march.adaptive || plain.march.earlyExit || plain.march.offset !== 'fixed') throw new Error(`weather-coverage-${cov}: the empty-work count needs march.adaptive false, earlyExit false and offset "fixed"`);
     let lattice = 0, inEmpty = 0;
     const [cx, cy] = cpu.layout.cells;
     renderReference(plain, { weatherMap: fx.weatherMap, shape: a.shape, detail: a.detail }, { primarySteps: plain.march.primarySteps, lightSteps: plain.march.lightSteps, subpixel: plain.march.subpixel,
       mapModel: (m) => ({ ...m, rho: (p) => { const [i, j, l] = cellOf(cpu.layout, p); lattice++; if (!(cpu.majorants[i + cx * (j + cy * l)] > 0)) inEmpty++; return 0; } }) });
     const px = plain.camera.width * plain.camera.height, saved = meanCounter(a.counters) - meanCounter(b.counters), removable = inEmpty / px;
-    if (cov === 30) gates.push(gate('coverage-30-empty-work-removed', `density fetches removed by the grid ÷ the interval route's lattice samples in empty cells (${sig(saved)} of ${sig(removable)} per pixel; must be ≥ 0.99)`, saved / removable, 0.99, saved / removable >= 0.99));
+    if (cov === 30) gates.push(gate('coverage-30-empty-work-removed', `density fetches removed by the grid ÷ the interval route's lattice samples in empty cells (${sig(saved)} of ${sig(removable)} per pixel; must be in [0.99, 1.01]: more would mean the two lattices differ)`, saved / removable, 0.99, saved / removable >= 0.99 && saved / removable <= 1.01));
     const occ = occupiedCellFraction(cpu.majorants);
     rows.push([`${cov} %`, sig(occ), Math.round(meanCounter(a.counters)), Math.round(meanCounter(b.counters)), sig(ratio), sig(inEmpty / lattice), sig(saved / removable), Math.round(meanCounter(b.probes)), sig(dL)]);
     // Paired A/B timing: the two routes dispatched round-robin in one run.
@@ -81,7 +83,7 @@ export async function runGates({ lab, log }) {
   }
   const tables = [
     { title: 'Macrocells against altitude intervals, by coverage (weather-coverage-* fixtures; high tier: 128 steps, 6 light steps, 1 sub-pixel ray)',
-      columns: ['coverage', 'occupied cells', 'fetches / px (intervals)', 'fetches / px (macrocells)', 'reduction', 'lattice samples in empty cells', 'of those, removed', 'cell probes / px', 'rel. RMSE of L between them'], rows },
+      columns: ['coverage', 'occupied cells', 'fetches / px (intervals)', 'fetches / px (macrocells)', 'reduction', 'share of lattice samples in empty cells', 'of those, removed', 'cell probes / px', 'rel. RMSE of L between them'], rows },
     { title: `Paired A/B march timings (${PAIRS} frames round-robin, SwiftShader relative work) and the selection rule (limit ${MACROCELL_OCCUPANCY_LIMIT}, the crossover of the recorded run)`,
       columns: ['coverage', 'occupied cells', 'intervals p50 ms', 'intervals p95 ms', 'macrocells p50 ms', 'macrocells p95 ms', 'measured faster', 'rule chooses', 'pairs the pick lost'], rows: abRows },
   ];
