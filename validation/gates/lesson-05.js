@@ -54,7 +54,7 @@ export async function runGates({ lab, log }) {
     // What the grid can remove: the interval route's lattice samples that lie in empty cells (CPU, the same
     // lattice marched with ρ replaced by a count), against the fetches it removed (GPU counters). Work
     // inside occupied cells (split steps, sun marches) is the same on both routes, so this share does not
-    // move when that work changes; the fetch ratio does (3× before thick steps were split, 2.5× before
+    // move when that work changes; the fetch ratio does (3× before thick steps were split, 2.51× before
     // the sun was marched per substep).
     // The CPU lattice is the GPU's only where neither route stretches, jitters or ends its rays early.
     if (plain.march.adaptive || plain.march.earlyExit || plain.march.offset !== 'fixed') throw new Error(`weather-coverage-${cov}: the empty-work count needs march.adaptive false, earlyExit false and offset "fixed"`);
