@@ -78,6 +78,22 @@ describe('thick steps (CPU reference)', () => {
     }
   });
 
+  it('a substep beside the planet\'s shadow takes its slope from its lit side (exact where τ☉ is constant)', () => {
+    // One step down through a unit-density slab lit sideways (τ☉ = 2 wherever lit); the planet blocks the
+    // sun below z = −0.5, a substep boundary of the 8 substeps. Closed form: σs·p·e^{−2}·∫₀^½ e^{−2s} ds.
+    const model = (blockedNeighbours) => ({ rho: () => 1, betaS: [2, 2, 2], betaT: 2, sunDir: [1, 0, 0], E: [1, 1, 1], phase: { kind: 'hg', g: 0 },
+      primarySteps: 1, lightSteps: 4, segments: () => [[0, 1]], sunExit: (x) => (x[2] > -0.5 ? 1 : -1),
+      thick: { split: true, maxStepOpticalDepth: 0.25, maxSubsteps: 8, blockedNeighbours } });
+    const exact = Math.exp(-2) * (1 - Math.exp(-1)) / (4 * Math.PI);
+    for (const xi of [0.1, 0.5, 0.9]) {
+      const L = integrateRay(model(undefined), [0, 0, 0], [0, 0, -1], 0, 1, xi).L[0];
+      expect(Math.abs(L / exact - 1), `ξ ${xi}`).toBeLessThan(1e-12);
+      // The wrong variant: the blocked sample's τ☉ = 0 enters the lit neighbour's slope (+8.6 %, +0.35 %, −5.2 % at these ξ).
+      const wrong = integrateRay(model('zero'), [0, 0, 0], [0, 0, -1], 0, 1, xi).L[0];
+      expect(Math.abs(wrong / exact - 1), `ξ ${xi}, zeroBlocked`).toBeGreaterThan(1e-3);
+    }
+  });
+
   it('stays finite where the sun optical depth falls across a step faster than σt grows it', () => {
     // Looking up into a dense slab lit from above: X = σt h + (τB − τA) < 0 in every substep.
     const model = { rho: () => 1, betaS: [10, 10, 10], betaT: 10, sunDir: [0, 0, 1], E: [1, 1, 1], phase: { kind: 'hg', g: 0 },

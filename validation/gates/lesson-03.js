@@ -2,7 +2,7 @@
 // (which samples the GPU-generated noise read back once), far-plane independence, gap skipping,
 // and the noise-volume recipe cache.
 import { loadConfigFile } from '../fixtures.js';
-import { gate, compareWithReference, referenceGates, compareImages, meanCounter, sig } from './common.js';
+import { gate, compareWithReference, referenceGates, compareImages, meanCounter, sig, referenceData } from './common.js';
 import { renderReferenceParallel } from '../reference/parallel.js';
 import { relativeRmse, splitRadianceT } from '../metrics.js';
 import { sha256 } from '../bundle.js';
@@ -49,6 +49,27 @@ export async function runGates({ lab, log }) {
     const dry = compareImages(cw.gpu.radiance, below.c.ref);
     gates.push(gate('weather-below-precipitation-anvil-seen', 'relative RMSE of the GPU image with precipitation 0.8 + anvil 0.7 vs the oracle without them (must exceed 0.01)', dry.rmse, 0.01, dry.rmse > 0.01));
     rows.push(['weather-below, precipitation 0.8, anvil 0.7', wet.medium.density.shell.kind, wet.medium.density.layers.length, sig(cw.rmse), sig(cw.covRmse), Math.round(meanCounter(cw.gpu.counters))]);
+  }
+
+  // 1c. The planet's shadow across split steps: the sun 1.36° below the camera's horizon puts the
+  //     terminator inside the layer (lit above about 1800 m, shadowed below); 8 primary steps split into
+  //     at most 4 substeps of optical depth ≤ 1 make the substeps beside it carry a visible share of L.
+  //     A substep beside a shadowed one takes its τ☉ slope from its lit side (march/scatteringStep.js);
+  //     the CPU that lets the shadowed τ☉ = 0 in ("zero") must be rejected.
+  log('  planet shadow across split steps (weather-sphere-above, sun 1.36° below the horizon)');
+  {
+    const fx = loadConfigFile('validation/fixtures/weather-sphere-above.json');
+    const dip = (1.36 * Math.PI) / 180;
+    const dusk = renormalize(fx.config, (c) => {
+      c.sun.directionToSun = [0.8 * Math.cos(dip), -0.6 * Math.cos(dip), -Math.sin(dip)];
+      c.march = { ...c.march, primarySteps: 8, maxStepOpticalDepth: 1, maxSubsteps: 4 };
+    });
+    const cd = await compareWithReference(lab, fx, dusk, steps(dusk));
+    gates.push(...referenceGates('weather-sphere-terminator', cd, { rmse: 0.005, bias: 0.002, label: 'CPU oracle' }));
+    const zero = await renderReferenceParallel(dusk, referenceData(fx, cd.gpu), { ...steps(dusk), thick: { blockedNeighbours: 'zero' } });
+    const wrong = compareImages(cd.gpu.radiance, zero).rmse;
+    gates.push(gate('weather-sphere-terminator-zero-shadow-slope-is-caught', 'relative RMSE of L, GPU vs the CPU whose split-step slope takes a shadowed neighbour\'s τ☉ = 0 (must exceed 0.005)', wrong, 0.005, wrong > 0.005));
+    rows.push(['weather-sphere-above, sun 1.36° below the horizon, 8 steps (≤ 4 substeps of τ ≤ 1)', dusk.medium.density.shell.kind, dusk.medium.density.layers.length, sig(cd.rmse), sig(cd.covRmse), Math.round(meanCounter(cd.gpu.counters))]);
   }
 
   tables.push({ title: 'Weather-shaped density, GPU vs CPU oracle (reference quality)',

@@ -144,18 +144,22 @@ export function integrateRay(model, o, d, tMin, tMax, xi = 0.5, xiLight = 0.5) {
       // Thick step (march/scatteringStep.js): m substeps, each with its own density sample and τ☉ marched at
       // that sample; across substep j, τ☉ on the line through τ_j with slope (τ_{j+1} − τ_{j−1})/(substeps between), ≥ 0.
       const m = Math.min(Math.ceil(r * betaT * ds / thick.maxStepOpticalDepth), thick.maxSubsteps), hs = ds / m, start = t - xi * ds;
-      const at = (tt) => { q[0] = o[0] + d[0] * tt; q[1] = o[1] + d[1] * tt; q[2] = o[2] + d[2] * tt; return tauSunAt(q, model.sunExit(q)); };
-      const ends = thick.sunAtEnds ? [at(start), at(start + ds)] : null;
-      const tau = ends ? null : Array.from({ length: m }, (_, j) => at(start + (j + xi) * hs));
+      const exitAt = (tt) => { q[0] = o[0] + d[0] * tt; q[1] = o[1] + d[1] * tt; q[2] = o[2] + d[2] * tt; return model.sunExit(q); };
+      const at = (tt, tl) => { q[0] = o[0] + d[0] * tt; q[1] = o[1] + d[1] * tt; q[2] = o[2] + d[2] * tt; return tauSunAt(q, tl); };
+      const ends = thick.sunAtEnds ? [at(start, exitAt(start)), at(start + ds, exitAt(start + ds))] : null;
+      const exits = Array.from({ length: m }, (_, j) => exitAt(start + (j + xi) * hs));
+      const tau = ends ? null : exits.map((tl, j) => at(start + (j + xi) * hs, tl));
+      // A blocked neighbour (exit < 0: the planet's shadow, τ☉ = 0) is no neighbour for the slope ("zeroBlocked", the wrong variant, takes it).
+      const lit = (j) => exits[j] >= 0 || thick.blockedNeighbours === 'zero';
       for (let j = 0; j < m; j++) {
         const ts = start + (j + xi) * hs, xs = [o[0] + d[0] * ts, o[1] + d[1] * ts, o[2] + d[2] * ts];
         const rs = rho(xs); fetches++;
         let tauA, tauB;
         if (ends) { tauA = ends[0] + (j / m) * (ends[1] - ends[0]); tauB = ends[0] + ((j + 1) / m) * (ends[1] - ends[0]); } else {
-          const lo = Math.max(j - 1, 0), hi = Math.min(j + 1, m - 1), slope = hi > lo ? (tau[hi] - tau[lo]) / (hi - lo) : 0;
+          const lo = j > 0 && lit(j - 1) ? j - 1 : j, hi = j < m - 1 && lit(j + 1) ? j + 1 : j, slope = hi > lo ? (tau[hi] - tau[lo]) / (hi - lo) : 0;
           tauA = Math.max(tau[j] - slope * xi, 0); tauB = Math.max(tau[j] + slope * (1 - xi), 0);
         }
-        if (rs > 0) addSample(xs, rs, hs, tauA, model.sunExit(xs), tauB);
+        if (rs > 0) addSample(xs, rs, hs, tauA, exits[j], tauB);
       }
     }
   });
@@ -260,6 +264,7 @@ export function opticalModel(config, data, steps) {
  * opts.opaqueViewDepth(px, py), optional: view-space depth (m, along the camera forward axis) of the
  * opaque scene at the pixel centre, or Infinity; rays stop there.
  * opts.firstSampleOffset(px, py), optional: first-sample offset ξ ∈ [0, 1) of the pixel (default ½, midpoints).
+ * opts.thick, optional: fields over the model's split-step settings (e.g. { blockedNeighbours: 'zero' }, a wrong variant; validation/gates/lesson-03.js).
  * opts.mapModel(model), optional: the optical model to march instead (e.g. one whose ρ counts the samples; validation/gates/lesson-05.js).
  * opts.firstSampleOffsets / opts.lightSampleOffsets, optional: ξ and ξ☉ per pixel (row-major arrays, so they
  *   cross to worker threads), e.g. the GPU's blue-noise offsets of one frame (validation/gates/light-jitter.js).
@@ -273,7 +278,8 @@ export function renderReference(config, data, opts) {
   const rowStart = opts.rowStart ?? 0, rowEnd = opts.rowEnd ?? H;
   const basis = cameraBasis(cam);
   const base = opticalModel(config, data, { primarySteps, lightSteps });
-  const model = opts.mapModel ? opts.mapModel(base) : base;
+  const thickModel = opts.thick ? { ...base, thick: { ...base.thick, ...opts.thick } } : base;
+  const model = opts.mapModel ? opts.mapModel(thickModel) : thickModel;
   const offsets = stratifiedOffsets(subpixel);
   const n = (rowEnd - rowStart) * W;
   const radiance = new Float64Array(n * 3), transmittance = new Float64Array(n), fetches = new Float64Array(n);

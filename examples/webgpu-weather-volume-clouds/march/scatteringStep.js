@@ -72,8 +72,8 @@ export function scatteringStep(ctx, ray) {
   };
   // #region lesson-01-step
   // One substep of length hs at xs with τ☉ from τA to τB: the closed form above, the sky term, T.
-  const integrateSubstep = (xs, rho, hs, tauA, tauB) => If(rho.greaterThan(0), () => {
-    const exitSun = sunExitNode(ctx.density, state, xs, sun, ctx.lightCap);
+  // exitSun: where the sun ray from xs leaves the medium (< 0: the planet blocks it), from that sample's sun march.
+  const integrateSubstep = (xs, rho, hs, tauA, tauB, exitSun) => If(rho.greaterThan(0), () => {
     const col = column ? column(xs, ray.xiLight) : null, sigmaT = rho.mul(u.betaT).toVar();
     // Octave a: h·e^{−aτA − min(X,0)}·(1 − e^{−|X|})/|X|, X = σt h + a(τB − τA) (stable for either sign of X).
     let source = octaveSum(col ? escape(col) : null, (a) => {
@@ -88,7 +88,8 @@ export function scatteringStep(ctx, ray) {
     depthMoments(xs, sigmaT, hs);
     ray.T.mulAssign(exp(sigmaT.mul(hs).negate()));
   });
-  const tauSunAt = (q) => float(opticalDepthToSun(q, sunExitNode(ctx.density, state, q, sun, ctx.lightCap), ray.xiLight));
+  const exitAt = (q) => sunExitNode(ctx.density, state, q, sun, ctx.lightCap);
+  const tauSunAt = (q, exitSun) => float(opticalDepthToSun(q, exitSun, ray.xiLight));
   // One code path for thin and thick steps (one inlined sun march, one column): a thin step is one
   // substep at the sample with τA = τB = τ☉(x), where the update is exactly T·σs·E·p·e^{−aτ☉}(1 − e^{−σt h})/σt;
   // a thick step has m substeps, τ☉ marched at each one's sample. Iteration k marches the sun at sample k
@@ -105,32 +106,39 @@ export function scatteringStep(ctx, ray) {
       const sampleAt = (j) => (thick ? select(thick, start.add(ray.dir.mul(float(j).add(ray.xi).mul(hs))), x) : x);
       if (ctx.sunAtStepEnds && thick) {
         // The wrong variant ("splitEnds"): τ☉ at the step's fixed ends, linear between them.
-        const tau0 = tauSunAt(select(thick, start, x)).toVar(), tau1 = tau0.toVar();
-        If(thick, () => { tau1.assign(tauSunAt(start.add(ray.dir.mul(h)))); });
+        const q0 = select(thick, start, x).toVar(), tau0 = tauSunAt(q0, exitAt(q0)).toVar(), tau1 = tau0.toVar();
+        If(thick, () => { const q1 = start.add(ray.dir.mul(h)).toVar(); tau1.assign(tauSunAt(q1, exitAt(q1))); });
         const dTau = tau1.sub(tau0).div(float(m)).toVar();
         Loop({ start: int(0), end: m, type: 'int', name: 'sub' }, ({ sub }) => {
           const xs = sampleAt(sub).toVar(), rho = rho0.toVar();
           If(thick, () => { rho.assign(field.sample(xs)); count('fetches', 1); });
           const tauA = tau0.add(dTau.mul(float(sub))).toVar();
-          integrateSubstep(xs, rho, hs, tauA, tauA.add(dTau));
+          integrateSubstep(xs, rho, hs, tauA, tauA.add(dTau), exitAt(xs));
         });
         return;
       }
+      // τ☉ and the sun's exit at samples k − 2, k − 1, k (a blocked sample, exit < 0, is no neighbour: its τ☉ = 0
+      // is the planet's shadow, not the medium's, so the slope is taken from the other side).
       const tPrev = float(0).toVar(), tCur = float(0).toVar(), tNext = float(0).toVar();
+      const ePrev = float(0).toVar(), eCur = float(0).toVar(), eNext = float(0).toVar();
       Loop({ start: int(0), end: m.add(1), type: 'int', name: 'k' }, ({ k }) => {
-        const tau = float(0).toVar();
-        If(k.lessThan(m), () => { tau.assign(tauSunAt(sampleAt(k))); });
-        If(k.equal(0), () => { tPrev.assign(tau); tCur.assign(tau); tNext.assign(tau); })
-          .Else(() => { tPrev.assign(tCur); tCur.assign(tNext); tNext.assign(select(k.lessThan(m), tau, tNext)); });
+        const tau = float(0).toVar(), exitK = float(0).toVar();
+        If(k.lessThan(m), () => { const q = sampleAt(k).toVar(); exitK.assign(exitAt(q)); tau.assign(tauSunAt(q, exitK)); });
+        If(k.equal(0), () => { tPrev.assign(tau); tCur.assign(tau); tNext.assign(tau); ePrev.assign(exitK); eCur.assign(exitK); eNext.assign(exitK); })
+          .Else(() => {
+            tPrev.assign(tCur); tCur.assign(tNext); tNext.assign(select(k.lessThan(m), tau, tNext));
+            ePrev.assign(eCur); eCur.assign(eNext); eNext.assign(select(k.lessThan(m), exitK, eNext));
+          });
         If(k.greaterThan(0), () => {
           const sub = k.sub(1), xs = sampleAt(sub).toVar(), rho = rho0.toVar();
           if (thick) If(thick, () => { rho.assign(field.sample(xs)); count('fetches', 1); });   // a thin step reuses its sample
-          // τ☉ per substep: the neighbours' difference over the substeps between them (0 for a thin step);
+          // τ☉ per substep: the lit neighbours' difference over the substeps between them (0 for a thin step);
           // the line through this sample's τ☉ at the substep's ends, ≥ 0 as τ☉ is.
-          const span = select(sub.greaterThan(0), float(1), float(0)).add(select(k.lessThan(m), float(1), float(0)));
-          const slope = tNext.sub(tPrev).div(max(span, 1)).toVar();
+          const hasPrev = sub.greaterThan(0).and(ePrev.greaterThanEqual(0)), hasNext = k.lessThan(m).and(eNext.greaterThanEqual(0));
+          const span = select(hasPrev, float(1), float(0)).add(select(hasNext, float(1), float(0)));
+          const slope = select(hasNext, tNext, tCur).sub(select(hasPrev, tPrev, tCur)).div(max(span, 1)).toVar();
           const tauA = max(tCur.sub(slope.mul(ray.xi)), 0).toVar(), tauB = max(tCur.add(slope.mul(float(1).sub(ray.xi))), 0).toVar();
-          integrateSubstep(xs, rho, hs, tauA, tauB);
+          integrateSubstep(xs, rho, hs, tauA, tauB, eCur);
         });
       });
     });
