@@ -28,10 +28,12 @@ describe('thick steps (CPU reference)', () => {
     for (const b of [0.01, 0.03, 0.1, 0.3]) expect(Math.abs(render(b, 'above', q).err), `βt ${b}`).toBeLessThan(0.01);
   });
 
-  it('a split step costs m + 1 density samples and m sun marches (2 at the ends for splitEnds); substeps stop at maxSubsteps', () => {
+  it('a split step costs m + 2 density samples (its sample, its centre, m substeps) and m sun marches; m + 1 and 2 at the ends for the sample-decided variants', () => {
     const model = { rho: () => 1, betaS: [1, 1, 1], betaT: 1, sunDir: [0, 0, 1], E: [1, 1, 1], phase: { kind: 'hg', g: 0 },
       primarySteps: 1, lightSteps: 2, segments: () => [[0, 1]], sunExit: () => 1, thick: { split: true, maxStepOpticalDepth: 0.25, maxSubsteps: 3 } };
-    // One step of optical depth 1: ⌈1/0.25⌉ = 4 substeps, capped at 3 → 1 + 3 density + 3 × 2 light fetches.
+    // One step of optical depth 1: ⌈1/0.25⌉ = 4 substeps, capped at 3 → 1 + 3 density + 3 × 2 light fetches (decided at the sample),
+    // one density fetch more where the step's centre decides ("split").
+    expect(integrateRay({ ...model, thick: { ...model.thick, atCentre: true } }, [0, 0, 0], [0, 0, -1], 0, 1).fetches).toBe(2 + 3 + 3 * 2);
     expect(integrateRay(model, [0, 0, 0], [0, 0, -1], 0, 1).fetches).toBe(1 + 3 + 3 * 2);
     expect(integrateRay({ ...model, thick: { ...model.thick, sunAtEnds: true } }, [0, 0, 0], [0, 0, -1], 0, 1).fetches).toBe(1 + 3 + 2 * 2);
     const mid = integrateRay({ ...model, thick: { ...model.thick, split: false } }, [0, 0, 0], [0, 0, -1], 0, 1);
@@ -88,9 +90,30 @@ describe('thick steps (CPU reference)', () => {
     for (const xi of [0.1, 0.5, 0.9]) {
       const L = integrateRay(model(undefined), [0, 0, 0], [0, 0, -1], 0, 1, xi).L[0];
       expect(Math.abs(L / exact - 1), `ξ ${xi}`).toBeLessThan(1e-12);
-      // The wrong variant: the blocked sample's τ☉ = 0 enters the lit neighbour's slope (+8.6 %, +0.35 %, −5.2 % at these ξ).
+      // The wrong variant ('zero'): the blocked sample's τ☉ = 0 enters the lit neighbour's slope (+8.6 %, +0.35 %, −5.2 % at these ξ).
       const wrong = integrateRay(model('zero'), [0, 0, 0], [0, 0, -1], 0, 1, xi).L[0];
-      expect(Math.abs(wrong / exact - 1), `ξ ${xi}, zeroBlocked`).toBeGreaterThan(1e-3);
+      expect(Math.abs(wrong / exact - 1), `ξ ${xi}, 'zero'`).toBeGreaterThan(1e-3);
+      // The other side: up from the shadow into the light (the lit substep's previous neighbour is the blocked one).
+      const up = integrateRay(model(undefined), [0, 0, -1], [0, 0, 1], 0, 1, xi).L[0];
+      const exactUp = Math.exp(-2) * Math.exp(-1) * (1 - Math.exp(-1)) / (4 * Math.PI);
+      expect(Math.abs(up / exactUp - 1), `ξ ${xi}, upward`).toBeLessThan(1e-12);
+      expect(Math.abs(integrateRay(model('zero'), [0, 0, -1], [0, 0, 1], 0, 1, xi).L[0] / exactUp - 1), `ξ ${xi}, upward, 'zero'`).toBeGreaterThan(1e-3);
+    }
+  });
+
+  // A step that straddles a cloud's edge (ρ = 1 between z = −0.05 and −0.37, 0.02 elsewhere; sun from above).
+  // Decided at the jittered sample, the dense offsets go to the split, which integrates the whole step, and
+  // the thin estimate sees only the sparse ones: the average over offsets runs low (lesson 04, "Which steps split").
+  const edge = (atCentre, N) => ({ rho: (x) => (x[2] < -0.05 && x[2] > -0.37 ? 1 : 0.02), betaS: [2, 2, 2], betaT: 2, sunDir: [0.6, 0, 0.8], E: [1, 1, 1],
+    phase: { kind: 'hg', g: 0 }, primarySteps: N, lightSteps: 4, segments: () => [[0, 1]], sunExit: (x) => -x[2] / 0.8,
+    thick: { split: true, atCentre, maxStepOpticalDepth: 0.1, maxSubsteps: 8 } });
+  it('a split decided at the step\'s centre keeps the jittered average at a cloud\'s edge; decided at the sample it runs low', () => {
+    const converged = integrateRay(edge(true, 8192), [0, 0, 0], [0, 0, -1], 0, 1).L[0];
+    for (const N of [4, 8]) {
+      const centre = jitterAverage(edge(true, N), 512) / converged - 1, sample = jitterAverage(edge(false, N), 512) / converged - 1;
+      // Measured: 4 steps −2.5 % against −22 %; 8 steps −0.21 % against −9.2 %.
+      expect(Math.abs(centre), `N ${N}`).toBeLessThan(N === 4 ? 0.03 : 0.005);
+      expect(sample, `N ${N}, decided at the sample`).toBeLessThan(-0.05);
     }
   });
 

@@ -1,9 +1,9 @@
 #!/usr/bin/env node
-// npm run bench — run time against error. Sweeps primary steps {8…256} × {fixed, jittered, adaptive, jitteredEnds, midpointSource}
+// npm run bench — run time against error. Sweeps primary steps {8…256} × {fixed, jittered, adaptive, jitteredAtSample, jitteredEnds, midpointSource}
 // on the shipped weather fixtures (below, horizon, above) and writes validation/evidence/bench.json and
 // validation/evidence/bench-pareto.svg (relative RMSE vs the converged CPU reference against GPU
 // timestamp ms and against density fetches per pixel). Timings are paired: for each fixture and step
-// count the five variants' kernels are dispatched round-robin in one run; p50/p95 over the frames.
+// count the six variants' kernels are dispatched round-robin in one run; p50/p95 over the frames.
 // On SwiftShader, ms measure relative work, not GPU time.
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -21,6 +21,9 @@ const VARIANTS = {
   fixed: (n) => ({ primarySteps: n, lightSteps: LIGHT }),
   jittered: (n) => ({ primarySteps: n, lightSteps: LIGHT, offset: 'blueNoise' }),
   adaptive: (n) => ({ primarySteps: n, lightSteps: LIGHT, offset: 'blueNoise', adaptive: true, maxStepStretch: 8 }),
+  // Jittered with the split decided at the jittered sample instead of the step's centre (thickSteps
+  // "splitAtSample", the split of 2026-12-24): the dense offsets go to the split, so the average runs low at edges.
+  jitteredAtSample: (n) => ({ primarySteps: n, lightSteps: LIGHT, offset: 'blueNoise', thickSteps: 'splitAtSample' }),
   // Jittered with the split step's sun optical depths at the step's two fixed ends (thickSteps "splitEnds",
   // lesson 04's wrong variant, the split before 2026-12-24): one line over the whole step, whose departure
   // from τ☉ is the same every frame and about m² larger than the shipped per-substep lines' (an average of
@@ -30,11 +33,11 @@ const VARIANTS = {
   // reference marched the same way: what a jittered average of the split leaves beside one source per step.
   midpointSource: (n) => ({ primarySteps: n, lightSteps: LIGHT, offset: 'blueNoise', thickSteps: 'midpoint' }),
 };
-const LABELS = { fixed: 'fixed', jittered: 'jittered', adaptive: 'adaptive', jitteredEnds: 'jittered, sun at step ends', midpointSource: 'jittered, midpoint source' };
+const LABELS = { fixed: 'fixed', jittered: 'jittered', adaptive: 'adaptive', jitteredAtSample: 'jittered, split decided at the sample', jitteredEnds: 'jittered, sun at step ends', midpointSource: 'jittered, midpoint source' };
 
 function paretoSvg(results) {
   const W = 1100, H = 330, pad = 64, panelW = (W - 3 * pad) / 2;
-  const colors = { fixed: '#c0392b', jittered: '#2471a3', adaptive: '#229954', jitteredEnds: '#d68910', midpointSource: '#8e44ad' };
+  const colors = { fixed: '#c0392b', jittered: '#2471a3', adaptive: '#229954', jitteredAtSample: '#17a589', jitteredEnds: '#d68910', midpointSource: '#8e44ad' };
   const dash = { 'weather-below': '', 'weather-horizon': '6 3', 'weather-above': '2 3' };
   const logScale = (v, lo, hi, a, b) => a + ((Math.log10(v) - Math.log10(lo)) / (Math.log10(hi) - Math.log10(lo))) * (b - a);
   const errs = results.map((r) => Math.max(r.rmse, 1e-5));
@@ -92,7 +95,7 @@ async function main() {
   const bench = {
     generatedAt: new Date().toISOString(), command: 'npm run bench', adapter: lab.adapter.description || lab.adapter.architecture,
     method: { steps: STEPS, lightSteps: LIGHT, subpixel: 1, frames: FRAMES, timingFrames: TIMING_FRAMES, reference: `CPU float64, ${REF_STEPS} primary steps, same light steps (midpointSource: a reference with thickSteps "midpoint" too)`,
-      note: 'jittered, adaptive, jitteredEnds and midpointSource errors are of an 8-frame blue-noise average taken on the CPU from single-frame readbacks (what a converged history shows; route full shows one frame); the variants are the bench\'s own march overrides, not the shipped tiers; fixed is one frame (every frame is identical). Timings: GPU timestamp of the march dispatch, variants interleaved round-robin, SwiftShader relative work.' },
+      note: 'jittered, adaptive, jitteredAtSample, jitteredEnds and midpointSource errors are of an 8-frame blue-noise average taken on the CPU from single-frame readbacks (what a converged history shows; route full shows one frame); the variants are the bench\'s own march overrides, not the shipped tiers; fixed is one frame (every frame is identical). Timings: GPU timestamp of the march dispatch, variants interleaved round-robin, SwiftShader relative work.' },
     results,
     table: { title: 'Run time against error (npm run bench; rel. RMSE vs converged CPU reference; ms are SwiftShader relative work, paired in one run)',
       columns: ['fixture', 'steps', 'variant', 'rel. RMSE', 'density fetches / px', 'probes / px', 'p50 ms', 'p95 ms'],

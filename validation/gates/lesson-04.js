@@ -8,6 +8,7 @@ import { percentile } from '../metrics.js';
 import { validateCloudConfig } from '../../examples/webgpu-weather-volume-clouds/config/index.js';
 import { blueNoiseSpectrumReport, BLUE_NOISE_RECIPE } from '../../examples/webgpu-weather-volume-clouds/noise/blueNoise.js';
 import { REPO_ROOT } from '../harness.js';
+import { frameOffsets, MIRROR_RMSE } from './light-jitter.js';
 
 export const LESSON = '04-blue-noise-adaptive';
 
@@ -115,23 +116,41 @@ export async function runGates({ lab, log }) {
   tables.push({ title: `Early exit (weather-horizon, 64 steps, budget ${budget})`, columns: ['march', 'density fetches / pixel'],
     rows: [['full', Math.round(fFull)], ['early exit', Math.round(fExit)]] });
 
-  // 4b. The split step under jitter ("The split step under jitter"): an 8-frame blue-noise average at the
-  // horizon against the converged CPU march, with the sun marched at every substep's sample (shipped) and
-  // only at the step's two fixed ends ("splitEnds", the wrong variant: one line over the whole step, whose
-  // one-signed departure from the curved sun optical depth the average keeps, about m² more of it).
+  // 4b. The split step under jitter ("The split step under jitter", "Which steps split"): an 8-frame
+  // blue-noise average at the horizon against the converged CPU march, with the split decided at the step's
+  // centre and the sun marched at every substep's sample (shipped), and two wrong variants: the split decided
+  // at the jittered sample ("splitAtSample": the dense offsets go to the split, so the average runs low at a
+  // cloud's edges) and the sun marched only at the step's two fixed ends ("splitEnds": one line over the
+  // whole step, whose one-signed departure from the curved sun optical depth the average keeps).
   log('  split step under jitter (weather-horizon, 128 steps, 8 frames)');
-  const SPLIT_STEPS = 128, SPLIT_FRAMES = 8, SPLIT_BUDGET = 0.012;
+  const SPLIT_STEPS = 128, SPLIT_FRAMES = 8, SPLIT_BUDGET = 0.006;
   const splitOf = (thickSteps) => tierConfig(hz.config, { primarySteps: SPLIT_STEPS, lightSteps: 8, offset: 'blueNoise', thickSteps });
   const gSplit = await lab.render(splitOf('split'), hz.weatherMap, { readNoise: true, frames: Array.from({ length: SPLIT_FRAMES }, (_, k) => k) });
   const gEnds = await lab.render(splitOf('splitEnds'), hz.weatherMap, { frames: Array.from({ length: SPLIT_FRAMES }, (_, k) => k) });
+  const gAtSample = await lab.render(splitOf('splitAtSample'), hz.weatherMap, { frames: Array.from({ length: SPLIT_FRAMES }, (_, k) => k) });
   const refHz = await renderReferenceParallel(tierConfig(hz.config, { primarySteps: 1024, lightSteps: 8 }),
     { weatherMap: hz.weatherMap, shape: gSplit.shape, detail: gSplit.detail }, { primarySteps: 1024, lightSteps: 8, subpixel: 1 });
   const eSplit = compareImages(averageFrames(gSplit.frames), refHz).rmse, eEnds = compareImages(averageFrames(gEnds.frames), refHz).rmse;
-  gates.push(gate('split-jittered-average-converges', `rel. RMSE vs converged CPU (1024 steps), ${SPLIT_FRAMES}-frame jittered average at ${SPLIT_STEPS} steps, sun marched per substep (budget ${SPLIT_BUDGET})`, eSplit, SPLIT_BUDGET, eSplit <= SPLIT_BUDGET));
-  gates.push(gate('split-sun-at-ends-is-caught', `the same error with the sun marched only at a split step's ends ("splitEnds", the split before; must exceed ${SPLIT_BUDGET})`, eEnds, SPLIT_BUDGET, eEnds > SPLIT_BUDGET));
+  const eAtSample = compareImages(averageFrames(gAtSample.frames), refHz).rmse;
+  gates.push(gate('split-jittered-average-converges', `rel. RMSE vs converged CPU (1024 steps), ${SPLIT_FRAMES}-frame jittered average at ${SPLIT_STEPS} steps, split decided at the step's centre, sun marched per substep (budget ${SPLIT_BUDGET})`, eSplit, SPLIT_BUDGET, eSplit <= SPLIT_BUDGET));
+  // One of those GPU frames against the CPU at the same 128 steps given that frame's ξ per pixel: the
+  // kernel's centre decision is the CPU's; the CPU deciding at the sample must not match it.
+  {
+    const cfg = splitOf('split'), W = cfg.camera.width, H = cfg.camera.height, o = frameOffsets(3, W, H);
+    const same = { primarySteps: SPLIT_STEPS, lightSteps: 8, subpixel: 1, firstSampleOffsets: o.first, ...(cfg.march.lightOffset === 'blueNoise' ? { lightSampleOffsets: o.light } : {}) };
+    const data = { weatherMap: hz.weatherMap, shape: gSplit.shape, detail: gSplit.detail };
+    const eSame = compareImages(gSplit.frames[3], await renderReferenceParallel(cfg, data, same)).rmse;
+    const eWrong = compareImages(gSplit.frames[3], await renderReferenceParallel(splitOf('splitAtSample'), data, same)).rmse;
+    gates.push(gate('split-frame-gpu-matches-cpu', `relative RMSE of L, GPU frame 3 vs CPU float64 at ${SPLIT_STEPS} steps with that frame's ξ per pixel (split decided at the step's centre)`, eSame, MIRROR_RMSE, eSame <= MIRROR_RMSE));
+    gates.push(gate('split-frame-cpu-decided-at-sample-fails', `the same against the CPU deciding the split at the jittered sample (must exceed ${MIRROR_RMSE})`, eWrong, MIRROR_RMSE, eWrong > MIRROR_RMSE));
+  }
+  gates.push(gate('split-decided-at-sample-is-caught', `the same error with the split decided at the jittered sample ("splitAtSample", the split before; must exceed ${SPLIT_BUDGET})`, eAtSample, SPLIT_BUDGET, eAtSample > SPLIT_BUDGET));
+  gates.push(gate('split-sun-at-ends-is-caught', `the same error with the sun marched only at a split step's ends ("splitEnds", decided at the sample; must exceed ${SPLIT_BUDGET})`, eEnds, SPLIT_BUDGET, eEnds > SPLIT_BUDGET));
   tables.push({ title: `The split step under jitter (weather-horizon, ${SPLIT_STEPS} steps, 8 light steps, ${SPLIT_FRAMES}-frame blue-noise average; reference: CPU 1024 steps)`,
     columns: ['split step', 'rel. RMSE vs converged', 'density fetches / pixel'],
-    rows: [['sun marched at every substep\'s sample (shipped)', sig(eSplit), Math.round(meanCounter(gSplit.counters))], ['sun marched at the step\'s two ends ("splitEnds")', sig(eEnds), Math.round(meanCounter(gEnds.counters))]] });
+    rows: [['decided at the step\'s centre, sun marched at every substep\'s sample (shipped)', sig(eSplit), Math.round(meanCounter(gSplit.counters))],
+      ['decided at the jittered sample ("splitAtSample")', sig(eAtSample), Math.round(meanCounter(gAtSample.counters))],
+      ['decided at the sample, sun marched at the step\'s two ends ("splitEnds")', sig(eEnds), Math.round(meanCounter(gEnds.counters))]] });
 
   // 5. The run-time-vs-error benchmark (npm run bench) is published with this lesson.
   const benchFile = join(REPO_ROOT, 'validation', 'evidence', 'bench.json');

@@ -75,7 +75,7 @@ export function oneMinusExpOverX(x) {
  * steps (Δ = Σℓ/N, n_i = max(1, ⌈ℓ_i/Δ⌉)); samples at fraction ξ of each step (½ = midpoint);
  * energy-conserving update L += T·j·(1 − e^{−σtΔs})/σt, T *= e^{−σtΔs}.
  * Sun transmittance: M equal midpoint steps from the sample to where the sun ray leaves the medium
- * (zero when the planet blocks it). A step with σtΔs above march.maxStepOpticalDepth (while T > 1e-6)
+ * (zero when the planet blocks it). A step with σtΔs above march.maxStepOpticalDepth at its centre (model.thick.atCentre; else at the sample; while T > 1e-6)
  * is split into m ≤ maxSubsteps substeps, τ☉ marched at each substep's sample and taken linear across the
  * substep with the slope of its neighbours' difference (march/scatteringStep.js; "splitEnds": at the step's two ends, linear between).
  * @param {number} [xi] first-sample offset in [0, 1) (default ½)
@@ -135,21 +135,25 @@ export function integrateRay(model, o, d, tMin, tMax, xi = 0.5, xiLight = 0.5) {
       const t = t0 + (i + xi) * ds;
       x[0] = o[0] + d[0] * t; x[1] = o[1] + d[1] * t; x[2] = o[2] + d[2] * t;
       const r = rho(x); fetches++;
-      if (r <= 0) continue;
-      if (!(thick.split && r * betaT * ds > thick.maxStepOpticalDepth && T > THICK_MIN_T)) {
+      // The split is decided at the step's centre ("splitAtSample" and "splitEnds": at the jittered sample).
+      let rs0 = r;
+      if (thick.split && thick.atCentre) { const tc = t - (xi - 0.5) * ds; q[0] = o[0] + d[0] * tc; q[1] = o[1] + d[1] * tc; q[2] = o[2] + d[2] * tc; rs0 = rho(q); fetches++; }
+      const isThick = thick.split && rs0 * betaT * ds > thick.maxStepOpticalDepth && T > THICK_MIN_T;
+      if (r <= 0 && !isThick) continue;
+      if (!isThick) {
         const tl = model.sunExit(x);
         addSample(x, r, ds, tl >= 0 ? tauSunAt(x, tl) : 0, tl, null);
         continue;
       }
       // Thick step (march/scatteringStep.js): m substeps, each with its own density sample and τ☉ marched at
       // that sample; across substep j, τ☉ on the line through τ_j with slope (τ_{j+1} − τ_{j−1})/(substeps between), ≥ 0.
-      const m = Math.min(Math.ceil(r * betaT * ds / thick.maxStepOpticalDepth), thick.maxSubsteps), hs = ds / m, start = t - xi * ds;
+      const m = Math.min(Math.ceil(rs0 * betaT * ds / thick.maxStepOpticalDepth), thick.maxSubsteps), hs = ds / m, start = t - xi * ds;
       const exitAt = (tt) => { q[0] = o[0] + d[0] * tt; q[1] = o[1] + d[1] * tt; q[2] = o[2] + d[2] * tt; return model.sunExit(q); };
       const at = (tt, tl) => { q[0] = o[0] + d[0] * tt; q[1] = o[1] + d[1] * tt; q[2] = o[2] + d[2] * tt; return tauSunAt(q, tl); };
       const ends = thick.sunAtEnds ? [at(start, exitAt(start)), at(start + ds, exitAt(start + ds))] : null;
       const exits = Array.from({ length: m }, (_, j) => exitAt(start + (j + xi) * hs));
       const tau = ends ? null : exits.map((tl, j) => at(start + (j + xi) * hs, tl));
-      // A blocked neighbour (exit < 0: the planet's shadow, τ☉ = 0) is no neighbour for the slope ("zeroBlocked", the wrong variant, takes it).
+      // A blocked neighbour (exit < 0: the planet's shadow, τ☉ = 0) is no neighbour for the slope (blockedNeighbours 'zero', the wrong variant, takes it).
       const lit = (j) => exits[j] >= 0 || thick.blockedNeighbours === 'zero';
       for (let j = 0; j < m; j++) {
         const ts = start + (j + xi) * hs, xs = [o[0] + d[0] * ts, o[1] + d[1] * ts, o[2] + d[2] * ts];
@@ -235,7 +239,7 @@ export function opticalModel(config, data, steps) {
   const m = config.medium, dens = m.density, sunDir = config.sun.directionToSun;
   const base = { betaS: m.betaS, betaT: greyExtinction(m), sunDir, E: config.sun.irradiance, phase: m.phase,
     primarySteps: steps.primarySteps, lightSteps: steps.lightSteps,
-    thick: config.march ? { split: config.march.thickSteps === 'split' || config.march.thickSteps === 'splitEnds', sunAtEnds: config.march.thickSteps === 'splitEnds', maxStepOpticalDepth: config.march.maxStepOpticalDepth, maxSubsteps: config.march.maxSubsteps } : THICK_DEFAULTS,
+    thick: config.march ? { split: ['split', 'splitAtSample', 'splitEnds'].includes(config.march.thickSteps), atCentre: config.march.thickSteps === 'split' && config.march.offset !== 'fixed', sunAtEnds: config.march.thickSteps === 'splitEnds', maxStepOpticalDepth: config.march.maxStepOpticalDepth, maxSubsteps: config.march.maxSubsteps } : THICK_DEFAULTS,
     octaves: scatteringOctaves(config.lighting), powder: powderWeight(config.lighting),
     kappa: escapeKappa(config.lighting), columnSteps: config.lighting?.columnSteps ?? 3 };
   if (dens.kind === 'weather') {

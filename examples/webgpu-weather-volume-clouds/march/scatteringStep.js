@@ -8,7 +8,7 @@
 //
 // Optically thick steps (lesson 01, "Thick steps"): across a step of optical depth σt h the sun's
 // transmittance changes by e^{−Δτ☉}, so a source taken at one point is wrong by a factor that grows
-// with σt h (cloud tops seen from above went dark). A step with σt h > maxStepOpticalDepth (while
+// with σt h (cloud tops seen from above went dark). A step with σt h > maxStepOpticalDepth at its centre (while
 // T > THICK_MIN_T) is split into m = min(⌈σt h/maxStepOpticalDepth⌉, maxSubsteps) substeps, each with
 // its own density sample and its own sun march at that sample, and τ☉ is taken linear across each
 // substep through its sample with the slope of its neighbours' difference (one-sided at the step's
@@ -19,7 +19,8 @@
 // order otherwise. With τ☉ known at m points of the step instead of its two ends, each line spans one
 // substep, so where τ☉ curves its departure from the line is about m² smaller; it has one sign there, so
 // an average of jittered frames keeps what is left (lesson 04, "The split step under jitter").
-// "splitEnds", the wrong variant, marches the sun at the step's two fixed ends and takes τ☉ linear between them.
+// Wrong variants: "splitAtSample" decides the split at the jittered sample; "splitEnds" also marches the sun
+// at the step's two fixed ends and takes τ☉ linear between them.
 import { float, int, exp, select, If, length, abs, min, max, ceil, Loop } from 'three/tsl';
 import { sunExitNode } from './segments.js';
 import { sunOpticalDepth } from './sunTransmittance.js';
@@ -94,15 +95,34 @@ export function scatteringStep(ctx, ray) {
   // substep at the sample with τA = τB = τ☉(x), where the update is exactly T·σs·E·p·e^{−aτ☉}(1 − e^{−σt h})/σt;
   // a thick step has m substeps, τ☉ marched at each one's sample. Iteration k marches the sun at sample k
   // and integrates substep k − 1, whose neighbours' τ☉ are then known (tPrev, tCur, tNext).
+  // Which steps split is decided from the density at the step's centre, not at its jittered sample: a
+  // decision that moves with ξ sends the dense offsets to the split (which integrates the whole step) and
+  // leaves the thin estimate only the sparse ones, so the average over offsets runs low where a step
+  // straddles a cloud's edge (lesson 04, "Which steps split"). "splitAtSample" is that wrong variant.
   return (x, h) => {
     const rho0 = float(field.sample(x)).toVar();
     count('fetches', 1);
-    If(rho0.greaterThan(0), () => {
-      const sigmaT0 = rho0.mul(u.betaT);
-      const thick = ctx.splitThickSteps
-        ? sigmaT0.mul(h).greaterThan(u.maxStepOpticalDepth).and(ray.T.greaterThan(THICK_MIN_T)).toVar() : null;
-      const m = thick ? int(select(thick, min(ceil(sigmaT0.mul(h).div(u.maxStepOpticalDepth)), float(u.maxSubsteps)), float(1))).toVar() : int(1);
-      const hs = h.div(float(m)).toVar(), start = x.sub(ray.dir.mul(ray.xi.mul(h))).toVar();
+    const start = ctx.splitThickSteps ? x.sub(ray.dir.mul(ray.xi.mul(h))).toVar() : null;
+    let rhoSplit = rho0;
+    if (ctx.splitThickSteps && ctx.splitAtCentre) {
+      // The centre's density, fetched only where its majorant (weather map and height terms, no noise) could make the step thick.
+      const centre = start.add(ray.dir.mul(h.mul(0.5))).toVar();
+      if (field.majorant === field.sample) {   // a grid without a majorant volume: the bound would be the fetch
+        rhoSplit = float(field.sample(centre)).toVar(); count('fetches', 1);
+      } else {
+        rhoSplit = float(0).toVar();
+        count('probes', 1);
+        If(float(field.majorant(centre)).mul(u.betaT).mul(h).greaterThan(u.maxStepOpticalDepth), () => {
+          rhoSplit.assign(field.sample(centre)); count('fetches', 1);
+        });
+      }
+    }
+    const sigmaTSplit = rhoSplit.mul(u.betaT);
+    const thick = ctx.splitThickSteps
+      ? sigmaTSplit.mul(h).greaterThan(u.maxStepOpticalDepth).and(ray.T.greaterThan(THICK_MIN_T)).toVar() : null;
+    If(thick ? rho0.greaterThan(0).or(thick) : rho0.greaterThan(0), () => {
+      const m = thick ? int(select(thick, min(ceil(sigmaTSplit.mul(h).div(u.maxStepOpticalDepth)), float(u.maxSubsteps)), float(1))).toVar() : int(1);
+      const hs = h.div(float(m)).toVar();
       const sampleAt = (j) => (thick ? select(thick, start.add(ray.dir.mul(float(j).add(ray.xi).mul(hs))), x) : x);
       if (ctx.sunAtStepEnds && thick) {
         // The wrong variant ("splitEnds"): τ☉ at the step's fixed ends, linear between them.
