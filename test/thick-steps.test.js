@@ -33,7 +33,9 @@ describe('thick steps (CPU reference)', () => {
       primarySteps: 1, lightSteps: 2, segments: () => [[0, 1]], sunExit: () => 1, thick: { split: true, maxStepOpticalDepth: 0.25, maxSubsteps: 3 } };
     // One step of optical depth 1: ⌈1/0.25⌉ = 4 substeps, capped at 3 → 1 + 3 density + 3 × 2 light fetches (decided at the sample),
     // one density fetch more where the step's centre decides ("split").
-    expect(integrateRay({ ...model, thick: { ...model.thick, atCentre: true } }, [0, 0, 0], [0, 0, -1], 0, 1).fetches).toBe(2 + 3 + 3 * 2);
+    expect(integrateRay({ ...model, thick: { ...model.thick, atCentre: true } }, [0, 0, 0], [0, 0, -1], 0, 1, 0.3).fetches).toBe(2 + 3 + 3 * 2);
+    // At ξ = ½ (a fixed offset) the sample is the centre: no decision fetch, as on the GPU.
+    expect(integrateRay({ ...model, thick: { ...model.thick, atCentre: true } }, [0, 0, 0], [0, 0, -1], 0, 1, 0.5).fetches).toBe(1 + 3 + 3 * 2);
     expect(integrateRay(model, [0, 0, 0], [0, 0, -1], 0, 1).fetches).toBe(1 + 3 + 3 * 2);
     expect(integrateRay({ ...model, thick: { ...model.thick, sunAtEnds: true } }, [0, 0, 0], [0, 0, -1], 0, 1).fetches).toBe(1 + 3 + 2 * 2);
     const mid = integrateRay({ ...model, thick: { ...model.thick, split: false } }, [0, 0, 0], [0, 0, -1], 0, 1);
@@ -115,6 +117,17 @@ describe('thick steps (CPU reference)', () => {
       expect(Math.abs(centre), `N ${N}`).toBeLessThan(N === 4 ? 0.03 : 0.005);
       expect(sample, `N ${N}, decided at the sample`).toBeLessThan(-0.05);
     }
+  });
+
+  // What the centre leaves (a step whose centre is thin but part of it dense keeps the one-sample estimate,
+  // whose 1 − e^{−σt h} saturates at the dense sample): a sharp edge of ρ = 1 over nothing, βt 8 m⁻¹, 16 steps.
+  // Measured: −3.29 % decided at the centre, −10.6 % at the sample (lesson 04, "Which steps split").
+  it('at a sharp dense edge the centre decision keeps the one-sample estimate\'s saturation, well under the sample decision\'s bias', () => {
+    const sharp = (atCentre, N) => ({ ...edge(atCentre, N), rho: (x) => (x[2] < -0.3 && x[2] > -0.75 ? 1 : 0), betaS: [8, 8, 8], betaT: 8 });
+    const converged = integrateRay(sharp(true, 8192), [0, 0, 0], [0, 0, -1], 0, 1).L[0];
+    const centre = jitterAverage(sharp(true, 16), 512) / converged - 1, sample = jitterAverage(sharp(false, 16), 512) / converged - 1;
+    expect(centre).toBeLessThan(0);
+    expect(Math.abs(centre)).toBeLessThan(Math.abs(sample) / 2);
   });
 
   it('stays finite where the sun optical depth falls across a step faster than σt grows it', () => {

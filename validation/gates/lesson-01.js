@@ -60,7 +60,7 @@ export async function runGates({ lab, log }) {
     gate('blob-no-gpu-errors', 'WebGPU validation errors', gpu.errors.length, 0, gpu.errors.length === 0, gpu.errors.join(' | ') || undefined),
   ];
   // The GPU counter counts what the CPU oracle counts at the same steps (1 per primary sample, the light
-  // steps of every sample with ρ > 0); the two may differ only where float32 and float64 disagree on ρ > 0.
+  // steps of every sample with ρ > 0; at this fixed offset the sample is the step's centre, so no decision fetch); the two may differ only where float32 and float64 disagree on ρ > 0.
   let cpuFetch = 0, gpuFetch = 0;
   for (let i = 0; i < ref.fetches.length; i++) { cpuFetch += ref.fetches[i]; gpuFetch += gpu.counters[i]; }
   const same = await renderReferenceParallel(blob.config, blob.grid, { primarySteps: blob.config.march.primarySteps, lightSteps: blob.config.march.lightSteps, subpixel: blob.config.march.subpixel });

@@ -81,6 +81,21 @@ export async function runGates({ lab, log }) {
     gates.push(gate(`coverage-${cov}-selection-follows-measurement`, `paired frames (of ${PAIRS}) in which the picked route (${chosen}) is slower; wrong at ≥ ${SIGN_LIMIT} (sign test, p < 0.04 if they tied)`, slowerPairs, SIGN_LIMIT, slowerPairs < SIGN_LIMIT));
     if (cov === 30) images.push({ name: `${LESSON}-coverage-30.png`, rgba: b.preview, width: b.width, height: b.height, scale: 6, caption: 'weather-coverage-30 with macrocells (identical to the altitude-interval march)' });
   }
+  // Under a jittered offset a step's split is decided at its centre (lesson 04, "Which steps split"), so
+  // a step whose sample lies in an empty cell but whose centre is dense would add light the grid skips.
+  // Density rises from 0 at an empty cell's faces, so it does not happen here even at 8 steps (the
+  // longest steps, most of them thick): one jittered frame, both routes, the same picture.
+  log('  weather-coverage-30, jittered offset, 8 steps (splits decided at the steps\' centres)');
+  {
+    const fx = loadConfigFile('validation/fixtures/weather-coverage-30.json');
+    const jit = (mode) => { const c = withSkipping(fx.config, mode); c.march = { ...c.march, offset: 'blueNoise', primarySteps: 8 }; const r = validateCloudConfig(c); if (!r.ok) throw new Error(r.errors.map((e) => e.message).join('; ')); return r.normalized; };
+    const a = await lab.render(jit('altitudeIntervals'), fx.weatherMap, { frames: [3] });
+    const b = await lab.render(jit('macrocells'), fx.weatherMap, { frames: [3] });
+    const A = splitRadianceT(a.frames[0]), B = splitRadianceT(b.frames[0]);
+    const dL = relativeRmse(B.L, A.L), dT = maxAbsError(B.T, A.T);
+    gates.push(gate('coverage-30-jittered-picture-unchanged-L', 'relative RMSE of L, macrocells vs altitudeIntervals, one jittered frame at 8 steps', dL, 1e-4, dL <= 1e-4));
+    gates.push(gate('coverage-30-jittered-picture-unchanged-T', 'max |ΔT|, the same', dT, 1e-4, dT <= 1e-4));
+  }
   const tables = [
     { title: 'Macrocells against altitude intervals, by coverage (weather-coverage-* fixtures; high tier: 128 steps, 6 light steps, 1 sub-pixel ray)',
       columns: ['coverage', 'occupied cells', 'fetches / px (intervals)', 'fetches / px (macrocells)', 'reduction', 'share of lattice samples in empty cells', 'of those, removed', 'cell probes / px', 'rel. RMSE of L between them'], rows },

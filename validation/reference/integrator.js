@@ -60,7 +60,7 @@ export function densitySampler(density, data) {
 }
 
 /** Thick-step splitting when a config has no march section (the reference preset's). */
-const THICK_DEFAULTS = { split: true, maxStepOpticalDepth: 0.1, maxSubsteps: 32 };
+const THICK_DEFAULTS = { split: true, atCentre: true, maxStepOpticalDepth: 0.1, maxSubsteps: 32 };
 /** Below this transmittance a thick step is not split (march/scatteringStep.js THICK_MIN_T). */
 const THICK_MIN_T = 1e-6;
 
@@ -135,9 +135,10 @@ export function integrateRay(model, o, d, tMin, tMax, xi = 0.5, xiLight = 0.5) {
       const t = t0 + (i + xi) * ds;
       x[0] = o[0] + d[0] * t; x[1] = o[1] + d[1] * t; x[2] = o[2] + d[2] * t;
       const r = rho(x); fetches++;
-      // The split is decided at the step's centre ("splitAtSample" and "splitEnds": at the jittered sample).
+      // The split is decided at the step's centre ("splitAtSample" and "splitEnds": at the jittered sample);
+      // at ξ = ½ the sample is the centre and, as on the GPU, nothing more is fetched.
       let rs0 = r;
-      if (thick.split && thick.atCentre) { const tc = t - (xi - 0.5) * ds; q[0] = o[0] + d[0] * tc; q[1] = o[1] + d[1] * tc; q[2] = o[2] + d[2] * tc; rs0 = rho(q); fetches++; }
+      if (thick.split && thick.atCentre && xi !== 0.5) { const tc = t - (xi - 0.5) * ds; q[0] = o[0] + d[0] * tc; q[1] = o[1] + d[1] * tc; q[2] = o[2] + d[2] * tc; rs0 = rho(q); fetches++; }
       const isThick = thick.split && rs0 * betaT * ds > thick.maxStepOpticalDepth && T > THICK_MIN_T;
       if (r <= 0 && !isThick) continue;
       if (!isThick) {
@@ -239,7 +240,7 @@ export function opticalModel(config, data, steps) {
   const m = config.medium, dens = m.density, sunDir = config.sun.directionToSun;
   const base = { betaS: m.betaS, betaT: greyExtinction(m), sunDir, E: config.sun.irradiance, phase: m.phase,
     primarySteps: steps.primarySteps, lightSteps: steps.lightSteps,
-    thick: config.march ? { split: ['split', 'splitAtSample', 'splitEnds'].includes(config.march.thickSteps), atCentre: config.march.thickSteps === 'split' && config.march.offset !== 'fixed', sunAtEnds: config.march.thickSteps === 'splitEnds', maxStepOpticalDepth: config.march.maxStepOpticalDepth, maxSubsteps: config.march.maxSubsteps } : THICK_DEFAULTS,
+    thick: config.march ? { split: ['split', 'splitAtSample', 'splitEnds'].includes(config.march.thickSteps), atCentre: config.march.thickSteps === 'split', sunAtEnds: config.march.thickSteps === 'splitEnds', maxStepOpticalDepth: config.march.maxStepOpticalDepth, maxSubsteps: config.march.maxSubsteps } : THICK_DEFAULTS,
     octaves: scatteringOctaves(config.lighting), powder: powderWeight(config.lighting),
     kappa: escapeKappa(config.lighting), columnSteps: config.lighting?.columnSteps ?? 3 };
   if (dens.kind === 'weather') {

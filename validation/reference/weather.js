@@ -85,7 +85,7 @@ export function weatherDensitySampler(density, data, opts = {}) {
       const ms = L.motion.shape, md = L.motion.detail;
       const S = S3((q[0] - (A[0] + ms[0]) * t) / L.shapeScale, (q[1] - (A[1] + ms[1]) * t) / L.shapeScale, (q[2] - (A[2] + ms[2]) * t) / L.shapeScale);
       const shaped = saturate((S - (1 - c)) / Math.max(c, 1e-4));
-      const type = L.typeChannel ? W(u, v, CH[L.typeChannel]) : L.cloudType;   // per texel from the map, or the layer's constant
+      const type = L.typeChannel ? Math.min(Math.max(W(u, v, CH[L.typeChannel]), 0), 1) : L.cloudType;   // per texel from the map (clamped, as the kernel does), or the layer's constant
       const M = c * P * (S + (shaped - S) * type) * (1 + L.precipitation * (1 - hn));
       if (!erode) return L.densityScale * M;
       const D = D3((q[0] - (A[0] + md[0]) * t) / L.detailScale, (q[1] - (A[1] + md[1]) * t) / L.detailScale, (q[2] - (A[2] + md[2]) * t) / L.detailScale);

@@ -51,7 +51,8 @@ export function weatherDensity(density, textures, state) {
     const w = texel(k, x), c = coverage(L, w, hn), q = turbulent(L, k, x);
     const S = texture3D(textures.shape, q.div(L.shapeScale).add(state.layers[k].shape)).level(0).r;
     const shaped = saturate(S.sub(float(1).sub(c)).div(max(c, 1e-4)));
-    const type = L.typeChannel ? w[L.typeChannel] : float(L.cloudType);   // mix(S, shaped, t) ≤ 1 for any t: the majorant holds
+    // mix(S, shaped, t) ≤ 1 for t in [0, 1], so the majorant holds; an app's own weather texture is not validated, so t is clamped.
+    const type = L.typeChannel ? saturate(w[L.typeChannel]) : float(L.cloudType);
     const M = c.mul(profile(L, hn)).mul(mix(S, shaped, type)).mul(float(1).add(float(1).sub(hn).mul(L.precipitation)));
     const e = float(1).sub(hn.mul(0.7)).mul(L.erosion);
     return max(M.sub(e.mul(detailAt(L, k, q)).mul(float(1).sub(saturate(M)))), 0).mul(L.densityScale);
