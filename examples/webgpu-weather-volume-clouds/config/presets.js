@@ -310,7 +310,7 @@ export const TEMPORAL_DEFAULTS = deepFreeze({
   maxVelocity: 64, // px per frame: a reprojection moving farther is rejected
   driftPixels: 0.25, // px: a layer drifting relative to the air slides the detail inside its outline past the history; its count decays as e^{−|Δp_d|/λ_d} (lesson 08's drift case 16.4 → 12.4 %; 0.5 px 12.9, 0.125 px 12.3: npm run bench:reprojection)
   historyFilter: 'catmullRom', // separable 4×4 interpolation of the reprojected history, the route bench:frame measured; "keys6" (6×6, ultra and high) is better at 64×36 and 192×112 (lesson 10); "lanczos3" (6×6) measured worse at 192×112 (lesson 08), "cardinal6" (the cardinal cubic spline, 6 taps) worse there, "cardinal8" (8 taps) better than Catmull–Rom there but not than "keys6" (lesson 10)
-  clipPixels: 'fresh', // clip only the pixels marched this frame ("all": every pixel, the earlier default): a pixel between the samples keeps its history's detail (lesson 08: 7.87 → 6.48 % on the motion path at 192×112)
+  clipPixels: 'fresh', // clip only the pixels marched this frame ("all": every pixel, the earlier default): a pixel between the samples keeps its history's detail (lesson 08: 7.82 → 6.48 % on the motion path at 192×112)
   pixelJitter: 'auto', // sub-pixel ray position per visit (4×4 stratified, Bayer order) on the sparse route, so history converges to the pixel's area, not its centre
   reprojection: true, // false: same-UV blend (the wrong variant the gates show failing)
   layerMotion: true, // each weather layer's own drift (motion.weather) moves its clouds' history; false: the common advection only (the wrong variant)

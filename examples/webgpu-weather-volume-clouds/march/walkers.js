@@ -22,7 +22,9 @@ export function fixedWalker(w) {
 
 /**
  * Lesson 05: a sample whose macrocell majorant is 0 (ρ ≡ 0 in the cell, proven by construction)
- * jumps to the first lattice sample past the cell's exit; the image is unchanged by construction.
+ * jumps to the first lattice sample past the cell's exit; with a fixed offset the image is unchanged by
+ * construction (with a jittered one a step whose sample is in air but whose centre is dense would be split
+ * by the fixed walker and is skipped here; lesson 05 shows one fixture where that does not occur).
  * @param {Walk} w @param {object} ctx march context (macro lookup, counters, debug check)
  */
 // #region lesson-05-dda
