@@ -24,7 +24,7 @@ describe('memory and bandwidth table', () => {
 });
 
 describe('what clouds() allocates per tier (memory-and-bandwidth.md, its per-tier sections)', () => {
-  it('follows TIER_TEMPORAL and TIER_SHADOW: ultra ½ with Keys\' cubic and three 256² cascades, default ¼ with two 128²', async () => {
+  it('follows TIER_TEMPORAL and TIER_SHADOW: ultra ½ and three 256² cascades, default ¼ with two 128², both with Keys\' cubic', async () => {
     const { nodeTierRows } = await import('../validation/memory.js');
     const { TIER_SHADOW } = await import('../examples/webgpu-weather-volume-clouds/config/index.js');
     const ultra = nodeTierRows('ultra', 1920, 1080), dflt = nodeTierRows('default', 1920, 1080);
@@ -33,9 +33,11 @@ describe('what clouds() allocates per tier (memory-and-bandwidth.md, its per-tie
     expect(cascades(dflt).map((r) => r.size)).toEqual(['128×128×32', '128×128×32']);
     expect(ultra.rows.find((r) => r.name === 'cloudRadiance').size).toBe('960×540');
     expect(dflt.rows.find((r) => r.name === 'cloudRadiance').size).toBe('480×270');
-    // Keys' cubic reads 6×6 history taps (796 B per pixel), Catmull–Rom 4×4 (476 B)
+    // Keys' cubic (every tier) reads 6×6 history taps (796 B per pixel); Catmull–Rom's 4×4 read 476 B
     expect(ultra.perDispatch.find((p) => p.pass.startsWith('resolve: reads')).pass).toContain('796 B');
-    expect(dflt.perDispatch.find((p) => p.pass.startsWith('resolve: reads')).pass).toContain('476 B');
+    expect(dflt.perDispatch.find((p) => p.pass.startsWith('resolve: reads')).pass).toContain('796 B');
+    const catmullRom = nodeTierRows('default', 1920, 1080, { temporal: { historyFilter: 'catmullRom' } });
+    expect(catmullRom.perDispatch.find((p) => p.pass.startsWith('resolve: reads')).pass).toContain('476 B');
     // the default node skips by altitude intervals: no macrocell grid
     expect(dflt.rows.some((r) => r.name === 'macrocellGrid')).toBe(false);
   });

@@ -26,7 +26,7 @@ describe('quality tiers', () => {
     // One field given keeps the rest of the tier's section (not the config defaults' route "full" in silence).
     expect(scale('ultra', { temporal: { historyFilter: 'catmullRom' } })).toMatchObject({ route: 'sparse', scale: 2, motionDegrees: 3.7, historyFilter: 'catmullRom' });
     expect(scale('ultra', { temporal: { historyFilter: undefined } }).historyFilter).toBe('keys6');   // undefined: not given
-    expect(scale('default', { temporal: { scale: 2 } })).toMatchObject({ route: 'auto', scale: 2, motionPixels: 4, historyFilter: 'catmullRom' });
+    expect(scale('default', { temporal: { scale: 2 } })).toMatchObject({ route: 'auto', scale: 2, motionPixels: 4, historyFilter: 'keys6' });
     // The app's decay length in either unit replaces the tier's in the other; both at once is an error naming the field.
     expect(scale('ultra', { temporal: { motionPixels: 3 } })).toMatchObject({ motionPixels: 3 });
     expect(scale('ultra', { temporal: { motionPixels: 3 } }).motionDegrees).toBeUndefined();

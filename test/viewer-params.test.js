@@ -59,7 +59,7 @@ describe('mergeParams', () => {
     const filterOf = (p) => { const r = validateCloudParams(p); if (!r.ok) throw new Error(r.errors.map((e) => e.message).join('; ')); return r.normalized.temporal.historyFilter; };
     let p = mergeParams({ quality: 'ultra' }, historyFilter("the tier's own"));
     expect(filterOf(p)).toBe('keys6');
-    expect(filterOf(mergeParams(p, { quality: 'default' }))).toBe('catmullRom');
+    expect(filterOf(mergeParams(p, { quality: 'default' }))).toBe('keys6');
     p = mergeParams(p, historyFilter('Lanczos-3 (6×6)'));
     expect(filterOf(p)).toBe('lanczos3');
     expect(filterOf(mergeParams(p, { quality: 'reduced' }))).toBe('lanczos3');

@@ -64,10 +64,11 @@ export function memoryRows(config, cloudW, cloudH, hostW = cloudW, hostH = cloud
 
 /**
  * What `clouds(depth, camera, { quality })` allocates with its own defaults (NODE_DEFAULTS, the tier's
- * TIER_TEMPORAL and TIER_SHADOW) at width×height, without the debug counters, and its bytes per dispatch.
+ * TIER_TEMPORAL and TIER_SHADOW) at width×height, without the debug counters, and its bytes per dispatch;
+ * `overrides` (e.g. `{ temporal: { historyFilter } }`) are given to the node as an app's options would be.
  */
-export function nodeTierRows(quality, width, height) {
-  const sky = new CloudsNode(null, new PerspectiveCamera(60, width / height, 1, 1e5), { quality });
+export function nodeTierRows(quality, width, height, overrides = {}) {
+  const sky = new CloudsNode(null, new PerspectiveCamera(60, width / height, 1, 1e5), { ...overrides, quality });
   sky.setSize(width, height);
   const resources = sky.resources(), params = sky.params;
   sky.dispose();

@@ -16,7 +16,8 @@ const MOTION_VARIANTS = [[SPARSE, 'sparse ¼, reprojected (shipped)'],
   [{ ...SPARSE, pixelJitter: 'centre' }, 'ablation: rays through pixel centres'],   // history converges to the point-sampled image; scored against the area reference like the others
   [{ ...SPARSE, clipGamma: 1.25 }, 'ablation: clip γ 1.25'],
   [{ ...SPARSE, ...CLIP_ALL }, `ablation: ${CLIP_ALL_NAME}`],
-  [{ ...SPARSE, ...LANCZOS_HISTORY }, LANCZOS_NAME]];
+  [{ ...SPARSE, ...LANCZOS_HISTORY }, LANCZOS_NAME],
+  [{ ...SPARSE, historyFilter: 'catmullRom' }, 'ablation: Catmull–Rom history (4×4, earlier default)']];
 const DRIFT_VARIANTS = [[SPARSE, 'sparse ¼, each layer reprojected with its own drift (shipped)'], [{ ...SPARSE, ...CLIP_ALL }, CLIP_ALL_NAME],
   // Where the drift's error comes from: the history's count kept as the detail slides (the earlier default), other slide lengths, and the response time.
   [{ ...SPARSE, driftPixels: 1e6 }, 'ablation: count kept as the detail slides (driftPixels 1e6, earlier default)'],

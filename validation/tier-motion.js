@@ -74,7 +74,9 @@ const arg = (k) => process.argv.find((a) => a.startsWith(`--${k}=`))?.slice(k.le
 const FLOOR = process.argv.includes('--floor'), FLOOR_TIER = arg('tier') ?? 'ultra', FLOOR_SIZE = (arg('size') ?? '128x72').split(/[x×]/).map(Number);
 const FLOOR_VARIANTS = { shipped: {}, countDecay2px: { temporal: { motionPixels: 2 } }, lightFixed: { march: { lightOffset: 'fixed' } }, countDecay1px: { temporal: { motionPixels: 1 } }, countDecay4px: { temporal: { motionPixels: 4 } },
   countDecay8px: { temporal: { motionPixels: 8 } }, countDecay4pxLightFixed: { march: { lightOffset: 'fixed' }, temporal: { motionPixels: 4 } },
-  noCountDecay: { temporal: { motionPixels: 1e6 } }, fullRoute: { temporal: { route: 'full' } } };
+  noCountDecay: { temporal: { motionPixels: 1e6 } }, fullRoute: { temporal: { route: 'full' } },
+  catmullRom: { temporal: { historyFilter: 'catmullRom' } }, keys6: { temporal: { historyFilter: 'keys6' } },
+  keys6Degrees: { temporal: { historyFilter: 'keys6', motionDegrees: 3.7 } } };
 const FLOOR_RUNS = arg('variants') ? [{ path: 'all', variants: arg('variants').split(',') }]
   : [{ path: 'all', variants: ['countDecay2px', 'lightFixed', 'countDecay1px', 'countDecay4px', 'noCountDecay', 'fullRoute'] }, { path: 'none', variants: ['countDecay2px', 'fullRoute'] }];
 for (const { variants } of FLOOR_RUNS) for (const v of variants) if (!(v in FLOOR_VARIANTS)) throw new Error(`--variants: "${v}" is not one of ${Object.keys(FLOOR_VARIANTS).join(', ')}`);

@@ -1,7 +1,7 @@
 // Lesson 08 viewer: the sparse route (one pixel of each 4×4 block marched per frame, full-resolution
 // history reprojected along the cloud's own motion) against marching every pixel; the panel switches
 // the route, the block size, reprojection (off = same-UV blending, the smearing variant), the history
-// filter (Catmull–Rom, the default tier's; Keys' six-point cubic, ultra's and high's; Lanczos-3; the
+// filter (Keys' six-point cubic, every tier's; Catmull–Rom, the earlier default; Lanczos-3; the
 // cardinal cubic spline over 6 or 8 taps), a drift of the first layer's map along the wind with the
 // history's count decay as its detail slides (off: driftPixels 1e6, the earlier default) and the
 // history debug views (historyReason, historyAge; re-made after every change, since a route change
@@ -12,7 +12,7 @@ import { createViewer, UNSET } from '../../examples/viewer/viewer.js';
 const route = (on) => ({ temporal: on ? { route: 'sparse', scale: 4 } : { route: 'full' } });
 
 export default async (container) => {
-  const state = { route: 'sparse', scale: 4, reprojection: true, historyFilter: 'catmullRom', drift: 0, driftDecay: true, view: 'none' };
+  const state = { route: 'sparse', scale: 4, reprojection: true, historyFilter: 'keys6', drift: 0, driftDecay: true, view: 'none' };
   let view = null, composite = null;
   const showView = (v) => {
     view?.dispose(); view = null;
@@ -40,7 +40,7 @@ export default async (container) => {
       gui.add(state, 'route', ['full', 'reduced', 'sparse']).name('route').onChange(() => v.update(temporal()));
       gui.add(state, 'scale', [2, 4]).name('block (pixels)').onChange(() => v.update(temporal()));
       gui.add(state, 'reprojection').name('reproject (off: same-UV)').onChange(() => v.update(temporal()));
-      gui.add(state, 'historyFilter', ['catmullRom', 'keys6', 'lanczos3', 'cardinal6', 'cardinal8']).name('history filter').onChange(() => v.update(temporal()));
+      gui.add(state, 'historyFilter', ['keys6', 'catmullRom', 'lanczos3', 'cardinal6', 'cardinal8']).name('history filter').onChange(() => v.update(temporal()));
       gui.add(state, 'drift', 0, 60, 1).name('layer drift on the wind (m/s)').onChange(() => v.update(drift(v)));
       gui.add(state, 'driftDecay').name('count decay as its detail slides').onChange(() => v.update(temporal()));
       gui.add(state, 'view', ['none', 'historyReason', 'historyAge']).name('debug view').onChange(() => showView(v));

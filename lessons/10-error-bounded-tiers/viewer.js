@@ -4,7 +4,7 @@
 // samples (`march.lightOffset`): the tier's own, or pinned at midpoints or jittered for any tier; and
 // the column samples per band (`lighting.columnSteps`): the tier's own, or a count for any tier; and
 // the history filter (`temporal.historyFilter`, "What the history loses by being carried"): the tier's
-// own (ultra, high Keys' cubic; default, reduced Catmull–Rom), or one filter for every tier.
+// own (Keys' cubic for every tier since 2026-12-24), or one filter for every tier.
 // And the scene: the sky, or one cumulus (a 32³ grid, 1.6 km across) for `temporal.route: "auto"`
 // ("Choosing the route from the projected bound"): seen from afar it covers a few per cent of the image and runs the
 // full route; scroll to dolly toward it and past 20 % (at the default tier: the 16 % limit × the 1.25 hysteresis) it swaps

@@ -46,8 +46,8 @@ const LIGHT_ROWS = TIERS.flatMap((tier) => (['ultra', 'high'].includes(tier)
   : [{ name: `${tier}, jittered light samples (candidate)`, tier, patch: (c) => { c.march = { ...c.march, lightOffset: 'blueNoise' }; } }]));
 // The count decay the ½-linear tiers shipped with before (TIER_TEMPORAL): history resampled under motion kept twice as long.
 const DECAY_ROWS = ['ultra', 'high'].map((tier) => ({ name: `${tier}, count decay over 4 px (earlier default)`, tier, patch: (c) => { c.temporal = patchTemporal(c.temporal, { motionPixels: 4 }); } }));
-// The history filter ultra and high shipped with before (TIER_TEMPORAL; shipped: Keys' six-point cubic).
-const FILTER_ROWS = ['ultra', 'high'].map((tier) => ({ name: `${tier}, Catmull–Rom history (earlier default)`, tier, patch: (c) => { c.temporal = { ...c.temporal, historyFilter: 'catmullRom' }; } }));
+// The history filter the tiers shipped with before (ultra and high until 2026-12-23, default and reduced until 2026-12-24; shipped: Keys' six-point cubic).
+const FILTER_ROWS = ['ultra', 'high', 'default', 'reduced'].map((tier) => ({ name: `${tier}, Catmull–Rom history (earlier default)`, tier, patch: (c) => { c.temporal = { ...c.temporal, historyFilter: 'catmullRom' }; } }));
 // The column sample counts ultra and high shipped with before (QUALITY_PRESETS lighting.columnSteps).
 const COLUMN_ROWS = [['ultra', 4], ['high', 3]].map(([tier, n]) => ({ name: `${tier}, ${n} column samples per band (earlier default)`, tier, patch: (c) => { c.lighting = { ...c.lighting, columnSteps: n }; } }));
 const isVariantRow = (r) => [...LIGHT_ROWS, ...DECAY_ROWS, ...COLUMN_ROWS].some((v) => v.name === r.name);

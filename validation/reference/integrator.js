@@ -136,9 +136,9 @@ export function integrateRay(model, o, d, tMin, tMax, xi = 0.5, xiLight = 0.5) {
       x[0] = o[0] + d[0] * t; x[1] = o[1] + d[1] * t; x[2] = o[2] + d[2] * t;
       const r = rho(x); fetches++;
       // The split is decided at the step's centre ("splitAtSample" and "splitEnds": at the jittered sample);
-      // at ξ = ½ the sample is the centre and, as on the GPU, nothing more is fetched.
+      // at ξ = ½ the sample is the centre and, as on the GPU, nothing more is fetched, nor below T = 1e-6 (no step splits there).
       let rs0 = r;
-      if (thick.split && thick.atCentre && xi !== 0.5) { const tc = t - (xi - 0.5) * ds; q[0] = o[0] + d[0] * tc; q[1] = o[1] + d[1] * tc; q[2] = o[2] + d[2] * tc; rs0 = rho(q); fetches++; }
+      if (thick.split && thick.atCentre && xi !== 0.5 && T > THICK_MIN_T) { const tc = t - (xi - 0.5) * ds; q[0] = o[0] + d[0] * tc; q[1] = o[1] + d[1] * tc; q[2] = o[2] + d[2] * tc; rs0 = rho(q); fetches++; }
       const isThick = thick.split && rs0 * betaT * ds > thick.maxStepOpticalDepth && T > THICK_MIN_T;
       if (r <= 0 && !isThick) continue;
       if (!isThick) {

@@ -122,17 +122,15 @@ export const TIER_TEMPORAL = deepFreeze({
   // ½ linear: a pixel of each 2×2 block per frame, 4-frame phase. A fresh sample comes every 4 frames, so history
   // resampled under motion is dropped faster than default's: at 64×36 the count decay over 2 px, not 4, took the bench
   // path 10.9 → 8.6 % in a development run with the Catmull–Rom history (1.5 px: 8.5 %, 1 px: 9.4 %, noisier; with Keys' cubic 8.74 → 7.36 %); tiers.json's "count decay over 4 px (earlier default)" rows (lesson 10)
-  // Keys' six-point cubic carries the history instead of Catmull–Rom: it moves detail of a 4-px period at 0.85 of its
-  // speed under small shifts, not 0.64, never gains (Lanczos-3 gains and lags smooth content), measured better on the
-  // bench path at 64×36 (8.54 → 7.36 %) and on lesson 08's 192×112 fixture (6.48 → 6.10 %; npm run bench:transport)
+  // Every tier carries its history with Keys' six-point cubic (TEMPORAL_DEFAULTS.historyFilter; ultra and high shipped it first).
   // The count decay's length is an angle of view, 3.7° (2.01 px at 64×36 and a 60° field of view, 4.03 at 128×72, 8.05 at 256×144):
   // the best length in pixels grows with the image (bench:tier-motion --floor, ultra on the bench path, best of 2 / 4 / 8 px: 2 px at 64×36,
   // 7.36 against 8.74 % for 4 px; 4 px at 128×72, 5.25 → 4.53 %; 8 px at 256×144, 5.12 → 3.32 %), since the clouds' detail
   // keeps its angle while the pixels shrink, and resampling lags detail near the pixel's scale.
-  ultra: { route: 'sparse', scale: 2, motionDegrees: 3.7, historyFilter: 'keys6' },
-  high: { route: 'sparse', scale: 2, motionDegrees: 3.7, historyFilter: 'keys6' }, // as ultra (bench path 8.86 → 7.57 % for 3.7° (2.01 px) against 4 px at 64×36, tiers.json 2026-12-24; 2 px gave the same)
-  // ¼ linear: 16-frame phase; the count decay stays at 4 px, the route npm run bench:frame measured (2 px: 14.4 → 13.6 % on the bench path,
-  // not shipped until that bench is rerun). "auto": the full route while a box or grid covers < FULL_ROUTE_BOUND_LIMIT of the image (the
+  ultra: { route: 'sparse', scale: 2, motionDegrees: 3.7 },
+  high: { route: 'sparse', scale: 2, motionDegrees: 3.7 }, // as ultra (bench path 8.86 → 7.57 % for 3.7° (2.01 px) against 4 px at 64×36, tiers.json 2026-12-24; 2 px gave the same)
+  // ¼ linear: 16-frame phase; the count decay stays at 4 px: with Keys' cubic, 3.7° (2.01 px at 64×36) gave 12.2 against 12.1 % on
+  // the bench path (bench:tier-motion --floor --tier=default, 2026-12-24; with Catmull–Rom 2 px had gained, 14.4 → 13.6 %). "auto": the full route while a box or grid covers < FULL_ROUTE_BOUND_LIMIT of the image (the
   // lesson-10 A/B of this tier: cheaper, and 0.6–3.4 % against 3.6–8.8 % for sparse 64 frames in); a slab sky stays sparse.
   default: { route: 'auto', scale: 4 },
   // "auto" as default, with its own limit: the full route while a box or grid covers < 0.29 of the image (its A/B,
@@ -309,7 +307,11 @@ export const TEMPORAL_DEFAULTS = deepFreeze({
   motionPixels: 4, // px: a history's sample count decays as e^{−|Δp|/λ} with the distance it was reprojected (resampling blurs it); motionDegrees (no default; ultra and high: 3.7) gives λ as an angle of view instead
   maxVelocity: 64, // px per frame: a reprojection moving farther is rejected
   driftPixels: 0.25, // px: a layer drifting relative to the air slides the detail inside its outline past the history; its count decays as e^{−|Δp_d|/λ_d} (lesson 08's drift case 16.4 → 12.4 %; 0.5 px 12.9, 0.125 px 12.3: npm run bench:reprojection)
-  historyFilter: 'catmullRom', // separable 4×4 interpolation of the reprojected history, the route bench:frame measured; "keys6" (6×6, ultra and high) is better at 64×36 and 192×112 (lesson 10); "lanczos3" (6×6) measured worse at 192×112 (lesson 08), "cardinal6" (the cardinal cubic spline, 6 taps) worse there, "cardinal8" (8 taps) better than Catmull–Rom there but not than "keys6" (lesson 10)
+  // Keys' six-point cubic (Keys 1981, §IV; separable 6×6, 36 history loads): it carries detail of a 4-px period at 0.85 of its speed under
+  // small shifts, Catmull–Rom (4×4, the earlier default) at 0.64; the bench path at 64×36 (npm run bench:tier-motion -- --floor): default
+  // 14.4 → 12.1 %, reduced 15.0 → 12.9 %, ultra 8.54 → 7.36 %; lesson 08's 192×112 fixture 6.48 → 6.10 %. "lanczos3" (6×6) measured worse
+  // at 192×112 (lesson 08), "cardinal6" (the cardinal cubic spline, 6 taps) worse there, "cardinal8" (8 taps) better than Catmull–Rom there but not than "keys6" (lesson 10)
+  historyFilter: 'keys6',
   clipPixels: 'fresh', // clip only the pixels marched this frame ("all": every pixel, the earlier default): a pixel between the samples keeps its history's detail (lesson 08: 7.82 → 6.48 % on the motion path at 192×112)
   pixelJitter: 'auto', // sub-pixel ray position per visit (4×4 stratified, Bayer order) on the sparse route, so history converges to the pixel's area, not its centre
   reprojection: true, // false: same-UV blend (the wrong variant the gates show failing)

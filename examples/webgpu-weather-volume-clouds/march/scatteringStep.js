@@ -105,17 +105,20 @@ export function scatteringStep(ctx, ray) {
     const start = ctx.splitThickSteps ? x.sub(ray.dir.mul(ray.xi.mul(h))).toVar() : null;
     let rhoSplit = rho0;
     if (ctx.splitThickSteps && ctx.splitAtCentre) {
-      // The centre's density, fetched only where its majorant (weather map and height terms, no noise) could make the step thick.
+      // The centre's density, fetched only where its majorant (weather map and height terms, no noise) could make the step
+      // thick, and only while T > THICK_MIN_T (below it no step splits, so the centre would decide nothing).
       const centre = start.add(ray.dir.mul(h.mul(0.5))).toVar();
-      if (field.majorant === field.sample) {   // a grid without a majorant volume: the bound would be the fetch
-        rhoSplit = float(field.sample(centre)).toVar(); count('fetches', 1);
-      } else {
-        rhoSplit = float(0).toVar();
-        count('probes', 1);
-        If(float(field.majorant(centre)).mul(u.betaT).mul(h).greaterThan(u.maxStepOpticalDepth), () => {
+      rhoSplit = float(0).toVar();
+      If(ray.T.greaterThan(THICK_MIN_T), () => {
+        if (field.majorant === field.sample) {   // a grid without a majorant volume: the bound would be the fetch
           rhoSplit.assign(field.sample(centre)); count('fetches', 1);
-        });
-      }
+        } else {
+          count('probes', 1);
+          If(float(field.majorant(centre)).mul(u.betaT).mul(h).greaterThan(u.maxStepOpticalDepth), () => {
+            rhoSplit.assign(field.sample(centre)); count('fetches', 1);
+          });
+        }
+      });
     }
     const sigmaTSplit = rhoSplit.mul(u.betaT);
     const thick = ctx.splitThickSteps
