@@ -35,6 +35,18 @@ describe('tier-motion --floor in the docs', () => {
     expect(lesson).toContain(`${px[0]} px at 64×36, ${px[1]} at 128×72, ${px[2]}\n  at 256×144`);
     expect(skill).toContain(`${px[0]} /\n    ${px[1]} / ${px[2]} px at the three sizes`);
   });
+  it('lesson 10 quotes the runs that moved default and reduced to Keys\' cubic, which they ship', async () => {
+    const { TEMPORAL_DEFAULTS } = await import('../examples/webgpu-weather-volume-clouds/config/presets.js');
+    expect(TEMPORAL_DEFAULTS.historyFilter).toBe('keys6');
+    for (const t of ['ultra', 'high', 'default', 'reduced']) expect(TIER_TEMPORAL[t].historyFilter).toBeUndefined();   // every tier takes the default
+    const p1 = (tier, v) => pct(row(tier, 64, v).relRmse);
+    expect(lesson).toContain(`default ${p1('default', 'catmullRom')} → ${p1('default', 'keys6')} %, reduced ${p1('reduced', 'catmullRom')} → ${p1('reduced', 'keys6')} %`);
+    expect(lesson).toContain(`decay reads ${p1('default', 'keys6Degrees')} %, so its 4 px stays`);
+    // what the rows were run for: Keys' cubic better than Catmull–Rom on both tiers, the angle no better than 4 px
+    expect(row('default', 64, 'keys6').relRmse).toBeLessThan(row('default', 64, 'catmullRom').relRmse);
+    expect(row('reduced', 64, 'keys6').relRmse).toBeLessThan(row('reduced', 64, 'catmullRom').relRmse);
+    expect(row('default', 64, 'keys6Degrees').relRmse).toBeGreaterThanOrEqual(row('default', 64, 'keys6').relRmse);
+  });
   it('SKILL.md quotes the same rows', () => {
     const p = (w, v) => pct(row('ultra', w, v).relRmse);
     expect(skill).toContain(`2 px at 64×36, ${p(64, 'countDecay2px')} against\n    ${p(64, 'countDecay4px')} % for 4 px; 4 px at 128×72, ${p(128, 'countDecay4px')} against ${p(128, 'countDecay2px')} %; 8 px (or more) at 256×144, ${p(256, 'countDecay8px')} against ${p(256, 'countDecay2px')} %;

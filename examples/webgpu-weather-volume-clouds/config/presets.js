@@ -129,7 +129,7 @@ export const TIER_TEMPORAL = deepFreeze({
   // keeps its angle while the pixels shrink, and resampling lags detail near the pixel's scale.
   ultra: { route: 'sparse', scale: 2, motionDegrees: 3.7 },
   high: { route: 'sparse', scale: 2, motionDegrees: 3.7 }, // as ultra (bench path 8.86 → 7.57 % for 3.7° (2.01 px) against 4 px at 64×36, tiers.json 2026-12-24; 2 px gave the same)
-  // ¼ linear: 16-frame phase; the count decay stays at 4 px: with Keys' cubic, 3.7° (2.01 px at 64×36) gave 12.2 against 12.1 % on
+  // ¼ linear: 16-frame phase; the count decay stays at 4 px: with Keys' cubic, 3.7° (2.01 px at 64×36) gave 12.17 against 12.06 % on
   // the bench path (bench:tier-motion --floor --tier=default, 2026-12-24; with Catmull–Rom 2 px had gained, 14.4 → 13.6 %). "auto": the full route while a box or grid covers < FULL_ROUTE_BOUND_LIMIT of the image (the
   // lesson-10 A/B of this tier: cheaper, and 0.6–3.4 % against 3.6–8.8 % for sparse 64 frames in); a slab sky stays sparse.
   default: { route: 'auto', scale: 4 },
@@ -306,13 +306,13 @@ export const TEMPORAL_DEFAULTS = deepFreeze({
   depthTolerance: 0.1, // relative change of the ray's end (scene depth) that marks a disocclusion
   motionPixels: 4, // px: a history's sample count decays as e^{−|Δp|/λ} with the distance it was reprojected (resampling blurs it); motionDegrees (no default; ultra and high: 3.7) gives λ as an angle of view instead
   maxVelocity: 64, // px per frame: a reprojection moving farther is rejected
-  driftPixels: 0.25, // px: a layer drifting relative to the air slides the detail inside its outline past the history; its count decays as e^{−|Δp_d|/λ_d} (lesson 08's drift case 16.4 → 12.4 %; 0.5 px 12.9, 0.125 px 12.3: npm run bench:reprojection)
+  driftPixels: 0.25, // px: a layer drifting relative to the air slides the detail inside its outline past the history; its count decays as e^{−|Δp_d|/λ_d} (lesson 08's drift case 16.3 → 12.4 %; 0.5 px 12.9, 0.125 px 12.3: npm run bench:reprojection)
   // Keys' six-point cubic (Keys 1981, §IV; separable 6×6, 36 history loads): it carries detail of a 4-px period at 0.85 of its speed under
   // small shifts, Catmull–Rom (4×4, the earlier default) at 0.64; the bench path at 64×36 (npm run bench:tier-motion -- --floor): default
-  // 14.4 → 12.1 %, reduced 15.0 → 12.9 %, ultra 8.54 → 7.36 %; lesson 08's 192×112 fixture 6.48 → 6.10 %. "lanczos3" (6×6) measured worse
+  // 14.37 → 12.06 %, reduced 14.95 → 12.85 %, ultra 8.54 → 7.36 %; lesson 08's 192×112 fixture 6.48 → 6.06 % (bench:reprojection). "lanczos3" (6×6) measured worse
   // at 192×112 (lesson 08), "cardinal6" (the cardinal cubic spline, 6 taps) worse there, "cardinal8" (8 taps) better than Catmull–Rom there but not than "keys6" (lesson 10)
   historyFilter: 'keys6',
-  clipPixels: 'fresh', // clip only the pixels marched this frame ("all": every pixel, the earlier default): a pixel between the samples keeps its history's detail (lesson 08: 7.82 → 6.48 % on the motion path at 192×112)
+  clipPixels: 'fresh', // clip only the pixels marched this frame ("all": every pixel, the earlier default): a pixel between the samples keeps its history's detail (lesson 08: 7.52 → 6.06 % on the motion path at 192×112)
   pixelJitter: 'auto', // sub-pixel ray position per visit (4×4 stratified, Bayer order) on the sparse route, so history converges to the pixel's area, not its centre
   reprojection: true, // false: same-UV blend (the wrong variant the gates show failing)
   layerMotion: true, // each weather layer's own drift (motion.weather) moves its clouds' history; false: the common advection only (the wrong variant)
