@@ -10,7 +10,7 @@ import { pathToFileURL } from 'node:url';
 import { REPO_ROOT } from './harness.js';
 import { loadConfigFile } from './fixtures.js';
 import { validateCloudConfig } from '../examples/webgpu-weather-volume-clouds/config/index.js';
-import { NODE_SHAPE_NOISE_SIZE, TIER_TEMPORAL } from '../examples/webgpu-weather-volume-clouds/config/presets.js';
+import { NODE_SHAPE_NOISE_SIZE, TIER_TEMPORAL, TEMPORAL_DEFAULTS } from '../examples/webgpu-weather-volume-clouds/config/presets.js';
 import { macrocellLayout } from '../examples/webgpu-weather-volume-clouds/majorant/macrocellLayout.js';
 import { shadowLayout } from '../examples/webgpu-weather-volume-clouds/shadow/shadowLayout.js';
 import { BYTES_PER_TEXEL } from '../examples/webgpu-weather-volume-clouds/resources.js';
@@ -42,9 +42,9 @@ export function memoryRows(config, cloudW, cloudH, hostW = cloudW, hostH = cloud
   if (t.route !== 'full') {
     // Texels the resolve reads per pixel (temporal/resolveKernel.js): 4 block samples × (radiance + depth)
     // for the upsample and one host depth texel; for "sparse" also the history filter's taps × (history +
-    // aux) (4×4 Catmull–Rom, 6×6 Lanczos-3 or Keys' six-point cubic), the aux texel under p, and the clip's
+    // aux) (6×6 Keys' six-point cubic, the default; 4×4 Catmull–Rom or 6×6 Lanczos-3), the aux texel under p, and the clip's
     // 3×3 block samples × (radiance + depth). It writes history + aux.
-    const taps = { catmullRom: 16, lanczos3: 36, keys6: 36, cardinal6: 36, cardinal8: 64 }[t.historyFilter ?? 'catmullRom'];
+    const taps = { catmullRom: 16, lanczos3: 36, keys6: 36, cardinal6: 36, cardinal8: 64 }[t.historyFilter ?? TEMPORAL_DEFAULTS.historyFilter];
     if (taps === undefined) throw new Error(`memory: temporal.historyFilter ${JSON.stringify(t.historyFilter)} has no tap count here`);
     const reads = 4 * 2 * BPT.rgba16float + BPT.depth32float + (t.route === 'sparse' ? (taps * 2 + 1 + 9 * 2) * BPT.rgba16float : 0);
     perDispatch.push({ pass: `resolve: reads (texels through the cache, ${reads} B per pixel)`, bytes: full * reads });
@@ -114,7 +114,7 @@ export function memoryDocument() {
   md += `\n## 1920×1080 output, full resolution, clouds() default noise (${NODE_SHAPE_NOISE_SIZE}³ shape, ${nodeCfg.medium.density.noise.detail.size}³ detail)\n\n${table(mNode)}\n`;
   for (const q of ['ultra', 'high', 'default', 'reduced']) {
     const m = nodeTierRows(q, 1920, 1080), t = m.params.temporal;
-    const asked = TIER_TEMPORAL[q].route, what = `${asked}${asked === t.route ? '' : ` (${t.route} for this sky)`} 1/${t.scale}, ${t.historyFilter ?? 'catmullRom'} history, shadow ${m.params.shadow.mode}`;
+    const asked = TIER_TEMPORAL[q].route, what = `${asked}${asked === t.route ? '' : ` (${t.route} for this sky)`} 1/${t.scale}, ${t.historyFilter ?? TEMPORAL_DEFAULTS.historyFilter} history, shadow ${m.params.shadow.mode}`;
     out.sections.push({ title: `1920×1080, clouds() at quality "${q}"`, route: what, rows: m.rows, perDispatch: m.perDispatch, total: m.total });
     md += `\n## 1920×1080 output, clouds() at quality "${q}" (its own defaults: ${what})\n\n${table(m)}\n`;
   }

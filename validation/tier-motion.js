@@ -6,9 +6,10 @@
 // each with the shipped temporal settings and variants run interleaved in the same frames: no count
 // decay with reprojection distance (motionPixels 1e6), no variance clip (clipGamma 1e6), the earlier
 // default's clip on every pixel (clipPixels "all"; shipped: only the pixels marched this frame),
-// Lanczos-3 resampling (historyFilter), Lanczos-3 with the clip on every pixel, and Keys' six-point
-// cubic (the filter ultra and high ship). Then the whole path at twice the size: shipped, the earlier
-// default, Lanczos-3 and Keys' cubic; and the ultra and high tiers over the whole path at both sizes,
+// Lanczos-3 resampling (historyFilter), Lanczos-3 with the clip on every pixel, and Catmull–Rom
+// (the filter every tier shipped before Keys' six-point cubic; the committed file predates the switch, so its
+// "shipped" default rows are Catmull–Rom and its keys6 rows what ships now). Then the whole path at twice the size:
+// shipped, the earlier clip, Lanczos-3 and Catmull–Rom; and the ultra and high tiers over the whole path at both sizes,
 // shipped (Keys' cubic) and with Catmull–Rom history (their earlier filter). Every row also gives the error's scale: the relative RMSE with both
 // images 3×3-box filtered (what is left coarser than a pixel's neighbourhood) and against the reference
 // blurred by a Gaussian of ½ px (lower than the plain error where the image is a blurred copy of it).
@@ -24,7 +25,7 @@ const TIER = 'default', FIXTURE = 'bench', OFFSETS = 32, SETTLE = 32, FRAMES = 1
 const PATHS = { none: { clock: false }, clock: {}, yaw: { yawDeg: 0.25, clock: false }, dolly: { dolly: 1, clock: false }, all: { yawDeg: 0.25, dolly: 1 } };
 const VARIANTS = { shipped: {}, noCountDecay: { motionPixels: 1e6 }, noClip: { clipGamma: 1e6 }, clipAll: CLIP_ALL, lanczos3: LANCZOS_HISTORY, lanczos3ClipAll: { ...LANCZOS_HISTORY, ...CLIP_ALL },
   keys6: { historyFilter: 'keys6' }, catmullRom: { historyFilter: 'catmullRom' } };
-const RUNS = [{ tier: TIER, size: [64, 36], paths: Object.keys(PATHS), variants: ['shipped', 'noCountDecay', 'noClip', 'clipAll', 'lanczos3', 'lanczos3ClipAll', 'keys6'] }, { tier: TIER, size: [128, 72], paths: ['none', 'all'], variants: ['shipped', 'clipAll', 'lanczos3', 'keys6'] },
+const RUNS = [{ tier: TIER, size: [64, 36], paths: Object.keys(PATHS), variants: ['shipped', 'noCountDecay', 'noClip', 'clipAll', 'lanczos3', 'lanczos3ClipAll', 'catmullRom'] }, { tier: TIER, size: [128, 72], paths: ['none', 'all'], variants: ['shipped', 'clipAll', 'lanczos3', 'catmullRom'] },
   ...[[64, 36], [128, 72]].flatMap((size) => ['ultra', 'high'].map((tier) => ({ tier, size, paths: ['all'], variants: ['shipped', 'catmullRom'] })))];
 /** The error's scale at one read (the table's last two columns). */
 function errorScale(out, ref, W, H) {

@@ -80,11 +80,11 @@ const HISTORY_FILTERS = { catmullRom: { first: -1, weights: catmullRom }, lanczo
 /**
  * History fetch at image position p (pixels, top-left origin) with a separable interpolating filter,
  * so that resampling a moving history every frame does not blur it the way bilinear does (a bilinear
- * fetch at fraction f adds f(1 − f) px² of blur per frame). Catmull–Rom (4×4 taps) still attenuates
- * detail near the pixel scale a little at every resample, and a pixel's own samples are 16 frames
- * apart at ¼, so it compounds. Lanczos-3 (6×6 taps) keeps more of it, but it is measured better only
- * at 64×36 (`npm run bench:tier-motion`) and worse at 192×112 (lesson 08's table), so it is not the
- * default. Each texel is also weighted by how well its ray end (aux.x) matches this
+ * fetch at fraction f adds f(1 − f) px² of blur per frame). Any of them still attenuates detail near
+ * the pixel scale a little at every resample, and a pixel's own samples are 16 frames apart at ¼, so it
+ * compounds: Keys' six-point cubic (6×6 taps, the default "keys6") carries a 4-px period at 0.85 of its
+ * speed, Catmull–Rom (4×4) at 0.64 (lesson 10). Lanczos-3 (6×6) gains and is measured better only at
+ * 64×36 (`npm run bench:tier-motion`) and worse at 192×112 (lesson 08's table), so it is not shipped. Each texel is also weighted by how well its ray end (aux.x) matches this
  * pixel's, so history never bleeds across a silhouette (a box's clear air into the sky beside it).
  * The overshoot is bounded by the caller's clip. Exported for lesson 08's gate (validation/gates/
  * history-resample.js), which runs it on the GPU against the float64 resample of the same image.
