@@ -16,6 +16,16 @@ describe('reprojection ablation table', () => {
     expect(committed.rows.filter((r) => r.case === WIND_ONLY_CASE).map((r) => r.variant)).toEqual(['sparse ¼ (shipped)', 'ablation: τ 8 s']);
   });
 
+  it('holds the Catmull–Rom history the shipped Keys\' cubic replaced, worse on the motion path, as lesson 08 says', () => {
+    const row = (v) => committed.rows.find((r) => r.case === MOTION_CASE && r.variant === v);
+    const shipped = row('sparse ¼, reprojected (shipped)'), catmullRom = row('ablation: Catmull–Rom history (4×4, earlier default)');
+    expect(catmullRom).toBeDefined();
+    expect(shipped.relRmseL).toBeLessThan(catmullRom.relRmseL);
+    const lesson = readFileSync(new URL('../lessons/08-temporal-reprojection/README.md', import.meta.url), 'utf8');
+    const pct = (x) => (100 * x).toFixed(2);
+    expect(lesson).toContain(`On this fixture's motion path Keys' cubic gives\n${pct(shipped.relRmseL)} % against Catmull–Rom's ${pct(catmullRom.relRmseL)} % (the ablation table)`);
+  });
+
   it('agrees with the committed gate run (shipped rows equal), and fails on a changed or missing row', () => {
     const rows = evidence.tables[0].rows;
     const motion = rows.find((r) => r.case === MOTION_CASE && r.variant === 'sparse ¼, reprojected').relRmseL;
